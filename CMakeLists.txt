@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(vkx3d VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
+find_package(tinyxml2 REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(GTest REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+
+# Shaders: GLSL -> SPIR-V -> C header (uint32_t array) in the build tree, at build time.
+set(SHADER_HEADERS_DIR ${CMAKE_BINARY_DIR}/shaders)
+set(SHADER_INCLUDES shaders/shared.h shaders/bindings.glsl shaders/lighting.glsl)
+set(SHADER_HEADERS)
+foreach(stage vert frag)
+  set(src ${CMAKE_SOURCE_DIR}/shaders/mesh.${stage})
+  set(out ${SHADER_HEADERS_DIR}/mesh_${stage}.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SHADER_HEADERS_DIR}
+    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.3 --quiet
+            --vn mesh_${stage}_spv -o ${out} ${src}
+    DEPENDS ${src} ${SHADER_INCLUDES}
+    COMMENT "Compiling shader mesh.${stage}")
+  list(APPEND SHADER_HEADERS ${out})
+endforeach()
+add_custom_target(shaders DEPENDS ${SHADER_HEADERS})
+
+# Everything but main.cpp lives in one library so the tests link the same code.
+add_library(vkx3d_core STATIC
+  src/x3d/diagnostics.cpp
+  src/x3d/fields.cpp
+  src/x3d/node_types.cpp
+  src/x3d/parser.cpp
+  src/scene/geometry.cpp
+  src/scene/primitives.cpp
+  src/scene/flatten.cpp
+  src/scene/camera.cpp
+  src/gpu/device.cpp
+  src/gpu/resources.cpp
+  src/gpu/renderer.cpp
+  src/gpu/offscreen.cpp
+  src/gpu/window.cpp
+  src/image/png.cpp
+  src/image/compare.cpp
+  src/options.cpp
+)
+add_dependencies(vkx3d_core shaders)
+target_include_directories(vkx3d_core PUBLIC src shaders ${SHADER_HEADERS_DIR} ${STB_INCLUDE_DIR})
+target_compile_definitions(vkx3d_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
+                           VKX3D_VERSION="${PROJECT_VERSION}")
+target_link_libraries(vkx3d_core PUBLIC Vulkan::Vulkan tinyxml2::tinyxml2 glfw)
+
+add_executable(vkx3d src/main.cpp)
+target_link_libraries(vkx3d PRIVATE vkx3d_core)
+
+enable_testing()
+#add_subdirectory(tests)

@@ -1,0 +1,42 @@
+# make demo : install missing Debian packages, configure, build, render scenes/mineiro.x3d
+# make test : the same set-up, then every test (ctest)
+BUILD    ?= build
+JOBS     ?= $(shell nproc)
+PACKAGES := cmake ninja-build g++ make pkg-config \
+            mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers glslang-tools \
+            libglm-dev libglfw3-dev libtinyxml2-dev libstb-dev libgtest-dev xvfb xauth
+
+.PHONY: all deps configure build demo test clean
+
+all: build
+
+# Installs only what is missing, so a machine that has everything never calls apt.
+deps:
+	@missing=$$(for p in $(PACKAGES); do \
+	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; \
+	  done); \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing missing Debian packages:" $$missing; \
+	  if [ "$$(id -u)" -ne 0 ]; then \
+	    echo "error: not root; run: sudo apt-get install -y" $$missing >&2; exit 1; fi; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+
+$(BUILD)/build.ninja: CMakeLists.txt tests/CMakeLists.txt | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+configure: deps $(BUILD)/build.ninja
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	@mkdir -p out
+	./$(BUILD)/vkx3d --offscreen scenes/mineiro.x3d out/mineiro.png
+	@echo "wrote out/mineiro.png"
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD) out

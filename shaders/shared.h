@@ -1,0 +1,63 @@
+// Buffer layouts shared by the GLSL shaders and the C++ renderer (std140/std430 compatible:
+// only vec4, mat4 and 4-byte scalars in groups of four). Included by both languages.
+#ifndef VKX3D_SHADERS_SHARED_H
+#define VKX3D_SHADERS_SHARED_H
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace gpu {
+using vec4 = glm::vec4;
+using mat4 = glm::mat4;
+using uint = uint32_t;
+#endif
+
+#define SHADING_FLAT 0
+#define SHADING_GOURAUD 1
+#define SHADING_PHONG 2
+
+#define LIGHT_DIRECTIONAL 0u
+#define LIGHT_POINT 1u
+#define LIGHT_SPOT 2u
+
+#define DRAW_LIT 1u           // has a Material; otherwise unlit
+#define DRAW_VERTEX_COLOR 2u  // vertex colours replace the diffuse colour (or are the colour)
+
+struct GpuFrame {
+  mat4 clipFromWorld;
+  vec4 eyeWorld;  // xyz: camera position in world space
+};
+
+struct GpuLight {
+  vec4 color;        // rgb: colour, a: intensity
+  vec4 location;     // xyz: world location (point, spot)
+  vec4 direction;    // xyz: world direction the light travels, normalized
+  vec4 attenuation;  // xyz: a1 a2 a3, w: radius (both in the light's own space)
+  vec4 params;       // x: ambientIntensity, y: beamWidth, z: cutOffAngle, w: lightFromWorldScale
+  uint type;         // LIGHT_*
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+
+struct GpuDraw {
+  mat4 worldFromLocal;
+  mat4 normalFromLocal;  // inverse transpose of worldFromLocal (upper 3x3 used)
+  vec4 diffuse;          // rgb: OD, a: 1 - transparency
+  vec4 specular;         // rgb: OS, a: shininess
+  vec4 emissive;         // rgb: OE, a: ambientIntensity (Oa)
+  uint firstLight;       // into the light index buffer
+  uint lightCount;
+  uint flags;            // DRAW_*
+  uint pad;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuFrame) == 80);
+static_assert(sizeof(GpuLight) == 96);
+static_assert(sizeof(GpuDraw) == 192 && offsetof(GpuDraw, firstLight) == 176);
+}  // namespace gpu
+#endif
+
+#endif

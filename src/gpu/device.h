@@ -1,0 +1,72 @@
+// The Vulkan instance, the chosen physical device, the logical device and its one queue.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "gpu/check.h"
+
+namespace gpu {
+
+struct DeviceOptions {
+  std::string nameFilter;        // substring of the device name; empty: prefer a real GPU
+  bool validation = false;       // enable VK_LAYER_KHRONOS_validation and count its messages
+  bool printValidation = true;   // print each validation message to stderr
+  std::vector<const char*> instanceExtensions;  // e.g. what GLFW needs for a window
+  bool swapchain = false;        // enable VK_KHR_swapchain on the device
+};
+
+class Device {
+ public:
+  explicit Device(const DeviceOptions& options);
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physical = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queueFamily = 0;
+  VkCommandPool commandPool = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties properties{};
+  VkPhysicalDeviceMemoryProperties memory{};
+
+  std::string name() const { return properties.deviceName; }
+  bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+  // Validation warnings and errors seen so far (0 when validation is off).
+  uint32_t validationMessages() const { return validationMessages_.load(); }
+  // The largest of 1 and 4 that colour and depth attachments both support, at most `wanted`.
+  VkSampleCountFlagBits supportedSamples(uint32_t wanted) const;
+
+  // Records with `record` into a one-time command buffer, submits it and waits.
+  template <class F>
+  void submitAndWait(F&& record) const;
+
+ private:
+  void init(const DeviceOptions& options);
+  void release();
+  VkCommandBuffer beginOneTime() const;
+  void endOneTimeAndWait(VkCommandBuffer cmd) const;
+  static VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(
+      VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
+      const VkDebugUtilsMessengerCallbackDataEXT*, void*);
+
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  std::atomic<uint32_t> validationMessages_{0};
+  bool printValidation_ = true;
+};
+
+template <class F>
+void Device::submitAndWait(F&& record) const {
+  VkCommandBuffer cmd = beginOneTime();
+  record(cmd);
+  endOneTimeAndWait(cmd);
+}
+
+// The names of all Vulkan devices, for --device errors and --help.
+std::vector<std::string> listDeviceNames();
+
+}  // namespace gpu

@@ -1,0 +1,115 @@
+#include "gpu/resources.h"
+
+#include <cstring>
+
+namespace gpu {
+namespace {
+
+uint32_t memoryType(const Device& device, uint32_t typeBits, VkMemoryPropertyFlags wanted) {
+  for (uint32_t i = 0; i < device.memory.memoryTypeCount; ++i)
+    if ((typeBits & (1u << i)) &&
+        (device.memory.memoryTypes[i].propertyFlags & wanted) == wanted)
+      return i;
+  throw Error("no Vulkan memory type with the properties needed");
+}
+
+VkDeviceMemory allocate(const Device& device, VkMemoryRequirements req,
+                        VkMemoryPropertyFlags flags) {
+  VkMemoryAllocateInfo info{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+                            .allocationSize = req.size,
+                            .memoryTypeIndex = memoryType(device, req.memoryTypeBits, flags)};
+  VkDeviceMemory memory;
+  VK_CHECK(vkAllocateMemory(device.device, &info, nullptr, &memory));
+  return memory;
+}
+
+}  // namespace
+
+Buffer createHostBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage) {
+  Buffer b{.size = size};
+  VkBufferCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
+                          .size = size > 0 ? size : 16,  // empty scenes still bind something
+                          .usage = usage,
+                          .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
+  VK_CHECK(vkCreateBuffer(device.device, &info, nullptr, &b.buffer));
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(device.device, b.buffer, &req);
+  b.memory = allocate(device, req,
+                      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  VK_CHECK(vkBindBufferMemory(device.device, b.buffer, b.memory, 0));
+  VK_CHECK(vkMapMemory(device.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+  return b;
+}
+
+Buffer createHostBuffer(const Device& device, const void* data, VkDeviceSize size,
+                        VkBufferUsageFlags usage) {
+  Buffer b = createHostBuffer(device, size, usage);
+  if (size > 0) std::memcpy(b.mapped, data, size);
+  return b;
+}
+
+void destroyBuffer(const Device& device, Buffer& b) {
+  if (b.buffer) vkDestroyBuffer(device.device, b.buffer, nullptr);
+  if (b.memory) vkFreeMemory(device.device, b.memory, nullptr);  // unmaps too
+  b = {};
+}
+
+Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
+                  VkImageUsageFlags usage, VkSampleCountFlagBits samples) {
+  Image img{.format = format};
+  VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
+                         .imageType = VK_IMAGE_TYPE_2D,
+                         .format = format,
+                         .extent = {extent.width, extent.height, 1},
+                         .mipLevels = 1,
+                         .arrayLayers = 1,
+                         .samples = samples,
+                         .tiling = VK_IMAGE_TILING_OPTIMAL,
+                         .usage = usage,
+                         .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
+                         .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
+  VK_CHECK(vkCreateImage(device.device, &info, nullptr, &img.image));
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(device.device, img.image, &req);
+  img.memory = allocate(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  VK_CHECK(vkBindImageMemory(device.device, img.image, img.memory, 0));
+  bool depth = format == VK_FORMAT_D32_SFLOAT;
+  VkImageViewCreateInfo viewInfo{
+      .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+      .image = img.image,
+      .viewType = VK_IMAGE_VIEW_TYPE_2D,
+      .format = format,
+      .subresourceRange = {depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
+  VK_CHECK(vkCreateImageView(device.device, &viewInfo, nullptr, &img.view));
+  return img;
+}
+
+void destroyImage(const Device& device, Image& img) {
+  if (img.view) vkDestroyImageView(device.device, img.view, nullptr);
+  if (img.image) vkDestroyImage(device.device, img.image, nullptr);
+  if (img.memory) vkFreeMemory(device.device, img.memory, nullptr);
+  img = {};
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                  VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 srcStage,
+                  VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess) {
+  VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                                .srcStageMask = srcStage,
+                                .srcAccessMask = srcAccess,
+                                .dstStageMask = dstStage,
+                                .dstAccessMask = dstAccess,
+                                .oldLayout = from,
+                                .newLayout = to,
+                                .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                .image = image,
+                                .subresourceRange = {aspect, 0, 1, 0, 1}};
+  VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                       .imageMemoryBarrierCount = 1,
+                       .pImageMemoryBarriers = &barrier};
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace gpu

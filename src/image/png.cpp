@@ -1,0 +1,29 @@
+#include "image/png.h"
+
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+namespace image {
+
+bool writePng(const std::string& path, const Image& img) {
+  return stbi_write_png(path.c_str(), int(img.width), int(img.height), 3, img.rgb.data(),
+                        int(img.width) * 3) != 0;
+}
+
+std::optional<Image> readPng(const std::string& path) {
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  if (!data) return std::nullopt;
+  Image img{uint32_t(w), uint32_t(h), std::vector<uint8_t>(size_t(w) * h * 3)};
+  for (size_t i = 0; i < size_t(w) * h; ++i) {
+    const stbi_uc* p = data + i * 4;
+    for (int c = 0; c < 3; ++c) img.rgb[i * 3 + c] = uint8_t((p[c] * p[3] + 127) / 255);
+  }
+  stbi_image_free(data);
+  return img;
+}
+
+}  // namespace image

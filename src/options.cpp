@@ -1,0 +1,120 @@
+#include "options.h"
+
+#include <charconv>
+#include <cstring>
+#include <vector>
+
+namespace {
+
+bool parseSize(const std::string& text, uint32_t& out) {
+  uint32_t value = 0;
+  auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || p != text.data() + text.size() || value < 1 || value > 16384) return false;
+  out = value;
+  return true;
+}
+
+}  // namespace
+
+std::string helpText() {
+  return R"(usage: vkx3d [options] SCENE.x3d                  open a preview window
+       vkx3d --offscreen [options] SCENE.x3d OUT.png  render to a PNG (no display needed)
+
+options:
+  --offscreen              render to OUT.png; never touches X11 or GLFW
+  -w, --width N            image width in pixels (default 800)
+  -h, --height N           image height in pixels (default 600)
+  --shading MODE           flat | gouraud | phong (default phong)
+  --msaa N                 1 | 4 samples per pixel (default 4; lowered, with a warning,
+                           to what the device offers)
+  --headlight on|off       override the scene's NavigationInfo headlight
+  --device NAME            use the Vulkan device whose name contains NAME
+                           (default: a real GPU if present, else lavapipe)
+  --validation             enable the Vulkan validation layer and report its messages
+  --frames N               close the window after N frames (scripted runs)
+  --quiet                  print errors only, no warnings
+  --help                   show this help
+  --version                show the version
+
+exit codes:
+  0  success (warnings allowed)
+  1  usage error
+  2  scene error (missing file, malformed XML, not an X3D document)
+  3  Vulkan or device error
+  4  the output file could not be written
+)";
+}
+
+ParsedOptions parseOptions(int argc, const char* const* argv) {
+  ParsedOptions result;
+  Options& o = result.options;
+  std::vector<std::string> positional;
+  auto fail = [&](std::string message) {
+    result.error = std::move(message);
+    return result;
+  };
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::string value;
+    // --name=value and --name value both work.
+    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
+      value = arg.substr(arg.find('=') + 1);
+      arg = arg.substr(0, arg.find('='));
+    }
+    auto takeValue = [&]() -> bool {
+      if (!value.empty()) return true;
+      if (i + 1 >= argc) return false;
+      value = argv[++i];
+      return true;
+    };
+    if (arg == "--help") {
+      o.help = true;
+    } else if (arg == "--version") {
+      o.version = true;
+    } else if (arg == "--offscreen") {
+      o.offscreen = true;
+    } else if (arg == "--quiet") {
+      o.quiet = true;
+    } else if (arg == "--validation") {
+      o.validation = true;
+    } else if (arg == "-w" || arg == "--width" || arg == "-h" || arg == "--height") {
+      bool width = arg == "-w" || arg == "--width";
+      if (!takeValue()) return fail(arg + " needs a value");
+      if (!parseSize(value, width ? o.width : o.height))
+        return fail(arg + " must be a whole number from 1 to 16384, got '" + value + "'");
+    } else if (arg == "--frames") {
+      if (!takeValue()) return fail("--frames needs a value");
+      if (!parseSize(value, o.frames)) return fail("--frames must be from 1 to 16384, got '" + value + "'");
+    } else if (arg == "--shading") {
+      if (!takeValue()) return fail("--shading needs a value");
+      if (value == "flat") o.shading = gpu::Shading::Flat;
+      else if (value == "gouraud") o.shading = gpu::Shading::Gouraud;
+      else if (value == "phong") o.shading = gpu::Shading::Phong;
+      else return fail("--shading must be flat, gouraud or phong, got '" + value + "'");
+    } else if (arg == "--msaa") {
+      if (!takeValue()) return fail("--msaa needs a value");
+      if (value != "1" && value != "4") return fail("--msaa must be 1 or 4, got '" + value + "'");
+      o.msaa = value == "1" ? 1 : 4;
+    } else if (arg == "--headlight") {
+      if (!takeValue()) return fail("--headlight needs a value");
+      if (value != "on" && value != "off")
+        return fail("--headlight must be on or off, got '" + value + "'");
+      o.headlight = value == "on";
+    } else if (arg == "--device") {
+      if (!takeValue() || value.empty()) return fail("--device needs a name");
+      o.device = value;
+    } else if (arg.size() > 1 && arg[0] == '-') {
+      return fail("unknown option '" + arg + "'");
+    } else {
+      positional.push_back(arg);
+    }
+  }
+  if (o.help || o.version) return result;
+  size_t wanted = o.offscreen ? 2 : 1;
+  if (positional.size() != wanted)
+    return fail(o.offscreen ? "--offscreen needs SCENE.x3d and OUT.png"
+                            : "expected one SCENE.x3d (or --offscreen SCENE.x3d OUT.png)");
+  o.scene = positional[0];
+  if (o.offscreen) o.output = positional[1];
+  return result;
+}

@@ -1,0 +1,273 @@
+#include "scene/geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace scene {
+
+void Polygons::addFace(const std::vector<Corner>& face) {
+  corners.insert(corners.end(), face.begin(), face.end());
+  faceStart.push_back(static_cast<uint32_t>(corners.size()));
+}
+
+glm::vec3 faceNormal(const Polygons& p, size_t face) {
+  // Newell's method: exact for planar polygons of any size; for a triangle or quad it is the
+  // cross product of the edges or of the diagonals, as X_ITE computes them.
+  glm::vec3 n{0.0f};
+  uint32_t begin = p.faceStart[face], end = p.faceStart[face + 1];
+  for (uint32_t i = begin; i < end; ++i) {
+    const glm::vec3& a = p.points[p.corners[i].coord];
+    const glm::vec3& b = p.points[p.corners[i + 1 < end ? i + 1 : begin].coord];
+    n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  float length = glm::length(n);
+  return length > 0.0f ? n / length : glm::vec3(0.0f);
+}
+
+namespace {
+
+// For each point, the faces that use it (compressed rows: faces[first[p] .. first[p+1])).
+struct FacesOfPoint {
+  std::vector<uint32_t> first, faces;
+
+  explicit FacesOfPoint(const Polygons& p) : first(p.points.size() + 1, 0) {
+    for (const Corner& c : p.corners) ++first[c.coord + 1];
+    for (size_t i = 1; i < first.size(); ++i) first[i] += first[i - 1];
+    faces.resize(p.corners.size());
+    std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+    for (size_t f = 0; f < p.faceCount(); ++f)
+      for (uint32_t i = p.faceStart[f]; i < p.faceStart[f + 1]; ++i)
+        faces[fill[p.corners[i].coord]++] = static_cast<uint32_t>(f);
+  }
+};
+
+// X3D 13.3.x: a generated vertex normal averages the normals of the faces sharing the point
+// whose angle to this face's normal is within creaseAngle (unweighted, as X_ITE and Castle do).
+std::vector<glm::vec3> smoothCornerNormals(const Polygons& p, const std::vector<glm::vec3>& faceN) {
+  std::vector<glm::vec3> result(p.corners.size());
+  FacesOfPoint incident(p);
+  const float cosCrease = std::cos(p.creaseAngle);
+  for (size_t f = 0; f < p.faceCount(); ++f) {
+    for (uint32_t i = p.faceStart[f]; i < p.faceStart[f + 1]; ++i) {
+      int32_t point = p.corners[i].coord;
+      glm::vec3 sum = faceN[f];
+      for (uint32_t k = incident.first[point]; k < incident.first[point + 1]; ++k) {
+        uint32_t g = incident.faces[k];
+        if (g != f && glm::dot(faceN[g], faceN[f]) >= cosCrease) sum += faceN[g];
+      }
+      float length = glm::length(sum);
+      result[i] = length > 0.0f ? sum / length : faceN[f];
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+Mesh triangulate(const Polygons& p) {
+  std::vector<glm::vec3> faceN(p.faceCount());
+  for (size_t f = 0; f < p.faceCount(); ++f) faceN[f] = faceNormal(p, f);
+
+  std::vector<glm::vec3> cornerN;
+  if (!p.normals.empty()) {
+    cornerN.resize(p.corners.size());
+    for (size_t i = 0; i < p.corners.size(); ++i) {
+      glm::vec3 n = p.normals[p.corners[i].normal];
+      float length = glm::length(n);
+      cornerN[i] = length > 0.0f ? n / length : glm::vec3(0.0f);
+    }
+  } else if (p.normalPerVertex && p.creaseAngle > 0.0f) {
+    cornerN = smoothCornerNormals(p, faceN);
+  }
+
+  Mesh mesh;
+  mesh.hasColor = !p.colors.empty();
+  mesh.vertices.reserve(p.corners.size() * 3);
+  for (size_t f = 0; f < p.faceCount(); ++f) {
+    if (faceN[f] == glm::vec3(0.0f)) continue;  // zero area: covers no pixel
+    auto vertexAt = [&](uint32_t i) {
+      const Corner& c = p.corners[i];
+      return Vertex{.position = p.points[c.coord],
+                    .normal = cornerN.empty() ? faceN[f] : cornerN[i],
+                    .faceNormal = faceN[f],
+                    .color = mesh.hasColor ? p.colors[c.color] : glm::vec4(1.0f)};
+    };
+    uint32_t begin = p.faceStart[f], end = p.faceStart[f + 1];
+    for (uint32_t i = begin + 1; i + 1 < end; ++i) {  // convex: a fan from the first corner
+      mesh.vertices.push_back(vertexAt(begin));
+      mesh.vertices.push_back(vertexAt(i));
+      mesh.vertices.push_back(vertexAt(i + 1));
+    }
+  }
+  return mesh;
+}
+
+namespace {
+
+// Builds Polygons from a composed geometry node, checking every index and reporting problems
+// once per node with a count.
+class ComposedBuilder {
+ public:
+  ComposedBuilder(const x3d::ComposedGeometryNode& node, x3d::Diagnostics& diag)
+      : node_(node), diag_(diag) {
+    if (node.coord) out_.points = node.coord->point;
+    if (node.normal) out_.normals = node.normal->vector;
+    if (node.color) out_.colors = node.color->color;
+    out_.normalPerVertex = node.normalPerVertex;
+  }
+
+  // Rules of the triangle-set family: normals and colours indexed like the points, or by face.
+  Corner corner(int32_t coord, int32_t face) const {
+    return {coord, node_.normalPerVertex ? coord : face, node_.colorPerVertex ? coord : face};
+  }
+
+  void addFace(std::vector<Corner> face) {
+    if (face.size() < 3) {
+      ++shortFaces_;
+      return;
+    }
+    for (const Corner& c : face) {
+      if (c.coord < 0 || c.coord >= static_cast<int32_t>(out_.points.size())) {
+        ++badCoordFaces_;
+        return;
+      }
+      badNormal_ |= !out_.normals.empty() &&
+                    (c.normal < 0 || c.normal >= static_cast<int32_t>(out_.normals.size()));
+      badColor_ |= !out_.colors.empty() &&
+                   (c.color < 0 || c.color >= static_cast<int32_t>(out_.colors.size()));
+    }
+    if (!node_.ccw) std::reverse(face.begin(), face.end());  // every front face CCW from here on
+    out_.addFace(face);
+  }
+
+  Polygons finish(float creaseAngle) {
+    std::string name(node_.typeName);
+    if (!node_.coord) diag_.warning(node_.loc, "<" + name + "> has no Coordinate; nothing drawn");
+    if (badCoordFaces_)
+      diag_.warning(node_.loc, "<" + name + ">: " + std::to_string(badCoordFaces_) +
+                                   " face(s) index points outside the " +
+                                   std::to_string(out_.points.size()) +
+                                   " Coordinate points; those faces are dropped");
+    if (shortFaces_)
+      diag_.warning(node_.loc, "<" + name + ">: " + std::to_string(shortFaces_) +
+                                   " face(s) with fewer than 3 points dropped");
+    if (badNormal_) {
+      diag_.warning(node_.loc, "<" + name + ">: the Normal node has too few vectors for its "
+                                            "indices; normals are generated instead");
+      out_.normals.clear();
+    }
+    if (badColor_) {
+      diag_.warning(node_.loc, "<" + name + ">: the Color node has too few colours for its "
+                                            "indices; colours are ignored");
+      out_.colors.clear();
+    }
+    out_.creaseAngle = creaseAngle;
+    return std::move(out_);
+  }
+
+ private:
+  const x3d::ComposedGeometryNode& node_;
+  x3d::Diagnostics& diag_;
+  Polygons out_;
+  size_t shortFaces_ = 0, badCoordFaces_ = 0;
+  bool badNormal_ = false, badColor_ = false;
+};
+
+// The triangle-set family smooths over every face sharing a point (X_ITE uses pi; the spec
+// leaves the angle to the browser). TriangleSet shares no points, so it stays faceted.
+constexpr float kSmoothAll = x3d::kPi;
+
+Polygons triangleSet(const x3d::TriangleSet& node, x3d::Diagnostics& diag) {
+  ComposedBuilder b(node, diag);
+  size_t points = node.coord ? node.coord->point.size() : 0;
+  if (points % 3)
+    diag.warning(node.loc, "<TriangleSet> has " + std::to_string(points) +
+                               " points, not a multiple of 3; the last " +
+                               std::to_string(points % 3) + " are ignored");
+  for (int32_t f = 0; f < static_cast<int32_t>(points / 3); ++f)
+    b.addFace({b.corner(3 * f, f), b.corner(3 * f + 1, f), b.corner(3 * f + 2, f)});
+  return b.finish(kSmoothAll);
+}
+
+Polygons indexedTriangleSet(const x3d::IndexedTriangleSet& node, x3d::Diagnostics& diag) {
+  ComposedBuilder b(node, diag);
+  const auto& index = node.index;
+  if (index.size() % 3)
+    diag.warning(node.loc, "<IndexedTriangleSet> index has " + std::to_string(index.size()) +
+                               " entries, not a multiple of 3; the rest is ignored");
+  for (int32_t f = 0; f < static_cast<int32_t>(index.size() / 3); ++f)
+    b.addFace({b.corner(index[3 * f], f), b.corner(index[3 * f + 1], f),
+               b.corner(index[3 * f + 2], f)});
+  return b.finish(kSmoothAll);
+}
+
+Polygons indexedTriangleStripSet(const x3d::IndexedTriangleStripSet& node,
+                                 x3d::Diagnostics& diag) {
+  ComposedBuilder b(node, diag);
+  const auto& index = node.index;
+  int32_t triangle = 0;
+  size_t stripStart = 0;
+  for (size_t i = 0; i <= index.size(); ++i) {
+    if (i < index.size() && index[i] != -1) continue;
+    // Strip [stripStart, i): triangle k is (k, k+1, k+2), every odd one flipped to keep CCW.
+    for (size_t k = stripStart; k + 2 < i; ++k, ++triangle) {
+      bool odd = (k - stripStart) % 2 == 1;
+      int32_t a = index[odd ? k + 1 : k], c = index[odd ? k : k + 1], d = index[k + 2];
+      b.addFace({b.corner(a, triangle), b.corner(c, triangle), b.corner(d, triangle)});
+    }
+    stripStart = i + 1;
+  }
+  return b.finish(kSmoothAll);
+}
+
+Polygons indexedFaceSet(const x3d::IndexedFaceSet& node, x3d::Diagnostics& diag) {
+  ComposedBuilder b(node, diag);
+  if (!node.convex)
+    diag.warning(node.loc, "<IndexedFaceSet convex='false'> is drawn as convex polygons "
+                           "(fan triangulation)");
+  // X3D 13.3.6: per-vertex normals/colours follow normalIndex/colorIndex position by position
+  // (or coordIndex when empty); per-face ones take normalIndex[face] (or the face number).
+  auto pick = [](const std::vector<int32_t>& index, bool perVertex, size_t position,
+                 int32_t coord, int32_t face) -> int32_t {
+    if (perVertex) return index.empty() ? coord : (position < index.size() ? index[position] : -1);
+    return index.empty() ? face : (static_cast<size_t>(face) < index.size() ? index[face] : -1);
+  };
+  const auto& coordIndex = node.coordIndex;
+  std::vector<Corner> face;
+  int32_t faceNumber = 0;
+  for (size_t i = 0; i <= coordIndex.size(); ++i) {
+    if (i == coordIndex.size() || coordIndex[i] == -1) {
+      if (!face.empty()) b.addFace(face);
+      if (!face.empty() || i < coordIndex.size()) ++faceNumber;
+      face.clear();
+      continue;
+    }
+    int32_t coord = coordIndex[i];
+    face.push_back({coord, pick(node.normalIndex, node.normalPerVertex, i, coord, faceNumber),
+                    pick(node.colorIndex, node.colorPerVertex, i, coord, faceNumber)});
+  }
+  return b.finish(node.creaseAngle);
+}
+
+}  // namespace
+
+Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
+  if (auto* n = dynamic_cast<const x3d::TriangleSet*>(&geometry)) return triangleSet(*n, diag);
+  if (auto* n = dynamic_cast<const x3d::IndexedTriangleSet*>(&geometry))
+    return indexedTriangleSet(*n, diag);
+  if (auto* n = dynamic_cast<const x3d::IndexedTriangleStripSet*>(&geometry))
+    return indexedTriangleStripSet(*n, diag);
+  if (auto* n = dynamic_cast<const x3d::IndexedFaceSet*>(&geometry))
+    return indexedFaceSet(*n, diag);
+  if (auto* n = dynamic_cast<const x3d::Box*>(&geometry)) return boxPolygons(*n);
+  if (auto* n = dynamic_cast<const x3d::Sphere*>(&geometry)) return spherePolygons(*n);
+  diag.warning(geometry.loc, "<" + std::string(geometry.typeName) + "> is not drawn yet");
+  return {};
+}
+
+Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
+  return triangulate(polygonsOf(geometry, diag));
+}
+
+}  // namespace scene

@@ -1,0 +1,50 @@
+// X3D geometry nodes -> triangle meshes with the normals X3D prescribes.
+#pragma once
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "scene/drawlist.h"
+#include "x3d/diagnostics.h"
+#include "x3d/nodes.h"
+
+namespace scene {
+
+// One corner of a polygon: indices into the point, normal and colour arrays (-1: none).
+struct Corner {
+  int32_t coord = -1;
+  int32_t normal = -1;
+  int32_t color = -1;
+};
+
+// Indexed polygons: what every geometry node reduces to before triangulation.
+struct Polygons {
+  std::vector<glm::vec3> points;
+  std::vector<glm::vec3> normals;  // given normals (Normal node); empty: generate them
+  std::vector<glm::vec4> colors;   // given colours; empty: none
+  std::vector<Corner> corners;     // all faces' corners, counter-clockwise, one face after another
+  std::vector<uint32_t> faceStart{0};  // face f is corners[faceStart[f] .. faceStart[f+1])
+  // Generated vertex normals average the faces that share a point and lie within creaseAngle
+  // of each other; 0 keeps every face flat. Unused when normalPerVertex is false.
+  float creaseAngle = 0.0f;
+  bool normalPerVertex = true;
+
+  size_t faceCount() const { return faceStart.size() - 1; }
+  void addFace(const std::vector<Corner>& face);
+};
+
+// Newell's normal of face f (unit length; zero for a degenerate face).
+glm::vec3 faceNormal(const Polygons& polygons, size_t face);
+
+// Fan-triangulates convex faces, generating normals where none are given.
+Mesh triangulate(const Polygons& polygons);
+
+// The polygons of any supported geometry node; problems are reported with the node's line.
+Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diagnostics);
+
+Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diagnostics);
+
+// Primitives, tessellated as X_ITE does at its default quality (primitives.cpp).
+Polygons boxPolygons(const x3d::Box& box);
+Polygons spherePolygons(const x3d::Sphere& sphere);
+
+}  // namespace scene

@@ -1,0 +1,32 @@
+// Messages about the input, each with the place it refers to: "file:line: error: message".
+#pragma once
+#include <string>
+#include <vector>
+
+namespace x3d {
+
+struct FileLoc {
+  std::string file;
+  int line = 0;  // 0: the file as a whole (it could not be opened, say)
+};
+
+enum class Severity { Warning, Error };
+
+struct Diagnostic {
+  FileLoc loc;
+  Severity severity = Severity::Warning;
+  std::string message;
+
+  std::string format() const;  // "file:line: warning: message"
+};
+
+struct Diagnostics {
+  std::vector<Diagnostic> items;
+
+  void warning(const FileLoc& loc, std::string message);
+  void error(const FileLoc& loc, std::string message);
+  bool hasErrors() const;
+  size_t count(Severity severity) const;
+};
+
+}  // namespace x3d

@@ -1,0 +1,179 @@
+#include "x3d/fields.h"
+
+#include <algorithm>
+#include <charconv>
+
+namespace x3d {
+namespace {
+
+bool isSeparator(char c) { return c == ' ' || c == ',' || c == '\t' || c == '\n' || c == '\r'; }
+
+// Reads white-space/comma separated tokens one at a time.
+struct Tokens {
+  std::string_view text;
+  size_t pos = 0;
+
+  bool next(std::string_view& token) {
+    while (pos < text.size() && isSeparator(text[pos])) ++pos;
+    if (pos == text.size()) return false;
+    size_t start = pos;
+    while (pos < text.size() && !isSeparator(text[pos])) ++pos;
+    token = text.substr(start, pos - start);
+    return true;
+  }
+};
+
+std::string quoted(std::string_view token) {
+  constexpr size_t kMax = 24;
+  return "'" + std::string(token.substr(0, kMax)) + (token.size() > kMax ? "...'" : "'");
+}
+
+// from_chars rejects a leading '+', which X3D allows.
+std::string_view withoutPlus(std::string_view t) {
+  return (t.size() > 1 && t[0] == '+') ? t.substr(1) : t;
+}
+
+template <class T>
+bool toNumber(std::string_view token, T& out) {
+  token = withoutPlus(token);
+  const char* end = token.data() + token.size();
+  if constexpr (std::is_integral_v<T>) {
+    int base = 10;
+    bool negative = false;
+    std::string_view digits = token;
+    if (!digits.empty() && digits[0] == '-') negative = true, digits.remove_prefix(1);
+    if (digits.size() > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X')) {
+      base = 16;
+      digits.remove_prefix(2);
+      int64_t value = 0;
+      auto [p, ec] = std::from_chars(digits.data(), end, value, base);
+      if (ec != std::errc() || p != end) return false;
+      out = static_cast<T>(negative ? -value : value);
+      return true;
+    }
+    auto [p, ec] = std::from_chars(token.data(), end, out, base);
+    return ec == std::errc() && p == end;
+  } else {
+    auto [p, ec] = std::from_chars(token.data(), end, out);
+    return ec == std::errc() && p == end;
+  }
+}
+
+// Parses every token of `text` as a number into `values`.
+template <class T>
+std::string numbers(std::string_view text, std::vector<T>& values) {
+  Tokens tokens{text};
+  std::string_view token;
+  while (tokens.next(token)) {
+    T value{};
+    if (!toNumber(token, value)) return "expected a number, got " + quoted(token);
+    values.push_back(value);
+  }
+  return {};
+}
+
+// Fixed-size values (SFVec3f etc.): exactly N numbers.
+template <int N>
+std::string fixed(std::string_view text, float* out) {
+  std::vector<float> values;
+  if (auto err = numbers(text, values); !err.empty()) return err;
+  if (values.size() != N)
+    return "expected " + std::to_string(N) + " numbers, got " + std::to_string(values.size());
+  std::copy(values.begin(), values.end(), out);
+  return {};
+}
+
+// MF vectors: a multiple of N numbers.
+template <int N, class Vec>
+std::string tuples(std::string_view text, std::vector<Vec>& out) {
+  std::vector<float> values;
+  if (auto err = numbers(text, values); !err.empty()) return err;
+  if (values.size() % N != 0)
+    return "expected a multiple of " + std::to_string(N) + " numbers, got " +
+           std::to_string(values.size());
+  std::vector<Vec> result(values.size() / N);
+  for (size_t i = 0; i < result.size(); ++i)
+    for (int c = 0; c < N; ++c) result[i][c] = values[i * N + c];
+  out = std::move(result);
+  return {};
+}
+
+}  // namespace
+
+std::string parseField(std::string_view text, bool& out) {
+  Tokens tokens{text};
+  std::string_view token, extra;
+  if (!tokens.next(token)) return "expected TRUE or FALSE, got nothing";
+  if (tokens.next(extra)) return "expected one value, got more";
+  if (token == "TRUE" || token == "true") return out = true, std::string{};
+  if (token == "FALSE" || token == "false") return out = false, std::string{};
+  return "expected TRUE or FALSE, got " + quoted(token);
+}
+
+std::string parseField(std::string_view text, float& out) {
+  std::vector<float> values;
+  if (auto err = numbers(text, values); !err.empty()) return err;
+  if (values.size() != 1) return "expected one number, got " + std::to_string(values.size());
+  out = values[0];
+  return {};
+}
+
+std::string parseField(std::string_view text, int32_t& out) {
+  std::vector<int32_t> values;
+  if (auto err = numbers(text, values); !err.empty()) return err;
+  if (values.size() != 1) return "expected one integer, got " + std::to_string(values.size());
+  out = values[0];
+  return {};
+}
+
+std::string parseField(std::string_view text, glm::vec3& out) { return fixed<3>(text, &out.x); }
+std::string parseField(std::string_view text, glm::vec4& out) { return fixed<4>(text, &out.x); }
+
+std::string parseField(std::string_view text, std::vector<float>& out) {
+  std::vector<float> values;
+  if (auto err = numbers(text, values); !err.empty()) return err;
+  out = std::move(values);
+  return {};
+}
+
+std::string parseField(std::string_view text, std::vector<int32_t>& out) {
+  std::vector<int32_t> values;
+  if (auto err = numbers(text, values); !err.empty()) return err;
+  out = std::move(values);
+  return {};
+}
+
+std::string parseField(std::string_view text, std::vector<glm::vec3>& out) {
+  return tuples<3>(text, out);
+}
+std::string parseField(std::string_view text, std::vector<glm::vec4>& out) {
+  return tuples<4>(text, out);
+}
+
+std::string parseField(std::string_view text, std::vector<std::string>& out) {
+  std::vector<std::string> items;
+  size_t i = 0;
+  auto skipSpace = [&] { while (i < text.size() && isSeparator(text[i])) ++i; };
+  skipSpace();
+  if (i < text.size() && text[i] != '"') {  // a single unquoted string, as browsers accept
+    size_t end = text.find_last_not_of(" \t\r\n");
+    out = {std::string(text.substr(i, end - i + 1))};
+    return {};
+  }
+  while (i < text.size()) {
+    if (text[i] != '"') return "expected a quoted string, got " + quoted(text.substr(i));
+    std::string item;
+    for (++i; i < text.size() && text[i] != '"'; ++i) {
+      if (text[i] == '\\' && i + 1 < text.size()) ++i;  // \" and \\ escapes
+      item += text[i];
+    }
+    if (i == text.size()) return "unterminated quoted string";
+    ++i;
+    items.push_back(std::move(item));
+    skipSpace();
+  }
+  out = std::move(items);
+  return {};
+}
+
+}  // namespace x3d

@@ -1,0 +1,24 @@
+// X3D field values from XML attribute text (ISO/IEC 19776-1, 5.3). Commas count as white space,
+// SFBool is TRUE/FALSE (true/false accepted too), MFString items are "quoted".
+// Each parser returns an empty string on success or a message saying what is wrong; on failure
+// the target is left unchanged.
+#pragma once
+#include <glm/glm.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace x3d {
+
+std::string parseField(std::string_view text, bool& out);                     // SFBool
+std::string parseField(std::string_view text, float& out);                    // SFFloat
+std::string parseField(std::string_view text, int32_t& out);                  // SFInt32
+std::string parseField(std::string_view text, glm::vec3& out);                // SFVec3f, SFColor
+std::string parseField(std::string_view text, glm::vec4& out);                // SFRotation
+std::string parseField(std::string_view text, std::vector<float>& out);       // MFFloat
+std::string parseField(std::string_view text, std::vector<int32_t>& out);     // MFInt32
+std::string parseField(std::string_view text, std::vector<glm::vec3>& out);  // MFVec3f, MFColor
+std::string parseField(std::string_view text, std::vector<glm::vec4>& out);   // MFColorRGBA
+std::string parseField(std::string_view text, std::vector<std::string>& out); // MFString
+
+}  // namespace x3d

@@ -1,0 +1,163 @@
+#include "x3d/node_types.h"
+
+#include <unordered_map>
+
+#include "x3d/fields.h"
+
+namespace x3d {
+namespace {
+
+// A field bound to a member; the member's type picks the X3D field parser.
+template <class N, class T>
+FieldBinding field(std::string_view name, T N::*member) {
+  return {name, [member](Node& node, std::string_view text) {
+            return parseField(text, static_cast<N&>(node).*member);
+          }};
+}
+
+// MFColor stored as RGBA with alpha 1 (Color), or MFColorRGBA as is.
+FieldBinding colorField(bool withAlpha) {
+  return {"color", [withAlpha](Node& node, std::string_view text) {
+            auto& colors = static_cast<ColorNode&>(node).color;
+            if (withAlpha) return parseField(text, colors);
+            std::vector<glm::vec3> rgb;
+            std::string err = parseField(text, rgb);
+            if (err.empty()) {
+              colors.clear();
+              for (const glm::vec3& c : rgb) colors.emplace_back(c, 1.0f);
+            }
+            return err;
+          }};
+}
+
+template <class N, class C>
+SlotBinding singleNode(std::string_view name, std::shared_ptr<C> N::*member) {
+  return {name, [member](Node& node, const NodePtr& child) {
+            auto typed = std::dynamic_pointer_cast<C>(child);
+            if (!typed) return false;
+            static_cast<N&>(node).*member = typed;
+            return true;
+          }};
+}
+
+SlotBinding childrenSlot() {
+  return {"children", [](Node& node, const NodePtr& child) {
+            static_cast<GroupingNode&>(node).children.push_back(child);
+            return true;
+          }};
+}
+
+template <class N>
+std::function<NodePtr()> creator() {
+  return [] { return std::make_shared<N>(); };
+}
+
+std::vector<FieldBinding> concat(std::vector<FieldBinding> a, const std::vector<FieldBinding>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+const std::vector<std::string_view> kBoundsFields = {"bboxCenter", "bboxSize"};
+
+// Fields shared by the X3DComposedGeometryNode family.
+std::vector<FieldBinding> composedFields() {
+  return {field("solid", &ComposedGeometryNode::solid),
+          field("ccw", &ComposedGeometryNode::ccw),
+          field("colorPerVertex", &ComposedGeometryNode::colorPerVertex),
+          field("normalPerVertex", &ComposedGeometryNode::normalPerVertex)};
+}
+std::vector<SlotBinding> composedSlots() {
+  return {singleNode("coord", &ComposedGeometryNode::coord),
+          singleNode("normal", &ComposedGeometryNode::normal),
+          singleNode("color", &ComposedGeometryNode::color)};
+}
+
+template <class L>
+std::vector<FieldBinding> lightFields() {
+  return {field("ambientIntensity", &LightNode::ambientIntensity), field("color", &LightNode::color),
+          field("intensity", &LightNode::intensity), field("on", &LightNode::on),
+          field("global", &LightNode::global)};
+}
+
+std::vector<NodeType> makeTypes() {
+  return {
+      {"Group", "children", creator<Group>(), {}, {childrenSlot()}, kBoundsFields},
+      {"Transform", "children", creator<Transform>(),
+       {field("center", &Transform::center), field("rotation", &Transform::rotation),
+        field("scale", &Transform::scale), field("scaleOrientation", &Transform::scaleOrientation),
+        field("translation", &Transform::translation)},
+       {childrenSlot()}, kBoundsFields},
+      {"Shape", "children", creator<Shape>(), {},
+       {singleNode("appearance", &Shape::appearance), singleNode("geometry", &Shape::geometry)},
+       kBoundsFields},
+      {"Appearance", "appearance", creator<Appearance>(), {},
+       {singleNode("material", &Appearance::material)}, {}},
+      {"Material", "material", creator<Material>(),
+       {field("ambientIntensity", &Material::ambientIntensity),
+        field("diffuseColor", &Material::diffuseColor),
+        field("emissiveColor", &Material::emissiveColor), field("shininess", &Material::shininess),
+        field("specularColor", &Material::specularColor),
+        field("transparency", &Material::transparency)},
+       {}, {}},
+      {"Coordinate", "coord", creator<Coordinate>(), {field("point", &Coordinate::point)}, {}, {}},
+      {"Normal", "normal", creator<Normal>(), {field("vector", &Normal::vector)}, {}, {}},
+      {"Color", "color", creator<Color>(), {colorField(false)}, {}, {}},
+      {"ColorRGBA", "color", creator<ColorRGBA>(), {colorField(true)}, {}, {}},
+      {"TriangleSet", "geometry", creator<TriangleSet>(), composedFields(), composedSlots(), {}},
+      {"IndexedTriangleSet", "geometry", creator<IndexedTriangleSet>(),
+       concat(composedFields(), {field("index", &IndexedTriangleSet::index)}), composedSlots(), {}},
+      {"IndexedTriangleStripSet", "geometry", creator<IndexedTriangleStripSet>(),
+       concat(composedFields(), {field("index", &IndexedTriangleStripSet::index)}),
+       composedSlots(), {}},
+      {"IndexedFaceSet", "geometry", creator<IndexedFaceSet>(),
+       concat(composedFields(),
+              {field("convex", &IndexedFaceSet::convex),
+               field("creaseAngle", &IndexedFaceSet::creaseAngle),
+               field("coordIndex", &IndexedFaceSet::coordIndex),
+               field("normalIndex", &IndexedFaceSet::normalIndex),
+               field("colorIndex", &IndexedFaceSet::colorIndex)}),
+       composedSlots(), {"texCoordIndex"}},
+      {"Box", "geometry", creator<Box>(),
+       {field("size", &Box::size), field("solid", &GeometryNode::solid)}, {}, {}},
+      {"Sphere", "geometry", creator<Sphere>(),
+       {field("radius", &Sphere::radius), field("solid", &GeometryNode::solid)}, {}, {}},
+      {"Viewpoint", "children", creator<Viewpoint>(),
+       {field("position", &Viewpoint::position), field("orientation", &Viewpoint::orientation),
+        field("fieldOfView", &Viewpoint::fieldOfView)},
+       {}, {"description", "centerOfRotation", "jump", "retainUserOffsets"}},
+      {"NavigationInfo", "children", creator<NavigationInfo>(),
+       {field("headlight", &NavigationInfo::headlight)}, {},
+       {"type", "speed", "avatarSize", "visibilityLimit", "transitionType", "transitionTime"}},
+      {"DirectionalLight", "children", creator<DirectionalLight>(),
+       concat(lightFields<DirectionalLight>(), {field("direction", &DirectionalLight::direction)}),
+       {}, {}},
+      {"PointLight", "children", creator<PointLight>(),
+       concat(lightFields<PointLight>(),
+              {field("attenuation", &PointLight::attenuation),
+               field("location", &PointLight::location), field("radius", &PointLight::radius)}),
+       {}, {}},
+      {"SpotLight", "children", creator<SpotLight>(),
+       concat(lightFields<SpotLight>(),
+              {field("attenuation", &SpotLight::attenuation),
+               field("beamWidth", &SpotLight::beamWidth),
+               field("cutOffAngle", &SpotLight::cutOffAngle),
+               field("direction", &SpotLight::direction), field("location", &SpotLight::location),
+               field("radius", &SpotLight::radius)}),
+       {}, {}},
+  };
+}
+
+}  // namespace
+
+const NodeType* findNodeType(std::string_view name) {
+  static const std::vector<NodeType> types = makeTypes();
+  static const std::unordered_map<std::string_view, const NodeType*> byName = [] {
+    std::unordered_map<std::string_view, const NodeType*> map;
+    for (const NodeType& t : types) map[t.name] = &t;
+    return map;
+  }();
+  auto it = byName.find(name);
+  return it == byName.end() ? nullptr : it->second;
+}
+
+}  // namespace x3d

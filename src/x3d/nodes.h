@@ -1,0 +1,150 @@
+// The X3D node graph: one struct per node type, fields with the spec's names and defaults
+// (ISO/IEC 19775-1). Nodes shared by DEF/USE are the same shared_ptr; the graph is acyclic
+// (the parser refuses a USE of an ancestor).
+#pragma once
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "x3d/diagnostics.h"
+
+namespace x3d {
+
+constexpr float kPi = 3.14159265358979f;
+
+struct Node {
+  virtual ~Node() = default;
+  std::string_view typeName;  // the element name, e.g. "Transform"
+  std::string defName;        // DEF name, empty if none
+  FileLoc loc;                // where the node was defined
+};
+using NodePtr = std::shared_ptr<Node>;
+
+// --- Grouping ---------------------------------------------------------------------------------
+struct GroupingNode : Node {
+  std::vector<NodePtr> children;
+};
+struct Group : GroupingNode {};
+struct Transform : GroupingNode {
+  glm::vec3 center{0.0f};
+  glm::vec4 rotation{0, 0, 1, 0};  // axis xyz, angle w (radians)
+  glm::vec3 scale{1.0f};
+  glm::vec4 scaleOrientation{0, 0, 1, 0};
+  glm::vec3 translation{0.0f};
+};
+
+// --- Appearance -------------------------------------------------------------------------------
+struct Material : Node {
+  float ambientIntensity = 0.2f;
+  glm::vec3 diffuseColor{0.8f};
+  glm::vec3 emissiveColor{0.0f};
+  float shininess = 0.2f;
+  glm::vec3 specularColor{0.0f};
+  float transparency = 0.0f;
+};
+struct Appearance : Node {
+  std::shared_ptr<Material> material;
+};
+
+// --- Geometry properties ----------------------------------------------------------------------
+struct Coordinate : Node {
+  std::vector<glm::vec3> point;
+};
+struct Normal : Node {
+  std::vector<glm::vec3> vector;
+};
+// Color and ColorRGBA both store RGBA (Color with alpha 1) so geometry code handles one type.
+struct ColorNode : Node {
+  std::vector<glm::vec4> color;
+};
+struct Color : ColorNode {};
+struct ColorRGBA : ColorNode {};
+
+// --- Geometry ---------------------------------------------------------------------------------
+struct GeometryNode : Node {
+  bool solid = true;
+};
+struct ComposedGeometryNode : GeometryNode {
+  bool ccw = true;
+  bool colorPerVertex = true;
+  bool normalPerVertex = true;
+  std::shared_ptr<Coordinate> coord;
+  std::shared_ptr<Normal> normal;
+  std::shared_ptr<ColorNode> color;
+};
+struct TriangleSet : ComposedGeometryNode {};
+struct IndexedTriangleSet : ComposedGeometryNode {
+  std::vector<int32_t> index;
+};
+struct IndexedTriangleStripSet : ComposedGeometryNode {
+  std::vector<int32_t> index;  // strips separated by -1
+};
+struct IndexedFaceSet : ComposedGeometryNode {
+  bool convex = true;
+  float creaseAngle = 0.0f;
+  std::vector<int32_t> coordIndex;  // faces separated by -1
+  std::vector<int32_t> normalIndex;
+  std::vector<int32_t> colorIndex;
+};
+struct Box : GeometryNode {
+  glm::vec3 size{2.0f};
+};
+struct Sphere : GeometryNode {
+  float radius = 1.0f;
+};
+
+struct Shape : Node {
+  std::shared_ptr<Appearance> appearance;
+  std::shared_ptr<GeometryNode> geometry;
+};
+
+// --- Bindable and lights ----------------------------------------------------------------------
+struct Viewpoint : Node {
+  glm::vec3 position{0, 0, 10};
+  glm::vec4 orientation{0, 0, 1, 0};
+  float fieldOfView = kPi / 4;
+};
+struct NavigationInfo : Node {
+  bool headlight = true;
+};
+
+struct LightNode : Node {
+  float ambientIntensity = 0.0f;
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;
+  bool on = true;
+  bool global = false;
+};
+struct DirectionalLight : LightNode {
+  glm::vec3 direction{0, 0, -1};
+};
+struct PointLight : LightNode {
+  PointLight() { global = true; }
+  glm::vec3 attenuation{1, 0, 0};
+  glm::vec3 location{0.0f};
+  float radius = 100.0f;
+};
+struct SpotLight : LightNode {
+  SpotLight() { global = true; }
+  glm::vec3 attenuation{1, 0, 0};
+  float beamWidth = kPi / 2;
+  float cutOffAngle = kPi / 4;
+  glm::vec3 direction{0, 0, -1};
+  glm::vec3 location{0.0f};
+  float radius = 100.0f;
+};
+
+// --- The document -----------------------------------------------------------------------------
+struct Route {
+  std::string fromNode, fromField, toNode, toField;
+  FileLoc loc;
+};
+
+struct Scene {
+  std::string file;
+  std::vector<NodePtr> roots;  // the children of <Scene>
+  std::vector<Route> routes;
+};
+
+}  // namespace x3d
