@@ -62,4 +62,4 @@ add_executable(vkx3d src/main.cpp)
 target_link_libraries(vkx3d PRIVATE vkx3d_core)
 
 enable_testing()
-#add_subdirectory(tests)
+add_subdirectory(tests)

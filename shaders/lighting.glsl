@@ -27,6 +27,13 @@ float specularPower(float NdotH, float shininess) {
   return shininess > 0.0 ? pow(max(NdotH, 0.0), shininess * 128.0) : 1.0;
 }
 
+// H = normalize(L + V), or 0 when L = -V (a light straight behind the surface: no highlight).
+vec3 halfway(vec3 L, vec3 V) {
+  vec3 h = L + V;
+  float len = length(h);
+  return len > 0.0 ? h / len : vec3(0.0);
+}
+
 // P: world position, N: unit world normal, OD: diffuse colour (Material or vertex colour).
 vec3 shade(GpuDraw draw, vec3 OD, vec3 P, vec3 N) {
   vec3 V = normalize(frame.eyeWorld.xyz - P);
@@ -38,7 +45,7 @@ vec3 shade(GpuDraw draw, vec3 OD, vec3 P, vec3 N) {
     GpuLight light = lights[lightIndices[draw.firstLight + i]];
     vec3 L = light.type == LIGHT_DIRECTIONAL ? -light.direction.xyz
                                              : normalize(light.location.xyz - P);
-    vec3 H = normalize(L + V);
+    vec3 H = halfway(L, V);
     float Ii = light.color.a;
     vec3 ambient = light.params.x * OD * Oa;
     vec3 diffuse = Ii * OD * max(dot(N, L), 0.0);

@@ -55,8 +55,10 @@ struct LightInstance {
   float lightFromWorldScale = 1.0f;  // world distances times this = light-space distances
 };
 
+// Without a Viewpoint node the camera is X3D's default Viewpoint: at (0, 0, 10) looking down -Z.
 struct Camera {
-  glm::mat4 worldFromView{1.0f};
+  glm::mat4 worldFromView{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
+                          glm::vec4(0, 0, 10, 1)};
   float fieldOfView = 0.785398f;  // on the smaller side of the viewport
   float zNear = 0.125f;           // X3D default avatarSize[0] / 2, as browsers use
   float zFar = 1e5f;

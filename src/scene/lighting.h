@@ -41,6 +41,14 @@ inline float specularPower(float NdotH, float shininess) {
   return shininess > 0.0f ? std::pow(std::max(NdotH, 0.0f), shininess * 128.0f) : 1.0f;
 }
 
+// H = normalize(L + V); a light straight behind the surface (L = -V) has no halfway vector
+// and no highlight, so H = 0 there (N.H = 0).
+inline glm::vec3 halfway(glm::vec3 L, glm::vec3 V) {
+  glm::vec3 h = L + V;
+  float length = glm::length(h);
+  return length > 0.0f ? h / length : glm::vec3(0.0f);
+}
+
 // The light reaching P (world space) with unit normal N, seen from the eye position.
 // `OD` is the diffuse colour (the vertex colour when the geometry has one).
 inline glm::vec3 shade(const MaterialParams& m, glm::vec3 OD, glm::vec3 P, glm::vec3 N,
@@ -52,7 +60,7 @@ inline glm::vec3 shade(const MaterialParams& m, glm::vec3 OD, glm::vec3 P, glm::
   for (const LightInstance& light : lights) {
     glm::vec3 L = light.type == LightType::Directional ? -light.direction
                                                        : glm::normalize(light.location - P);
-    glm::vec3 H = glm::normalize(L + V);
+    glm::vec3 H = halfway(L, V);
     glm::vec3 ambient = light.ambientIntensity * OD * Oa;
     glm::vec3 diffuse = light.intensity * OD * std::max(glm::dot(N, L), 0.0f);
     glm::vec3 specular = light.intensity * m.specularColor * specularPower(glm::dot(N, H), shininess);

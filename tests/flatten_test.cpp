@@ -1,0 +1,164 @@
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/camera.h"
+#include "scene/flatten.h"
+#include "x3d/parser.h"
+
+using namespace scene;
+
+namespace {
+
+DrawList flattenXml(const std::string& body, FlattenOptions options = {}) {
+  auto r = x3d::parseString("<X3D><Scene>" + body + "</Scene></X3D>");
+  EXPECT_TRUE(r.ok());
+  DrawList list = flatten(r.scene, options, r.diagnostics);
+  for (const auto& d : r.diagnostics.items) ADD_FAILURE() << d.format();
+  return list;
+}
+
+void expectNear(glm::vec3 a, glm::vec3 b, float eps = 1e-5f) {
+  EXPECT_NEAR(a.x, b.x, eps);
+  EXPECT_NEAR(a.y, b.y, eps);
+  EXPECT_NEAR(a.z, b.z, eps);
+}
+
+const char* kTri = "<Shape><TriangleSet><Coordinate point='0 0 0 1 0 0 0 1 0'/></TriangleSet></Shape>";
+
+}  // namespace
+
+TEST(Flatten, TransformAppliesInX3dOrder) {
+  x3d::Transform t;
+  t.translation = {10, 0, 0};
+  t.center = {1, 0, 0};
+  t.rotation = {0, 0, 1, x3d::kPi / 2};
+  t.scale = {2, 1, 1};
+  // P' = T * C * R * S * -C * P: (2,0,0) -> -C (1,0,0) -> S (2,0,0) -> R (0,2,0) -> C (1,2,0) -> T
+  glm::vec4 p = transformMatrix(t) * glm::vec4(2, 0, 0, 1);
+  expectNear(glm::vec3(p), {11, 2, 0});
+}
+
+TEST(Flatten, ScaleOrientationRotatesTheScaleAxes) {
+  x3d::Transform t;
+  t.scale = {2, 1, 1};
+  t.scaleOrientation = {0, 0, 1, x3d::kPi / 2};  // scale along Y instead of X
+  expectNear(glm::vec3(transformMatrix(t) * glm::vec4(1, 1, 0, 1)), {1, 2, 0});
+}
+
+TEST(Flatten, NestedTransformsCompose) {
+  DrawList list = flattenXml(std::string("<Transform translation='1 0 0'><Transform scale='3 3 3'>") +
+                             kTri + "</Transform></Transform>");
+  ASSERT_EQ(list.draws.size(), 1u);
+  expectNear(glm::vec3(list.draws[0].worldFromLocal * glm::vec4(1, 0, 0, 1)), {4, 0, 0});
+}
+
+TEST(Flatten, UsedGeometrySharesOneMesh) {
+  DrawList list = flattenXml(
+      "<Shape><Box DEF='b'/></Shape><Transform translation='3 0 0'><Shape><Box USE='b'/></Shape></Transform>");
+  EXPECT_EQ(list.draws.size(), 2u);
+  EXPECT_EQ(list.meshes.size(), 1u);
+}
+
+TEST(Flatten, NoMaterialMeansUnlit) {
+  DrawList list = flattenXml(std::string(kTri) +
+                             "<Shape><Appearance><Material/></Appearance><Box/></Shape>");
+  ASSERT_EQ(list.draws.size(), 2u);
+  EXPECT_FALSE(list.draws[0].material.has_value());
+  EXPECT_TRUE(list.draws[1].material.has_value());
+}
+
+TEST(Flatten, HeadlightFollowsNavigationInfoAndTheOverride) {
+  DrawList on = flattenXml(kTri);
+  ASSERT_EQ(on.lights.size(), 1u) << "headlight on by default";
+  expectNear(on.lights[0].direction, {0, 0, -1});
+  EXPECT_EQ(on.lights[0].ambientIntensity, 0.0f);
+  EXPECT_EQ(on.draws[0].lights, std::vector<uint32_t>{0});
+
+  DrawList off = flattenXml(std::string("<NavigationInfo headlight='false'/>") + kTri);
+  EXPECT_TRUE(off.lights.empty());
+  DrawList forced = flattenXml(std::string("<NavigationInfo headlight='false'/>") + kTri,
+                               {.headlight = true});
+  EXPECT_EQ(forced.lights.size(), 1u);
+}
+
+TEST(Flatten, HeadlightPointsWhereTheViewerLooks) {
+  // Looking down -X from +X: the headlight travels along -X in world space.
+  DrawList list = flattenXml(std::string("<Viewpoint position='10 0 0' orientation='0 1 0 1.5707963'/>") + kTri);
+  ASSERT_EQ(list.lights.size(), 1u);
+  expectNear(list.lights[0].direction, {-1, 0, 0});
+  expectNear(list.camera.position(), {10, 0, 0});
+}
+
+TEST(Flatten, DirectionalLightLightsOnlyItsGroup) {
+  DrawList list = flattenXml(std::string("<NavigationInfo headlight='false'/>") +
+                             "<Group><DirectionalLight direction='0 -1 0'/>" + kTri +
+                             "<Transform>" + kTri + "</Transform></Group>" + kTri);
+  ASSERT_EQ(list.draws.size(), 3u);
+  ASSERT_EQ(list.lights.size(), 1u);
+  EXPECT_EQ(list.draws[0].lights, std::vector<uint32_t>{0}) << "sibling";
+  EXPECT_EQ(list.draws[1].lights, std::vector<uint32_t>{0}) << "descendant of a sibling";
+  EXPECT_TRUE(list.draws[2].lights.empty()) << "outside the group";
+}
+
+TEST(Flatten, LightAfterItsSiblingsStillLightsThem) {
+  DrawList list = flattenXml(std::string("<NavigationInfo headlight='false'/><Group>") + kTri +
+                             "<DirectionalLight/></Group>");
+  EXPECT_EQ(list.draws.at(0).lights.size(), 1u);
+}
+
+TEST(Flatten, GlobalLightsLightEverything) {
+  DrawList list = flattenXml(std::string("<NavigationInfo headlight='false'/>") + kTri +
+                             "<Group><DirectionalLight global='true'/></Group>"
+                             "<Group><PointLight location='0 5 0'/></Group>");
+  ASSERT_EQ(list.lights.size(), 2u);
+  EXPECT_EQ(list.draws.at(0).lights.size(), 2u);
+}
+
+TEST(Flatten, LightsThatAreOffAreDropped) {
+  DrawList list = flattenXml(std::string("<NavigationInfo headlight='false'/><DirectionalLight on='false'/>") + kTri);
+  EXPECT_TRUE(list.lights.empty());
+}
+
+TEST(Flatten, LightDirectionAndLocationAreInWorldSpace) {
+  DrawList list = flattenXml(
+      "<NavigationInfo headlight='false'/>"
+      "<Transform rotation='0 0 1 1.5707963' translation='0 0 2' scale='2 2 2'>"
+      "<DirectionalLight direction='1 0 0' global='true'/><PointLight location='1 0 0'/></Transform>");
+  ASSERT_EQ(list.lights.size(), 2u);
+  expectNear(list.lights[0].direction, {0, 1, 0});
+  expectNear(list.lights[1].location, {0, 2, 2});
+  EXPECT_NEAR(list.lights[1].lightFromWorldScale, 0.5f, 1e-6f) << "radius and attenuation in light space";
+}
+
+TEST(Flatten, FirstViewpointIsBound) {
+  DrawList list = flattenXml("<Transform translation='0 1 0'><Viewpoint position='0 0 5' fieldOfView='0.5'/></Transform>"
+                             "<Viewpoint position='9 9 9'/>");
+  expectNear(list.camera.position(), {0, 1, 5});
+  EXPECT_FLOAT_EQ(list.camera.fieldOfView, 0.5f);
+}
+
+TEST(Camera, FieldOfViewSpansTheSmallerSide) {
+  EXPECT_FLOAT_EQ(verticalFieldOfView(0.8f, 600, 400), 0.8f);
+  // Portrait: the horizontal angle is 0.8, the vertical one wider.
+  float v = verticalFieldOfView(0.8f, 400, 600);
+  EXPECT_NEAR(std::tan(v / 2), std::tan(0.4f) * 1.5f, 1e-6f);
+}
+
+TEST(Camera, ProjectionIsUprightWithReversedDepth) {
+  Camera camera;  // clipFromView works in view space: the camera looks down -Z
+  glm::mat4 clip = clipFromView(camera, 100, 100);
+  glm::vec4 up = clip * glm::vec4(0, 1, -5, 1);
+  EXPECT_LT(up.y / up.w, 0.0f) << "Vulkan's y points down: world up maps to negative y";
+  glm::vec4 nearPoint = clip * glm::vec4(0, 0, -camera.zNear, 1);
+  glm::vec4 farPoint = clip * glm::vec4(0, 0, -camera.zFar, 1);
+  EXPECT_NEAR(nearPoint.z / nearPoint.w, 1.0f, 1e-6f);
+  EXPECT_NEAR(farPoint.z / farPoint.w, 0.0f, 1e-6f);
+}
+
+TEST(Flatten, WithoutAViewpointTheDefaultOneIsUsed) {
+  DrawList list = flattenXml(kTri);
+  expectNear(list.camera.position(), {0, 0, 10});
+  expectNear(glm::vec3(list.camera.worldFromView * glm::vec4(0, 0, -1, 0)), {0, 0, -1});
+  EXPECT_NEAR(list.camera.fieldOfView, x3d::kPi / 4, 1e-6f);
+}

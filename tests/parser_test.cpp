@@ -1,0 +1,179 @@
+#include <gtest/gtest.h>
+
+#include "x3d/parser.h"
+
+using namespace x3d;
+
+namespace {
+
+std::string wrap(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<X3D>\n<Scene>\n" + body + "\n</Scene>\n</X3D>\n";
+}
+
+template <class T>
+std::shared_ptr<T> as(const NodePtr& node) {
+  auto typed = std::dynamic_pointer_cast<T>(node);
+  EXPECT_TRUE(typed) << "node is a " << (node ? node->typeName : "null");
+  return typed;
+}
+
+bool hasMessage(const Diagnostics& d, int line, Severity severity, const std::string& part) {
+  for (const auto& item : d.items)
+    if (item.loc.line == line && item.severity == severity &&
+        item.message.find(part) != std::string::npos)
+      return true;
+  return false;
+}
+
+std::string all(const Diagnostics& d) {
+  std::string s;
+  for (const auto& item : d.items) s += item.format() + "\n";
+  return s;
+}
+
+}  // namespace
+
+TEST(Parser, SpecDefaults) {
+  auto r = parseString(wrap("<Shape><Appearance><Material/></Appearance><Box/></Shape>"
+                            "<Transform/><Viewpoint/><DirectionalLight/><PointLight/>"));
+  ASSERT_TRUE(r.ok()) << all(r.diagnostics);
+  EXPECT_TRUE(r.diagnostics.items.empty()) << all(r.diagnostics);
+  ASSERT_EQ(r.scene.roots.size(), 5u);
+  auto shape = as<Shape>(r.scene.roots[0]);
+  const Material& m = *shape->appearance->material;
+  EXPECT_EQ(m.diffuseColor, glm::vec3(0.8f));
+  EXPECT_FLOAT_EQ(m.ambientIntensity, 0.2f);
+  EXPECT_FLOAT_EQ(m.shininess, 0.2f);
+  EXPECT_EQ(m.specularColor, glm::vec3(0.0f));
+  EXPECT_EQ(as<Box>(shape->geometry)->size, glm::vec3(2.0f));
+  EXPECT_TRUE(shape->geometry->solid);
+  auto t = as<Transform>(r.scene.roots[1]);
+  EXPECT_EQ(t->scale, glm::vec3(1.0f));
+  EXPECT_EQ(t->rotation, glm::vec4(0, 0, 1, 0));
+  auto v = as<Viewpoint>(r.scene.roots[2]);
+  EXPECT_EQ(v->position, glm::vec3(0, 0, 10));
+  EXPECT_NEAR(v->fieldOfView, 0.785398f, 1e-6f);
+  auto d = as<DirectionalLight>(r.scene.roots[3]);
+  EXPECT_EQ(d->direction, glm::vec3(0, 0, -1));
+  EXPECT_FALSE(d->global);
+  EXPECT_TRUE(as<PointLight>(r.scene.roots[4])->global) << "Point/Spot default global TRUE";
+}
+
+TEST(Parser, FieldsAreRead) {
+  auto r = parseString(wrap(R"(<Transform translation="1 2 3" rotation="0,1,0,1.5" scale='2 2 2'>
+      <Shape><IndexedFaceSet coordIndex="0 1 2 -1" creaseAngle="1.2" ccw="false" solid="FALSE">
+        <Coordinate point="0 0 0, 1 0 0, 0 1 0"/></IndexedFaceSet></Shape></Transform>)"));
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.diagnostics.items.empty()) << all(r.diagnostics);
+  auto t = as<Transform>(r.scene.roots.at(0));
+  EXPECT_EQ(t->translation, glm::vec3(1, 2, 3));
+  EXPECT_EQ(t->rotation, glm::vec4(0, 1, 0, 1.5f));
+  auto ifs = as<IndexedFaceSet>(as<Shape>(t->children.at(0))->geometry);
+  EXPECT_EQ(ifs->coordIndex, (std::vector<int32_t>{0, 1, 2, -1}));
+  EXPECT_FLOAT_EQ(ifs->creaseAngle, 1.2f);
+  EXPECT_FALSE(ifs->ccw);
+  EXPECT_FALSE(ifs->solid);
+  ASSERT_TRUE(ifs->coord);
+  EXPECT_EQ(ifs->coord->point.size(), 3u);
+}
+
+TEST(Parser, DefUseSharesTheNode) {
+  auto r = parseString(wrap(R"(<Shape><Appearance DEF="look"><Material DEF="red" diffuseColor="1 0 0"/></Appearance><Box/></Shape>
+<Shape><Appearance USE="look"/><Sphere/></Shape>
+<Transform DEF="t"/><Group><Transform USE="t"/></Group>)"));
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.diagnostics.items.empty()) << all(r.diagnostics);
+  auto a = as<Shape>(r.scene.roots[0]), b = as<Shape>(r.scene.roots[1]);
+  EXPECT_EQ(a->appearance.get(), b->appearance.get());
+  EXPECT_EQ(a->appearance->defName, "look");
+  EXPECT_EQ(as<Group>(r.scene.roots[3])->children.at(0).get(), r.scene.roots[2].get());
+}
+
+TEST(Parser, UseOfAnAncestorIsRefused) {
+  auto r = parseString(wrap("<Group DEF='g'>\n<Group USE='g'/>\n</Group>"));
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(hasMessage(r.diagnostics, 5, Severity::Warning, "cycle")) << all(r.diagnostics);
+  EXPECT_TRUE(as<Group>(r.scene.roots.at(0))->children.empty());
+}
+
+TEST(Parser, UnknownUseIsAWarning) {
+  auto r = parseString(wrap("<Shape>\n<Appearance USE='nothing'/></Shape>"));
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(hasMessage(r.diagnostics, 5, Severity::Warning, "'nothing'")) << all(r.diagnostics);
+}
+
+TEST(Parser, UnknownNodeIsOneWarningAndTheRestIsKept) {
+  auto r = parseString(wrap("<Shape><Box/></Shape>\n<Fancy a='1'><Shape><Box/></Shape></Fancy>\n"
+                            "<Shape><Sphere/></Shape>"),
+                       "scene.x3d");
+  EXPECT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.items.size(), 1u) << all(r.diagnostics);
+  EXPECT_EQ(r.diagnostics.items[0].format(),
+            "scene.x3d:5: warning: unknown node <Fancy>; it and its children are ignored");
+  EXPECT_EQ(r.scene.roots.size(), 2u);
+}
+
+TEST(Parser, UnknownFieldIsOneWarning) {
+  auto r = parseString(wrap("<Transform\n  wobble='3' translation='1 0 0'/>"), "s.x3d");
+  ASSERT_EQ(r.diagnostics.items.size(), 1u) << all(r.diagnostics);
+  EXPECT_EQ(r.diagnostics.items[0].format(),
+            "s.x3d:4: warning: unknown field 'wobble' of <Transform>; ignored");
+  EXPECT_EQ(as<Transform>(r.scene.roots.at(0))->translation, glm::vec3(1, 0, 0));
+}
+
+TEST(Parser, BadValueKeepsTheDefaultWithAWarning) {
+  auto r = parseString(wrap("\n<Material diffuseColor='1 zero 0'/>"), "s.x3d");
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(hasMessage(r.diagnostics, 5, Severity::Warning, "'zero'")) << all(r.diagnostics);
+}
+
+TEST(Parser, WrongChildTypeIsAWarning) {
+  auto r = parseString(wrap("<Shape>\n<Material/>\n</Shape>"));
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(hasMessage(r.diagnostics, 5, Severity::Warning, "no field 'material'"))
+      << all(r.diagnostics);
+}
+
+TEST(Parser, MalformedXmlIsAnErrorWithItsLine) {
+  auto r = parseString("<X3D>\n<Scene>\n<Shape>\n<Box/>\n</Scene>\n</X3D>\n", "broken.x3d");
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.diagnostics.items.size(), 1u);
+  const Diagnostic& d = r.diagnostics.items[0];
+  EXPECT_EQ(d.severity, Severity::Error);
+  EXPECT_EQ(d.loc.file, "broken.x3d");
+  EXPECT_GE(d.loc.line, 3) << d.format();
+  EXPECT_LE(d.loc.line, 5) << d.format();
+  EXPECT_EQ(d.format().rfind("broken.x3d:" + std::to_string(d.loc.line) + ": error: ", 0), 0u)
+      << d.format();
+}
+
+TEST(Parser, NotAnX3dDocumentIsAnError) {
+  auto r = parseString("<html>\n</html>", "page.html");
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(hasMessage(r.diagnostics, 1, Severity::Error, "<X3D>")) << all(r.diagnostics);
+  auto noScene = parseString("<X3D>\n<head/>\n</X3D>", "empty.x3d");
+  EXPECT_FALSE(noScene.ok());
+}
+
+TEST(Parser, MissingFileIsAnError) {
+  auto r = parseFile("/nonexistent/scene.x3d");
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.diagnostics.items.size(), 1u);
+  EXPECT_EQ(r.diagnostics.items[0].format(),
+            "/nonexistent/scene.x3d:0: error: cannot open file: No such file or directory");
+}
+
+TEST(Parser, RoutesAreKept) {
+  auto r = parseString(wrap("<ROUTE fromNode='a' fromField='b' toNode='c' toField='d'/>"));
+  ASSERT_EQ(r.scene.routes.size(), 1u);
+  EXPECT_EQ(r.scene.routes[0].toField, "d");
+}
+
+TEST(Parser, ColorAndColorRgbaBothGiveRgba) {
+  auto r = parseString(wrap(R"(<Shape><TriangleSet><Color color="1 0 0, 0 1 0"/></TriangleSet></Shape>
+<Shape><TriangleSet><ColorRGBA color="1 0 0 0.5"/></TriangleSet></Shape>)"));
+  auto a = as<TriangleSet>(as<Shape>(r.scene.roots[0])->geometry);
+  auto b = as<TriangleSet>(as<Shape>(r.scene.roots[1])->geometry);
+  EXPECT_EQ(a->color->color, (std::vector<glm::vec4>{{1, 0, 0, 1}, {0, 1, 0, 1}}));
+  EXPECT_EQ(b->color->color, (std::vector<glm::vec4>{{1, 0, 0, 0.5f}}));
+}

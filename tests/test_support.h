@@ -1,0 +1,63 @@
+// Shared test helpers: the Vulkan device for render tests, rendering inline scenes, CPU ray
+// casts for pixel probes, and failure images.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+
+#include "gpu/device.h"
+#include "gpu/offscreen.h"
+#include "image/image.h"
+#include "scene/drawlist.h"
+#include "x3d/parser.h"
+
+namespace testing_support {
+
+// CI sets CI=true: there a missing device or missing references is a failure, not a skip.
+bool inCI();
+
+// Skips loudly outside CI, fails in CI.
+#define SKIP_OR_FAIL(message)                                       \
+  do {                                                              \
+    if (::testing_support::inCI()) FAIL() << (message);             \
+    GTEST_SKIP() << (message);                                      \
+  } while (0)
+
+// The device render tests use: lavapipe by default (deterministic), or VKX3D_TEST_DEVICE.
+// Validation is always on. nullptr, with `why` set, when no such device exists.
+gpu::Device* testDevice(std::string* why);
+
+#define REQUIRE_DEVICE(device)                                            \
+  std::string deviceMissing_;                                             \
+  gpu::Device* device = ::testing_support::testDevice(&deviceMissing_);   \
+  if (!device) SKIP_OR_FAIL("no Vulkan device for render tests: " + deviceMissing_)
+
+// Parses inline XML (asserting no errors) and flattens it.
+scene::DrawList drawListOf(const std::string& xml);
+
+image::Image render(const gpu::Device& device, const scene::DrawList& drawList, uint32_t width,
+                    uint32_t height, gpu::Shading shading, uint32_t samples = 1);
+
+// What a camera ray through the centre of pixel (x, y) hits, interpolated like the rasterizer.
+struct Hit {
+  size_t draw;
+  glm::vec3 position;      // world
+  glm::vec3 normal;        // world, interpolated smooth normal, unit length
+  glm::vec3 faceNormal;    // world, unit length
+  glm::vec3 barycentric;   // of the hit triangle
+  const scene::Vertex* triangle;  // its three vertices
+};
+std::optional<Hit> castRay(const scene::DrawList& drawList, uint32_t width, uint32_t height,
+                           uint32_t x, uint32_t y);
+
+// The 8-bit value a UNORM target stores for c.
+glm::ivec3 toLevels(glm::vec3 c);
+glm::ivec3 pixelAt(const image::Image& img, uint32_t x, uint32_t y);
+
+// Writes NAME-actual.png and NAME-diff.png into the build directory; returns the folder.
+std::string writeFailureImages(const std::string& name, const image::Image& actual,
+                               const image::Image& expected);
+
+}  // namespace testing_support
