@@ -30,7 +30,9 @@ configure: deps $(BUILD)/build.ninja
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# The demo needs the renderer only; the tests are built by `make test`.
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target vkx3d
 	@mkdir -p out
 	./$(BUILD)/vkx3d --offscreen scenes/mineiro.x3d out/mineiro.png
 	@echo "wrote out/mineiro.png"

@@ -128,3 +128,13 @@ TEST(Cli, WindowWithoutADisplayExitsWith3) {
   EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("--offscreen"), std::string::npos) << "says what to do instead";
 }
+
+TEST(Cli, WindowShowsTheSceneUnderXvfb) {
+  REQUIRE_DEVICE(device);
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    SKIP_OR_FAIL("xvfb-run not installed (Debian: xvfb)");
+  std::string path = writeFile("window.x3d", kScene);
+  CommandResult r = vkx3d("--frames 3 --validation --device llvmpipe -w 64 -h 48 " + path, "xvfb-run -a");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("vulkan"), std::string::npos) << "no validation messages: " << r.output;
+}

@@ -1,5 +1,6 @@
-// Conformance with the reference images of ../shared/refs (see its README): each scene
-// rendered at the reference's size and compared with X_ITE (flat, Phong) or Castle (Gouraud).
+// Conformance with reference images: the course's scenes against ../shared/refs (see its
+// README), and vkx3d's own scenes/ against X_ITE images made with ../shared/tools/xite
+// (tests/refs/xite, 300x200). Each scene is rendered at its reference's size.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,11 +17,12 @@ using namespace testing_support;
 namespace {
 
 struct Case {
-  std::string scene;      // folder and file name under refs/scenes
-  std::string reference;  // image under refs/
+  std::string scene;      // name of the .x3d file
+  std::string reference;  // image path under the reference folder
   gpu::Shading shading;
   double maxMeanError;    // levels of 255
   double maxShareOver16;  // fraction of pixels off by more than 16 levels
+  bool ownScene = false;  // scenes/NAME.x3d against tests/refs; else ../shared/refs
 };
 
 // The image limits: MAE <= 1.0 and <= 1% of pixels off by > 16; 2% where a Sphere's
@@ -39,6 +41,17 @@ std::vector<Case> cases() {
   all.push_back({"esferas", "castle/esferas-gouraud.png", gpu::Shading::Gouraud, 2.0, 0.04});
   all.push_back({"senoide_difusa", "castle/senoide_difusa-gouraud.png", gpu::Shading::Gouraud, 1.0, 0.01});
   all.push_back({"senoide_especular", "castle/senoide_especular-gouraud.png", gpu::Shading::Gouraud, 1.0, 0.01});
+
+  // vkx3d's own scenes. two_sided has no flat reference: X_ITE's FLAT mode flips the
+  // derivative normal of back faces twice and leaves them unlit (its Phong image agrees
+  // with ours there).
+  for (const std::string& s : {"headlight", "scoped_lights", "point_spot", "two_sided",
+                               "crease_angle", "vertex_colors", "transforms"}) {
+    double share = (s == "headlight" || s == "point_spot") ? 0.02 : 0.01;
+    all.push_back({s, "xite/" + s + ".png", gpu::Shading::Phong, 1.0, share, true});
+    if (s != "two_sided")
+      all.push_back({s, "xite/" + s + "-flat.png", gpu::Shading::Flat, 1.0, share, true});
+  }
   return all;
 }
 
@@ -52,16 +65,21 @@ class Conformance : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Conformance, MatchesReference) {
   const Case& c = GetParam();
-  const std::filesystem::path refs = VKX3D_REFS_DIR;
-  const std::filesystem::path scenePath = refs / "scenes" / c.scene / (c.scene + ".x3d");
+  const std::filesystem::path refs =
+      c.ownScene ? std::filesystem::path(VKX3D_SOURCE_DIR "/tests/refs") : VKX3D_REFS_DIR;
+  const std::filesystem::path scenePath =
+      c.ownScene ? std::filesystem::path(VKX3D_SOURCE_DIR "/scenes") / (c.scene + ".x3d")
+                 : refs / "scenes" / c.scene / (c.scene + ".x3d");
   if (!std::filesystem::exists(scenePath) || !std::filesystem::exists(refs / c.reference))
-    SKIP_OR_FAIL("reference data not found under " + refs.string() + " (../shared/refs)");
+    SKIP_OR_FAIL("reference data not found under " + refs.string());
   REQUIRE_DEVICE(device);
 
   auto expected = image::readPng((refs / c.reference).string());
   ASSERT_TRUE(expected) << "cannot read " << c.reference;
   auto parsed = x3d::parseFile(scenePath.string());
   ASSERT_TRUE(parsed.ok());
+  if (c.ownScene)
+    for (const auto& d : parsed.diagnostics.items) ADD_FAILURE() << "own scene warns: " << d.format();
   auto drawList = scene::flatten(parsed.scene, {}, parsed.diagnostics);
 
   uint32_t messagesBefore = device->validationMessages();
@@ -87,5 +105,6 @@ TEST_P(Conformance, MatchesReference) {
 
 INSTANTIATE_TEST_SUITE_P(Refs, Conformance, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<Case>& info) {
-                           return info.param.scene + "_" + modeName(info.param.shading);
+                           return info.param.scene + "_" + modeName(info.param.shading) +
+                                  (info.param.reference.rfind("castle", 0) == 0 ? "_castle" : "");
                          });
