@@ -24,6 +24,9 @@ TEST(Fields, FloatsWithSignsAndExponents) {
   EXPECT_FLOAT_EQ(f, -0.25f);
   EXPECT_NE(parseField("1 2", f), "");
   EXPECT_NE(parseField("abc", f), "");
+  EXPECT_NE(parseField("nan", f), "") << "a NaN would silently spoil the picture";
+  EXPECT_NE(parseField("-inf", f), "");
+  EXPECT_FLOAT_EQ(f, -0.25f);
 }
 
 TEST(Fields, IntegersIncludingHex) {

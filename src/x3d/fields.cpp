@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 
 namespace x3d {
 namespace {
@@ -54,8 +55,9 @@ bool toNumber(std::string_view token, T& out) {
     auto [p, ec] = std::from_chars(token.data(), end, out, base);
     return ec == std::errc() && p == end;
   } else {
+    // nan and inf parse, but no X3D float field can use them.
     auto [p, ec] = std::from_chars(token.data(), end, out);
-    return ec == std::errc() && p == end;
+    return ec == std::errc() && p == end && std::isfinite(out);
   }
 }
 
@@ -66,7 +68,7 @@ std::string numbers(std::string_view text, std::vector<T>& values) {
   std::string_view token;
   while (tokens.next(token)) {
     T value{};
-    if (!toNumber(token, value)) return "expected a number, got " + quoted(token);
+    if (!toNumber(token, value)) return "expected a finite number, got " + quoted(token);
     values.push_back(value);
   }
   return {};
