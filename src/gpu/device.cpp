@@ -86,8 +86,14 @@ VkInstance createInstance(const DeviceOptions& options, const VkDebugUtilsMessen
     layers.push_back("VK_LAYER_KHRONOS_validation");
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
+  // Synchronization validation too: missing barriers are the bugs that pass on one driver.
+  VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT features{.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
+                                   .pNext = debug,
+                                   .enabledValidationFeatureCount = 1,
+                                   .pEnabledValidationFeatures = enables};
   VkInstanceCreateInfo info{.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
-                            .pNext = options.validation ? debug : nullptr,
+                            .pNext = options.validation ? &features : nullptr,
                             .pApplicationInfo = &app,
                             .enabledLayerCount = static_cast<uint32_t>(layers.size()),
                             .ppEnabledLayerNames = layers.data(),
