@@ -25,14 +25,6 @@ int fail(int code, const std::string& message) {
   return code;
 }
 
-VkSampleCountFlagBits samplesFor(const gpu::Device& device, const Options& o) {
-  VkSampleCountFlagBits samples = device.supportedSamples(o.msaa);
-  if (samples != o.msaa && !o.quiet)
-    std::cerr << "vkx3d: warning: " << device.name() << " offers no " << o.msaa
-              << "x MSAA; using " << samples << "x\n";
-  return samples;
-}
-
 int renderToPng(const Options& o, const scene::DrawList& drawList) {
   gpu::Device device({.nameFilter = o.device, .validation = o.validation});
   if (o.width > device.properties.limits.maxImageDimension2D ||
@@ -42,7 +34,7 @@ int renderToPng(const Options& o, const scene::DrawList& drawList) {
   gpu::RenderSettings settings{.width = o.width,
                                .height = o.height,
                                .shading = o.shading,
-                               .samples = samplesFor(device, o)};
+                               .samples = gpu::chooseSamples(device, o.msaa, o.quiet)};
   image::Image picture = gpu::renderOffscreen(device, drawList, settings);
   if (!image::writePng(o.output, picture))
     return fail(kExitOutputError, "cannot write '" + o.output + "': " + std::strerror(errno));

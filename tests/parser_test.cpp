@@ -177,3 +177,9 @@ TEST(Parser, ColorAndColorRgbaBothGiveRgba) {
   EXPECT_EQ(a->color->color, (std::vector<glm::vec4>{{1, 0, 0, 1}, {0, 1, 0, 1}}));
   EXPECT_EQ(b->color->color, (std::vector<glm::vec4>{{1, 0, 0, 0.5f}}));
 }
+
+TEST(Parser, WorldInfoIsAcceptedSilently) {
+  auto r = parseString(wrap(R"(<WorldInfo title="t" info='"a" "b"'/><Shape><Box/></Shape>)"));
+  EXPECT_TRUE(r.diagnostics.items.empty()) << all(r.diagnostics);
+  EXPECT_EQ(r.scene.roots.size(), 2u);
+}

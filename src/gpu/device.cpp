@@ -109,21 +109,6 @@ VkInstance createInstance(const DeviceOptions& options, const VkDebugUtilsMessen
 
 }  // namespace
 
-std::vector<std::string> listDeviceNames() {
-  std::vector<std::string> names;
-  VkApplicationInfo app{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO, .apiVersion = VK_API_VERSION_1_3};
-  VkInstanceCreateInfo info{.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO, .pApplicationInfo = &app};
-  VkInstance instance = VK_NULL_HANDLE;
-  if (vkCreateInstance(&info, nullptr, &instance) != VK_SUCCESS) return names;
-  for (VkPhysicalDevice d : physicalDevices(instance)) {
-    VkPhysicalDeviceProperties p;
-    vkGetPhysicalDeviceProperties(d, &p);
-    names.push_back(p.deviceName);
-  }
-  vkDestroyInstance(instance, nullptr);
-  return names;
-}
-
 Device::Device(const DeviceOptions& options) : printValidation_(options.printValidation) {
   try {
     init(options);
@@ -221,6 +206,14 @@ void Device::release() {
     vkDestroyInstance(instance, nullptr);
     instance = VK_NULL_HANDLE;
   }
+}
+
+VkSampleCountFlagBits chooseSamples(const Device& device, uint32_t wanted, bool quiet) {
+  VkSampleCountFlagBits samples = device.supportedSamples(wanted);
+  if (samples != wanted && !quiet)
+    std::fprintf(stderr, "vkx3d: warning: %s offers no %ux MSAA; using %ux\n",
+                 device.name().c_str(), wanted, unsigned(samples));
+  return samples;
 }
 
 VkSampleCountFlagBits Device::supportedSamples(uint32_t wanted) const {

@@ -35,7 +35,6 @@ class Device {
   VkPhysicalDeviceMemoryProperties memory{};
 
   std::string name() const { return properties.deviceName; }
-  bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
   // Validation warnings and errors seen so far (0 when validation is off).
   uint32_t validationMessages() const { return validationMessages_.load(); }
   // The largest of 1 and 4 that colour and depth attachments both support, at most `wanted`.
@@ -66,7 +65,7 @@ void Device::submitAndWait(F&& record) const {
   endOneTimeAndWait(cmd);
 }
 
-// The names of all Vulkan devices, for --device errors and --help.
-std::vector<std::string> listDeviceNames();
+// supportedSamples(wanted), with a warning on stderr (unless quiet) when it is fewer.
+VkSampleCountFlagBits chooseSamples(const Device& device, uint32_t wanted, bool quiet);
 
 }  // namespace gpu

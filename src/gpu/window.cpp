@@ -119,7 +119,7 @@ int runWindow(const scene::DrawList& drawList, const WindowSettings& settings) {
                                                 &canPresent));
   if (!canPresent) throw Error(device.name() + " cannot present to this window");
 
-  VkSampleCountFlagBits samples = device.supportedSamples(settings.msaa);
+  VkSampleCountFlagBits samples = chooseSamples(device, settings.msaa, settings.quiet);
   Renderer renderer(device, settings.shading, samples);
   renderer.upload(drawList);
   Swapchain swapchain = createSwapchain(device, surface, window, VK_NULL_HANDLE);

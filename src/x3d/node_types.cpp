@@ -81,6 +81,8 @@ std::vector<FieldBinding> lightFields() {
 
 std::vector<NodeType> makeTypes() {
   return {
+      // Documentation only: accepted so that it draws no "unknown node" warning.
+      {"WorldInfo", "children", creator<Node>(), {}, {}, {"info", "title"}},
       {"Group", "children", creator<Group>(), {}, {childrenSlot()}, kBoundsFields},
       {"Transform", "children", creator<Transform>(),
        {field("center", &Transform::center), field("rotation", &Transform::rotation),
