@@ -29,8 +29,10 @@ CommandResult vkx3d(const std::string& args, const std::string& prefix = "") {
   return run;
 }
 
+// One folder per test: ctest runs tests in parallel processes.
 std::filesystem::path tempDir() {
-  auto dir = std::filesystem::temp_directory_path() / "vkx3d_cli_test";
+  auto dir = std::filesystem::temp_directory_path() / "vkx3d_cli_test" /
+             ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::create_directories(dir);
   return dir;
 }
