@@ -59,6 +59,10 @@ const char* modeName(gpu::Shading s) {
   return s == gpu::Shading::Flat ? "flat" : s == gpu::Shading::Gouraud ? "gouraud" : "phong";
 }
 
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scene << " " << modeName(c.shading) << " vs " << c.reference;
+}
+
 class Conformance : public ::testing::TestWithParam<Case> {};
 
 }  // namespace
