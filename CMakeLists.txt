@@ -7,7 +7,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# -Wno-restrict: GCC 12 reports a false overlap in std::string's operator+ (GCC bug 105651).
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Wno-restrict)
 
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(tinyxml2 REQUIRED)

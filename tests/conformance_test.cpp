@@ -45,7 +45,7 @@ std::vector<Case> cases() {
   // vkx3d's own scenes. two_sided has no flat reference: X_ITE's FLAT mode flips the
   // derivative normal of back faces twice and leaves them unlit (its Phong image agrees
   // with ours there).
-  for (const std::string& s : {"headlight", "scoped_lights", "point_spot", "two_sided",
+  for (std::string s : {"headlight", "scoped_lights", "point_spot", "two_sided",
                                "crease_angle", "vertex_colors", "transforms"}) {
     double share = (s == "headlight" || s == "point_spot") ? 0.02 : 0.01;
     all.push_back({s, "xite/" + s + ".png", gpu::Shading::Phong, 1.0, share, true});

@@ -47,7 +47,7 @@ VkShaderModule createShaderModule(VkDevice device, const uint32_t* code, size_t 
 }  // namespace
 
 Renderer::Renderer(const Device& device, Shading shading, VkSampleCountFlagBits samples)
-    : device_(device), samples_(samples) {
+    : device_(device) {
   std::array<VkDescriptorSetLayoutBinding, 4> bindings{};
   for (uint32_t i = 0; i < bindings.size(); ++i)
     bindings[i] = {.binding = i,
@@ -229,7 +229,7 @@ void Renderer::upload(const scene::DrawList& list) {
     // A mirroring transform turns counter-clockwise faces clockwise on screen.
     bool mirrored = glm::determinant(glm::mat3(d.worldFromLocal)) < 0.0f;
     drawRanges_.push_back({firstVertexOfMesh[d.mesh], static_cast<uint32_t>(mesh.vertices.size()),
-                           d.solid ? VkCullModeFlags(VK_CULL_MODE_BACK_BIT) : VK_CULL_MODE_NONE,
+                           VkCullModeFlags(d.solid ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE),
                            mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE});
   }
 

@@ -52,7 +52,6 @@ class Renderer {
   void destroySceneBuffers();
 
   const Device& device_;
-  VkSampleCountFlagBits samples_;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;

@@ -44,19 +44,17 @@ class Flattener {
     if (auto* d = dynamic_cast<const x3d::DirectionalLight*>(&node)) {
       light.type = LightType::Directional;
       light.direction = worldDirection(worldFromLocal, d->direction);
-    } else if (auto* p = dynamic_cast<const x3d::PointLight*>(&node)) {
+    } else if (auto* p = dynamic_cast<const x3d::PositionalLight*>(&node)) {
       light.type = LightType::Point;
       light.location = glm::vec3(worldFromLocal * glm::vec4(p->location, 1.0f));
       light.attenuation = p->attenuation;
       light.radius = p->radius;
-    } else if (auto* s = dynamic_cast<const x3d::SpotLight*>(&node)) {
-      light.type = LightType::Spot;
-      light.location = glm::vec3(worldFromLocal * glm::vec4(s->location, 1.0f));
-      light.direction = worldDirection(worldFromLocal, s->direction);
-      light.attenuation = s->attenuation;
-      light.radius = s->radius;
-      light.beamWidth = s->beamWidth;
-      light.cutOffAngle = s->cutOffAngle;
+      if (auto* s = dynamic_cast<const x3d::SpotLight*>(&node)) {
+        light.type = LightType::Spot;
+        light.direction = worldDirection(worldFromLocal, s->direction);
+        light.beamWidth = s->beamWidth;
+        light.cutOffAngle = s->cutOffAngle;
+      }
     }
     light.lightFromWorldScale = lightFromWorldScale(worldFromLocal);
     out_.lights.push_back(light);

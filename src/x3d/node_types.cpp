@@ -72,11 +72,16 @@ std::vector<SlotBinding> composedSlots() {
           singleNode("color", &ComposedGeometryNode::color)};
 }
 
-template <class L>
 std::vector<FieldBinding> lightFields() {
   return {field("ambientIntensity", &LightNode::ambientIntensity), field("color", &LightNode::color),
           field("intensity", &LightNode::intensity), field("on", &LightNode::on),
           field("global", &LightNode::global)};
+}
+
+std::vector<FieldBinding> positionalLightFields() {
+  return concat(lightFields(), {field("attenuation", &PositionalLight::attenuation),
+                                field("location", &PositionalLight::location),
+                                field("radius", &PositionalLight::radius)});
 }
 
 std::vector<NodeType> makeTypes() {
@@ -131,20 +136,14 @@ std::vector<NodeType> makeTypes() {
        {field("headlight", &NavigationInfo::headlight)}, {},
        {"type", "speed", "avatarSize", "visibilityLimit", "transitionType", "transitionTime"}},
       {"DirectionalLight", "children", creator<DirectionalLight>(),
-       concat(lightFields<DirectionalLight>(), {field("direction", &DirectionalLight::direction)}),
+       concat(lightFields(), {field("direction", &DirectionalLight::direction)}),
        {}, {}},
-      {"PointLight", "children", creator<PointLight>(),
-       concat(lightFields<PointLight>(),
-              {field("attenuation", &PointLight::attenuation),
-               field("location", &PointLight::location), field("radius", &PointLight::radius)}),
-       {}, {}},
+      {"PointLight", "children", creator<PointLight>(), positionalLightFields(), {}, {}},
       {"SpotLight", "children", creator<SpotLight>(),
-       concat(lightFields<SpotLight>(),
-              {field("attenuation", &SpotLight::attenuation),
-               field("beamWidth", &SpotLight::beamWidth),
+       concat(positionalLightFields(),
+              {field("beamWidth", &SpotLight::beamWidth),
                field("cutOffAngle", &SpotLight::cutOffAngle),
-               field("direction", &SpotLight::direction), field("location", &SpotLight::location),
-               field("radius", &SpotLight::radius)}),
+               field("direction", &SpotLight::direction)}),
        {}, {}},
   };
 }

@@ -119,20 +119,18 @@ struct LightNode : Node {
 struct DirectionalLight : LightNode {
   glm::vec3 direction{0, 0, -1};
 };
-struct PointLight : LightNode {
-  PointLight() { global = true; }
+// The fields PointLight and SpotLight share; both are global by default.
+struct PositionalLight : LightNode {
+  PositionalLight() { global = true; }
   glm::vec3 attenuation{1, 0, 0};
   glm::vec3 location{0.0f};
   float radius = 100.0f;
 };
-struct SpotLight : LightNode {
-  SpotLight() { global = true; }
-  glm::vec3 attenuation{1, 0, 0};
+struct PointLight : PositionalLight {};
+struct SpotLight : PositionalLight {
   float beamWidth = kPi / 2;
   float cutOffAngle = kPi / 4;
   glm::vec3 direction{0, 0, -1};
-  glm::vec3 location{0.0f};
-  float radius = 100.0f;
 };
 
 // --- The document -----------------------------------------------------------------------------
