@@ -33,19 +33,21 @@ if(VKX3D_FUZZ)
   find_package(ZLIB REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
+  find_package(Freetype REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp
     src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/node_types.cpp src/x3d/parser.cpp
     src/scene/geometry.cpp src/scene/primitives.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
     src/scene/animation.cpp src/scene/textures.cpp src/scene/camera.cpp
+    src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
     src/image/png.cpp src/image/icc.cpp src/image/mipmaps.cpp)
   target_include_directories(fuzz_scene PRIVATE src shaders ${STB_INCLUDE_DIR})
   target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
   target_compile_options(fuzz_scene PRIVATE -g -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=all)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_scene PRIVATE tinyxml2::tinyxml2 PkgConfig::LCMS2 ZLIB::ZLIB)
+  target_link_libraries(fuzz_scene PRIVATE tinyxml2::tinyxml2 PkgConfig::LCMS2 ZLIB::ZLIB Freetype::Freetype)
   return()
 endif()
 
@@ -56,6 +58,8 @@ find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
+# Text: glyph outlines (libfreetype-dev); the fonts themselves are read at run time.
+find_package(Freetype REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
 # Shaders: GLSL -> SPIR-V -> C header (uint32_t array) in the build tree, at build time.
@@ -93,6 +97,10 @@ add_library(vkx3d_core STATIC
   src/scene/animation.cpp
   src/scene/textures.cpp
   src/scene/camera.cpp
+  src/scene/text.cpp
+  src/scene/text_layout.cpp
+  src/scene/fonts.cpp
+  src/scene/outline.cpp
   src/scene/raycast.cpp
   src/scene/navigation.cpp
   src/gpu/device.cpp
@@ -127,7 +135,8 @@ endif()
 target_include_directories(vkx3d_core PUBLIC src shaders ${SHADER_HEADERS_DIR} ${STB_INCLUDE_DIR})
 target_compile_definitions(vkx3d_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
                            VKX3D_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vkx3d_core PUBLIC Vulkan::Vulkan tinyxml2::tinyxml2 glfw PkgConfig::LCMS2 ZLIB::ZLIB)
+target_link_libraries(vkx3d_core PUBLIC Vulkan::Vulkan tinyxml2::tinyxml2 glfw PkgConfig::LCMS2 ZLIB::ZLIB
+                      Freetype::Freetype)
 
 add_executable(vkx3d src/main.cpp)
 target_link_libraries(vkx3d PRIVATE vkx3d_core)

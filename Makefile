@@ -8,7 +8,7 @@ JOBS     ?= $(shell nproc)
 PACKAGES := cmake ninja-build g++ make pkg-config \
             mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers glslang-tools \
             libglm-dev libglfw3-dev libtinyxml2-dev libstb-dev libgtest-dev zlib1g-dev xvfb xauth \
-            liblcms2-dev
+            liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra
 
 ASAN_BUILD   ?= build-asan
 FUZZ_BUILD   ?= build-fuzz
@@ -65,7 +65,7 @@ test-asan: deps
 
 # clang is only needed here, so `make test` does not install it.
 deps-fuzz:
-	@$(MAKE) --no-print-directory deps PACKAGES="clang libtinyxml2-dev liblcms2-dev zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
+	@$(MAKE) --no-print-directory deps PACKAGES="clang libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
 
 # New inputs go to $(FUZZ_BUILD)/corpus, findings (crash-*, timeout-*, oom-*) to
 # $(FUZZ_BUILD)/findings/; libFuzzer exits non-zero on a finding, so this target fails.

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "scene/geometry.h"
+#include "scene/text.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
 
@@ -284,17 +285,25 @@ class Flattener {
     if (inserted) {
       it->second = static_cast<uint32_t>(out_.meshes.size());
       if (!cache_) {
-        out_.meshes.push_back(buildMesh(geometry, diag_));
+        out_.meshes.push_back(build(geometry));
         return it->second;
       }
       auto cached = cache_->meshes.find(&geometry);
       if (cached == cache_->meshes.end() || (changed_ && touches(geometry, *changed_))) {
-        cached = cache_->meshes.insert_or_assign(&geometry, buildMesh(geometry, diag_)).first;
+        cached = cache_->meshes.insert_or_assign(&geometry, build(geometry)).first;
         cache_->rebuilt.push_back(it->second);
       }
       out_.meshes.push_back(cached->second);
     }
     return it->second;
+  }
+
+  // Text needs fonts (loaded once per flatten, glyphs shared by every Text); the rest is
+  // geometry.cpp's.
+  Mesh build(const x3d::GeometryNode& geometry) {
+    if (auto* text = dynamic_cast<const x3d::Text*>(&geometry))
+      return textMesh(*text, fonts_, sceneFile_, diag_, maxTriangles_);
+    return buildMesh(geometry, diag_);
   }
 
   // One decoded texture per ImageTexture node, however many shapes use it; -1 if unreadable.
@@ -329,6 +338,7 @@ class Flattener {
   uint64_t maxTriangles_, maxInstances_;
   uint64_t triangles_ = 0, instances_ = 0;
   std::unordered_set<const x3d::Node*> warnedInfinite_;  // one warning per Transform
+  Fonts fonts_;
 };
 
 }  // namespace

@@ -235,6 +235,25 @@ std::vector<NodeType> animationTypes() {
   };
 }
 
+// --- Text -------------------------------------------------------------------------------------
+std::vector<NodeType> textTypes() {
+  return {
+      {"Text", "geometry", creator<Text>(),
+       {field("string", &Text::string), field("length", &Text::length),
+        field("maxExtent", &Text::maxExtent), field("solid", &GeometryNode::solid)},
+       {singleNode("fontStyle", &Text::fontStyle)},
+       // Outputs X3D computes for scripts; nothing in the picture.
+       {"lineBounds", "origin", "textBounds"}},
+      {"FontStyle", "fontStyle", creator<FontStyle>(),
+       {field("family", &FontStyle::family), field("justify", &FontStyle::justify),
+        field("style", &FontStyle::style), field("language", &FontStyle::language),
+        field("size", &FontStyle::size), field("spacing", &FontStyle::spacing),
+        field("horizontal", &FontStyle::horizontal), field("leftToRight", &FontStyle::leftToRight),
+        field("topToBottom", &FontStyle::topToBottom)},
+       {}, {}},
+  };
+}
+
 std::vector<NodeType> makeTypes() {
   return {
       // Documentation only: accepted so that it draws no "unknown node" warning.
@@ -382,6 +401,7 @@ const NodeType* findNodeType(std::string_view name) {
   static const std::vector<NodeType> types = [] {
     std::vector<NodeType> all = makeTypes();
     for (NodeType& t : animationTypes()) all.push_back(std::move(t));
+    for (NodeType& t : textTypes()) all.push_back(std::move(t));
     return all;
   }();
   static const std::unordered_map<std::string_view, const NodeType*> byName = [] {

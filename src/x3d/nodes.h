@@ -202,6 +202,26 @@ struct TriangleSet2D : GeometryNode {
   std::vector<glm::vec2> vertices;  // three per triangle
 };
 
+// --- Text (ISO/IEC 19775-1, 15): flat glyphs in the local XY plane, front side towards +Z ------
+struct FontStyle : Node {
+  std::vector<std::string> family{"SERIF"};  // the first one available is used
+  std::vector<std::string> justify{"BEGIN"};  // major [, minor]: FIRST, BEGIN, MIDDLE, END
+  std::string style = "PLAIN";                // PLAIN, BOLD, ITALIC, BOLDITALIC
+  std::string language;                       // accepted, no effect
+  float size = 1.0f;                          // the em height, in local units
+  float spacing = 1.0f;                       // between lines (columns), times size
+  bool horizontal = true;
+  bool leftToRight = true;
+  bool topToBottom = true;
+};
+struct Text : GeometryNode {
+  Text() { solid = false; }
+  std::vector<std::string> string;  // UTF-8, one line each
+  std::vector<float> length;        // per line; 0 or missing: the natural length
+  float maxExtent = 0.0f;           // 0: unlimited
+  std::shared_ptr<FontStyle> fontStyle;
+};
+
 struct Shape : Node {
   std::shared_ptr<Appearance> appearance;
   std::shared_ptr<GeometryNode> geometry;
