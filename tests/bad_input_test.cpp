@@ -136,6 +136,11 @@ void generate(const fs::path& dir, const std::string& wanted) {
     write("concave_star_50k.x3d", face(all, star.str()));
     write("self_intersecting_5000.x3d", face(first, random.str()));
   }
+  if (want("text_1m_chars")) {  // one Text string of a million glyphs with holes
+    std::string line(1000000, 'B');
+    write("text_1m_chars.x3d", std::string(kHead) + "<Shape><Text string='\"" + line +
+                                   "\"'/></Shape>\n" + kTail);
+  }
   // 200k triangles around one shared point, smoothed: flat (a disc) and a cone, whose faces
   // all have different normals.
   for (bool cone : {false, true}) {

@@ -209,6 +209,12 @@ const Measured kOwn[] = {
     {"cone_cylinder",     "xite/cone_cylinder-flat.png",           Flat,     0.030,  0.060,   0.015},
     {"concave",           "xite/concave.png",                      Phong,    0.017,  0.047,   0.001},
     {"concave",           "xite/concave-flat.png",                 Flat,     0.017,  0.047,   0.001},
+    // Text: X_ITE draws SERIF, SANS and TYPEWRITER with Droid Serif, Ubuntu and Ubuntu Mono,
+    // vkx3d with DejaVu, so every glyph differs (text.png, under the Text limits below);
+    // text-dejavu.png is X_ITE given the DejaVu files themselves (make_text_refs.sh), where
+    // only rasterisation and the tessellation of the curves differ.
+    {"text",              "xite/text.png",                         Phong,   10.845,  8.622,   6.263},
+    {"text",              "xite/text-dejavu.png",                  Phong,    0.349,  0.546,   0.047},
 };
 // clang-format on
 
@@ -361,6 +367,18 @@ std::string timeName(double t) {
   return name;
 }
 
+// A second reference of one scene in one mode, e.g. xite/text-dejavu.png: "_dejavu".
+std::string variantName(const Case& c) {
+  if (!c.own) return "";
+  std::string stem = std::filesystem::path(c.reference).stem().string();
+  if (stem.rfind(c.scene, 0) != 0) return "";
+  std::string rest = stem.substr(c.scene.size());
+  if (rest == "-flat" || rest.empty()) return "";
+  std::string name = "_";
+  for (char ch : rest.substr(1)) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+  return name;
+}
+
 // Sphere, Cone, Cylinder and the round 2D nodes: their silhouettes depend on tessellation,
 // which differs between renderers.
 bool hasRoundPrimitives(const std::filesystem::path& scene) {
@@ -372,7 +390,19 @@ struct Limits {
   double mae, share, bias;
 };
 
+// Text compared with another renderer's fonts differs in every glyph: the limits are about 1.5x
+// what X_ITE's fonts against DejaVu cost on scenes/text.x3d (MAE 10.8, 8.6% over 16). The
+// per-case 3x rule still holds a case drawn with the same fonts (text-dejavu) near its own.
+bool hasText(const std::filesystem::path& scene) {
+  static const std::regex text("<\\s*Text\\b");
+  return std::regex_search(readText(scene), text);
+}
+constexpr double kMaxMaeText = 16.0;
+constexpr double kMaxShareText = 0.13;
+constexpr double kMaxBiasText = 10.0;
+
 Limits globalLimits(const Case& c, bool round) {
+  if (hasText(c.scenePath)) return {kMaxMaeText, kMaxShareText, kMaxBiasText};
   return {kMaxMae, round ? kMaxShareRound : kMaxShare,
           c.castle && c.shading == Gouraud && round ? kMaxBiasGouraudRound : kMaxBias};
 }
@@ -523,7 +553,7 @@ TEST_P(Conformance, MatchesReference) {
 INSTANTIATE_TEST_SUITE_P(Refs, Conformance, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return info.param.scene + "_" + modeName(info.param.shading) +
-                                  (info.param.castle ? "_castle" : "") +
+                                  (info.param.castle ? "_castle" : "") + variantName(info.param) +
                                   (info.param.time ? "_t" + timeName(*info.param.time) : "");
                          });
 

@@ -180,24 +180,26 @@ float Fonts::kerning(const Face* face, uint32_t left, uint32_t right) const {
   return float(k.x) / face->unitsPerEm;
 }
 
-const Glyph& Fonts::glyph(const Face* face, uint32_t index) {
-  auto [it, inserted] = glyphs_.try_emplace({face, index});
-  if (!inserted) return it->second;
-  Glyph& g = it->second;
+std::vector<Contour> Fonts::contours(const Face* face, uint32_t index, float* advance) {
   // Unscaled and unhinted: the outline as designed, in font units.
   if (FT_Load_Glyph(face->ft, index, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) != 0)
-    return g;
+    return {};
   FT_GlyphSlot slot = face->ft->glyph;
-  g.advance = float(slot->metrics.horiAdvance) / face->unitsPerEm;
-  if (slot->format != FT_GLYPH_FORMAT_OUTLINE) return g;
+  if (advance) *advance = float(slot->metrics.horiAdvance) / face->unitsPerEm;
+  if (slot->format != FT_GLYPH_FORMAT_OUTLINE) return {};
   Decomposer d;
   d.scale = 1.0f / face->unitsPerEm;
   const FT_Outline_Funcs funcs{.move_to = &Decomposer::move, .line_to = &Decomposer::line,
                                .conic_to = &Decomposer::conic, .cubic_to = &Decomposer::cubic,
                                .shift = 0, .delta = 0};
-  if (FT_Outline_Decompose(&slot->outline, &funcs, &d) != 0) return g;
-  g.outline = triangulateOutline(d.contours, &budget_);
-  return g;
+  if (FT_Outline_Decompose(&slot->outline, &funcs, &d) != 0) return {};
+  return std::move(d.contours);
+}
+
+const Glyph& Fonts::glyph(const Face* face, uint32_t index) {
+  auto [it, inserted] = glyphs_.try_emplace({face, index});
+  if (inserted) it->second.outline = triangulateOutline(contours(face, index, &it->second.advance), &budget_);
+  return it->second;
 }
 
 }  // namespace scene

@@ -45,6 +45,8 @@ class Fonts {
   float kerning(const Face* face, uint32_t left, uint32_t right) const;  // em
   // The glyph's outline, flattened as X_ITE does (4 segments per Bezier) and triangulated.
   const Glyph& glyph(const Face* face, uint32_t index);
+  // The flattened contours glyph() triangulates (empty for a glyph without an outline).
+  std::vector<Contour> contours(const Face* face, uint32_t index, float* advance = nullptr);
 
  private:
   const Face* load(const std::string& path);
