@@ -162,7 +162,7 @@ TEST(TextLayout, UnknownJustifyIsReportedAndDefaulted) {
   EXPECT_EQ(majorAlignment(style, &unknown), Align::Begin);
   EXPECT_EQ(unknown, "SIDEWAYS");
   EXPECT_EQ(minorAlignment(style), Align::Middle);
-  style.justify = {"", ""};  // "" means the default (15.2.2.3), silently
+  style.justify = {"", ""};  // "" means the default (15.2.2), silently
   unknown.clear();
   EXPECT_EQ(majorAlignment(style, &unknown), Align::Begin);
   EXPECT_EQ(minorAlignment(style, &unknown), Align::First);
@@ -188,13 +188,14 @@ Contour square(float x0, float y0, float size, bool clockwise = false) {
   return c;
 }
 
-TEST(Outline, HolesAreCutOutWhateverTheirWinding) {
-  // A 10x10 square with two 2x2 holes side by side (one wound each way), and an island of
-  // 1x1 inside a 4x4 hole of a second square: nesting decides, not orientation.
+TEST(Outline, HolesFollowTheNonzeroWindingRule) {
+  // A 10x10 square (counter-clockwise) with a 2x2 hole turning the other way, and a 2x2 square
+  // turning the same way, which fills nothing new; then a clockwise 10x10 square with a 4x4
+  // hole (counter-clockwise) holding a 1x1 island (counter-clockwise again: filled).
   OutlineMesh m = triangulateOutline({square(0, 0, 10), square(2, 2, 2, true), square(6, 2, 2),
                                       square(20, 0, 10, true), square(23, 3, 4),
                                       square(24.5f, 4.5f, 1)});
-  EXPECT_NEAR(triangleArea(m), (100 - 4 - 4) + (100 - 16 + 1), 1e-4);
+  EXPECT_NEAR(triangleArea(m), (100 - 4) + (100 - 16 + 1), 1e-4);
   EXPECT_EQ(m.min, glm::vec2(0, 0));
   EXPECT_EQ(m.max, glm::vec2(30, 10));
 }
@@ -202,8 +203,8 @@ TEST(Outline, HolesAreCutOutWhateverTheirWinding) {
 TEST(Outline, HolesSharingTheRightmostColumnStillBridgeInside) {
   // Two holes whose rightmost vertices share x: the second bridge meets the first one's
   // duplicated vertices and must take the copy that opens towards it.
-  OutlineMesh m = triangulateOutline({square(0, 0, 10), square(6, 1, 2), square(6, 6, 2),
-                                      square(2, 3.5f, 2)});
+  OutlineMesh m = triangulateOutline({square(0, 0, 10), square(6, 1, 2, true),
+                                      square(6, 6, 2, true), square(2, 3.5f, 2, true)});
   EXPECT_NEAR(triangleArea(m), 100 - 12, 1e-4);
 }
 

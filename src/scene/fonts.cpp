@@ -32,7 +32,7 @@ std::string fontDirectory() {
   return dir && *dir ? dir : "/usr/share/fonts/truetype/dejavu";
 }
 
-// X3D names three generic families (15.2.2.2); the DejaVu fonts cover the Latin, Greek and
+// X3D names three generic families (15.2.2); the DejaVu fonts cover the Latin, Greek and
 // Cyrillic scripts in all three. The regular and bold files are in fonts-dejavu-core, the
 // italic (oblique) ones in fonts-dejavu-extra.
 std::string genericFontFile(const std::string& family, const std::string& style) {

@@ -140,12 +140,32 @@ OutlineMesh triangulateOutline(const std::vector<Contour>& input, uint64_t* budg
       ++depth[i];
       if (parent[i] == n || std::abs(area[j]) < std::abs(area[parent[i]])) parent[i] = j;
     }
+  // Fonts fill by the nonzero winding rule: the winding number just inside a contour is its
+  // parent's plus its own direction. A contour with filled inside and empty outside bounds an
+  // outer region, the reverse a hole (of the nearest outer around it); one with the same
+  // fill on both sides (drawn twice over, say) changes nothing and is skipped.
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return depth[a] < depth[b]; });
+  enum class Role { Skip, Outer, Hole };
+  std::vector<int> winding(n, 0);
+  std::vector<Role> role(n, Role::Skip);
+  std::vector<size_t> owner(n, n);  // the outer contour a hole is cut from
+  for (size_t i : order) {
+    const int outside = parent[i] == n ? 0 : winding[parent[i]];
+    winding[i] = outside + (area[i] > 0 ? 1 : -1);
+    if (winding[i] != 0 && outside == 0) role[i] = Role::Outer;
+    if (winding[i] == 0 && outside != 0) {
+      size_t o = parent[i];
+      while (o != n && role[o] != Role::Outer) o = parent[o];
+      if (o != n) role[i] = Role::Hole, owner[i] = o;
+    }
+  }
 
   // Points: every contour's, in order; outer contours counter-clockwise, holes clockwise.
   std::vector<uint32_t> first(n);
   for (size_t i = 0; i < n; ++i) {
-    const bool hole = depth[i] % 2 == 1;
-    if ((area[i] > 0) == hole) std::reverse(contours[i].begin(), contours[i].end());
+    if ((area[i] > 0) == (role[i] == Role::Hole)) std::reverse(contours[i].begin(), contours[i].end());
     first[i] = uint32_t(out.points.size());
     out.points.insert(out.points.end(), contours[i].begin(), contours[i].end());
   }
@@ -153,13 +173,13 @@ OutlineMesh triangulateOutline(const std::vector<Contour>& input, uint64_t* budg
   for (const glm::vec2& p : out.points) out.min = glm::min(out.min, p), out.max = glm::max(out.max, p);
 
   for (size_t o = 0; o < n; ++o) {
-    if (depth[o] % 2 == 1) continue;
+    if (role[o] != Role::Outer) continue;
     std::vector<PolyVertex> poly;
     for (uint32_t k = 0; k < contours[o].size(); ++k) poly.push_back({contours[o][k], first[o] + k});
     // Its holes, rightmost first: (max x, contour, index of that vertex).
     std::vector<std::tuple<float, size_t, size_t>> holes;
     for (size_t h = 0; h < n; ++h) {
-      if (parent[h] != o || depth[h] % 2 == 0) continue;
+      if (role[h] != Role::Hole || owner[h] != o) continue;
       size_t right = 0;
       for (size_t k = 1; k < contours[h].size(); ++k)
         if (contours[h][k].x > contours[h][right].x) right = k;

@@ -16,9 +16,10 @@ struct OutlineMesh {
   glm::vec2 min{0.0f}, max{0.0f};  // the contours' box; zero when there are none
 };
 
-// Which contours are outer and which are holes is decided by nesting (a contour inside an odd
-// number of others is a hole of the innermost one around it), not by winding, so fonts with
-// either orientation convention work. Contours with fewer than 3 points or no area are dropped.
+// Which contours are outer and which are holes follows from their nesting and the nonzero
+// winding rule fonts use (TrueType and CFF alike), whichever way the outer ones turn: a contour
+// turning against the one around it cuts a hole, one turning with it adds nothing. Contours with
+// fewer than 3 points or no area are dropped.
 // *budget is ear-clipping steps, shared across calls (see triangulatePolygon).
 OutlineMesh triangulateOutline(const std::vector<Contour>& contours, uint64_t* budget = nullptr);
 

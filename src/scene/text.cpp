@@ -103,7 +103,7 @@ Mesh textMesh(const x3d::Text& text, Fonts& fonts, const std::string& sceneFile,
     const uint32_t first = static_cast<uint32_t>(mesh.vertices.size());
     for (const glm::vec2& p : outline.points) {
       const glm::vec2 local = p * s + placed.offset;
-      // 15.2.2.4: the texture's origin is the first string's origin, one font height is one
+      // 15.2.1: the texture's origin is the first string's origin, one font height is one
       // unit in S and T.
       mesh.vertices.push_back({.position = glm::vec3(local, 0.0f),
                                .normal = {0, 0, 1},

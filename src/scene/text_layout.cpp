@@ -25,7 +25,7 @@ Align alignmentOf(const std::string& word, bool normal, bool minor, std::string*
   if (word == "BEGIN") return normal ? Align::Begin : Align::End;
   if (word == "MIDDLE") return Align::Middle;
   if (word == "END") return normal ? Align::End : Align::Begin;
-  // "" is the spec's way of saying "the default" (15.2.2.3); anything else is a mistake.
+  // "" is the spec's way of saying "the default" (15.2.2); anything else is a mistake.
   if (!word.empty() && unknown) *unknown = word;
   return minor ? Align::First : Align::Begin;
 }

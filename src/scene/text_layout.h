@@ -1,4 +1,4 @@
-// Text layout (ISO/IEC 19775-1, 15.2.2 "Text and FontStyle"): where each glyph of a Text node
+// Text layout (ISO/IEC 19775-1, 15.2.2 "Text formatting"): where each glyph of a Text node
 // goes, from the glyphs' boxes and advances and the FontStyle. Pure arithmetic on em units, no
 // fonts, so the justification rules are tested on their own (text_test.cpp).
 #pragma once
@@ -40,7 +40,7 @@ struct PlacedGlyph {
 struct TextLayout {
   std::vector<PlacedGlyph> glyphs;
   glm::vec2 min{0.0f}, max{0.0f};  // the text's box (local units), glyph outlines and advances
-  glm::vec2 firstOrigin{0.0f};     // where the first line starts: the texture's origin (15.2.2)
+  glm::vec2 firstOrigin{0.0f};     // where the first line starts: the texture's origin (15.2.1)
 };
 
 // FontStyle justify (major, minor) with the defaults and the mirroring of leftToRight and
