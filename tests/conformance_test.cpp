@@ -1,7 +1,7 @@
 // Conformance with reference images: the course's scenes against ../shared/refs (driven by its
 // manifest.json, see its README), and vkx3d's own scenes/ against X_ITE images made with
-// ../shared/tools/xite (tests/refs/xite, 300x200). Each scene is rendered at its reference's
-// size and compared three ways:
+// ../shared/tools/xite (tests/refs/xite, 300x200; text 600x400). Each scene is rendered at its
+// reference's size and compared three ways:
 //
 //   MAE         mean absolute error over all pixels and channels;
 //   share > 16  the fraction of pixels with a channel off by more than 16 levels;

@@ -313,6 +313,39 @@ TEST(TextNode, SizeScalesAndSpacingSeparatesLines) {
   EXPECT_NEAR(two.min.y, -1.5f * 2.0f, 1e-4);
 }
 
+TEST(TextNode, TextureCoordinatesStartAtTheFirstStringsOriginOneUnitPerSize) {
+  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  // BEGIN FIRST: the first string starts at (0, 0), so (s, t) = position / size.
+  Flattened f = flattenXml("<Shape><Text string='\"HH\" \"H\"'><FontStyle size='2'/></Text></Shape>");
+  for (const Vertex& v : f.list.meshes.at(0).vertices) {
+    EXPECT_NEAR(v.texCoord.x, v.position.x / 2, 1e-5);
+    EXPECT_NEAR(v.texCoord.y, v.position.y / 2, 1e-5);
+  }
+  // MIDDLE MIDDLE: the first string starts left of x = 0; the texture's origin moves with
+  // it, still one unit per size.
+  Flattened m = flattenXml("<Shape><Text string='\"HH\" \"H\"'><FontStyle size='2' "
+                           "justify='\"MIDDLE\" \"MIDDLE\"'/></Text></Shape>");
+  const std::vector<Vertex>& vs = m.list.meshes.at(0).vertices;
+  const glm::vec2 origin = glm::vec2(vs[0].position) - vs[0].texCoord * 2.0f;
+  EXPECT_LT(origin.x, -0.5f) << "the first line is centred on x = 0";
+  for (const Vertex& v : vs) {
+    EXPECT_NEAR(v.position.x - v.texCoord.x * 2, origin.x, 1e-4);
+    EXPECT_NEAR(v.position.y - v.texCoord.y * 2, origin.y, 1e-4);
+  }
+}
+
+TEST(TextNode, AFamilyCanNameAFontFile) {
+  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  const std::string file = fontDirectory() + "/DejaVuSansMono.ttf";
+  Flattened mono = flattenXml("<Shape><Text string='\"iiii\"'><FontStyle family='\"" + file +
+                              "\"'/></Text></Shape>");
+  Flattened typewriter =
+      flattenXml("<Shape><Text string='\"iiii\"'><FontStyle family='\"TYPEWRITER\"'/></Text></Shape>");
+  EXPECT_TRUE(mono.diag.items.empty());
+  ASSERT_EQ(mono.list.meshes.size(), 1u);
+  EXPECT_EQ(mono.list.meshes[0].bounds.max, typewriter.list.meshes.at(0).bounds.max);
+}
+
 TEST(TextNode, UnknownFamilyFallsBackWithOneWarning) {
   if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
   Flattened f = flattenXml(
