@@ -36,6 +36,7 @@ if(VKX3D_FUZZ)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp
     src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/node_types.cpp src/x3d/parser.cpp
+    src/x3d/parser_protos.cpp src/x3d/parser_inline.cpp src/scene/grouping.cpp
     src/scene/geometry.cpp src/scene/primitives.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
     src/scene/animation.cpp src/scene/textures.cpp src/scene/camera.cpp
@@ -83,7 +84,10 @@ add_library(vkx3d_core STATIC
   src/x3d/fields.cpp
   src/x3d/node_types.cpp
   src/x3d/parser.cpp
+  src/x3d/parser_protos.cpp
+  src/x3d/parser_inline.cpp
   src/scene/geometry.cpp
+  src/scene/grouping.cpp
   src/scene/primitives.cpp
   src/scene/geometry2d.cpp
   src/scene/lines.cpp

@@ -103,6 +103,7 @@ std::vector<x3d::Node*> allNodes(const x3d::Scene& scene) {
   std::unordered_set<const x3d::Node*> seen;
   std::vector<x3d::Node*> out;
   for (const x3d::NodePtr& root : scene.roots) collect(root.get(), seen, out);
+  for (const x3d::NodePtr& node : scene.undrawn) collect(node.get(), seen, out);
   return out;
 }
 
@@ -144,14 +145,20 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
     auto endpoint = [&](const std::string& nodeName, const std::string& fieldName, bool output,
                         x3d::Node*& node, const x3d::FieldBinding*& field) {
       const char* side = output ? "fromNode" : "toNode";
-      auto it = scene.defs.find(nodeName);
-      if (it == scene.defs.end()) {
-        diag.warning(r.loc, std::string("ROUTE ") + side + " '" + nodeName +
-                                "' names no DEF; ROUTE ignored");
-        return false;
+      node = (output ? r.from : r.to).get();
+      if (!node) {
+        auto it = scene.defs.find(nodeName);
+        if (it == scene.defs.end()) {
+          diag.warning(r.loc, std::string("ROUTE ") + side + " '" + nodeName +
+                                  "' names no DEF; ROUTE ignored");
+          return false;
+        }
+        node = it->second.get();
       }
-      node = it->second.get();
       const x3d::NodeType* type = x3d::findNodeType(node->typeName);
+      // An unsupported node (warned about once by the parser) or one with no picture (a
+      // TouchSensor): the ROUTE goes nowhere, silently.
+      if (!type || type->noPicture) return false;
       field = type ? x3d::findField(*type, fieldName) : nullptr;
       if (!field || !field->get || !field->set) {
         diag.warning(r.loc, "ROUTE: <" + std::string(node->typeName) + "> '" + nodeName +

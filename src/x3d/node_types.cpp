@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "x3d/fields.h"
+#include "x3d/nodes_grouping.h"
 
 namespace x3d {
 namespace {
@@ -116,7 +117,8 @@ SlotBinding singleNode(std::string_view name, std::shared_ptr<C> N::*member) {
           [member](const Node& node) {
             const auto& child = static_cast<const N&>(node).*member;
             return child ? std::vector<NodePtr>{child} : std::vector<NodePtr>{};
-          }};
+          },
+          [member](Node& node) { (static_cast<N&>(node).*member).reset(); }};
 }
 
 SlotBinding childrenSlot() {
@@ -125,7 +127,8 @@ SlotBinding childrenSlot() {
             static_cast<GroupingNode&>(node).children.push_back(child);
             return true;
           },
-          [](const Node& node) { return static_cast<const GroupingNode&>(node).children; }};
+          [](const Node& node) { return static_cast<const GroupingNode&>(node).children; },
+          [](Node& node) { static_cast<GroupingNode&>(node).children.clear(); }};
 }
 
 template <class N>
@@ -233,6 +236,89 @@ std::vector<NodeType> animationTypes() {
       {"SplineScalarInterpolator", "children", creator<SplineScalarInterpolator>(),
        splineFields<SplineScalarInterpolator>(F::SFFloat, F::MFFloat), {}, {}},
   };
+}
+
+// --- Grouping nodes and Inline (nodes_grouping.h) ----------------------------------------------
+// A single-node slot that fills children, for CADFace's `shape`.
+SlotBinding shapeSlot() {
+  return {"shape",
+          [](Node& node, const NodePtr& child) {
+            static_cast<GroupingNode&>(node).children = {child};
+            return true;
+          },
+          [](const Node& node) { return static_cast<const GroupingNode&>(node).children; },
+          [](Node& node) { static_cast<GroupingNode&>(node).children.clear(); }};
+}
+// VRML's name for a group's children (Switch `choice`, LOD `level`), still met in old files.
+SlotBinding childrenSlotNamed(std::string_view name) {
+  SlotBinding s = childrenSlot();
+  s.name = name;
+  return s;
+}
+std::vector<FieldBinding> transformFields() {
+  return {field("center", &Transform::center), field("rotation", &Transform::rotation),
+          field("scale", &Transform::scale), field("scaleOrientation", &Transform::scaleOrientation),
+          field("translation", &Transform::translation)};
+}
+
+std::vector<NodeType> groupingTypes() {
+  const std::vector<std::string_view> kBounds = kBoundsFields;
+  auto with = [&](std::vector<std::string_view> more) {
+    more.insert(more.end(), kBounds.begin(), kBounds.end());
+    return more;
+  };
+  // Inline's children come from its file, never from XML children: the slot refuses them.
+  SlotBinding inlineChildren = childrenSlot();
+  inlineChildren.assign = [](Node&, const NodePtr&) { return false; };
+  return {
+      {"Collision", "children", creator<Collision>(), {},
+       {childrenSlot(), singleNode("proxy", &Collision::proxy)}, with({"enabled"})},
+      {"Anchor", "children", creator<Anchor>(), {}, {childrenSlot()},
+       with({"url", "description", "parameter", "autoRefresh", "autoRefreshTimeLimit", "load"})},
+      {"StaticGroup", "children", creator<StaticGroup>(), {}, {childrenSlot()}, kBounds},
+      {"Switch", "children", creator<Switch>(), {field("whichChoice", &Switch::whichChoice)},
+       {childrenSlot(), childrenSlotNamed("choice")}, kBounds},
+      {"LOD", "children", creator<LOD>(),
+       {field("center", &LOD::center, FieldType::SFVec3f, Access::InitializeOnly),
+        field("range", &LOD::range, FieldType::MFFloat, Access::InitializeOnly),
+        field("forceTransitions", &LOD::forceTransitions, FieldType::SFBool,
+              Access::InitializeOnly)},
+       {childrenSlot(), childrenSlotNamed("level")}, kBounds},
+      {"Billboard", "children", creator<Billboard>(),
+       {field("axisOfRotation", &Billboard::axisOfRotation)}, {childrenSlot()}, kBounds},
+      {"CADAssembly", "children", creator<CADAssembly>(), {}, {childrenSlot()}, with({"name"})},
+      {"CADLayer", "children", creator<CADLayer>(), {}, {childrenSlot()}, with({"name", "visible"})},
+      {"CADPart", "children", creator<CADPart>(), transformFields(), {childrenSlot()},
+       with({"name"})},
+      // Files often leave a Shape in CADFace at its default containerField, children.
+      {"CADFace", "children", creator<CADFace>(), {}, {shapeSlot(), childrenSlot()}, with({"name"})},
+      {"Inline", "children", creator<Inline>(),
+       {field("url", &Inline::url, FieldType::MFString, Access::InitializeOnly),
+        field("load", &Inline::load, FieldType::SFBool, Access::InitializeOnly)},
+       {inlineChildren}, with({"description", "autoRefresh", "autoRefreshTimeLimit"})},
+  };
+}
+
+// Nodes with nothing to draw: accepted without a word (7 Metadata; 20, 21 and 22 pointing,
+// key and environmental sensors; 16 Sound). Event utilities (BooleanToggle, IntegerSequencer...)
+// are not here: they change what is drawn, so leaving them out earns the unknown-node warning.
+std::vector<NodeType> noPictureTypes() {
+  std::vector<NodeType> out;
+  auto add = [&](std::string_view name, std::string_view container) {
+    NodeType t{name, container, creator<Node>(), {}, {}, {}};
+    t.noPicture = true;
+    out.push_back(std::move(t));
+  };
+  for (std::string_view name : {"MetadataBoolean", "MetadataDouble", "MetadataFloat",
+                                "MetadataInteger", "MetadataSet", "MetadataString"})
+    add(name, "metadata");
+  for (std::string_view name :
+       {"TouchSensor", "ProximitySensor", "VisibilitySensor", "TransformSensor", "KeySensor",
+        "StringSensor", "PlaneSensor", "SphereSensor", "CylinderSensor", "Sound",
+        "SpatialSound"})
+    add(name, "children");
+  add("AudioClip", "source");
+  return out;
 }
 
 std::vector<NodeType> makeTypes() {
@@ -350,6 +436,10 @@ std::vector<NodeType> makeTypes() {
        {field("position", &Viewpoint::position), field("orientation", &Viewpoint::orientation),
         field("fieldOfView", &Viewpoint::fieldOfView)},
        {}, {"description", "centerOfRotation", "jump", "retainUserOffsets"}},
+      {"OrthoViewpoint", "children", creator<OrthoViewpoint>(),
+       {field("position", &Viewpoint::position), field("orientation", &Viewpoint::orientation),
+        field("fieldOfView", &OrthoViewpoint::orthoFieldOfView)},
+       {}, {"description", "centerOfRotation", "jump", "retainUserOffsets"}},
       {"NavigationInfo", "children", creator<NavigationInfo>(),
        {field("headlight", &NavigationInfo::headlight)}, {},
        {"type", "speed", "avatarSize", "visibilityLimit", "transitionType", "transitionTime"}},
@@ -382,6 +472,8 @@ const NodeType* findNodeType(std::string_view name) {
   static const std::vector<NodeType> types = [] {
     std::vector<NodeType> all = makeTypes();
     for (NodeType& t : animationTypes()) all.push_back(std::move(t));
+    for (NodeType& t : groupingTypes()) all.push_back(std::move(t));
+    for (NodeType& t : noPictureTypes()) all.push_back(std::move(t));
     return all;
   }();
   static const std::unordered_map<std::string_view, const NodeType*> byName = [] {

@@ -49,6 +49,8 @@ struct SlotBinding {
   std::function<bool(Node&, const NodePtr&)> assign;
   // The nodes in the slot (what a change to a Coordinate must reach, say); may be empty.
   std::function<std::vector<NodePtr>(const Node&)> nodes;
+  // Empties the slot (a prototype's IS sets a node field to the interface's value, NULL too).
+  std::function<void(Node&)> clear;
 };
 
 struct NodeType {
@@ -59,6 +61,9 @@ struct NodeType {
   std::vector<SlotBinding> slots;
   // Fields that are valid X3D but change nothing in a still image (description, bbox...).
   std::vector<std::string_view> inertFields;
+  // A node with no picture (a sensor, Metadata, Sound...): accepted silently with any fields
+  // and children, never drawn, and ROUTEs to or from it are dropped without a warning.
+  bool noPicture = false;
 };
 
 const NodeType* findNodeType(std::string_view name);

@@ -213,6 +213,11 @@ struct Viewpoint : Node {
   glm::vec4 orientation{0, 0, 1, 0};
   float fieldOfView = kPi / 4;
 };
+// OrthoViewpoint (23.4.5): an orthographic view of the box minX minY maxX maxY (fieldOfView)
+// in view space; Viewpoint's fieldOfView is not used.
+struct OrthoViewpoint : Viewpoint {
+  std::vector<float> orthoFieldOfView{-1, -1, 1, 1};
+};
 struct NavigationInfo : Node {
   bool headlight = true;
 };
@@ -318,11 +323,18 @@ struct SplineScalarInterpolator : SplineInterpolator<float> {};
 struct Route {
   std::string fromNode, fromField, toNode, toField;
   FileLoc loc;
+  // The nodes, when the parser resolved the names itself: in an inlined file or a prototype
+  // body (their own DEF namespaces), or through a prototype's interface. Null: look the names
+  // up in Scene::defs.
+  NodePtr from, to;
 };
 
 struct Scene {
   std::string file;
   std::vector<NodePtr> roots;  // the children of <Scene>
+  // Nodes that are animated but never drawn: a ProtoBody's nodes after the first (its
+  // TimeSensors, interpolators...). Traversals for animation include them.
+  std::vector<NodePtr> undrawn;
   std::vector<Route> routes;
   // DEF name -> node (the last DEF of a name, as later USEs see it): what ROUTEs, Inline
   // IMPORT/EXPORT and tools address nodes by.

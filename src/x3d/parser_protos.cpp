@@ -1,0 +1,261 @@
+// Prototypes (ISO/IEC 19775-1, 4.4.4; XML encoding 19776-1, 4.4): ProtoDeclare, ProtoInstance
+// with fieldValue, IS/connect, ExternProtoDeclare.
+//
+// An instance is expanded where it is met: its ProtoBody is parsed again, in a namespace of its
+// own, with each IS-connected field set from the instance's fieldValue or the interface's
+// default. What the instance stands for is the body's first node, so its type decides where
+// the instance may go (a Material prototype in `material`...); the body's other nodes are kept
+// undrawn (Scene::undrawn) for their TimeSensors, interpolators and ROUTEs. ROUTEs to or from
+// the instance's interface fields reach the connected body fields (resolveRoutes()).
+//
+// X3D requires a prototype to be declared before it is used; an instance of a name not yet
+// declared is refused with a warning, even when a declaration follows.
+#include <algorithm>
+#include <filesystem>
+
+#include "x3d/fields.h"
+#include "x3d/parser_impl.h"
+
+namespace x3d::detail {
+
+std::vector<ProtoField> Parser::interfaceFields(const XMLElement& parent) {
+  std::vector<ProtoField> fields;
+  for (const XMLElement* f = parent.FirstChildElement("field"); f;
+       f = f->NextSiblingElement("field")) {
+    ProtoField field{.element = f};
+    if (const char* name = f->Attribute("name")) field.name = name;
+    if (const char* type = f->Attribute("type")) field.type = type;
+    if (const char* access = f->Attribute("accessType")) field.access = access;
+    if (field.name.empty()) {
+      warn(*f, "<field> without a name; ignored");
+      continue;
+    }
+    fields.push_back(std::move(field));
+  }
+  return fields;
+}
+
+void Parser::declareProto(const XMLElement& e) {
+  auto decl = std::make_shared<ProtoDecl>();
+  if (const char* name = e.Attribute("name")) decl->name = name;
+  if (decl->name.empty()) return warn(e, "<ProtoDeclare> without a name; ignored");
+  decl->file = ns_->file;
+  decl->scope = ns_->protos;
+  if (const XMLElement* iface = e.FirstChildElement("ProtoInterface"))
+    decl->fields = interfaceFields(*iface);
+  decl->body = e.FirstChildElement("ProtoBody");
+  if (!decl->body) return warn(e, "<ProtoDeclare> '" + decl->name + "' has no <ProtoBody>; ignored");
+  if (ns_->protos.count(decl->name))
+    warn(e, "prototype '" + decl->name + "' declared again; later instances use this one");
+  ns_->protos[decl->name] = std::move(decl);
+}
+
+// The prototypes a file declares at its top level, by name (for ExternProtoDeclare urls).
+const ProtoMap* Parser::externProtos(const std::string& path) {
+  if (auto it = externFiles_.find(path); it != externFiles_.end()) return &it->second;
+  return nullptr;
+}
+
+void Parser::declareExternProto(const XMLElement& e) {
+  std::string name = e.Attribute("name") ? e.Attribute("name") : "";
+  if (name.empty()) return warn(e, "<ExternProtoDeclare> without a name; ignored");
+  std::vector<std::string> urls;
+  if (const char* url = e.Attribute("url")) parseField(url, urls);
+  for (const std::string& url : urls) {
+    size_t hash = url.find('#');
+    std::string file = url.substr(0, hash);
+    std::string protoName = hash == std::string::npos ? name : url.substr(hash + 1);
+    std::string path = localPath(file);
+    std::error_code ec;
+    if (path.empty() || !std::filesystem::exists(path, ec)) continue;  // the next url, then
+    if (std::find(fileChain_.begin(), fileChain_.end(), path) != fileChain_.end()) {
+      warn(e, "ExternProtoDeclare '" + name + "' would include a file being read: " +
+                  chainTo(path) + "; url skipped");
+      continue;
+    }
+    if (!externProtos(path)) {
+      // Read the file's own declarations (and its ExternProtoDeclares) in a namespace of its own.
+      ProtoMap& protos = externFiles_[path];
+      const tinyxml2::XMLDocument* doc = loadDocument(e, path, "ExternProtoDeclare");
+      const XMLElement* root = doc ? doc->RootElement() : nullptr;
+      const XMLElement* scene = root ? root->FirstChildElement("Scene") : nullptr;
+      if (scene) {
+        Namespace theirs{.file = path};
+        Namespace* outer = ns_;
+        ns_ = &theirs;
+        fileChain_.push_back(path);
+        for (const XMLElement* c = scene->FirstChildElement(); c; c = c->NextSiblingElement()) {
+          std::string_view n = c->Name();
+          if (n == "ProtoDeclare") declareProto(*c);
+          else if (n == "ExternProtoDeclare") declareExternProto(*c);
+        }
+        fileChain_.pop_back();
+        ns_ = outer;
+        protos = std::move(theirs.protos);
+      }
+    }
+    const ProtoMap& protos = *externProtos(path);
+    if (auto it = protos.find(protoName); it != protos.end()) {
+      ns_->protos[name] = it->second;
+      return;
+    }
+  }
+  warn(e, "ExternProtoDeclare '" + name +
+              "': none of its urls names a readable X3D file that declares the prototype; its "
+              "instances are not drawn");
+  auto unresolved = std::make_shared<ProtoDecl>();
+  unresolved->name = name;
+  unresolved->unresolved = true;
+  ns_->protos[name] = std::move(unresolved);
+}
+
+NodePtr Parser::parseProtoInstance(const XMLElement& e) {
+  std::string name = e.Attribute("name") ? e.Attribute("name") : "";
+  auto it = ns_->protos.find(name);
+  if (it == ns_->protos.end()) {
+    warn(e, "<ProtoInstance> of '" + name +
+                "': no ProtoDeclare or ExternProtoDeclare before it declares that name (X3D "
+                "requires declaration before use); ignored");
+    return nullptr;
+  }
+  const ProtoDecl& decl = *it->second;
+  if (decl.unresolved) return nullptr;  // its ExternProtoDeclare said so once
+  if (protoNesting_ >= kMaxProtoNesting) {
+    warn(e, "prototype instances nested deeper than " + std::to_string(kMaxProtoNesting) +
+                " levels; '" + name + "' ignored");
+    return nullptr;
+  }
+  if (protoNodes_ > kMaxProtoNodes) {
+    if (!warnedProtoNodes_)
+      warn(e, "prototype instances have made more than " + std::to_string(kMaxProtoNodes) +
+                  " nodes (instances of instances?); this and later instances are ignored");
+    warnedProtoNodes_ = true;
+    return nullptr;
+  }
+  ProtoContext context{.decl = &decl};
+  for (const XMLElement* v = e.FirstChildElement("fieldValue"); v;
+       v = v->NextSiblingElement("fieldValue")) {
+    std::string field = v->Attribute("name") ? v->Attribute("name") : "";
+    const ProtoField* declared = decl.field(field);
+    if (!declared) {
+      warn(*v, "prototype '" + name + "' has no field '" + field + "'; fieldValue ignored");
+      continue;
+    }
+    ProtoValue value;
+    if (const char* text = v->Attribute("value"); text || !declared->holdsNodes()) {
+      value.text = text ? text : "";
+    } else {
+      value.isNodes = true;
+      for (const XMLElement* c = v->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (NodePtr node = parseNode(*c); node && findNodeType(node->typeName))
+          value.nodes.push_back(std::move(node));
+    }
+    context.values[field] = std::move(value);
+  }
+  // Inside a body, the instance's own IS hands the outer instance's values on.
+  std::vector<std::pair<std::string, std::string>> forwarded;  // (this field, outer field)
+  for (const XMLElement* is = e.FirstChildElement("IS"); is; is = is->NextSiblingElement("IS")) {
+    for (const XMLElement* c = is->FirstChildElement("connect"); c;
+         c = c->NextSiblingElement("connect")) {
+      const char* nodeField = c->Attribute("nodeField");
+      const char* protoField = c->Attribute("protoField");
+      if (!nodeField || !protoField || !ns_->proto) {
+        warn(*c, ns_->proto ? "<connect> needs nodeField and protoField; ignored"
+                            : "<IS> outside a ProtoBody; ignored");
+        continue;
+      }
+      if (auto outer = ns_->proto->values.find(protoField); outer != ns_->proto->values.end())
+        context.values[nodeField] = outer->second;
+      forwarded.emplace_back(nodeField, protoField);
+    }
+  }
+  NodePtr first = instantiate(e, decl, context);
+  if (!first) return nullptr;
+  const Interface& iface = *context.interface;
+  if (ns_->proto)
+    for (const auto& [mine, outer] : forwarded) {
+      auto& to = ns_->proto->interface->connections[outer];
+      if (auto from = iface.connections.find(mine); from != iface.connections.end())
+        to.insert(to.end(), from->second.begin(), from->second.end());
+    }
+  if (const char* def = e.Attribute("DEF")) {
+    // The DEF names the first node for USE; ROUTEs to it go through the interface.
+    if (ns_->defs.count(def)) warn(e, "DEF '" + std::string(def) + "' redefined; later USEs see this one");
+    ns_->defs[def] = first;
+    ns_->instances[def] = context.held;
+  }
+  return first;
+}
+
+NodePtr Parser::instantiate(const XMLElement& e, const ProtoDecl& decl, ProtoContext& context) {
+  context.held = std::make_shared<Interface>(Interface{.decl = &decl});
+  context.interface = context.held.get();
+  Namespace body{.file = decl.file, .protos = decl.scope, .proto = &context};
+  Namespace* outer = ns_;
+  ns_ = &body;
+  ++protoNesting_;
+  // Defaults for fields the instance left out; node defaults are parsed per instance.
+  for (const ProtoField& f : decl.fields) {
+    if (context.values.count(f.name)) continue;
+    ProtoValue value;
+    if (f.holdsNodes()) {  // its children, or none: NULL, which IS hands on too
+      value.isNodes = true;
+      for (const XMLElement* c = f.element->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (NodePtr node = parseNode(*c); node && findNodeType(node->typeName))
+          value.nodes.push_back(std::move(node));
+    } else if (const char* text = f.element->Attribute("value")) {
+      value.text = text;
+    } else {
+      continue;  // no value given anywhere: the body field keeps its own default
+    }
+    context.values[f.name] = std::move(value);
+  }
+  NodePtr first;
+  for (const XMLElement* c = decl.body->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (statement(*c)) continue;
+    NodePtr node = parseNode(*c);
+    if (!node || !findNodeType(node->typeName)) continue;
+    if (!first) first = std::move(node);
+    else undrawn_.push_back(std::move(node));
+  }
+  resolveRoutes(body);
+  --protoNesting_;
+  ns_ = outer;
+  if (!first) warn(e, "prototype '" + decl.name + "' has no node in its ProtoBody; ignored");
+  return first;
+}
+
+// IS (19776-1, 4.4.3): each <connect> sets the body node's field from the instance's value
+// for the interface field, and records the pair for ROUTEs to the instance.
+void Parser::applyIs(const XMLElement& e, const NodeType& type, const NodePtr& node) {
+  // Exporters write one <IS> per connection as often as one for all.
+  for (const XMLElement* is = e.FirstChildElement("IS"); is; is = is->NextSiblingElement("IS"))
+    if (!ns_->proto) return warn(*is, "<IS> outside a ProtoBody; ignored");
+  for (const XMLElement* is = e.FirstChildElement("IS"); is; is = is->NextSiblingElement("IS"))
+    applyConnects(*is, type, node);
+}
+
+void Parser::applyConnects(const XMLElement& is, const NodeType& type, const NodePtr& node) {
+  const ProtoDecl& decl = *ns_->proto->decl;
+  for (const XMLElement* c = is.FirstChildElement("connect"); c;
+       c = c->NextSiblingElement("connect")) {
+    const char* nodeField = c->Attribute("nodeField");
+    const char* protoField = c->Attribute("protoField");
+    if (!nodeField || !protoField) {
+      warn(*c, "<connect> needs nodeField and protoField; ignored");
+      continue;
+    }
+    if (!decl.field(protoField)) {
+      warn(*c, "prototype '" + decl.name + "' has no field '" + protoField + "'; connect ignored");
+      continue;
+    }
+    ns_->proto->interface->connections[protoField].push_back({node, nodeField});
+    auto value = ns_->proto->values.find(protoField);
+    ProtoValue none;
+    if (!assignValue(*c, type, *node, nodeField,
+                     value == ns_->proto->values.end() ? none : value->second))
+      warn(*c, "<" + std::string(type.name) + "> has no field '" + nodeField + "'; connect ignored");
+  }
+}
+
+}  // namespace x3d::detail
