@@ -35,14 +35,16 @@ int runPreview(const Options& o, x3d::Scene& scene, scene::Animation& animation,
 
   // Plays the animation in real time from --time: each frame animates the graph, and only a
   // frame where something changed flattens again (meshes from the cache).
+  std::optional<scene::Camera> viewer;  // where LOD and Billboard see from; none: the bound camera
   auto animate = [&](double seconds, std::vector<uint32_t>* rebuilt) -> const scene::DrawList* {
     if (!current.animation->animates()) return nullptr;
     scene::AnimateResult changes = scene::animate(*current.animation, o.time + seconds);
     if (changes.changed.empty()) return nullptr;
     x3d::Diagnostics again;  // reported once, when the scene was loaded
-    *current.drawList = scene::flatten(
-        *current.scene, {.headlight = o.headlight, .cache = current.cache, .changed = &changes.changed},
-        again);
+    *current.drawList = scene::flatten(*current.scene,
+                                       {.headlight = o.headlight, .cache = current.cache,
+                                        .changed = &changes.changed, .viewer = viewer},
+                                       again);
     *rebuilt = current.cache->rebuilt;
     return current.drawList;
   };
@@ -80,6 +82,15 @@ int runPreview(const Options& o, x3d::Scene& scene, scene::Animation& animation,
                                .screenshot = o.screenshot,
                                .reload = reload};
   settings.animate = animate;
+  settings.reflattenFor = [&](const std::optional<scene::Camera>& camera,
+                              std::vector<uint32_t>* rebuilt) -> const scene::DrawList* {
+    viewer = camera;
+    x3d::Diagnostics again;  // reported once, when the scene was loaded
+    *current.drawList = scene::flatten(
+        *current.scene, {.headlight = o.headlight, .cache = current.cache, .viewer = viewer}, again);
+    *rebuilt = current.cache->rebuilt;
+    return current.drawList;
+  };
   // A reload may start or end an animation: the window asks, to sleep while the scene is still.
   settings.animated = [&current] { return current.animation->animates(); };
   if (watch.active()) settings.fileChanged = [&watch] { return watch.changed(); };

@@ -66,6 +66,7 @@ class Window {
          std::atomic<uint32_t>* messages);
   ~Window() { release(); }
   void run();
+  void followViewer();
 
  private:
   void init(const scene::DrawList& drawList, std::atomic<uint32_t>* messages);
@@ -105,6 +106,8 @@ class Window {
   size_t viewpoint_ = 0;
   scene::ExamineTarget examine_;
   bool userCamera_ = false;   // navigated: the scene's (animated) camera no longer applies
+  bool viewDependent_ = false;  // the DrawList holds for one viewer (LOD, Billboard)
+  std::optional<scene::Camera> flattenedFor_;  // that viewer; nullopt: the bound camera
   bool headlightSet_ = false; // H was pressed: the scene's headlight no longer applies
   bool needsDraw_ = true, targetCurrent_ = false, paused_ = false, quit_ = false;
   double animationTime_ = 0, frameMs_ = 0;
@@ -195,12 +198,32 @@ void Window::release() {
   window_ = nullptr;
 }
 
+// LOD levels and Billboard rotations follow the camera: a view-dependent list is made again
+// whenever the navigated camera moved from the one it was made for (a still scene never is).
+void Window::followViewer() {
+  if (!viewDependent_ || !settings_.reflattenFor) return;
+  std::optional<scene::Camera> viewer;
+  if (userCamera_) viewer = frame_.camera;
+  bool same = viewer.has_value() == flattenedFor_.has_value() &&
+              (!viewer || viewer->worldFromView == flattenedFor_->worldFromView);
+  if (same) return;
+  flattenedFor_ = viewer;
+  if (const scene::DrawList* next = settings_.reflattenFor(viewer, &rebuiltMeshes_)) {
+    updateGpuScene(*device_, *pipelines_, scene_, *next, rebuiltMeshes_);
+    viewDependent_ = next->viewDependent;
+    needsDraw_ = true;
+    targetCurrent_ = false;
+  }
+}
+
 void Window::setScene(const scene::DrawList& drawList, bool keepCamera) {
   const Device& device = *device_;
   vkDeviceWaitIdle(device.device);
   destroyGpuScene(device, scene_);
   scene_ = createGpuScene(device, *pipelines_, drawList, settings_.sceneOptions);
   boundCamera_ = drawList.camera;
+  viewDependent_ = drawList.viewDependent;
+  flattenedFor_.reset();
   viewpoints_ = drawList.viewpoints;
   viewpoint_ = std::min(viewpoint_, viewpoints_.empty() ? 0 : viewpoints_.size() - 1);
   examine_ = scene::examineTarget(drawList);
@@ -464,10 +487,12 @@ void Window::run() {
         if (!userCamera_) frame_.camera = next->camera;
         if (!headlightSet_) frame_.headlight = next->headlight;
         boundCamera_ = next->camera;
+        viewDependent_ = next->viewDependent;
         needsDraw_ = true;
         targetCurrent_ = false;
       }
     }
+    followViewer();
     int w, h;
     glfwGetFramebufferSize(window_, &w, &h);
     if (w == 0 || h == 0) {  // minimized: nothing to show until an event (a restore) comes

@@ -4,6 +4,7 @@
 // screenshots; a still scene is drawn only when something changes.
 #pragma once
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,13 @@ struct WindowSettings {
   // (nullptr: draw as before) and fills `rebuiltMeshes` with the meshes to upload again.
   // Empty: a still scene.
   std::function<const scene::DrawList*(double seconds, std::vector<uint32_t>* rebuiltMeshes)> animate;
+  // For a view-dependent scene (LOD, Billboard: DrawList::viewDependent), called when the
+  // camera the list was made for is no longer the one shown: `viewer` is the navigated camera,
+  // or nullopt for the scene's bound one. Returns the new DrawList (as `animate` does) and
+  // keeps the viewer for later `animate` frames. Empty: such scenes do not follow the camera.
+  std::function<const scene::DrawList*(const std::optional<scene::Camera>& viewer,
+                                       std::vector<uint32_t>* rebuiltMeshes)>
+      reflattenFor;
   // True while the scene has an animation to play (the animation may come or go with a
   // reload); empty: whenever `animate` is set.
   std::function<bool()> animated;

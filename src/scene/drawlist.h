@@ -111,6 +111,10 @@ struct Camera {
   glm::mat4 worldFromView{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
                           glm::vec4(0, 0, 10, 1)};
   float fieldOfView = 0.785398f;  // on the smaller side of the viewport
+  // OrthoViewpoint: an orthographic view of minX minY maxX maxY in view space (fieldOfView
+  // unused), widened on one axis to the viewport's aspect (camera.cpp says how).
+  bool orthographic = false;
+  glm::vec4 orthoBox{-1, -1, 1, 1};
   float zNear = 0.125f;           // X3D default avatarSize[0] / 2, as browsers use
   float zFar = 1e5f;
   glm::vec3 position() const { return glm::vec3(worldFromView[3]); }
@@ -153,6 +157,9 @@ struct DrawList {
   // PageUp/PageDown. Empty without Viewpoint nodes.
   std::vector<Camera> viewpoints;
   bool headlight = true;  // NavigationInfo.headlight: a viewer-space light, added per frame
+  // An LOD or Billboard was met: the list holds for the viewer it was made for, and a moving
+  // camera needs a new flatten (FlattenOptions::viewer). Static lists never do.
+  bool viewDependent = false;
   Background background;
   Fog fog;
 };

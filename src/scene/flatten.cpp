@@ -7,8 +7,10 @@
 #include <unordered_set>
 
 #include "scene/geometry.h"
+#include "scene/grouping.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
+#include "x3d/nodes_grouping.h"
 
 namespace scene {
 namespace {
@@ -73,11 +75,11 @@ bool touches(const x3d::Node& node, const std::unordered_set<const x3d::Node*>& 
 
 class Flattener {
  public:
-  Flattener(DrawList& out, x3d::Diagnostics& diag, const FlattenOptions& options)
+  Flattener(DrawList& out, x3d::Diagnostics& diag, const FlattenOptions& options,
+            const Camera& viewer, std::unordered_set<const x3d::Node*>& built)
       : out_(out), diag_(diag), cache_(options.cache), changed_(options.changed),
-        maxTriangles_(options.maxTriangles), maxInstances_(options.maxInstances) {
-    if (cache_) cache_->rebuilt.clear();
-  }
+        maxTriangles_(options.maxTriangles), maxInstances_(options.maxInstances),
+        viewer_(viewer), built_(built) {}
 
   void run(const x3d::Scene& scene) {
     sceneFile_ = scene.file;
@@ -86,6 +88,7 @@ class Flattener {
 
   const x3d::NavigationInfo* navigationInfo = nullptr;
   std::vector<uint32_t> globalLights;
+  std::vector<const x3d::Node*> meshGeometry;  // parallel to out_.meshes
 
  private:
   [[gnu::noinline]] uint32_t addLight(const x3d::LightNode& node, const glm::mat4& worldFromLocal) {
@@ -139,6 +142,16 @@ class Flattener {
       glm::mat4 m = worldFromLocal * transformMatrix(*t);
       if (!isFinite(m)) return warnInfiniteTransform(*t);
       visitChildren(t->children, m, scopedLights);
+    } else if (auto* sw = dynamic_cast<const x3d::Switch*>(&node)) {
+      if (int k = switchChild(*sw); k >= 0) visitChildren({sw->children[k]}, worldFromLocal, scopedLights);
+    } else if (auto* lod = dynamic_cast<const x3d::LOD*>(&node)) {
+      out_.viewDependent = true;
+      if (int k = lodLevel(*lod, worldFromLocal, viewer_.position()); k >= 0)
+        visitChildren({lod->children[k]}, worldFromLocal, scopedLights);
+    } else if (auto* bb = dynamic_cast<const x3d::Billboard*>(&node)) {
+      out_.viewDependent = true;
+      visitChildren(bb->children, worldFromLocal * billboardRotation(*bb, worldFromLocal, viewer_),
+                    scopedLights);
     } else if (auto* g = dynamic_cast<const x3d::GroupingNode*>(&node)) {
       visitChildren(g->children, worldFromLocal, scopedLights);
     } else if (auto* shape = dynamic_cast<const x3d::Shape*>(&node)) {
@@ -226,7 +239,15 @@ class Flattener {
     Camera& camera = out_.viewpoints.emplace_back();
     camera.worldFromView = worldFromView;
     camera.fieldOfView = v.fieldOfView;
-    if (!(v.fieldOfView > 0.0f && v.fieldOfView < x3d::kPi)) {
+    if (auto* ortho = dynamic_cast<const x3d::OrthoViewpoint*>(&v)) {
+      camera.orthographic = true;
+      const std::vector<float>& box = ortho->orthoFieldOfView;
+      if (box.size() == 4 && box[2] > box[0] && box[3] > box[1])
+        camera.orthoBox = {box[0], box[1], box[2], box[3]};
+      else
+        diag_.warning(v.loc, "OrthoViewpoint fieldOfView needs minX minY maxX maxY with min < "
+                             "max; using -1 -1 1 1");
+    } else if (!(v.fieldOfView > 0.0f && v.fieldOfView < x3d::kPi)) {
       diag_.warning(v.loc, "Viewpoint fieldOfView " + std::to_string(v.fieldOfView) +
                                " is outside (0, pi); using pi/4");
       camera.fieldOfView = x3d::kPi / 4;
@@ -288,11 +309,14 @@ class Flattener {
         return it->second;
       }
       auto cached = cache_->meshes.find(&geometry);
-      if (cached == cache_->meshes.end() || (changed_ && touches(geometry, *changed_))) {
+      // `built_` spans both passes of one flatten(): a mesh built in the first is not stale.
+      if (cached == cache_->meshes.end() ||
+          (changed_ && !built_.count(&geometry) && touches(geometry, *changed_))) {
         cached = cache_->meshes.insert_or_assign(&geometry, buildMesh(geometry, diag_)).first;
-        cache_->rebuilt.push_back(it->second);
+        built_.insert(&geometry);
       }
       out_.meshes.push_back(cached->second);
+      meshGeometry.push_back(&geometry);
     }
     return it->second;
   }
@@ -329,6 +353,8 @@ class Flattener {
   uint64_t maxTriangles_, maxInstances_;
   uint64_t triangles_ = 0, instances_ = 0;
   std::unordered_set<const x3d::Node*> warnedInfinite_;  // one warning per Transform
+  const Camera& viewer_;
+  std::unordered_set<const x3d::Node*>& built_;  // geometry whose mesh this flatten() built
 };
 
 }  // namespace
@@ -349,20 +375,43 @@ LightInstance headlightFor(const Camera& camera) {
 
 DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,
                  x3d::Diagnostics& diagnostics) {
+  std::unordered_set<const x3d::Node*> built;
+  const Camera guess = options.viewer.value_or(Camera{});
   DrawList out;
-  Flattener flattener(out, diagnostics, options);
+  std::optional<Flattener> flattener;
   try {
-    flattener.run(scene);
+    flattener.emplace(out, diagnostics, options, guess, built);
+    flattener->run(scene);
+    // LOD and Billboard met before the Viewpoint that binds saw the default camera: once
+    // the bound camera is known, a view-dependent list is made again for it. Its warnings
+    // were all given by the first pass.
+    if (out.viewDependent && !options.viewer && out.camera.worldFromView != guess.worldFromView) {
+      const Camera bound = out.camera;
+      x3d::Diagnostics again;
+      out = DrawList{};
+      flattener.emplace(out, again, options, bound, built);
+      flattener->run(scene);
+      for (const x3d::Diagnostic& d : again.items)
+        if (d.severity == x3d::Severity::Error) diagnostics.items.push_back(d);
+    }
   } catch (const LimitExceeded& e) {
     diagnostics.error({scene.file, 0}, e.message);
     return DrawList{};
   }
+  if (FlattenCache* cache = options.cache) {
+    cache->rebuilt.clear();
+    const std::vector<const x3d::Node*>& now = flattener->meshGeometry;
+    for (uint32_t i = 0; i < now.size(); ++i)
+      if (built.count(now[i]) || i >= cache->meshGeometry.size() || cache->meshGeometry[i] != now[i])
+        cache->rebuilt.push_back(i);
+    cache->meshGeometry = now;
+  }
 
   out.headlight = options.headlight.value_or(
-      flattener.navigationInfo ? flattener.navigationInfo->headlight : true);
+      flattener->navigationInfo ? flattener->navigationInfo->headlight : true);
   for (Draw& draw : out.draws)
-    draw.lights.insert(draw.lights.end(), flattener.globalLights.begin(),
-                       flattener.globalLights.end());
+    draw.lights.insert(draw.lights.end(), flattener->globalLights.begin(),
+                       flattener->globalLights.end());
   return out;
 }
 

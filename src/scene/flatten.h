@@ -18,13 +18,20 @@ namespace scene {
 struct FlattenCache {
   std::unordered_map<const x3d::Node*, Mesh> meshes;                      // by geometry node
   std::unordered_map<const x3d::Node*, std::optional<Texture>> textures;  // by ImageTexture
-  std::vector<uint32_t> rebuilt;  // indices into the last DrawList's meshes built afresh
+  // Indices into the last DrawList's meshes whose contents differ from the list before it:
+  // built afresh, or now another geometry's mesh at that index (an LOD changed level).
+  std::vector<uint32_t> rebuilt;
+  std::vector<const x3d::Node*> meshGeometry;  // the geometry node of each mesh, last list
 };
 
 struct FlattenOptions {
   std::optional<bool> headlight;  // overrides NavigationInfo.headlight when set
   FlattenCache* cache = nullptr;  // none: build everything
   const std::unordered_set<const x3d::Node*>* changed = nullptr;  // since the cache was filled
+  // Where LOD and Billboard see the viewer from (a window's moved camera). None: the bound
+  // Viewpoint's camera, which a first pass finds; a list that is view dependent and was made
+  // for another camera is then made again for that one.
+  std::optional<Camera> viewer;
   // Past either limit flatten() stops with an error and returns an empty DrawList, so runaway
   // USE fan-out fails quickly instead of exhausting memory. Triangles count every instance
   // (lines and points too); instances are node visits, Shapes, groups and lights alike.
