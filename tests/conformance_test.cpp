@@ -209,6 +209,18 @@ const Measured kOwn[] = {
     {"cone_cylinder",     "xite/cone_cylinder-flat.png",           Flat,     0.030,  0.060,   0.015},
     {"concave",           "xite/concave.png",                      Phong,    0.017,  0.047,   0.001},
     {"concave",           "xite/concave-flat.png",                 Flat,     0.017,  0.047,   0.001},
+    {"grouping",          "xite/grouping.png",                     Phong,    0.037,  0.060,   0.015},
+    {"grouping",          "xite/grouping-flat.png",                Flat,     0.035,  0.064,   0.026},
+    {"lod_billboard",     "xite/lod_billboard.png",                Phong,    0.018,  0.034,   0.010},
+    {"lod_billboard",     "xite/lod_billboard-flat.png",           Flat,     0.019,  0.039,   0.020},
+    {"ortho_viewpoint",   "xite/ortho_viewpoint.png",              Phong,    0.034,  0.061,   0.009},
+    {"ortho_viewpoint",   "xite/ortho_viewpoint-flat.png",         Flat,     0.033,  0.072,   0.012},
+    {"inline",            "xite/inline.png",                       Phong,    0.007,  0.010,   0.013},
+    {"inline",            "xite/inline-flat.png",                  Flat,     0.008,  0.015,   0.019},
+    {"prototypes",        "xite/prototypes.png",                   Phong,    0.028,  0.049,   0.006},
+    {"prototypes",        "xite/prototypes-flat.png",              Flat,     0.028,  0.049,   0.017},
+    {"inline_proto",      "xite/inline_proto.png",                 Phong,    0.003,  0.007,   0.006},
+    {"inline_proto",      "xite/inline_proto-flat.png",            Flat,     0.003,  0.007,   0.006},
 };
 // clang-format on
 
