@@ -203,6 +203,26 @@ TEST(Window, ARotationChangesThePicture) {
   EXPECT_GT(image::compare(*x, *y).meanAbsoluteError, 2.0);
 }
 
+TEST(Window, AnLodFollowsTheNavigatedCamera) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  // A red box within 10 units of the LOD's centre, a green sphere beyond; the camera starts at 8.
+  std::string scene = writeFile("lod.x3d", R"(<X3D><Scene><Viewpoint position='0 0 8'/>
+<LOD range='10'>
+  <Shape><Appearance><Material emissiveColor='1 0 0' diffuseColor='0 0 0'/></Appearance><Box size='4 4 4'/></Shape>
+  <Shape><Appearance><Material emissiveColor='0 1 0' diffuseColor='0 0 0'/></Appearance><Sphere radius='2'/></Shape>
+</LOD></Scene></X3D>)");
+  auto near = tempDir() / "near.png", far = tempDir() / "far.png";
+  CommandResult a = window("-w 80 -h 60 --frames 2 --screenshot " + near.string() + " " + scene);
+  CommandResult b = window("-w 80 -h 60 --frames 2 --script 'zoom -10' --screenshot " + far.string() + " " + scene);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  auto x = image::readPng(near.string()), y = image::readPng(far.string());
+  ASSERT_TRUE(x && y);
+  EXPECT_EQ(pixelAt(*x, 40, 30), glm::ivec3(255, 0, 0));
+  EXPECT_EQ(pixelAt(*y, 40, 30), glm::ivec3(0, 255, 0)) << "16 units away: the far level";
+}
+
 TEST(Window, ABadScriptIsAUsageError) {
   CommandResult r = run(std::string(VKX3D_BINARY) + " --script 'spin 3' a.x3d");
   EXPECT_EQ(r.exitCode, 1);
