@@ -195,6 +195,17 @@ TEST(Prototypes, ExternProtoDeclareResolvesFromAnX3dFileOrWarnsOnce) {
   EXPECT_NE(parsed.diagnostics.items[0].message.find("ExternProtoDeclare 'Gone'"), std::string::npos);
 }
 
+TEST(Prototypes, AnInstanceOfAnUnresolvedExternProtoTakesItsRoutesSilently) {
+  // The one warning is the ExternProtoDeclare's; its DEFed instance and the ROUTEs to it add none.
+  Flat f = flattenXml("<ExternProtoDeclare name='Rotor' url='\"https://x.org/Rotor.x3d\"'/>\n"
+                      "<ProtoInstance name='Rotor' DEF='r'/><TimeSensor DEF='c'/>"
+                      "<ROUTE fromNode='c' fromField='time' toNode='r' toField='set_startTime'/>"
+                      "<Transform DEF='t'/><ROUTE fromNode='r' fromField='rotation_changed' toNode='t' toField='rotation'/>");
+  scene::prepareAnimation(f.parsed.scene, f.parsed.diagnostics);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << all(f.parsed.diagnostics);
+  EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 4);
+}
+
 TEST(WarningPolicy, OneScriptWarningPerFileAndOnePerUnknownType) {
   Flat f = flattenXml("<Script DEF='s1'><field name='x' type='SFBool' accessType='inputOutput'/></Script>\n"
                       "<Script DEF='s2'/>\n"

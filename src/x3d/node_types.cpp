@@ -292,9 +292,10 @@ std::vector<NodeType> groupingTypes() {
        with({"name"})},
       // Files often leave a Shape in CADFace at its default containerField, children.
       {"CADFace", "children", creator<CADFace>(), {}, {shapeSlot(), childrenSlot()}, with({"name"})},
+      // url and load are inputOutput as X3D has them, so ROUTEs to them are valid; the file
+      // is read once while parsing, and an event changes nothing.
       {"Inline", "children", creator<Inline>(),
-       {field("url", &Inline::url, FieldType::MFString, Access::InitializeOnly),
-        field("load", &Inline::load, FieldType::SFBool, Access::InitializeOnly)},
+       {field("url", &Inline::url, FieldType::MFString), field("load", &Inline::load)},
        {inlineChildren}, with({"description", "autoRefresh", "autoRefreshTimeLimit"})},
   };
 }

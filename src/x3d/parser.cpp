@@ -272,18 +272,21 @@ void Parser::registerDef(const XMLElement& e, const NodePtr& node) {
 // instance, with how many there are; each instance (and its children) is skipped, the rest of
 // the scene kept. A DEF on one still names a stand-in, so ROUTEs to it (a Script's, say) are
 // dropped without a second warning.
+void Parser::defineStandIn(const XMLElement& e, std::string_view typeName) {
+  if (!e.Attribute("DEF")) return;
+  auto standIn = std::make_shared<Node>();
+  standIn->typeName = internTypeName(typeName);
+  standIn->loc = at(e.GetLineNum());
+  registerDef(e, standIn);
+}
+
 void Parser::noteUnsupported(const XMLElement& e) {
   auto it = std::find_if(unsupported_.begin(), unsupported_.end(), [&](const Unsupported& u) {
     return u.file == ns_->file && u.type == e.Name();
   });
   if (it == unsupported_.end()) unsupported_.push_back({ns_->file, e.Name(), e.GetLineNum(), 1});
   else ++it->count;
-  if (e.Attribute("DEF")) {
-    auto standIn = std::make_shared<Node>();
-    standIn->typeName = internTypeName(e.Name());
-    standIn->loc = at(e.GetLineNum());
-    registerDef(e, standIn);
-  }
+  defineStandIn(e, e.Name());
 }
 
 void Parser::reportUnsupported() {
@@ -314,7 +317,13 @@ NodePtr Parser::parseNode(const XMLElement& e) {
   node->loc = at(e.GetLineNum());
   if (protoNesting_ > 0) ++protoNodes_;
   registerDef(e, node);
-  if (type->noPicture) return node;  // its fields and children show nothing
+  if (type->noPicture) {
+    // Its fields and children show nothing, but a DEF among the children may be USEd
+    // elsewhere (editors keep nodes inside MetadataSets): parse them, keep none.
+    for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
+      if (!statement(*c) && std::string_view(c->Name()) != "IS") parseNode(*c);
+    return node;
+  }
   parseFields(e, *type, *node);
   ancestors_.insert(node.get());
   int height = parseChildren(e, *type, *node);

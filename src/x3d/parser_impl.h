@@ -123,6 +123,10 @@ class Parser {
   NodePtr parseNode(const XMLElement& e);
   void registerDef(const XMLElement& e, const NodePtr& node);
   void noteUnsupported(const XMLElement& e);
+  // A DEF on a node that is not kept (unsupported, or an instance of a prototype that could
+  // not be found) names a stand-in of a type no table knows: USE and ROUTEs of it are dropped
+  // without a second warning.
+  void defineStandIn(const XMLElement& e, std::string_view typeName);
   void reportUnsupported();
   void resolveRoutes(Namespace& ns);
   // Sets a field or slot of `node` named `name` from a prototype value; false if it has none.

@@ -111,7 +111,8 @@ void Parser::loadInline(const XMLElement& e, Inline& node) {
 // <IMPORT inlineDEF='I' importedDEF='X' AS='Y'/>: Y names, here, what I's file EXPORTs as X.
 void Parser::importDef(const XMLElement& e) {
   const char* inlineDef = e.Attribute("inlineDEF");
-  const char* imported = e.Attribute("importedDEF");
+  // X3D 3 spelled importedDEF exportedDEF; files of both ages are common.
+  const char* imported = e.Attribute("importedDEF") ? e.Attribute("importedDEF") : e.Attribute("exportedDEF");
   if (!inlineDef || !imported) return warn(e, "<IMPORT> needs inlineDEF and importedDEF; ignored");
   const char* as = e.Attribute("AS") ? e.Attribute("AS") : imported;
   auto it = ns_->defs.find(inlineDef);

@@ -116,10 +116,14 @@ NodePtr Parser::parseProtoInstance(const XMLElement& e) {
     warn(e, "<ProtoInstance> of '" + name +
                 "': no ProtoDeclare or ExternProtoDeclare before it declares that name (X3D "
                 "requires declaration before use); ignored");
+    defineStandIn(e, "ProtoInstance");
     return nullptr;
   }
   const ProtoDecl& decl = *it->second;
-  if (decl.unresolved) return nullptr;  // its ExternProtoDeclare said so once
+  if (decl.unresolved) {  // its ExternProtoDeclare said so once
+    defineStandIn(e, "ProtoInstance");
+    return nullptr;
+  }
   if (protoNesting_ >= kMaxProtoNesting) {
     warn(e, "prototype instances nested deeper than " + std::to_string(kMaxProtoNesting) +
                 " levels; '" + name + "' ignored");
