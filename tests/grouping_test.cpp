@@ -7,6 +7,7 @@
 #include "scene/camera.h"
 #include "scene/flatten.h"
 #include "scene/grouping.h"
+#include "scene/raycast.h"
 #include "x3d/parser.h"
 
 namespace {
@@ -171,6 +172,17 @@ TEST(OrthoViewpoint, ProjectsItsBoxWidenedToTheViewport) {
   clipFromView = scene::clipFromView(f.list.camera, 400, 600);
   EXPECT_NEAR(ndc({5, 1, -5}).x, 1.0f, 1e-5f);
   EXPECT_NEAR(ndc({1, 7, -5}).y, -1.0f, 1e-5f);
+}
+
+TEST(OrthoViewpoint, PixelRaysAreParallel) {
+  // A small box off the axis at x = 2: a perspective ray through its pixel from the eye
+  // would pass it at an angle; the orthographic one goes straight down -Z and hits its front.
+  Flat f = flattenXml("<OrthoViewpoint position='0 0 10' fieldOfView='-3 -3 3 3'/>"
+                      "<Transform translation='2 0 -20'><Shape><Box size='0.2 0.2 0.2'/></Shape></Transform>");
+  // x = 2 of [-3, 3] across 60 pixels: column 50.
+  auto hit = scene::castRay(f.list, 60, 60, 50, 30);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->position.z, -19.9f, 1e-3f);
 }
 
 TEST(OrthoViewpoint, ABadBoxWarnsAndKeepsTheDefault) {

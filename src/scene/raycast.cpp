@@ -15,7 +15,9 @@ std::optional<Hit> castRay(const DrawList& list, uint32_t width, uint32_t height
     glm::vec4 p = worldFromClip * glm::vec4(ndc, depth, 1.0f);
     return glm::vec3(p) / p.w;
   };
-  glm::vec3 origin = list.camera.position();
+  // An orthographic camera's rays are parallel: each starts on the near plane (depth 1, the
+  // depth is reversed), not at the eye.
+  glm::vec3 origin = list.camera.orthographic ? unproject(1.0f) : list.camera.position();
   glm::vec3 dir = glm::normalize(unproject(0.5f) - origin);
 
   std::optional<Hit> best;
