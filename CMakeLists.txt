@@ -38,7 +38,7 @@ if(VKX3D_FUZZ)
     src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/node_types.cpp src/x3d/parser.cpp
     src/scene/geometry.cpp src/scene/primitives.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
-    src/scene/animation.cpp src/scene/textures.cpp src/scene/camera.cpp
+    src/scene/animation.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
     src/image/png.cpp src/image/icc.cpp src/image/mipmaps.cpp)
   target_include_directories(fuzz_scene PRIVATE src shaders ${STB_INCLUDE_DIR})
   target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
@@ -60,7 +60,8 @@ find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
 # Shaders: GLSL -> SPIR-V -> C header (uint32_t array) in the build tree, at build time.
 set(SHADER_HEADERS_DIR ${CMAKE_BINARY_DIR}/shaders)
-set(SHADER_INCLUDES shaders/shared.h shaders/bindings.glsl shaders/lighting.glsl)
+set(SHADER_INCLUDES shaders/shared.h shaders/bindings.glsl shaders/lighting.glsl
+    shaders/physical.glsl)
 set(SHADER_HEADERS)
 foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag)
   string(REPLACE "." "_" name ${shader})
@@ -92,6 +93,7 @@ add_library(vkx3d_core STATIC
   src/scene/interpolators.cpp
   src/scene/animation.cpp
   src/scene/textures.cpp
+  src/scene/materials.cpp
   src/scene/camera.cpp
   src/scene/raycast.cpp
   src/scene/navigation.cpp

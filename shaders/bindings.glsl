@@ -6,6 +6,9 @@ layout(constant_id = 0) const int SHADING = SHADING_PHONG;
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };
 layout(std430, set = 0, binding = 2) readonly buffer LightIndexBlock { uint lightIndices[]; };
-layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // a white texel when untextured
+// The draw's texture set (gpu_scene.cpp); a white texel in each binding a draw does not use.
+layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // Appearance/diffuse/base
+layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;
+layout(set = 1, binding = 2) uniform sampler2D metallicRoughnessTexture;
 
 layout(push_constant) uniform FrameBlock { GpuFrame frame; };

@@ -1,4 +1,8 @@
-// The X3D lighting equation (ISO/IEC 19775-1, 17.2.2); its C++ twin is src/scene/lighting.h.
+// The X3D lighting equations (ISO/IEC 19775-1, 17.2.2); their C++ twin is src/scene/lighting.h.
+// Each draw picks its model (GpuDraw::model): Material's below, UnlitMaterial's (the colour
+// as is: baseColor() only), PhysicalMaterial's metallic-roughness BRDF (physicalColor()).
+//
+// Material:
 //   I = OE + SUM_i on_i * atten_i * spot_i * IL_i * (ambient_i + diffuse_i + specular_i)
 //   ambient_i = Iia * OD * Oa;  diffuse_i = Ii * OD * max(N.L, 0)
 //   specular_i = Ii * OS * max(N.H, 0)^(shininess*128),  H = normalize(L + V)
@@ -53,27 +57,26 @@ void addLight(inout Lit lit, GpuDraw draw, GpuLight light, vec3 P, vec3 N, vec3 
   lit.rest += IL * Ii * draw.specular.rgb * specularPower(dot(N, H), shininess);
 }
 
-// P: world position, N: unit world normal.
-Lit lightSurface(GpuDraw draw, vec3 P, vec3 N) {
+// X3D 23.4.4: directional, intensity 1, colour 1 1 1, no ambient, along the view.
+GpuLight headlightLight() {
+  return GpuLight(vec4(1.0), vec4(0.0), vec4(frame.headlight.xyz, 0.0), vec4(1.0, 0.0, 0.0, 0.0),
+                  vec4(0.0, 0.0, 0.0, 1.0), LIGHT_DIRECTIONAL, 0u, 0u, 0u);
+}
+
+// P: world position, N: unit world normal, emissive: OE (the emissive texture applied).
+Lit lightSurface(GpuDraw draw, vec3 P, vec3 N, vec3 emissive) {
   vec3 V = normalize(frame.eyeWorld.xyz - P);
-  Lit lit = Lit(vec3(0.0), draw.emissive.rgb);
+  Lit lit = Lit(vec3(0.0), emissive);
   for (uint i = 0; i < draw.lightCount; ++i)
     addLight(lit, draw, lights[lightIndices[draw.firstLight + i]], P, N, V);
-  if (frame.headlight.w > 0.0) {
-    // X3D 23.4.4: directional, intensity 1, colour 1 1 1, no ambient, along the view.
-    GpuLight headlight = GpuLight(vec4(1.0), vec4(0.0), vec4(frame.headlight.xyz, 0.0),
-                                  vec4(1.0, 0.0, 0.0, 0.0), vec4(0.0, 0.0, 0.0, 1.0),
-                                  LIGHT_DIRECTIONAL, 0u, 0u, 0u);
-    addLight(lit, draw, headlight, P, N, V);
-  }
+  if (frame.headlight.w > 0.0) addLight(lit, draw, headlightLight(), P, N, V);
   return lit;
 }
 
 vec3 litColor(Lit lit, vec3 OD) { return clamp(lit.rest + lit.diffuseFactor * OD, 0.0, 1.0); }
 
-// The colour before lighting, with its alpha: OD for lit surfaces (Material diffuseColor, the
-// Color node, or the texture as X3D 4 combines them), the colour itself for unlit ones.
-vec4 baseColor(GpuDraw draw, vec4 vertexColor, vec2 texCoord) {
+// A texture of the draw's set at its TextureTransform-mapped coordinate.
+vec4 sampleMapped(sampler2D tex, GpuDraw draw, vec2 texCoord) {
   // Gradients from the interpolated coordinate, mapped by the (per-draw constant)
   // TextureTransform: in the 2x2 quads that straddle a triangle edge llvmpipe's helper lanes
   // do not see the storage-buffer values, so derivatives of anything computed from `draw`
@@ -83,23 +86,53 @@ vec4 baseColor(GpuDraw draw, vec4 vertexColor, vec2 texCoord) {
   vec2 st = vec2(dot(draw.textureRow0.xyw, vec3(texCoord, 1.0)),
                  dot(draw.textureRow1.xyw, vec3(texCoord, 1.0)));
 #ifdef VERTEX_STAGE
-  vec4 t = textureLod(surfaceTexture, st, 0.0);
+  return textureLod(tex, st, 0.0);
 #else
   mat2 m = mat2(draw.textureRow0.x, draw.textureRow1.x, draw.textureRow0.y, draw.textureRow1.y);
-  vec4 t = textureGrad(surfaceTexture, st, m * dFdx(texCoord), m * dFdy(texCoord));
+  return textureGrad(tex, st, m * dFdx(texCoord), m * dFdy(texCoord));
 #endif
+}
+
+// X_ITE lights PhysicalMaterial in linear colour: its colour textures are decoded with
+// gamma 2.2 (not the sRGB curve) and the result encoded with 1/2.2 (physicalOutput()).
+// Colour fields and vertex colours are taken as linear already.
+vec3 decodeGamma(vec3 c) { return pow(c, vec3(2.2)); }
+vec3 physicalOutput(vec3 c) { return clamp(pow(max(c, vec3(0.0)), vec3(1.0 / 2.2)), 0.0, 1.0); }
+
+// The colour before lighting, with its alpha: OD for Material (diffuseColor, the Color node, or
+// the texture as X3D 4 combines them), baseColor (times Color and texture) for
+// PhysicalMaterial, emissiveColor (or Color, times texture) for UnlitMaterial, and the colour
+// itself without a material.
+vec4 baseColor(GpuDraw draw, vec4 vertexColor, vec2 texCoord) {
+  vec4 t = sampleMapped(surfaceTexture, draw, texCoord);
   bool lit = (draw.flags & DRAW_LIT) != 0u;
-  vec4 c = (draw.flags & DRAW_VERTEX_COLOR) != 0u
-               ? vertexColor
-               : vec4(lit ? draw.diffuse.rgb : vec3(1.0), 1.0);
-  if ((draw.flags & DRAW_POINTS_LINES) != 0u && (draw.flags & DRAW_VERTEX_COLOR) == 0u)
-    c.rgb = lit ? draw.emissive.rgb : vec3(1.0);  // X3D 4: lines and points are unlit
-  if (lit) c.a *= draw.diffuse.a;                 // 1 - transparency
+  bool physical = lit && draw.model == MODEL_PHYSICAL;
+  bool ownColor = lit || draw.model == MODEL_UNLIT;  // a material node gives the colour
+  bool vertexColored = (draw.flags & DRAW_VERTEX_COLOR) != 0u;
+  vec4 c = vec4(ownColor ? draw.diffuse.rgb : vec3(1.0), 1.0);
+  // X_ITE: a Color node multiplies baseColor but replaces diffuseColor or emissiveColor.
+  if (vertexColored) c = physical ? c * vertexColor : vertexColor;
+  if ((draw.flags & DRAW_POINTS_LINES) != 0u) {  // X3D 4: lines and points are unlit
+    if (physical) c.rgb += draw.emissive.rgb;    // X_ITE: emissive + base
+    else if (lit && !vertexColored) c.rgb = draw.emissive.rgb;
+  }
+  if (ownColor) c.a *= draw.diffuse.a;  // 1 - transparency
   if ((draw.flags & DRAW_TEXTURE) != 0u) {
+    if (physical) t.rgb = decodeGamma(t.rgb);
     c.rgb = (draw.flags & DRAW_TEXTURE_MODULATE) != 0u ? c.rgb * t.rgb : t.rgb;
     c.a *= t.a;
   }
   return c;
+}
+
+// OE: emissiveColor, times the emissive texture (linear for PhysicalMaterial).
+vec3 emissiveColor(GpuDraw draw, vec2 texCoord) {
+  vec3 e = draw.emissive.rgb;
+  if ((draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u) {
+    vec3 t = sampleMapped(emissiveTexture, draw, texCoord).rgb;
+    e *= draw.model == MODEL_PHYSICAL ? decodeGamma(t) : t;
+  }
+  return e;
 }
 
 // X3D 24.4.2: I' = f * I + (1 - f) * Cf, with f from the distance to the viewer.

@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
 #include "lighting.glsl"
+#include "physical.glsl"
 
 layout(location = 0) in vec3 inWorldPosition;
 layout(location = 1) in vec3 inWorldNormal;
@@ -17,18 +18,41 @@ layout(location = 0) out vec4 outColor;
 void main() {
   GpuDraw draw = draws[frame.drawIndex];
   vec4 base = baseColor(draw, inColor, inTexCoord);
+  // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
+  if ((draw.flags & DRAW_ALPHA_MASK) != 0u) {
+    if (base.a < draw.physical.z) discard;
+    base.a = 1.0;
+  }
+  if ((draw.flags & DRAW_ALPHA_OPAQUE) != 0u) base.a = 1.0;
   vec3 color = base.rgb;
   bool lit = (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
+  // Flat: the face normal at every fragment (as interpolated it is constant); Phong: the
+  // interpolated smooth normal. Back faces (only drawn when solid is FALSE) are lit from
+  // their own side.
+  vec3 N = normalize(inWorldNormal);
+  if (!gl_FrontFacing) N = -N;
+  if (lit && draw.model == MODEL_PHYSICAL) {
+    // Lit per fragment in every shading mode (X_ITE has no per-vertex physical lighting); fog
+    // is applied in linear colour before the encoding, as X_ITE does.
+    vec3 linear = physicalColor(draw, base.rgb, emissiveColor(draw, inTexCoord),
+                                inWorldPosition, N, inTexCoord);
+    outColor = vec4(physicalOutput(applyFog(linear, inWorldPosition)), base.a);
+    return;
+  }
+  if ((draw.flags & (DRAW_POINTS_LINES | DRAW_LIT)) == (DRAW_POINTS_LINES | DRAW_LIT) &&
+      draw.model == MODEL_PHYSICAL) {
+    outColor = vec4(physicalOutput(applyFog(color, inWorldPosition)), base.a);
+    return;
+  }
   if (lit && SHADING == SHADING_GOURAUD) {
-    color = gl_FrontFacing ? clamp(inFrontRest + inFrontFactor * base.rgb, 0.0, 1.0)
-                           : clamp(inBackRest + inBackFactor * base.rgb, 0.0, 1.0);
+    // The emissive texture is per fragment; the vertices lit without it.
+    vec3 emissive = (draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u ? emissiveColor(draw, inTexCoord)
+                                                                : vec3(0.0);
+    color = gl_FrontFacing ? clamp(inFrontRest + emissive + inFrontFactor * base.rgb, 0.0, 1.0)
+                           : clamp(inBackRest + emissive + inBackFactor * base.rgb, 0.0, 1.0);
   } else if (lit) {
-    // Flat: the face normal at every fragment (as interpolated it is constant); Phong: the
-    // interpolated smooth normal. Back faces (only drawn when solid is FALSE) are lit from
-    // their own side.
-    vec3 N = normalize(inWorldNormal);
-    if (!gl_FrontFacing) N = -N;
-    color = litColor(lightSurface(draw, inWorldPosition, N), base.rgb);
+    color = litColor(lightSurface(draw, inWorldPosition, N, emissiveColor(draw, inTexCoord)),
+                     base.rgb);
   }
   outColor = vec4(applyFog(color, inWorldPosition), base.a);
 }

@@ -26,6 +26,15 @@ using uint = uint32_t;
 #define DRAW_TEXTURE 4u           // an RGB(A) texture replaces the diffuse colour
 #define DRAW_TEXTURE_MODULATE 8u  // ... a one- or two-channel texture multiplies it instead
 #define DRAW_POINTS_LINES 16u     // points and lines: unlit, emissiveColor or the vertex colour
+#define DRAW_EMISSIVE_TEXTURE 32u         // texture binding 1 multiplies the emissive colour
+#define DRAW_METALLIC_ROUGHNESS_TEXTURE 64u  // binding 2: B scales metallic, G roughness
+#define DRAW_ALPHA_OPAQUE 128u    // alphaMode OPAQUE: alpha 1
+#define DRAW_ALPHA_MASK 256u      // alphaMode MASK: discard below alphaCutoff, else alpha 1
+
+// GpuDraw::model: which lighting equation (X3D 4 17.2.2).
+#define MODEL_PHONG 0u     // Material
+#define MODEL_UNLIT 1u     // UnlitMaterial: the colour is emissiveColor (in `diffuse`)
+#define MODEL_PHYSICAL 2u  // PhysicalMaterial: glTF metallic-roughness
 
 #define FOG_NONE 0u
 #define FOG_LINEAR 1u
@@ -68,7 +77,7 @@ struct GpuLight {
 struct GpuDraw {
   mat4 worldFromLocal;
   mat4 normalFromLocal;  // inverse transpose of worldFromLocal (upper 3x3 used)
-  vec4 diffuse;          // rgb: OD, a: 1 - transparency
+  vec4 diffuse;          // rgb: OD (Physical: baseColor; Unlit: emissiveColor), a: 1 - transparency
   vec4 specular;         // rgb: OS, a: shininess
   vec4 emissive;         // rgb: OE, a: ambientIntensity (Oa)
   vec4 textureRow0;      // TextureTransform as a 2x3 affine map of (s, t, 1)
@@ -76,18 +85,19 @@ struct GpuDraw {
   uint firstLight;       // into the light index buffer
   uint lightCount;
   uint flags;            // DRAW_*
-  uint pad;
+  uint model;            // MODEL_*
   uint firstIndex;       // lines: where the draw's segments start in the index buffer
   int vertexOffset;      // ... and its vertices in the vertex buffer
   uint pad1;
   uint pad2;
+  vec4 physical;         // x: metallic, y: roughness (Physical), z: alphaCutoff (MASK)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuFrame) == 128);
 static_assert(sizeof(GpuBackgroundFrame) <= sizeof(GpuFrame));
 static_assert(sizeof(GpuLight) == 96);
-static_assert(sizeof(GpuDraw) == 240 && offsetof(GpuDraw, firstLight) == 208);
+static_assert(sizeof(GpuDraw) == 256 && offsetof(GpuDraw, firstLight) == 208);
 static_assert(sizeof(float) * 15 == 60);  // scene::Vertex as lines.vert reads it
 }  // namespace gpu
 #endif

@@ -129,3 +129,93 @@ TEST(Lighting, SpotFactorIsLinearBetweenBeamWidthAndCutOff) {
   EXPECT_FLOAT_EQ(factorAt(0.5f), 1.0f);
   EXPECT_FLOAT_EQ(factorAt(0.61f), 0.0f);
 }
+
+// --- PhysicalMaterial (X_ITE's metallic-roughness model) -------------------------------------
+
+namespace {
+
+MaterialParams physical(glm::vec3 base, float metallic, float roughness) {
+  return {.model = MaterialModel::Physical, .diffuseColor = base, .emissiveColor = glm::vec3(0),
+          .metallic = metallic, .roughness = roughness};
+}
+
+glm::vec3 shadeP(const MaterialParams& m, const LightInstance& light, glm::vec3 N = kUp) {
+  return shadePhysical(m, m.diffuseColor, kOrigin, N, kEye, {&light, 1});
+}
+
+}  // namespace
+
+TEST(PhysicalLighting, HeadOnRoughDielectricIsLambertPlusTheFresnelFloor) {
+  // N = L = V = H: F = 0.04; a = 1 makes D = 1/pi and V = 1/4. Diffuse 1/pi, weighted 0.96.
+  MaterialParams m = physical(glm::vec3(1.0f), 0.0f, 1.0f);
+  float expected = (0.96f + 0.04f * 0.25f) / kPi;
+  expectNear(shadeP(m, directional({0, 0, -1})), glm::vec3(expected));
+}
+
+TEST(PhysicalLighting, HeadOnRoughMetalHasNoDiffuseAndTakesTheBaseColourAsF0) {
+  MaterialParams m = physical({0.9f, 0.5f, 0.2f}, 1.0f, 1.0f);
+  expectNear(shadeP(m, directional({0, 0, -1})), m.diffuseColor * 0.25f / kPi);
+}
+
+TEST(PhysicalLighting, MetallicMixesTheTwoLobesLinearly) {
+  LightInstance light = directional({0.3f, -0.2f, -1});
+  glm::vec3 base(0.7f, 0.4f, 0.1f);
+  glm::vec3 half = shadeP(physical(base, 0.5f, 0.4f), light);
+  glm::vec3 mixed = 0.5f * (shadeP(physical(base, 0.0f, 0.4f), light) +
+                            shadeP(physical(base, 1.0f, 0.4f), light));
+  expectNear(half, mixed);
+}
+
+TEST(PhysicalLighting, SmootherSurfacesConcentrateTheHighlight) {
+  // Mirror direction (N.H = 1): D grows as roughness falls; off it, D falls.
+  LightInstance light = directional({0, 0, -1});
+  float rough = shadeP(physical(glm::vec3(1), 1, 0.6f), light).x;
+  float smooth = shadeP(physical(glm::vec3(1), 1, 0.2f), light).x;
+  EXPECT_GT(smooth, 10 * rough);
+  LightInstance oblique = directional({0, -1, -1});
+  EXPECT_LT(shadeP(physical(glm::vec3(1), 1, 0.2f), oblique).x,
+            shadeP(physical(glm::vec3(1), 1, 0.6f), oblique).x);
+  EXPECT_EQ(shadeP(physical(glm::vec3(1), 1, 0.0f), oblique), glm::vec3(0.0f))
+      << "roughness 0 is a delta lobe: no highlight from a light off the mirror direction";
+}
+
+TEST(PhysicalLighting, PointLightFallsOffAsTheInverseSquareTimesX3dAttenuation) {
+  MaterialParams m = physical(glm::vec3(1), 0, 1);
+  LightInstance near{.type = LightType::Point, .intensity = 8, .location = {0, 0, 2}};
+  LightInstance far = near;
+  far.location = {0, 0, 4};
+  float headOn = (0.96f + 0.04f * 0.25f) / kPi;
+  auto window = [](float d) { return 1 - std::pow(d / 100, 4.0f); };  // radius 100
+  EXPECT_NEAR(shadeP(m, near).x, headOn * 8 / 4 * window(2), 1e-5f);
+  EXPECT_NEAR(shadeP(m, far).x, headOn * 8 / 16 * window(4), 1e-5f);
+  far.attenuation = {0, 1, 0};  // X3D's 1 / max(a1 + a2 d + a3 d^2, 1) on top
+  EXPECT_NEAR(shadeP(m, far).x, headOn * 8 / 16 / 4 * window(4), 1e-5f);
+  far.radius = 3;
+  EXPECT_EQ(shadeP(m, far), glm::vec3(0.0f)) << "beyond radius";
+}
+
+TEST(PhysicalLighting, SpotConeIsSmoothAndAmbientIntensityIsUnused) {
+  MaterialParams m = physical(glm::vec3(1), 0, 1);
+  // The spot at (0, 0, 2) aims at an angle to the point at the origin.
+  LightInstance spot{.type = LightType::Spot, .intensity = 4, .ambientIntensity = 1,
+                     .location = {0, 0, 2}, .beamWidth = 0.2f, .cutOffAngle = 0.6f};
+  float angle = 0.4f;
+  spot.direction = glm::normalize(glm::vec3(std::sin(angle), 0, -std::cos(angle)));
+  float s = (std::cos(angle) - std::cos(0.6f)) / (std::cos(0.2f) - std::cos(0.6f));
+  float headOn = (0.96f + 0.04f * 0.25f) / kPi;
+  EXPECT_NEAR(shadeP(m, spot).x, headOn * 4 / 4 * (1 - std::pow(0.02f, 4.0f)) * s * s, 1e-5f);
+  spot.direction = {0, 0, -1};
+  EXPECT_NEAR(shadeP(m, spot).x, headOn * 4 / 4 * (1 - std::pow(0.02f, 4.0f)), 1e-5f);
+  LightInstance behind = directional({0, 0, 1});
+  behind.ambientIntensity = 1;
+  EXPECT_EQ(shadeP(m, behind), glm::vec3(0.0f)) << "no ambient term in the physical model";
+}
+
+TEST(PhysicalLighting, EmissiveIsAddedAndTheOutputIsGamma22) {
+  MaterialParams m = physical(glm::vec3(0), 0, 1);
+  m.emissiveColor = {0.5f, 0.25f, 0.0f};
+  LightInstance off = directional({0, 0, 1});
+  expectNear(shadeP(m, off), m.emissiveColor);
+  expectNear(encodeGamma({0.5f, 0.25f, 2.0f}),
+             {std::pow(0.5f, 1 / 2.2f), std::pow(0.25f, 1 / 2.2f), 1.0f});
+}

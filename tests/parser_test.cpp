@@ -41,7 +41,7 @@ TEST(Parser, SpecDefaults) {
   EXPECT_TRUE(r.diagnostics.items.empty()) << all(r.diagnostics);
   ASSERT_EQ(r.scene.roots.size(), 5u);
   auto shape = as<Shape>(r.scene.roots[0]);
-  const Material& m = *shape->appearance->material;
+  const auto& m = dynamic_cast<const Material&>(*shape->appearance->material);
   EXPECT_EQ(m.diffuseColor, glm::vec3(0.8f));
   EXPECT_FLOAT_EQ(m.ambientIntensity, 0.2f);
   EXPECT_FLOAT_EQ(m.shininess, 0.2f);

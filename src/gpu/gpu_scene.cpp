@@ -15,6 +15,15 @@ VkDeviceSize bytes(const std::vector<T>& v) {
   return v.size() * sizeof(T);
 }
 
+// The textures a draw samples, as indices into GpuScene::textures (0: the white texel): the
+// surface, emissive and metallic-roughness bindings of its texture set.
+using TextureSetKey = std::array<uint32_t, 3>;
+
+TextureSetKey textureSetKey(const scene::Draw& d) {
+  auto slot = [](int32_t texture) { return texture >= 0 ? static_cast<uint32_t>(texture) + 1 : 0u; };
+  return {slot(d.texture), slot(d.emissiveTexture), slot(d.metallicRoughnessTexture)};
+}
+
 GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLight,
                 const scene::Texture* texture) {
   GpuDraw g{.worldFromLocal = d.worldFromLocal,
@@ -23,20 +32,35 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
             .textureRow1 = glm::vec4(0, 1, 0, 0),
             .firstLight = firstLight,
             .lightCount = static_cast<uint32_t>(d.lights.size()),
-            .flags = mesh.hasColor ? DRAW_VERTEX_COLOR : 0u};
+            .flags = mesh.hasColor ? DRAW_VERTEX_COLOR : 0u,
+            .physical = glm::vec4(1.0f, 1.0f, d.alphaCutoff, 0.0f)};
   if (mesh.topology != scene::Topology::Triangles) g.flags |= DRAW_POINTS_LINES;
   if (d.material) {
     const scene::MaterialParams& m = *d.material;
-    g.diffuse = glm::vec4(m.diffuseColor, 1.0f - m.transparency);
-    g.specular = glm::vec4(m.specularColor, m.shininess);
-    g.emissive = glm::vec4(m.emissiveColor, m.ambientIntensity);
-    g.flags |= DRAW_LIT;
+    g.model = static_cast<uint32_t>(m.model);
+    if (m.model == scene::MaterialModel::Unlit) {
+      // Not lit: the emissive colour is the colour, where unlit draws take theirs.
+      g.diffuse = glm::vec4(m.emissiveColor, 1.0f - m.transparency);
+    } else {
+      g.diffuse = glm::vec4(m.diffuseColor, 1.0f - m.transparency);
+      g.specular = glm::vec4(m.specularColor, m.shininess);
+      g.emissive = glm::vec4(m.emissiveColor, m.ambientIntensity);
+      g.physical.x = m.metallic;
+      g.physical.y = m.roughness;
+      g.flags |= DRAW_LIT;
+    }
   } else {
     g.diffuse = glm::vec4(1.0f);
   }
   if (texture) {
     g.flags |= DRAW_TEXTURE;
-    if (texture->channels <= 2) g.flags |= DRAW_TEXTURE_MODULATE;
+    if (d.textureModulates) g.flags |= DRAW_TEXTURE_MODULATE;
+  }
+  if (d.emissiveTexture >= 0) g.flags |= DRAW_EMISSIVE_TEXTURE;
+  if (d.metallicRoughnessTexture >= 0) g.flags |= DRAW_METALLIC_ROUGHNESS_TEXTURE;
+  if (d.alphaMode == scene::AlphaMode::Opaque) g.flags |= DRAW_ALPHA_OPAQUE;
+  if (d.alphaMode == scene::AlphaMode::Mask) g.flags |= DRAW_ALPHA_MASK;
+  if (texture || d.emissiveTexture >= 0 || d.metallicRoughnessTexture >= 0) {
     // (s, t, 1) -> (s', t'): rows of the affine part, translation in w.
     const glm::mat4& m = d.textureFromLocalTexCoord;
     g.textureRow0 = glm::vec4(m[0][0], m[1][0], 0.0f, m[3][0]);
@@ -133,10 +157,13 @@ void uploadTexture(const Device& device, const scene::Texture& tex, TextureFilte
   destroyBuffer(device, staging);
 }
 
+// One scene set (the storage buffers) and one texture set per distinct TextureSetKey.
 void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s) {
-  const uint32_t textureSets = static_cast<uint32_t>(s.textures.size());
-  std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6},
-                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets}}};
+  const uint32_t textureSets = static_cast<uint32_t>(s.textureSetKeys.size());
+  constexpr uint32_t kBindings = std::tuple_size_v<TextureSetKey>;
+  std::array<VkDescriptorPoolSize, 2> sizes{
+      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6},
+       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings}}};
   VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                       .maxSets = 1 + textureSets,
                                       .poolSizeCount = static_cast<uint32_t>(sizes.size()),
@@ -152,7 +179,7 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                                     .pSetLayouts = layouts.data()};
   VK_CHECK(vkAllocateDescriptorSets(device.device, &alloc, sets.data()));
   s.sceneSet = sets[0];
-  for (uint32_t i = 0; i < textureSets; ++i) s.textures[i].set = sets[1 + i];
+  s.textureSets.assign(sets.begin() + 1, sets.end());
 
   std::array<VkDescriptorBufferInfo, 6> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lights.buffer, 0, VK_WHOLE_SIZE},
@@ -161,7 +188,7 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                                                  {s.vertices.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.indices.buffer, 0, VK_WHOLE_SIZE}}};
   std::vector<VkDescriptorImageInfo> images;
-  images.reserve(textureSets);
+  images.reserve(textureSets * kBindings);
   std::vector<VkWriteDescriptorSet> writes;
   for (uint32_t i = 0; i < buffers.size(); ++i)
     writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
@@ -170,15 +197,17 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                       .descriptorCount = 1,
                       .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                       .pBufferInfo = &buffers[i]});
-  for (const GpuTexture& t : s.textures) {
-    images.push_back({t.sampler, t.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-    writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                      .dstSet = t.set,
-                      .dstBinding = 0,
-                      .descriptorCount = 1,
-                      .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                      .pImageInfo = &images.back()});
-  }
+  for (uint32_t set = 0; set < textureSets; ++set)
+    for (uint32_t binding = 0; binding < kBindings; ++binding) {
+      const GpuTexture& t = s.textures[s.textureSetKeys[set][binding]];
+      images.push_back({t.sampler, t.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+      writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                        .dstSet = s.textureSets[set],
+                        .dstBinding = binding,
+                        .descriptorCount = 1,
+                        .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                        .pImageInfo = &images.back()});
+    }
   vkUpdateDescriptorSets(device.device, static_cast<uint32_t>(writes.size()), writes.data(), 0,
                          nullptr);
 }
@@ -194,6 +223,7 @@ struct SceneData {
   std::vector<GpuLight> lights;
   std::vector<glm::vec4> background;
   std::vector<DrawCall> calls;
+  std::vector<TextureSetKey> textureSets;  // distinct, in first-use order
 };
 
 SceneData sceneData(const scene::DrawList& list) {
@@ -217,6 +247,10 @@ SceneData sceneData(const scene::DrawList& list) {
     const scene::Draw& draw = list.draws[i];
     const scene::Mesh& mesh = list.meshes[draw.mesh];
     const scene::Texture* texture = draw.texture >= 0 ? &list.textures[draw.texture] : nullptr;
+    TextureSetKey key = textureSetKey(draw);
+    auto known = std::find(d.textureSets.begin(), d.textureSets.end(), key);
+    if (known == d.textureSets.end()) known = d.textureSets.insert(known, key);
+    const auto textureSet = static_cast<uint32_t>(known - d.textureSets.begin());
     d.draws.push_back(gpuDraw(draw, mesh, static_cast<uint32_t>(d.lightIndices.size()), texture));
     d.draws.back().firstIndex = d.meshes[draw.mesh].firstIndex;
     d.draws.back().vertexOffset = static_cast<int32_t>(d.meshes[draw.mesh].firstVertex);
@@ -232,7 +266,7 @@ SceneData sceneData(const scene::DrawList& list) {
                        .cullMode = VkCullModeFlags(culled ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE),
                        .frontFace = mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE,
                        .transparent = draw.transparent,
-                       .texture = texture ? static_cast<uint32_t>(draw.texture) + 1 : 0,
+                       .textureSet = textureSet,
                        .worldCenter = glm::vec3(draw.worldFromLocal * glm::vec4(mesh.bounds.center(), 1.0f))});
   }
   for (const scene::LightInstance& l : list.lights) d.lights.push_back(gpuLight(l));
@@ -247,6 +281,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   SceneData d = sceneData(list);
   s.calls = std::move(d.calls);
   s.meshes = std::move(d.meshes);
+  s.textureSetKeys = std::move(d.textureSets);
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   // Also storage buffers: lines.vert pulls its vertices from them.
@@ -287,7 +322,8 @@ bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
 bool sameLayout(const GpuScene& s, const SceneData& d, const scene::DrawList& list) {
   if (s.meshes.size() != d.meshes.size() || s.drawData.size() != d.draws.size() ||
       s.lightData.size() != d.lights.size() || s.lightIndexData.size() != d.lightIndices.size() ||
-      s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 1)
+      s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 1 ||
+      s.textureSetKeys != d.textureSets)
     return false;
   for (size_t i = 0; i < d.meshes.size(); ++i)
     if (s.meshes[i].vertexCount != d.meshes[i].vertexCount ||

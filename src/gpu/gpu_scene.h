@@ -5,6 +5,7 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <vector>
 
 #include "gpu/device.h"
@@ -25,14 +26,13 @@ struct DrawCall {
   VkCullModeFlags cullMode;
   VkFrontFace frontFace;
   bool transparent;
-  uint32_t texture;         // into GpuScene::textures (0: the white texel)
+  uint32_t textureSet;      // into GpuScene::textureSets
   glm::vec3 worldCenter;    // the centre of its bounds, for back-to-front sorting
 };
 
 struct GpuTexture {
   Image image;
   VkSampler sampler = VK_NULL_HANDLE;
-  VkDescriptorSet set = VK_NULL_HANDLE;
 };
 
 // Where one DrawList mesh lies in the shared vertex and index buffers.
@@ -61,7 +61,11 @@ struct GpuScene {
   std::vector<GpuLight> lightData;
   std::vector<uint32_t> lightIndexData;
   std::vector<glm::vec4> backgroundData;
-  std::vector<GpuTexture> textures;
+  std::vector<GpuTexture> textures;  // 0: one white texel, for bindings a draw does not use
+  // A draw's texture set binds its surface, emissive and metallic-roughness textures (indices
+  // into `textures`); one set per distinct combination.
+  std::vector<std::array<uint32_t, 3>> textureSetKeys;
+  std::vector<VkDescriptorSet> textureSets;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet sceneSet = VK_NULL_HANDLE;
   std::vector<DrawCall> calls;

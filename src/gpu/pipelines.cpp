@@ -82,16 +82,18 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
         .bindingCount = static_cast<uint32_t>(scene.size()),
         .pBindings = scene.data()};
     VK_CHECK(vkCreateDescriptorSetLayout(device_.device, &sceneInfo, nullptr, &sceneSetLayout));
-    VkDescriptorSetLayoutBinding texture{.binding = 0,
-                                         .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                         .descriptorCount = 1,
-                                         // the vertex stage too: Gouraud shares baseColor()
-                                         .stageFlags = VK_SHADER_STAGE_VERTEX_BIT |
-                                                       VK_SHADER_STAGE_FRAGMENT_BIT};
+    // The surface, emissive and metallic-roughness textures (bindings.glsl); the vertex stage
+    // too: Gouraud shares baseColor().
+    std::array<VkDescriptorSetLayoutBinding, 3> textures{};
+    for (uint32_t i = 0; i < textures.size(); ++i)
+      textures[i] = {.binding = i,
+                     .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                     .descriptorCount = 1,
+                     .stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT};
     VkDescriptorSetLayoutCreateInfo textureInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-        .bindingCount = 1,
-        .pBindings = &texture};
+        .bindingCount = static_cast<uint32_t>(textures.size()),
+        .pBindings = textures.data()};
     VK_CHECK(vkCreateDescriptorSetLayout(device_.device, &textureInfo, nullptr, &textureSetLayout));
 
     std::array<VkDescriptorSetLayout, 2> sets{sceneSetLayout, textureSetLayout};

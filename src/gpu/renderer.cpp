@@ -168,10 +168,10 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
       bound = pipeline;
     }
-    if (call.texture != boundTexture) {
+    if (call.textureSet != boundTexture) {
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 1, 1,
-                              &scene.textures[call.texture].set, 0, nullptr);
-      boundTexture = call.texture;
+                              &scene.textureSets[call.textureSet], 0, nullptr);
+      boundTexture = call.textureSet;
     }
     vkCmdSetCullMode(cmd, call.cullMode);
     // Upside down, counter-clockwise on screen is clockwise in the framebuffer.

@@ -57,15 +57,27 @@ struct Mesh {
   }
 };
 
-// X3D Material fields (17.2.2 names them OD, OS, OE, Oa).
+// Which lighting equation a draw uses (X3D 4 17.2.2): Material's Phong-like one, none
+// (UnlitMaterial) or PhysicalMaterial's metallic-roughness BRDF.
+enum class MaterialModel : uint32_t { Phong = 0, Unlit = 1, Physical = 2 };
+
+// X3D Material fields (17.2.2 names them OD, OS, OE, Oa); UnlitMaterial uses emissiveColor and
+// transparency; PhysicalMaterial stores baseColor in diffuseColor and adds metallic, roughness.
 struct MaterialParams {
+  MaterialModel model = MaterialModel::Phong;
   glm::vec3 diffuseColor{0.8f};
   glm::vec3 specularColor{0.0f};
   glm::vec3 emissiveColor{0.0f};
   float shininess = 0.2f;
   float ambientIntensity = 0.2f;
   float transparency = 0.0f;
+  float metallic = 1.0f;   // Physical
+  float roughness = 1.0f;  // Physical
 };
+
+// X3D 4 Appearance.alphaMode: AUTO blends when something is translucent, OPAQUE ignores alpha,
+// MASK discards fragments below alphaCutoff and draws the rest opaque, BLEND always blends.
+enum class AlphaMode : uint32_t { Auto = 0, Opaque = 1, Mask = 2, Blend = 3 };
 
 // A decoded ImageTexture: RGBA8 texels, with how many channels the file had (X3D 4 18.2.2: one
 // or two channels modulate the colour, three or four replace it).
@@ -85,7 +97,15 @@ struct Draw {
   bool solid = true;                       // back faces culled; otherwise lit from both sides
   std::vector<uint32_t> lights;            // indices into DrawList::lights that reach it
   int32_t texture = -1;                    // into DrawList::textures; -1: none
+  // The surface texture multiplies the colour (a material's diffuse/baseTexture, any texture
+  // under UnlitMaterial or PhysicalMaterial, a one- or two-channel Appearance texture) rather
+  // than replacing it (an RGB(A) Appearance texture under Material, X3D 4 18.2.2).
+  bool textureModulates = false;
+  int32_t emissiveTexture = -1;             // multiplies emissiveColor
+  int32_t metallicRoughnessTexture = -1;    // Physical: B scales metallic, G roughness
   glm::mat4 textureFromLocalTexCoord{1.0f};  // TextureTransform (2D affine in a 4x4)
+  AlphaMode alphaMode = AlphaMode::Auto;
+  float alphaCutoff = 0.5f;
   bool transparent = false;                // blended after the opaque draws
 };
 

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "scene/geometry.h"
+#include "scene/materials.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
 
@@ -256,27 +257,36 @@ class Flattener {
                           " triangles, lines and points counting every USE; the limit is "
                           "--max-triangles"};
     const x3d::Appearance* appearance = shape.appearance.get();
-    if (appearance && appearance->texture) {
-      draw.texture = textureFor(*appearance->texture);
-      if (draw.texture >= 0 && appearance->textureTransform)
-        draw.textureFromLocalTexCoord = textureMatrix(*appearance->textureTransform);
-    }
+    if (appearance) addAppearance(*appearance, draw);
     bool textureAlpha = draw.texture >= 0 && out_.textures[draw.texture].translucent;
-    if (appearance && appearance->material) {
-      const x3d::Material& m = *appearance->material;
-      draw.material = MaterialParams{.diffuseColor = m.diffuseColor,
-                                     .specularColor = m.specularColor,
-                                     .emissiveColor = m.emissiveColor,
-                                     .shininess = m.shininess,
-                                     .ambientIntensity = m.ambientIntensity,
-                                     .transparency = std::clamp(m.transparency, 0.0f, 1.0f)};
-    }
-    draw.transparent = (draw.material && draw.material->transparency > 0.0f) || textureAlpha ||
+    bool translucent = (draw.material && draw.material->transparency > 0.0f) || textureAlpha ||
                        mesh.hasColorAlpha;
+    draw.transparent = draw.alphaMode == AlphaMode::Blend ||
+                       (draw.alphaMode == AlphaMode::Auto && translucent);
     out_.draws.push_back(std::move(draw));
     out_.origins.push_back({.def = shape.defName.empty() ? shape.geometry->defName : shape.defName,
                             .nodeType = std::string(shape.geometry->typeName),
                             .loc = shape.loc});
+  }
+
+  // The material, its textures and the alpha mode (materials.h).
+  [[gnu::noinline]] void addAppearance(const x3d::Appearance& appearance, Draw& draw) {
+    draw.material = materialParams(appearance, diag_);
+    AppearanceTextures textures = appearanceTextures(appearance);
+    if (textures.surface) {
+      draw.texture = textureFor(*textures.surface);
+      if (draw.texture >= 0)
+        draw.textureModulates = textures.surfaceFromMaterial ||
+                                out_.textures[draw.texture].channels <= 2 ||
+                                (draw.material && draw.material->model != MaterialModel::Phong);
+    }
+    if (textures.emissive) draw.emissiveTexture = textureFor(*textures.emissive);
+    if (textures.metallicRoughness)
+      draw.metallicRoughnessTexture = textureFor(*textures.metallicRoughness);
+    if (appearance.textureTransform)
+      draw.textureFromLocalTexCoord = textureMatrix(*appearance.textureTransform);
+    draw.alphaMode = alphaMode(appearance, diag_);
+    draw.alphaCutoff = appearance.alphaCutoff;
   }
 
   uint32_t meshFor(const x3d::GeometryNode& geometry) {

@@ -69,4 +69,87 @@ inline glm::vec3 shade(const MaterialParams& m, glm::vec3 OD, glm::vec3 P, glm::
   return glm::clamp(I, 0.0f, 1.0f);
 }
 
+// --- PhysicalMaterial ---------------------------------------------------------------------------
+// glTF's metallic-roughness BRDF as X_ITE 15 draws it (the twin of shaders/physical.glsl, which
+// says where each rule comes from). Colours are linear; encodeGamma() gives the pixel value.
+
+constexpr float kPi = 3.14159265358979f;
+
+// The light's intensity at P for the physical model: X3D attenuation times glTF's 1/d^2 range
+// falloff windowed by radius, and glTF's smooth (squared) spot cone; ambientIntensity unused.
+inline glm::vec3 physicalIntensity(const LightInstance& light, glm::vec3 P, glm::vec3 L) {
+  glm::vec3 I = light.intensity * light.color;
+  if (light.type == LightType::Directional) return I;
+  float d = std::max(glm::length(light.location - P) * light.lightFromWorldScale, 1e-4f);
+  if (d > light.radius) return glm::vec3(0.0f);
+  const glm::vec3& a = light.attenuation;
+  float atten = 1.0f / std::max(a.x + a.y * d + a.z * d * d, 1.0f);
+  float range = std::clamp(1.0f - std::pow(d / light.radius, 4.0f), 0.0f, 1.0f) / (d * d);
+  I *= atten * range;
+  if (light.type == LightType::Spot) {
+    float outer = std::cos(light.cutOffAngle), inner = std::cos(light.beamWidth);
+    float actual = glm::dot(light.direction, -L);
+    float s = (actual - outer) / (inner - outer);
+    I *= actual <= outer ? 0.0f : actual >= inner ? 1.0f : s * s;
+  }
+  return I;
+}
+
+inline glm::vec3 fresnelSchlick(glm::vec3 f0, float VdotH) {
+  float x = std::clamp(1.0f - VdotH, 0.0f, 1.0f);
+  return f0 + (glm::vec3(1.0f) - f0) * (x * x * x * x * x);
+}
+
+// Smith height-correlated visibility V = G / (4 N.L N.V).
+inline float visibilityGGX(float NdotL, float NdotV, float a) {
+  float a2 = a * a;
+  float ggx = NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) +
+              NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2);
+  return ggx > 0.0f ? 0.5f / ggx : 0.0f;
+}
+
+// Trowbridge-Reitz normal distribution.
+inline float distributionGGX(float NdotH, float a) {
+  float a2 = a * a;
+  float f = NdotH * NdotH * (a2 - 1.0f) + 1.0f;
+  return f > 0.0f ? a2 / (kPi * f * f) : 0.0f;
+}
+
+// One light's linear contribution.
+inline glm::vec3 physicalLight(const LightInstance& light, glm::vec3 base, float metallic,
+                               float roughness, glm::vec3 P, glm::vec3 N, glm::vec3 V) {
+  glm::vec3 L = light.type == LightType::Directional ? -light.direction
+                                                     : glm::normalize(light.location - P);
+  glm::vec3 H = halfway(L, V);
+  float NdotL = std::clamp(glm::dot(N, L), 0.0f, 1.0f);
+  float NdotV = std::clamp(glm::dot(N, V), 0.0f, 1.0f);
+  float NdotH = std::clamp(glm::dot(N, H), 0.0f, 1.0f);
+  float VdotH = std::clamp(glm::dot(V, H), 0.0f, 1.0f);
+  float a = roughness * roughness;
+  glm::vec3 I = physicalIntensity(light, P, L);
+  glm::vec3 diffuse = I * NdotL * base / kPi;
+  glm::vec3 specular = I * NdotL * visibilityGGX(NdotL, NdotV, a) * distributionGGX(NdotH, a);
+  glm::vec3 dielectric = glm::mix(diffuse, specular, fresnelSchlick(glm::vec3(0.04f), VdotH));
+  glm::vec3 metal = fresnelSchlick(base, VdotH) * specular;
+  return glm::mix(dielectric, metal, metallic);
+}
+
+// The linear colour of a PhysicalMaterial (baseColor in m.diffuseColor, or `base` when a Color
+// or texture changes it) at P with unit normal N.
+inline glm::vec3 shadePhysical(const MaterialParams& m, glm::vec3 base, glm::vec3 P, glm::vec3 N,
+                               glm::vec3 eye, std::span<const LightInstance> lights) {
+  glm::vec3 V = glm::normalize(eye - P);
+  float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
+  float roughness = std::clamp(m.roughness, 0.0f, 1.0f);
+  glm::vec3 color = m.emissiveColor;
+  for (const LightInstance& light : lights)
+    color += physicalLight(light, base, metallic, roughness, P, N, V);
+  return color;
+}
+
+// X_ITE's output encoding for PhysicalMaterial: gamma 1/2.2 (not the sRGB curve), clamped.
+inline glm::vec3 encodeGamma(glm::vec3 linear) {
+  return glm::clamp(glm::pow(glm::max(linear, glm::vec3(0.0f)), glm::vec3(1.0f / 2.2f)), 0.0f, 1.0f);
+}
+
 }  // namespace scene

@@ -140,6 +140,13 @@ std::vector<FieldBinding> concat(std::vector<FieldBinding> a, const std::vector<
 
 const std::vector<std::string_view> kBoundsFields = {"bboxCenter", "bboxSize"};
 
+// X3D 4 material textures name a TextureCoordinate mapping; vkx3d has one set of texture
+// coordinates per geometry, which every material texture uses (as X_ITE does for one set).
+const std::vector<std::string_view> kMaterialTextureMappings = {
+    "ambientTextureMapping",  "diffuseTextureMapping",   "emissiveTextureMapping",
+    "specularTextureMapping", "shininessTextureMapping", "baseTextureMapping",
+    "metallicRoughnessTextureMapping", "occlusionTextureMapping", "normalTextureMapping"};
+
 // Fields shared by the X3DComposedGeometryNode family.
 std::vector<FieldBinding> composedFields() {
   return {field("solid", &ComposedGeometryNode::solid),
@@ -248,7 +255,8 @@ std::vector<NodeType> makeTypes() {
       {"Shape", "children", creator<Shape>(), {},
        {singleNode("appearance", &Shape::appearance), singleNode("geometry", &Shape::geometry)},
        kBoundsFields},
-      {"Appearance", "appearance", creator<Appearance>(), {},
+      {"Appearance", "appearance", creator<Appearance>(),
+       {field("alphaMode", &Appearance::alphaMode), field("alphaCutoff", &Appearance::alphaCutoff)},
        {singleNode("material", &Appearance::material),
         singleNode("texture", &Appearance::texture),
         singleNode("textureTransform", &Appearance::textureTransform)},
@@ -267,8 +275,35 @@ std::vector<NodeType> makeTypes() {
         field("diffuseColor", &Material::diffuseColor, FieldType::SFColor),
         field("emissiveColor", &Material::emissiveColor, FieldType::SFColor), field("shininess", &Material::shininess),
         field("specularColor", &Material::specularColor, FieldType::SFColor),
-        field("transparency", &Material::transparency)},
-       {}, {}},
+        field("transparency", &MaterialNode::transparency)},
+       {singleNode("diffuseTexture", &Material::diffuseTexture),
+        singleNode("emissiveTexture", &Material::emissiveTexture),
+        singleNode("ambientTexture", &Material::ambientTexture),
+        singleNode("specularTexture", &Material::specularTexture),
+        singleNode("shininessTexture", &Material::shininessTexture),
+        singleNode("occlusionTexture", &Material::occlusionTexture),
+        singleNode("normalTexture", &Material::normalTexture)},
+       kMaterialTextureMappings},
+      {"UnlitMaterial", "material", creator<UnlitMaterial>(),
+       {field("emissiveColor", &UnlitMaterial::emissiveColor, FieldType::SFColor),
+        field("normalScale", &UnlitMaterial::normalScale),
+        field("transparency", &MaterialNode::transparency)},
+       {singleNode("emissiveTexture", &UnlitMaterial::emissiveTexture)},
+       kMaterialTextureMappings},
+      {"PhysicalMaterial", "material", creator<PhysicalMaterial>(),
+       {field("baseColor", &PhysicalMaterial::baseColor, FieldType::SFColor),
+        field("emissiveColor", &PhysicalMaterial::emissiveColor, FieldType::SFColor),
+        field("metallic", &PhysicalMaterial::metallic),
+        field("roughness", &PhysicalMaterial::roughness),
+        field("occlusionStrength", &PhysicalMaterial::occlusionStrength),
+        field("normalScale", &PhysicalMaterial::normalScale),
+        field("transparency", &MaterialNode::transparency)},
+       {singleNode("baseTexture", &PhysicalMaterial::baseTexture),
+        singleNode("emissiveTexture", &PhysicalMaterial::emissiveTexture),
+        singleNode("metallicRoughnessTexture", &PhysicalMaterial::metallicRoughnessTexture),
+        singleNode("occlusionTexture", &PhysicalMaterial::occlusionTexture),
+        singleNode("normalTexture", &PhysicalMaterial::normalTexture)},
+       kMaterialTextureMappings},
       {"Coordinate", "coord", creator<Coordinate>(), {field("point", &Coordinate::point)}, {}, {}},
       {"Normal", "normal", creator<Normal>(), {field("vector", &Normal::vector)}, {}, {}},
       {"Color", "color", creator<Color>(), {colorField(false)}, {}, {}},

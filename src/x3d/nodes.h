@@ -36,19 +36,48 @@ struct Transform : GroupingNode {
 };
 
 // --- Appearance -------------------------------------------------------------------------------
-struct Material : Node {
-  float ambientIntensity = 0.2f;
-  glm::vec3 diffuseColor{0.8f};
-  glm::vec3 emissiveColor{0.0f};
-  float shininess = 0.2f;
-  glm::vec3 specularColor{0.0f};
-  float transparency = 0.0f;
-};
 // X3D 18.4.2. The url list is tried in order, relative to the scene file.
 struct ImageTexture : Node {
   std::vector<std::string> url;
   bool repeatS = true;
   bool repeatT = true;
+};
+// X3DMaterialNode: what Appearance.material holds (Material, UnlitMaterial, PhysicalMaterial).
+struct MaterialNode : Node {
+  float transparency = 0.0f;
+};
+// X3D 4 12.4.4 (Material): X3D 3's fields plus its textures (X3D 4 17.2.2.3).
+struct Material : MaterialNode {
+  float ambientIntensity = 0.2f;
+  glm::vec3 diffuseColor{0.8f};
+  glm::vec3 emissiveColor{0.0f};
+  float shininess = 0.2f;
+  glm::vec3 specularColor{0.0f};
+  std::shared_ptr<ImageTexture> diffuseTexture;   // multiplies diffuseColor
+  std::shared_ptr<ImageTexture> emissiveTexture;  // multiplies emissiveColor
+  // Parsed, not drawn (flatten warns): ambient, specular, shininess, occlusion, normal.
+  std::shared_ptr<ImageTexture> ambientTexture, specularTexture, shininessTexture,
+      occlusionTexture, normalTexture;
+};
+// X3D 4 12.4.8: not lit; the colour is emissiveColor (times emissiveTexture).
+struct UnlitMaterial : MaterialNode {
+  glm::vec3 emissiveColor{1.0f};
+  std::shared_ptr<ImageTexture> emissiveTexture;
+  float normalScale = 1.0f;
+};
+// X3D 4 12.4.6: glTF's metallic-roughness model.
+struct PhysicalMaterial : MaterialNode {
+  glm::vec3 baseColor{1.0f};
+  glm::vec3 emissiveColor{0.0f};
+  float metallic = 1.0f;
+  float roughness = 1.0f;
+  float occlusionStrength = 1.0f;
+  float normalScale = 1.0f;
+  std::shared_ptr<ImageTexture> baseTexture;
+  std::shared_ptr<ImageTexture> emissiveTexture;
+  std::shared_ptr<ImageTexture> metallicRoughnessTexture;  // metallic in B, roughness in G
+  std::shared_ptr<ImageTexture> occlusionTexture;
+  std::shared_ptr<ImageTexture> normalTexture;
 };
 // X3D 18.4.8: Tc' = -C * S * R * C * T * Tc.
 struct TextureTransform : Node {
@@ -58,9 +87,11 @@ struct TextureTransform : Node {
   glm::vec2 translation{0.0f};
 };
 struct Appearance : Node {
-  std::shared_ptr<Material> material;
+  std::shared_ptr<MaterialNode> material;
   std::shared_ptr<ImageTexture> texture;
   std::shared_ptr<TextureTransform> textureTransform;
+  std::string alphaMode = "AUTO";  // X3D 4: AUTO, OPAQUE, MASK or BLEND
+  float alphaCutoff = 0.5f;        // MASK: fragments with a lower alpha are discarded
 };
 
 // --- Geometry properties ----------------------------------------------------------------------

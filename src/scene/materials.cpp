@@ -1,0 +1,78 @@
+#include "scene/materials.h"
+
+#include <algorithm>
+
+namespace scene {
+
+std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
+                                             x3d::Diagnostics& diag) {
+  const x3d::MaterialNode* node = appearance.material.get();
+  if (!node) return std::nullopt;
+  MaterialParams p{.transparency = std::clamp(node->transparency, 0.0f, 1.0f)};
+  if (auto* m = dynamic_cast<const x3d::Material*>(node)) {
+    p.model = MaterialModel::Phong;
+    p.diffuseColor = m->diffuseColor;
+    p.specularColor = m->specularColor;
+    p.emissiveColor = m->emissiveColor;
+    p.shininess = m->shininess;
+    p.ambientIntensity = m->ambientIntensity;
+    const char* ignored = m->ambientTexture     ? "ambientTexture"
+                          : m->specularTexture  ? "specularTexture"
+                          : m->shininessTexture ? "shininessTexture"
+                          : m->occlusionTexture ? "occlusionTexture"
+                          : m->normalTexture    ? "normalTexture"
+                                                : nullptr;
+    if (ignored)
+      diag.warning(m->loc, std::string("<Material> ") + ignored +
+                               " is not drawn (vkx3d draws diffuseTexture and emissiveTexture)");
+  } else if (auto* u = dynamic_cast<const x3d::UnlitMaterial*>(node)) {
+    p.model = MaterialModel::Unlit;
+    p.emissiveColor = u->emissiveColor;
+  } else if (auto* ph = dynamic_cast<const x3d::PhysicalMaterial*>(node)) {
+    p.model = MaterialModel::Physical;
+    p.diffuseColor = ph->baseColor;
+    p.emissiveColor = ph->emissiveColor;
+    // X_ITE clamps both to [0, 1], as glTF requires.
+    p.metallic = std::clamp(ph->metallic, 0.0f, 1.0f);
+    p.roughness = std::clamp(ph->roughness, 0.0f, 1.0f);
+    if (ph->normalTexture)
+      diag.warning(ph->loc, "<PhysicalMaterial> normalTexture is not drawn (no normal mapping)");
+  }
+  return p;
+}
+
+AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
+  AppearanceTextures t{.surface = appearance.texture.get()};
+  const x3d::MaterialNode* node = appearance.material.get();
+  auto own = [&](const std::shared_ptr<x3d::ImageTexture>& texture) {
+    if (texture) {
+      t.surface = texture.get();
+      t.surfaceFromMaterial = true;
+    }
+  };
+  if (auto* m = dynamic_cast<const x3d::Material*>(node)) {
+    own(m->diffuseTexture);
+    t.emissive = m->emissiveTexture.get();
+  } else if (auto* u = dynamic_cast<const x3d::UnlitMaterial*>(node)) {
+    // X_ITE: the emissiveTexture is UnlitMaterial's own colour texture, like diffuseTexture.
+    own(u->emissiveTexture);
+  } else if (auto* ph = dynamic_cast<const x3d::PhysicalMaterial*>(node)) {
+    own(ph->baseTexture);
+    t.emissive = ph->emissiveTexture.get();
+    t.metallicRoughness = ph->metallicRoughnessTexture.get();
+  }
+  return t;
+}
+
+AlphaMode alphaMode(const x3d::Appearance& appearance, x3d::Diagnostics& diag) {
+  const std::string& mode = appearance.alphaMode;
+  if (mode == "AUTO") return AlphaMode::Auto;
+  if (mode == "OPAQUE") return AlphaMode::Opaque;
+  if (mode == "MASK") return AlphaMode::Mask;
+  if (mode == "BLEND") return AlphaMode::Blend;
+  diag.warning(appearance.loc, "<Appearance> alphaMode '" + mode +
+                                   "' is not AUTO, OPAQUE, MASK or BLEND; using AUTO");
+  return AlphaMode::Auto;
+}
+
+}  // namespace scene

@@ -1,0 +1,32 @@
+// X3D 4 appearance -> draw state: which material model (Material, UnlitMaterial,
+// PhysicalMaterial) with its parameters, which textures feed it, and the alpha mode.
+#pragma once
+#include <optional>
+
+#include "scene/drawlist.h"
+#include "x3d/diagnostics.h"
+#include "x3d/nodes.h"
+
+namespace scene {
+
+// The texture nodes a draw samples; null where it has none.
+struct AppearanceTextures {
+  const x3d::ImageTexture* surface = nullptr;  // multiplies (or replaces) the base colour
+  bool surfaceFromMaterial = false;  // diffuseTexture or baseTexture: always multiplies
+  const x3d::ImageTexture* emissive = nullptr;
+  const x3d::ImageTexture* metallicRoughness = nullptr;
+};
+
+// The material's parameters, or none (no material node: unlit, white or the vertex colours).
+// Fields that vkx3d does not draw get one warning per material node.
+std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
+                                             x3d::Diagnostics& diag);
+
+// X_ITE's rule: a material's own colour texture (Material.diffuseTexture,
+// PhysicalMaterial.baseTexture) is used in place of Appearance.texture when both are set.
+AppearanceTextures appearanceTextures(const x3d::Appearance& appearance);
+
+// Appearance.alphaMode; an unknown value is AUTO with a warning.
+AlphaMode alphaMode(const x3d::Appearance& appearance, x3d::Diagnostics& diag);
+
+}  // namespace scene
