@@ -209,6 +209,15 @@ const Measured kOwn[] = {
     {"cone_cylinder",     "xite/cone_cylinder-flat.png",           Flat,     0.030,  0.060,   0.015},
     {"concave",           "xite/concave.png",                      Phong,    0.017,  0.047,   0.001},
     {"concave",           "xite/concave-flat.png",                 Flat,     0.017,  0.047,   0.001},
+    // X3D 4 materials (X_ITE's PBR without image-based lighting: see shaders/physical.glsl).
+    {"unlit_material",    "xite/unlit_material.png",              Phong,    0.069,  0.138,   0.080},
+    {"unlit_material",    "xite/unlit_material-flat.png",         Flat,     0.069,  0.138,   0.080},
+    {"physical_material", "xite/physical_material.png",           Phong,    0.049,  0.087,   0.041},
+    {"physical_material", "xite/physical_material-flat.png",      Flat,     0.061,  0.088,   0.089},
+    {"material_textures", "xite/material_textures.png",           Phong,    0.038,  0.108,   0.014},
+    {"material_textures", "xite/material_textures-flat.png",      Flat,     0.040,  0.108,   0.020},
+    {"alpha_mode",        "xite/alpha_mode.png",                  Phong,    0.029,  0.000,   0.037},
+    {"alpha_mode",        "xite/alpha_mode-flat.png",             Flat,     0.029,  0.000,   0.037},
 };
 // clang-format on
 
