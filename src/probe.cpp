@@ -101,6 +101,70 @@ const ModeResult& Result::mode(gpu::Shading s) const {
   return modes.front();
 }
 
+namespace {
+
+// UnlitMaterial and PhysicalMaterial, as shaders/lighting.glsl baseColor and physical.glsl
+// make them: the same in every shading mode but for the flat normal.
+void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
+                glm::vec3 vertexColor, glm::vec2 uv, float side,
+                const std::vector<std::pair<int, scene::LightInstance>>& lights, glm::vec3 eye) {
+  const scene::MaterialParams& m = *r.material;
+  const bool physical = m.model == scene::MaterialModel::Physical;
+  const glm::vec2 st = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
+  auto texel = [&](int32_t texture) {
+    return size_t(texture) < list.textures.size() ? sampleBilinear(list.textures[texture], st)
+                                                  : glm::vec4(1.0f);
+  };
+  auto decode = [&](glm::vec3 c) { return physical ? glm::pow(c, glm::vec3(2.2f)) : c; };
+  glm::vec3 base = physical ? m.diffuseColor : m.emissiveColor;
+  if (r.vertexColor) base = physical ? base * vertexColor : vertexColor;
+  if (r.textured) {
+    r.texCoord = st;
+    r.texel = texel(draw.texture);
+    r.textureModulates = draw.textureModulates;
+    glm::vec3 t = decode(glm::vec3(r.texel));
+    base = r.textureModulates ? base * t : t;
+  }
+  r.diffuseColor = base;
+  r.emissive = physical ? m.emissiveColor : glm::vec3(0.0f);
+  if (physical && draw.emissiveTexture >= 0) r.emissive *= decode(glm::vec3(texel(draw.emissiveTexture)));
+  float metallic = m.metallic, roughness = m.roughness;
+  if (physical && draw.metallicRoughnessTexture >= 0) {
+    glm::vec4 mr = texel(draw.metallicRoughnessTexture);
+    metallic *= mr.b;
+    roughness *= mr.g;
+  }
+  metallic = std::clamp(metallic, 0.0f, 1.0f);
+  roughness = std::clamp(roughness, 0.0f, 1.0f);
+  const scene::Hit& hit = *r.hit;
+  for (gpu::Shading s : {gpu::Shading::Flat, gpu::Shading::Gouraud, gpu::Shading::Phong}) {
+    ModeResult mode{.mode = s};
+    glm::vec3 N = side * (s == gpu::Shading::Flat ? hit.faceNormal : hit.normal);
+    mode.normals.push_back(N);
+    if (!physical) {
+      mode.color = fogged(list.fog, base, hit.position, eye);
+    } else {
+      glm::vec3 V = glm::normalize(eye - hit.position);
+      glm::vec3 linear = r.emissive;
+      for (const auto& [index, light] : lights) {
+        scene::PhysicalTerms p =
+            scene::physicalTerms(light, base, metallic, roughness, hit.position, N, V);
+        // For the physical model `attenuation` holds the whole falloff (range and spot).
+        mode.lights.push_back({.index = index, .type = light.type, .location = light.location,
+                               .direction = light.direction, .NdotL = p.NdotL, .NdotH = p.NdotH,
+                               .attenuation = p.falloff, .spot = 1.0f,
+                               .diffuse = p.diffuse, .specular = p.specular});
+        linear += p.diffuse + p.specular;
+      }
+      // Fog in linear colour, then X_ITE's gamma 1/2.2.
+      mode.color = scene::encodeGamma(fogged(list.fog, linear, hit.position, eye));
+    }
+    r.modes.push_back(std::move(mode));
+  }
+}
+
+}  // namespace
+
 glm::ivec3 toLevels(glm::vec3 c) {
   return glm::ivec3(glm::round(glm::clamp(c, 0.0f, 1.0f) * 255.0f));
 }
@@ -146,6 +210,12 @@ Result probe(const scene::DrawList& list, const image::Image& picture, gpu::Shad
   // Back faces of solid FALSE geometry are lit from their own side (mesh.frag flips N).
   const float side = hit.backFace ? -1.0f : 1.0f;
   const auto lights = lightsOf(list, draw);
+  if (r.material && r.material->model != scene::MaterialModel::Phong) {
+    glm::vec2 uv = b.x * hit.triangle[0].texCoord + b.y * hit.triangle[1].texCoord +
+                   b.z * hit.triangle[2].texCoord;
+    otherModel(r, list, draw, glm::vec3(vertexColor), uv, side, lights, eye);
+    return r;
+  }
 
   for (gpu::Shading s : {gpu::Shading::Flat, gpu::Shading::Gouraud, gpu::Shading::Phong}) {
     ModeResult m{.mode = s};
@@ -262,7 +332,17 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
   if (g.normals.size() == 3)
     out << "            gouraud at the vertices " << vec(g.normals[0]) << " " << vec(g.normals[1])
         << " " << vec(g.normals[2]) << "\n";
-  if (!r.material) {
+  if (r.material && r.material->model == scene::MaterialModel::Unlit) {
+    out << "  material  UnlitMaterial emissive " << vec(r.material->emissiveColor)
+        << " transparency " << r.material->transparency << ": not lit\n  colour    "
+        << vec(r.diffuseColor) << "\n";
+  } else if (r.material && r.material->model == scene::MaterialModel::Physical) {
+    const scene::MaterialParams& m = *r.material;
+    out << "  material  PhysicalMaterial base " << vec(m.diffuseColor) << " metallic " << m.metallic
+        << " roughness " << m.roughness << " emissive " << vec(m.emissiveColor)
+        << " transparency " << m.transparency << "\n  base      " << vec(r.diffuseColor)
+        << " (linear; lit in linear colour, shown with gamma 1/2.2 as X_ITE does)\n";
+  } else if (!r.material) {
     out << "  material  none: unlit, "
         << (r.textured ? "the texture" : r.vertexColor ? "the vertex colour" : "white") << "\n";
   } else {
@@ -281,7 +361,15 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
         << "at level 0, the GPU uses mipmaps)\n";
   if (r.fog) out << "  fog       applied to the equation's colours\n";
   const ModeResult& shown = r.mode(r.renderedMode);
-  if (r.lit) {
+  if (r.lit && r.material->model == scene::MaterialModel::Physical) {
+    out << "  lights (linear; atten is the whole falloff: X3D attenuation, 1/d^2 range, spot):\n";
+    if (shown.lights.empty()) out << "    none reach it\n";
+    for (const LightTerm& t : shown.lights)
+      out << "    " << lightLabel(t) << ": N.L " << t.NdotL << " N.H " << t.NdotH << " atten "
+          << t.attenuation << "\n      diffuse " << vec(t.diffuse) << " specular "
+          << vec(t.specular) << "\n";
+    out << "  emissive  " << vec(r.emissive) << "\n";
+  } else if (r.lit && r.material->model == scene::MaterialModel::Phong) {
     out << "  lights (" << modeName(r.renderedMode)
         << (r.renderedMode == gpu::Shading::Gouraud
                 ? ", interpolated from the vertices; N.L, N.H and factors at the nearest"
@@ -329,10 +417,14 @@ std::string formatJson(const std::vector<Result>& results) {
             << ", \"modulates\": " << (r.textureModulates ? "true" : "false") << "}";
       if (r.material) {
         const scene::MaterialParams& m = *r.material;
-        out << ", \"material\": {\"diffuse\": " << jsonVec(m.diffuseColor)
+        const char* model = m.model == scene::MaterialModel::Unlit      ? "unlit"
+                            : m.model == scene::MaterialModel::Physical ? "physical"
+                                                                        : "phong";
+        out << ", \"material\": {\"model\": \"" << model << "\", \"diffuse\": " << jsonVec(m.diffuseColor)
             << ", \"specular\": " << jsonVec(m.specularColor) << ", \"emissive\": " << jsonVec(m.emissiveColor)
             << ", \"shininess\": " << m.shininess << ", \"ambient_intensity\": " << m.ambientIntensity
-            << ", \"transparency\": " << m.transparency << "}";
+            << ", \"transparency\": " << m.transparency << ", \"metallic\": " << m.metallic
+            << ", \"roughness\": " << m.roughness << "}";
       } else {
         out << ", \"material\": null";
       }

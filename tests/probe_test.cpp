@@ -95,7 +95,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Params{"scoped_lights.x3d", gpu::Shading::Flat},
                       Params{"two_sided.x3d", gpu::Shading::Phong},
                       Params{"crease_angle.x3d", gpu::Shading::Phong},
-                      Params{"crease_angle.x3d", gpu::Shading::Gouraud}),
+                      Params{"crease_angle.x3d", gpu::Shading::Gouraud},
+                      Params{"physical_material.x3d", gpu::Shading::Phong},
+                      Params{"physical_material.x3d", gpu::Shading::Gouraud},
+                      Params{"unlit_material.x3d", gpu::Shading::Phong}),
     paramName);
 
 // Where a texture is magnified the GPU reads level 0 bilinearly, as the probe does: a quad that

@@ -75,24 +75,28 @@ inline glm::vec3 shade(const MaterialParams& m, glm::vec3 OD, glm::vec3 P, glm::
 
 constexpr float kPi = 3.14159265358979f;
 
-// The light's intensity at P for the physical model: X3D attenuation times glTF's 1/d^2 range
-// falloff windowed by radius, and glTF's smooth (squared) spot cone; ambientIntensity unused.
-inline glm::vec3 physicalIntensity(const LightInstance& light, glm::vec3 P, glm::vec3 L) {
-  glm::vec3 I = light.intensity * light.color;
-  if (light.type == LightType::Directional) return I;
+// How much of a light's intensity reaches P in the physical model: X3D attenuation times
+// glTF's 1/d^2 range falloff windowed by radius, and glTF's smooth (squared) spot cone;
+// ambientIntensity is unused. Directional lights: 1.
+inline float physicalFalloff(const LightInstance& light, glm::vec3 P, glm::vec3 L) {
+  if (light.type == LightType::Directional) return 1.0f;
   float d = std::max(glm::length(light.location - P) * light.lightFromWorldScale, 1e-4f);
-  if (d > light.radius) return glm::vec3(0.0f);
+  if (d > light.radius) return 0.0f;
   const glm::vec3& a = light.attenuation;
   float atten = 1.0f / std::max(a.x + a.y * d + a.z * d * d, 1.0f);
   float range = std::clamp(1.0f - std::pow(d / light.radius, 4.0f), 0.0f, 1.0f) / (d * d);
-  I *= atten * range;
+  float spot = 1.0f;
   if (light.type == LightType::Spot) {
     float outer = std::cos(light.cutOffAngle), inner = std::cos(light.beamWidth);
     float actual = glm::dot(light.direction, -L);
     float s = (actual - outer) / (inner - outer);
-    I *= actual <= outer ? 0.0f : actual >= inner ? 1.0f : s * s;
+    spot = actual <= outer ? 0.0f : actual >= inner ? 1.0f : s * s;
   }
-  return I;
+  return atten * range * spot;
+}
+
+inline glm::vec3 physicalIntensity(const LightInstance& light, glm::vec3 P, glm::vec3 L) {
+  return light.intensity * light.color * physicalFalloff(light, P, L);
 }
 
 inline glm::vec3 fresnelSchlick(glm::vec3 f0, float VdotH) {
@@ -115,23 +119,40 @@ inline float distributionGGX(float NdotH, float a) {
   return f > 0.0f ? a2 / (kPi * f * f) : 0.0f;
 }
 
-// One light's linear contribution.
-inline glm::vec3 physicalLight(const LightInstance& light, glm::vec3 base, float metallic,
-                               float roughness, glm::vec3 P, glm::vec3 N, glm::vec3 V) {
+// One light's linear contribution, split as the probe shows it: `diffuse` the Lambert part
+// that reaches the eye ((1 - metallic) (1 - F_dielectric) f_diffuse), `specular` the rest.
+struct PhysicalTerms {
+  float NdotL = 0, NdotH = 0, falloff = 0;
+  glm::vec3 diffuse{0}, specular{0};
+};
+
+inline PhysicalTerms physicalTerms(const LightInstance& light, glm::vec3 base, float metallic,
+                                   float roughness, glm::vec3 P, glm::vec3 N, glm::vec3 V) {
   glm::vec3 L = light.type == LightType::Directional ? -light.direction
                                                      : glm::normalize(light.location - P);
   glm::vec3 H = halfway(L, V);
-  float NdotL = std::clamp(glm::dot(N, L), 0.0f, 1.0f);
+  PhysicalTerms t{.NdotL = glm::dot(N, L), .NdotH = glm::dot(N, H),
+                  .falloff = physicalFalloff(light, P, L)};
+  float NdotL = std::clamp(t.NdotL, 0.0f, 1.0f);
   float NdotV = std::clamp(glm::dot(N, V), 0.0f, 1.0f);
-  float NdotH = std::clamp(glm::dot(N, H), 0.0f, 1.0f);
+  float NdotH = std::clamp(t.NdotH, 0.0f, 1.0f);
   float VdotH = std::clamp(glm::dot(V, H), 0.0f, 1.0f);
   float a = roughness * roughness;
-  glm::vec3 I = physicalIntensity(light, P, L);
+  glm::vec3 I = light.intensity * light.color * t.falloff;
   glm::vec3 diffuse = I * NdotL * base / kPi;
   glm::vec3 specular = I * NdotL * visibilityGGX(NdotL, NdotV, a) * distributionGGX(NdotH, a);
-  glm::vec3 dielectric = glm::mix(diffuse, specular, fresnelSchlick(glm::vec3(0.04f), VdotH));
+  glm::vec3 Fd = fresnelSchlick(glm::vec3(0.04f), VdotH);
   glm::vec3 metal = fresnelSchlick(base, VdotH) * specular;
-  return glm::mix(dielectric, metal, metallic);
+  // mix(mix(diffuse, specular, Fd), metal, metallic), kept in its two parts.
+  t.diffuse = (1.0f - metallic) * (glm::vec3(1.0f) - Fd) * diffuse;
+  t.specular = (1.0f - metallic) * Fd * specular + metallic * metal;
+  return t;
+}
+
+inline glm::vec3 physicalLight(const LightInstance& light, glm::vec3 base, float metallic,
+                               float roughness, glm::vec3 P, glm::vec3 N, glm::vec3 V) {
+  PhysicalTerms t = physicalTerms(light, base, metallic, roughness, P, N, V);
+  return t.diffuse + t.specular;
 }
 
 // The linear colour of a PhysicalMaterial (baseColor in m.diffuseColor, or `base` when a Color
