@@ -233,3 +233,39 @@ TEST(MaterialsRender, MaskDiscardsBelowTheCutoffAndOpaqueIgnoresAlpha) {
   EXPECT_EQ(render("alphaMode='OPAQUE'"), glm::ivec3(255));
   EXPECT_NEAR(render("alphaMode='AUTO'").r, 102, 1) << "blended: 0.4 * 255";
 }
+
+TEST(Materials, BackMaterialDrawsTheBackFacesOfATwoSidedShape) {
+  const std::string two = "<Appearance><Material emissiveColor='1 0 0' diffuseColor='0 0 0'/>"
+                          "<UnlitMaterial containerField='backMaterial' emissiveColor='0 1 0'/>"
+                          "</Appearance>";
+  Flattened f = flattenText(tempDir() / "s.x3d",
+      "<Shape>" + two + "<IndexedFaceSet solid='false' coordIndex='0 1 2 3'>"
+      "<Coordinate point='-1 -1 0 1 -1 0 1 1 0 -1 1 0'/></IndexedFaceSet></Shape>"
+      "<Shape>" + two + kQuad + "</Shape>");
+  EXPECT_TRUE(f.diagnostics.items.empty());
+  ASSERT_EQ(f.list.draws.size(), 3u) << "solid FALSE: front and back draws; solid TRUE: one";
+  EXPECT_TRUE(f.list.draws[0].solid);
+  EXPECT_EQ(f.list.draws[0].material->model, MaterialModel::Phong);
+  EXPECT_TRUE(f.list.draws[1].backFacesOnly);
+  EXPECT_EQ(f.list.draws[1].material->model, MaterialModel::Unlit);
+  EXPECT_EQ(f.list.draws[1].mesh, f.list.draws[0].mesh);
+  EXPECT_FALSE(f.list.draws[2].backFacesOnly);
+  EXPECT_EQ(f.list.origins.size(), f.list.draws.size());
+}
+
+TEST(MaterialsRender, BackMaterialColoursTheBackFaces) {
+  REQUIRE_DEVICE(device);
+  auto pixel = [&](const char* rotation) {
+    Flattened f = flattenText(tempDir() / "s.x3d",
+        std::string("<NavigationInfo headlight='false'/><Transform rotation='") + rotation +
+        "'><Shape><Appearance><UnlitMaterial emissiveColor='1 0 0'/>"
+        "<UnlitMaterial containerField='backMaterial' emissiveColor='0 1 0'/></Appearance>"
+        "<IndexedFaceSet solid='false' coordIndex='0 1 2 3'>"
+        "<Coordinate point='-1 -1 0 1 -1 0 1 1 0 -1 1 0'/></IndexedFaceSet></Shape></Transform>");
+    auto hit = castRay(f.list, 100, 100, 50, 50);
+    EXPECT_TRUE(hit && hit->backFace == (rotation[6] == '3'));
+    return pixelAt(renderSquare(*device, f.list), 50, 50);
+  };
+  EXPECT_EQ(pixel("0 1 0 0"), glm::ivec3(255, 0, 0)) << "front: material";
+  EXPECT_EQ(pixel("0 1 0 3.14159"), glm::ivec3(0, 255, 0)) << "back: backMaterial";
+}

@@ -263,7 +263,9 @@ SceneData sceneData(const scene::DrawList& list) {
                        .indexCount = static_cast<uint32_t>(mesh.indices.size()),
                        .vertexOffset = static_cast<int32_t>(d.meshes[draw.mesh].firstVertex),
                        .topology = mesh.topology,
-                       .cullMode = VkCullModeFlags(culled ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE),
+                       .cullMode = VkCullModeFlags(draw.backFacesOnly ? VK_CULL_MODE_FRONT_BIT
+                                                   : culled           ? VK_CULL_MODE_BACK_BIT
+                                                                      : VK_CULL_MODE_NONE),
                        .frontFace = mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE,
                        .transparent = draw.transparent,
                        .textureSet = textureSet,

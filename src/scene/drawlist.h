@@ -95,6 +95,9 @@ struct Draw {
   glm::mat4 worldFromLocal{1.0f};
   std::optional<MaterialParams> material;  // none: unlit (white, or the vertex colours)
   bool solid = true;                       // back faces culled; otherwise lit from both sides
+  // Only the back faces are drawn: the Appearance.backMaterial twin of a solid FALSE shape,
+  // whose front faces are drawn (solid) by the draw before it.
+  bool backFacesOnly = false;
   std::vector<uint32_t> lights;            // indices into DrawList::lights that reach it
   int32_t texture = -1;                    // into DrawList::textures; -1: none
   // The surface texture multiplies the colour (a material's diffuse/baseTexture, any texture

@@ -257,16 +257,36 @@ class Flattener {
                           " triangles, lines and points counting every USE; the limit is "
                           "--max-triangles"};
     const x3d::Appearance* appearance = shape.appearance.get();
+    DrawOrigin origin{.def = shape.defName.empty() ? shape.geometry->defName : shape.defName,
+                      .nodeType = std::string(shape.geometry->typeName),
+                      .loc = shape.loc};
+    // X3D 4 backMaterial: a solid FALSE shape is drawn twice, its front faces with `material`
+    // and its back faces with `backMaterial` (X_ITE does the same in one pass).
+    if (appearance && appearance->backMaterial && !draw.solid &&
+        mesh.topology == Topology::Triangles) {
+      Draw back = draw;
+      x3d::Appearance backAppearance = *appearance;
+      backAppearance.material = appearance->backMaterial;
+      addAppearance(backAppearance, back);
+      back.backFacesOnly = true;
+      draw.solid = true;
+      addAppearance(*appearance, draw);
+      pushDraw(std::move(draw), mesh, origin);
+      pushDraw(std::move(back), mesh, origin);
+      return;
+    }
     if (appearance) addAppearance(*appearance, draw);
+    pushDraw(std::move(draw), mesh, std::move(origin));
+  }
+
+  void pushDraw(Draw draw, const Mesh& mesh, DrawOrigin origin) {
     bool textureAlpha = draw.texture >= 0 && out_.textures[draw.texture].translucent;
     bool translucent = (draw.material && draw.material->transparency > 0.0f) || textureAlpha ||
                        mesh.hasColorAlpha;
     draw.transparent = draw.alphaMode == AlphaMode::Blend ||
                        (draw.alphaMode == AlphaMode::Auto && translucent);
     out_.draws.push_back(std::move(draw));
-    out_.origins.push_back({.def = shape.defName.empty() ? shape.geometry->defName : shape.defName,
-                            .nodeType = std::string(shape.geometry->typeName),
-                            .loc = shape.loc});
+    out_.origins.push_back(std::move(origin));
   }
 
   // The material, its textures and the alpha mode (materials.h).

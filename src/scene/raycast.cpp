@@ -36,6 +36,7 @@ std::optional<Hit> castRay(const DrawList& list, uint32_t width, uint32_t height
       if (std::abs(det) < 1e-12f) continue;
       bool front = det > 0.0f;  // counter-clockwise seen from the ray origin
       if (draw.solid && !front) continue;
+      if (draw.backFacesOnly && front) continue;
       glm::vec3 s = origin - a;
       float u = glm::dot(s, p) / det;
       glm::vec3 q = glm::cross(s, e1);

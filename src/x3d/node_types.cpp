@@ -258,6 +258,7 @@ std::vector<NodeType> makeTypes() {
       {"Appearance", "appearance", creator<Appearance>(),
        {field("alphaMode", &Appearance::alphaMode), field("alphaCutoff", &Appearance::alphaCutoff)},
        {singleNode("material", &Appearance::material),
+        singleNode("backMaterial", &Appearance::backMaterial),
         singleNode("texture", &Appearance::texture),
         singleNode("textureTransform", &Appearance::textureTransform)},
        {}},

@@ -88,6 +88,7 @@ struct TextureTransform : Node {
 };
 struct Appearance : Node {
   std::shared_ptr<MaterialNode> material;
+  std::shared_ptr<MaterialNode> backMaterial;  // X3D 4: the back faces of solid FALSE shapes
   std::shared_ptr<ImageTexture> texture;
   std::shared_ptr<TextureTransform> textureTransform;
   std::string alphaMode = "AUTO";  // X3D 4: AUTO, OPAQUE, MASK or BLEND
