@@ -10,5 +10,6 @@ layout(std430, set = 0, binding = 2) readonly buffer LightIndexBlock { uint ligh
 layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // Appearance/diffuse/base
 layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;
 layout(set = 1, binding = 2) uniform sampler2D metallicRoughnessTexture;
+layout(set = 1, binding = 3) uniform sampler2D normalTexture;
 
 layout(push_constant) uniform FrameBlock { GpuFrame frame; };

@@ -93,6 +93,33 @@ vec4 sampleMapped(sampler2D tex, GpuDraw draw, vec2 texCoord) {
 #endif
 }
 
+#ifndef VERTEX_STAGE
+// X3D 4 normalTexture without tangents: X_ITE's (the glTF sample viewer's) tangent frame from
+// screen-space derivatives of the position and the mapped texture coordinate, including its
+// rule that a coordinate changing by at most 0.01 per pixel counts as (1, 0) or (0, 1). The
+// derivatives come from main(), outside any branch on `draw` (see sampleMapped()).
+// N: the unit interpolated normal, not yet flipped for back faces.
+vec3 mappedNormal(GpuDraw draw, vec3 N, bool front, vec3 dPdx, vec3 dPdy, vec2 dTdx, vec2 dTdy,
+                  vec2 texCoord) {
+  mat2 m = mat2(draw.textureRow0.x, draw.textureRow1.x, draw.textureRow0.y, draw.textureRow1.y);
+  vec2 uvdx = m * dTdx, uvdy = m * dTdy;
+  if (length(uvdx) <= 1e-2) uvdx = vec2(1.0, 0.0);
+  if (length(uvdy) <= 1e-2) uvdy = vec2(0.0, 1.0);
+  float det = uvdx.s * uvdy.t - uvdy.s * uvdx.t;
+  vec3 t = (uvdy.t * dPdx - uvdx.t * dPdy) / (det != 0.0 ? det : 1.0);
+  t = normalize(t - N * dot(N, t));
+  vec3 b = cross(N, t);
+  if (!front) {
+    t = -t;
+    b = -b;
+    N = -N;
+  }
+  vec3 n = sampleMapped(normalTexture, draw, texCoord).rgb * 2.0 - 1.0;
+  n = normalize(n * vec3(vec2(draw.physical.w), 1.0));
+  return normalize(mat3(t, b, N) * n);
+}
+#endif
+
 // X_ITE lights PhysicalMaterial in linear colour: its colour textures are decoded with
 // gamma 2.2 (not the sRGB curve) and the result encoded with 1/2.2 (physicalOutput()).
 // Colour fields and vertex colours are taken as linear already.

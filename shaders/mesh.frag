@@ -16,6 +16,9 @@ layout(location = 7) in vec3 inBackRest;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  // Derivatives first, where every lane of the quad takes part (see mappedNormal()).
+  vec3 dPdx = dFdx(inWorldPosition), dPdy = dFdy(inWorldPosition);
+  vec2 dTdx = dFdx(inTexCoord), dTdy = dFdy(inTexCoord);
   GpuDraw draw = draws[frame.drawIndex];
   vec4 base = baseColor(draw, inColor, inTexCoord);
   // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
@@ -30,7 +33,10 @@ void main() {
   // interpolated smooth normal. Back faces (only drawn when solid is FALSE) are lit from
   // their own side.
   vec3 N = normalize(inWorldNormal);
-  if (!gl_FrontFacing) N = -N;
+  if ((draw.flags & DRAW_NORMAL_TEXTURE) != 0u)
+    N = mappedNormal(draw, N, gl_FrontFacing, dPdx, dPdy, dTdx, dTdy, inTexCoord);
+  else if (!gl_FrontFacing)
+    N = -N;
   if (lit && draw.model == MODEL_PHYSICAL) {
     // Lit per fragment in every shading mode (X_ITE has no per-vertex physical lighting); fog
     // is applied in linear colour before the encoding, as X_ITE does.

@@ -30,6 +30,7 @@ using uint = uint32_t;
 #define DRAW_METALLIC_ROUGHNESS_TEXTURE 64u  // binding 2: B scales metallic, G roughness
 #define DRAW_ALPHA_OPAQUE 128u    // alphaMode OPAQUE: alpha 1
 #define DRAW_ALPHA_MASK 256u      // alphaMode MASK: discard below alphaCutoff, else alpha 1
+#define DRAW_NORMAL_TEXTURE 512u  // binding 3: tangent-space normals (per fragment only)
 
 // GpuDraw::model: which lighting equation (X3D 4 17.2.2).
 #define MODEL_PHONG 0u     // Material
@@ -90,7 +91,8 @@ struct GpuDraw {
   int vertexOffset;      // ... and its vertices in the vertex buffer
   uint pad1;
   uint pad2;
-  vec4 physical;         // x: metallic, y: roughness (Physical), z: alphaCutoff (MASK)
+  vec4 physical;         // x: metallic, y: roughness (Physical), z: alphaCutoff (MASK),
+                         // w: normalScale
 };
 
 #ifdef __cplusplus

@@ -218,6 +218,10 @@ const Measured kOwn[] = {
     {"material_textures", "xite/material_textures-flat.png",      Flat,     0.040,  0.108,   0.020},
     {"alpha_mode",        "xite/alpha_mode.png",                  Phong,    0.029,  0.000,   0.037},
     {"alpha_mode",        "xite/alpha_mode-flat.png",             Flat,     0.029,  0.000,   0.037},
+    // FLAT only: X_ITE's tangent frame from derivatives, which vkx3d uses, is its path for
+    // geometry without normals; with normals (PHONG) X_ITE generates per-vertex tangents, which
+    // vkx3d does not (measured there: MAE 5.9, 10% of pixels over 16).
+    {"normal_texture",    "xite/normal_texture-flat.png",         Flat,     0.097,  0.108,   0.039},
 };
 // clang-format on
 

@@ -269,3 +269,39 @@ TEST(MaterialsRender, BackMaterialColoursTheBackFaces) {
   EXPECT_EQ(pixel("0 1 0 0"), glm::ivec3(255, 0, 0)) << "front: material";
   EXPECT_EQ(pixel("0 1 0 3.14159"), glm::ivec3(0, 255, 0)) << "back: backMaterial";
 }
+
+TEST(Materials, NormalTextureAndNormalScaleReachTheDraw) {
+  auto dir = tempDir();
+  writeSolid(dir / "n.png", {128, 128, 255, 255});
+  Flattened f = flattenText(dir / "s.x3d",
+      shape("><PhysicalMaterial normalScale='0.5'><ImageTexture containerField='normalTexture' "
+            "url='\"n.png\"'/></PhysicalMaterial>") +
+      shape("><Material normalScale='2'><ImageTexture containerField='normalTexture' "
+            "url='\"n.png\"'/></Material>"));
+  EXPECT_TRUE(f.diagnostics.items.empty());
+  ASSERT_EQ(f.list.draws.size(), 2u);
+  EXPECT_GE(f.list.draws[0].normalTexture, 0);
+  EXPECT_FLOAT_EQ(f.list.draws[0].material->normalScale, 0.5f);
+  EXPECT_EQ(f.list.draws[0].texture, -1) << "a normal map is not a colour texture";
+  EXPECT_GE(f.list.draws[1].normalTexture, 0);
+  EXPECT_FLOAT_EQ(f.list.draws[1].material->normalScale, 2.0f);
+}
+
+TEST(MaterialsRender, NormalTextureBendsTheNormal) {
+  REQUIRE_DEVICE(device);
+  // Head on under the headlight: a flat normal map (0, 0, 1) changes nothing; one tilted 45
+  // degrees about the tangent frame's axis gives N.L = cos 45 for a diffuse-only Material.
+  auto dir = tempDir();
+  writeSolid(dir / "flat.png", {128, 128, 255, 255});
+  writeSolid(dir / "tilted.png", {218, 128, 218, 255});  // (0.71, 0, 0.71)
+  auto pixel = [&](const std::string& texture) {
+    Flattened f = flattenText(dir / "s.x3d",
+        shape("><Material diffuseColor='1 1 1' ambientIntensity='0'>" + texture + "</Material>"));
+    return pixelAt(renderSquare(*device, f.list), 50, 50);
+  };
+  glm::ivec3 plain = pixel("");
+  EXPECT_EQ(plain, glm::ivec3(255));
+  EXPECT_NEAR(pixel("<ImageTexture containerField='normalTexture' url='\"flat.png\"'/>").r, 255, 1);
+  EXPECT_NEAR(pixel("<ImageTexture containerField='normalTexture' url='\"tilted.png\"'/>").r,
+              255 * std::cos(glm::radians(45.0f)), 3);
+}

@@ -16,12 +16,13 @@ VkDeviceSize bytes(const std::vector<T>& v) {
 }
 
 // The textures a draw samples, as indices into GpuScene::textures (0: the white texel): the
-// surface, emissive and metallic-roughness bindings of its texture set.
-using TextureSetKey = std::array<uint32_t, 3>;
+// surface, emissive, metallic-roughness and normal bindings of its texture set.
+using TextureSetKey = std::array<uint32_t, 4>;
 
 TextureSetKey textureSetKey(const scene::Draw& d) {
   auto slot = [](int32_t texture) { return texture >= 0 ? static_cast<uint32_t>(texture) + 1 : 0u; };
-  return {slot(d.texture), slot(d.emissiveTexture), slot(d.metallicRoughnessTexture)};
+  return {slot(d.texture), slot(d.emissiveTexture), slot(d.metallicRoughnessTexture),
+          slot(d.normalTexture)};
 }
 
 GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLight,
@@ -47,6 +48,7 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
       g.emissive = glm::vec4(m.emissiveColor, m.ambientIntensity);
       g.physical.x = m.metallic;
       g.physical.y = m.roughness;
+      g.physical.w = m.normalScale;
       g.flags |= DRAW_LIT;
     }
   } else {
@@ -58,9 +60,11 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   }
   if (d.emissiveTexture >= 0) g.flags |= DRAW_EMISSIVE_TEXTURE;
   if (d.metallicRoughnessTexture >= 0) g.flags |= DRAW_METALLIC_ROUGHNESS_TEXTURE;
+  if (d.normalTexture >= 0) g.flags |= DRAW_NORMAL_TEXTURE;
   if (d.alphaMode == scene::AlphaMode::Opaque) g.flags |= DRAW_ALPHA_OPAQUE;
   if (d.alphaMode == scene::AlphaMode::Mask) g.flags |= DRAW_ALPHA_MASK;
-  if (texture || d.emissiveTexture >= 0 || d.metallicRoughnessTexture >= 0) {
+  if (texture || d.emissiveTexture >= 0 || d.metallicRoughnessTexture >= 0 ||
+      d.normalTexture >= 0) {
     // (s, t, 1) -> (s', t'): rows of the affine part, translation in w.
     const glm::mat4& m = d.textureFromLocalTexCoord;
     g.textureRow0 = glm::vec4(m[0][0], m[1][0], 0.0f, m[3][0]);

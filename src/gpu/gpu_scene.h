@@ -62,9 +62,9 @@ struct GpuScene {
   std::vector<uint32_t> lightIndexData;
   std::vector<glm::vec4> backgroundData;
   std::vector<GpuTexture> textures;  // 0: one white texel, for bindings a draw does not use
-  // A draw's texture set binds its surface, emissive and metallic-roughness textures (indices
-  // into `textures`); one set per distinct combination.
-  std::vector<std::array<uint32_t, 3>> textureSetKeys;
+  // A draw's texture set binds its surface, emissive, metallic-roughness and normal textures
+  // (indices into `textures`); one set per distinct combination.
+  std::vector<std::array<uint32_t, 4>> textureSetKeys;
   std::vector<VkDescriptorSet> textureSets;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet sceneSet = VK_NULL_HANDLE;

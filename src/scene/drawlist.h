@@ -73,6 +73,7 @@ struct MaterialParams {
   float transparency = 0.0f;
   float metallic = 1.0f;   // Physical
   float roughness = 1.0f;  // Physical
+  float normalScale = 1.0f;  // scales the normal texture's x and y
 };
 
 // X3D 4 Appearance.alphaMode: AUTO blends when something is translucent, OPAQUE ignores alpha,
@@ -106,6 +107,7 @@ struct Draw {
   bool textureModulates = false;
   int32_t emissiveTexture = -1;             // multiplies emissiveColor
   int32_t metallicRoughnessTexture = -1;    // Physical: B scales metallic, G roughness
+  int32_t normalTexture = -1;               // tangent-space normals (Material, Physical)
   glm::mat4 textureFromLocalTexCoord{1.0f};  // TextureTransform (2D affine in a 4x4)
   AlphaMode alphaMode = AlphaMode::Auto;
   float alphaCutoff = 0.5f;

@@ -303,6 +303,7 @@ class Flattener {
     if (textures.emissive) draw.emissiveTexture = textureFor(*textures.emissive);
     if (textures.metallicRoughness)
       draw.metallicRoughnessTexture = textureFor(*textures.metallicRoughness);
+    if (textures.normal) draw.normalTexture = textureFor(*textures.normal);
     if (appearance.textureTransform)
       draw.textureFromLocalTexCoord = textureMatrix(*appearance.textureTransform);
     draw.alphaMode = alphaMode(appearance, diag_);

@@ -16,15 +16,16 @@ std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
     p.emissiveColor = m->emissiveColor;
     p.shininess = m->shininess;
     p.ambientIntensity = m->ambientIntensity;
+    p.normalScale = m->normalScale;
     const char* ignored = m->ambientTexture     ? "ambientTexture"
                           : m->specularTexture  ? "specularTexture"
                           : m->shininessTexture ? "shininessTexture"
                           : m->occlusionTexture ? "occlusionTexture"
-                          : m->normalTexture    ? "normalTexture"
                                                 : nullptr;
     if (ignored)
       diag.warning(m->loc, std::string("<Material> ") + ignored +
-                               " is not drawn (vkx3d draws diffuseTexture and emissiveTexture)");
+                               " is not drawn (vkx3d draws diffuseTexture, emissiveTexture and "
+                               "normalTexture)");
   } else if (auto* u = dynamic_cast<const x3d::UnlitMaterial*>(node)) {
     p.model = MaterialModel::Unlit;
     p.emissiveColor = u->emissiveColor;
@@ -35,8 +36,7 @@ std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
     // X_ITE clamps both to [0, 1], as glTF requires.
     p.metallic = std::clamp(ph->metallic, 0.0f, 1.0f);
     p.roughness = std::clamp(ph->roughness, 0.0f, 1.0f);
-    if (ph->normalTexture)
-      diag.warning(ph->loc, "<PhysicalMaterial> normalTexture is not drawn (no normal mapping)");
+    p.normalScale = ph->normalScale;
   }
   return p;
 }
@@ -53,6 +53,7 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
   if (auto* m = dynamic_cast<const x3d::Material*>(node)) {
     own(m->diffuseTexture);
     t.emissive = m->emissiveTexture.get();
+    t.normal = m->normalTexture.get();
   } else if (auto* u = dynamic_cast<const x3d::UnlitMaterial*>(node)) {
     // X_ITE: the emissiveTexture is UnlitMaterial's own colour texture, like diffuseTexture.
     own(u->emissiveTexture);
@@ -60,6 +61,7 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
     own(ph->baseTexture);
     t.emissive = ph->emissiveTexture.get();
     t.metallicRoughness = ph->metallicRoughnessTexture.get();
+    t.normal = ph->normalTexture.get();
   }
   return t;
 }

@@ -15,6 +15,7 @@ struct AppearanceTextures {
   bool surfaceFromMaterial = false;  // diffuseTexture or baseTexture: always multiplies
   const x3d::ImageTexture* emissive = nullptr;
   const x3d::ImageTexture* metallicRoughness = nullptr;
+  const x3d::ImageTexture* normal = nullptr;
 };
 
 // The material's parameters, or none (no material node: unlit, white or the vertex colours).

@@ -276,6 +276,7 @@ std::vector<NodeType> makeTypes() {
         field("diffuseColor", &Material::diffuseColor, FieldType::SFColor),
         field("emissiveColor", &Material::emissiveColor, FieldType::SFColor), field("shininess", &Material::shininess),
         field("specularColor", &Material::specularColor, FieldType::SFColor),
+        field("normalScale", &Material::normalScale),
         field("transparency", &MaterialNode::transparency)},
        {singleNode("diffuseTexture", &Material::diffuseTexture),
         singleNode("emissiveTexture", &Material::emissiveTexture),

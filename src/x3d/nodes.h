@@ -55,9 +55,11 @@ struct Material : MaterialNode {
   glm::vec3 specularColor{0.0f};
   std::shared_ptr<ImageTexture> diffuseTexture;   // multiplies diffuseColor
   std::shared_ptr<ImageTexture> emissiveTexture;  // multiplies emissiveColor
-  // Parsed, not drawn (flatten warns): ambient, specular, shininess, occlusion, normal.
+  std::shared_ptr<ImageTexture> normalTexture;    // tangent-space normals, x y scaled
+  float normalScale = 1.0f;
+  // Parsed, not drawn (flatten warns): ambient, specular, shininess, occlusion.
   std::shared_ptr<ImageTexture> ambientTexture, specularTexture, shininessTexture,
-      occlusionTexture, normalTexture;
+      occlusionTexture;
 };
 // X3D 4 12.4.8: not lit; the colour is emissiveColor (times emissiveTexture).
 struct UnlitMaterial : MaterialNode {
