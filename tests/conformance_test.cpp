@@ -227,6 +227,19 @@ const Measured kOwn[] = {
     {"prototypes",        "xite/prototypes-flat.png",              Flat,     0.028,  0.049,   0.017},
     {"inline_proto",      "xite/inline_proto.png",                 Phong,    0.003,  0.007,   0.006},
     {"inline_proto",      "xite/inline_proto-flat.png",            Flat,     0.003,  0.007,   0.006},
+    // X3D 4 materials (X_ITE's PBR without image-based lighting: see shaders/physical.glsl).
+    {"unlit_material",    "xite/unlit_material.png",              Phong,    0.069,  0.138,   0.080},
+    {"unlit_material",    "xite/unlit_material-flat.png",         Flat,     0.069,  0.138,   0.080},
+    {"physical_material", "xite/physical_material.png",           Phong,    0.049,  0.087,   0.041},
+    {"physical_material", "xite/physical_material-flat.png",      Flat,     0.061,  0.088,   0.089},
+    {"material_textures", "xite/material_textures.png",           Phong,    0.038,  0.108,   0.014},
+    {"material_textures", "xite/material_textures-flat.png",      Flat,     0.040,  0.108,   0.020},
+    {"alpha_mode",        "xite/alpha_mode.png",                  Phong,    0.029,  0.000,   0.037},
+    {"alpha_mode",        "xite/alpha_mode-flat.png",             Flat,     0.029,  0.000,   0.037},
+    // FLAT only: X_ITE's tangent frame from derivatives, which vkx3d uses, is its path for
+    // geometry without normals; with normals (PHONG) X_ITE generates per-vertex tangents, which
+    // vkx3d does not (measured there: MAE 5.9, 10% of pixels over 16).
+    {"normal_texture",    "xite/normal_texture-flat.png",         Flat,     0.097,  0.108,   0.039},
 };
 // clang-format on
 

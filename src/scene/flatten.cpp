@@ -8,6 +8,7 @@
 
 #include "scene/geometry.h"
 #include "scene/grouping.h"
+#include "scene/materials.h"
 #include "scene/text.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
@@ -278,27 +279,57 @@ class Flattener {
                           " triangles, lines and points counting every USE; the limit is "
                           "--max-triangles"};
     const x3d::Appearance* appearance = shape.appearance.get();
-    if (appearance && appearance->texture) {
-      draw.texture = textureFor(*appearance->texture);
-      if (draw.texture >= 0 && appearance->textureTransform)
-        draw.textureFromLocalTexCoord = textureMatrix(*appearance->textureTransform);
+    DrawOrigin origin{.def = shape.defName.empty() ? shape.geometry->defName : shape.defName,
+                      .nodeType = std::string(shape.geometry->typeName),
+                      .loc = shape.loc};
+    // X3D 4 backMaterial: a solid FALSE shape is drawn twice, its front faces with `material`
+    // and its back faces with `backMaterial` (X_ITE does the same in one pass).
+    if (appearance && appearance->backMaterial && !draw.solid &&
+        mesh.topology == Topology::Triangles) {
+      Draw back = draw;
+      x3d::Appearance backAppearance = *appearance;
+      backAppearance.material = appearance->backMaterial;
+      addAppearance(backAppearance, back);
+      back.backFacesOnly = true;
+      draw.solid = true;
+      addAppearance(*appearance, draw);
+      pushDraw(std::move(draw), mesh, origin);
+      pushDraw(std::move(back), mesh, origin);
+      return;
     }
+    if (appearance) addAppearance(*appearance, draw);
+    pushDraw(std::move(draw), mesh, std::move(origin));
+  }
+
+  void pushDraw(Draw draw, const Mesh& mesh, DrawOrigin origin) {
     bool textureAlpha = draw.texture >= 0 && out_.textures[draw.texture].translucent;
-    if (appearance && appearance->material) {
-      const x3d::Material& m = *appearance->material;
-      draw.material = MaterialParams{.diffuseColor = m.diffuseColor,
-                                     .specularColor = m.specularColor,
-                                     .emissiveColor = m.emissiveColor,
-                                     .shininess = m.shininess,
-                                     .ambientIntensity = m.ambientIntensity,
-                                     .transparency = std::clamp(m.transparency, 0.0f, 1.0f)};
-    }
-    draw.transparent = (draw.material && draw.material->transparency > 0.0f) || textureAlpha ||
+    bool translucent = (draw.material && draw.material->transparency > 0.0f) || textureAlpha ||
                        mesh.hasColorAlpha;
+    draw.transparent = draw.alphaMode == AlphaMode::Blend ||
+                       (draw.alphaMode == AlphaMode::Auto && translucent);
     out_.draws.push_back(std::move(draw));
-    out_.origins.push_back({.def = shape.defName.empty() ? shape.geometry->defName : shape.defName,
-                            .nodeType = std::string(shape.geometry->typeName),
-                            .loc = shape.loc});
+    out_.origins.push_back(std::move(origin));
+  }
+
+  // The material, its textures and the alpha mode (materials.h).
+  [[gnu::noinline]] void addAppearance(const x3d::Appearance& appearance, Draw& draw) {
+    draw.material = materialParams(appearance, diag_);
+    AppearanceTextures textures = appearanceTextures(appearance);
+    if (textures.surface) {
+      draw.texture = textureFor(*textures.surface);
+      if (draw.texture >= 0)
+        draw.textureModulates = textures.surfaceFromMaterial ||
+                                out_.textures[draw.texture].channels <= 2 ||
+                                (draw.material && draw.material->model != MaterialModel::Phong);
+    }
+    if (textures.emissive) draw.emissiveTexture = textureFor(*textures.emissive);
+    if (textures.metallicRoughness)
+      draw.metallicRoughnessTexture = textureFor(*textures.metallicRoughness);
+    if (textures.normal) draw.normalTexture = textureFor(*textures.normal);
+    if (appearance.textureTransform)
+      draw.textureFromLocalTexCoord = textureMatrix(*appearance.textureTransform);
+    draw.alphaMode = alphaMode(appearance, diag_);
+    draw.alphaCutoff = appearance.alphaCutoff;
   }
 
   uint32_t meshFor(const x3d::GeometryNode& geometry) {
