@@ -6,6 +6,9 @@ layout(constant_id = 0) const int SHADING = SHADING_PHONG;
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };
 layout(std430, set = 0, binding = 2) readonly buffer LightIndexBlock { uint lightIndices[]; };
+// Instanced draws: instance slot -> draw. A draw call of N instances of one mesh starts at
+// firstInstance, and gl_InstanceIndex (which includes it in Vulkan) picks each one's draw.
+layout(std430, set = 0, binding = 6) readonly buffer InstanceBlock { uint instanceDraws[]; };
 layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // a white texel when untextured
 
 layout(push_constant) uniform FrameBlock { GpuFrame frame; };

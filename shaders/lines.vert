@@ -21,6 +21,7 @@ layout(location = 4) out vec3 outFrontFactor;
 layout(location = 5) out vec3 outFrontRest;
 layout(location = 6) out vec3 outBackFactor;
 layout(location = 7) out vec3 outBackRest;
+layout(location = 8) flat out uint outDrawIndex;
 
 const uint kFloatsPerVertex = 15;  // position 3, normal 3, faceNormal 3, color 4, texCoord 2
 
@@ -30,7 +31,8 @@ vec3 positionOf(uint v) {
 }
 
 void main() {
-  GpuDraw draw = draws[frame.drawIndex];
+  outDrawIndex = instanceDraws[gl_InstanceIndex];
+  GpuDraw draw = draws[outDrawIndex];
   uint segment = uint(gl_VertexIndex) / 6u;
   uint corner = uint(gl_VertexIndex) % 6u;
   // Corners 0 1 2 / 3 4 5 of the two triangles: (end, side) pairs.

@@ -11,11 +11,12 @@ layout(location = 4) in vec3 inFrontFactor;
 layout(location = 5) in vec3 inFrontRest;
 layout(location = 6) in vec3 inBackFactor;
 layout(location = 7) in vec3 inBackRest;
+layout(location = 8) flat in uint inDrawIndex;
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  GpuDraw draw = draws[frame.drawIndex];
+  GpuDraw draw = draws[inDrawIndex];
   vec4 base = baseColor(draw, inColor, inTexCoord);
   vec3 color = base.rgb;
   bool lit = (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;

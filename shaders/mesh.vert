@@ -20,6 +20,7 @@ layout(location = 4) out vec3 outFrontFactor;
 layout(location = 5) out vec3 outFrontRest;
 layout(location = 6) out vec3 outBackFactor;
 layout(location = 7) out vec3 outBackRest;
+layout(location = 8) flat out uint outDrawIndex;
 
 void gouraud(GpuDraw draw, vec3 P, vec3 N, out vec3 factor, out vec3 rest) {
   Lit lit = lightSurface(draw, P, N);
@@ -33,7 +34,8 @@ void gouraud(GpuDraw draw, vec3 P, vec3 N, out vec3 factor, out vec3 rest) {
 }
 
 void main() {
-  GpuDraw draw = draws[frame.drawIndex];
+  outDrawIndex = instanceDraws[gl_InstanceIndex];
+  GpuDraw draw = draws[outDrawIndex];
   vec4 world = draw.worldFromLocal * vec4(inPosition, 1.0);
   vec3 normal = SHADING == SHADING_FLAT ? inFaceNormal : inNormal;
   vec3 N = normalize(mat3(draw.normalFromLocal) * normal);

@@ -38,7 +38,7 @@ struct GpuFrame {
   vec4 eyeWorld;   // xyz: camera position in world space
   vec4 headlight;  // xyz: the direction it travels in world space, w: 1 on, 0 off
   vec4 fog;        // rgb: fog colour, a: visibilityRange in world units
-  uint drawIndex;  // into the draw buffer, set per draw
+  uint pad0;       // (the draw comes from the instance buffer: bindings.glsl)
   uint fogType;    // FOG_*
   uint viewportWidth;  // pixels: lines are widened in screen space
   uint viewportHeight;

@@ -135,7 +135,7 @@ void uploadTexture(const Device& device, const scene::Texture& tex, TextureFilte
 
 void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s) {
   const uint32_t textureSets = static_cast<uint32_t>(s.textures.size());
-  std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6},
+  std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
                                              {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets}}};
   VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                       .maxSets = 1 + textureSets,
@@ -154,12 +154,13 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   s.sceneSet = sets[0];
   for (uint32_t i = 0; i < textureSets; ++i) s.textures[i].set = sets[1 + i];
 
-  std::array<VkDescriptorBufferInfo, 6> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
+  std::array<VkDescriptorBufferInfo, 7> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lights.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lightIndices.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.backgroundColors.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.vertices.buffer, 0, VK_WHOLE_SIZE},
-                                                 {s.indices.buffer, 0, VK_WHOLE_SIZE}}};
+                                                 {s.indices.buffer, 0, VK_WHOLE_SIZE},
+                                                 {s.instances.buffer, 0, VK_WHOLE_SIZE}}};
   std::vector<VkDescriptorImageInfo> images;
   images.reserve(textureSets);
   std::vector<VkWriteDescriptorSet> writes;
@@ -193,8 +194,33 @@ struct SceneData {
   std::vector<uint32_t> lightIndices;
   std::vector<GpuLight> lights;
   std::vector<glm::vec4> background;
+  std::vector<uint32_t> instances;
   std::vector<DrawCall> calls;
 };
+
+bool sameState(const DrawCall& a, const DrawCall& b) {
+  return a.firstIndex == b.firstIndex && a.indexCount == b.indexCount &&
+         a.vertexOffset == b.vertexOffset && a.topology == b.topology && a.cullMode == b.cullMode &&
+         a.frontFace == b.frontFace && a.transparent == b.transparent && a.texture == b.texture;
+}
+
+// The instance slots: opaque draws in scene order, then transparent ones. A run of opaque draws
+// of one mesh with one state becomes one call of consecutive slots (see DrawCall).
+void groupInstances(std::vector<DrawCall> perDraw, SceneData& d) {
+  d.instances.reserve(perDraw.size());
+  d.calls.reserve(perDraw.size());
+  for (bool transparent : {false, true})
+    for (DrawCall& call : perDraw) {
+      if (call.transparent != transparent) continue;
+      call.firstInstance = static_cast<uint32_t>(d.instances.size());
+      call.instanceCount = 1;
+      d.instances.push_back(call.draw);
+      if (!transparent && !d.calls.empty() && sameState(d.calls.back(), call))
+        ++d.calls.back().instanceCount;
+      else
+        d.calls.push_back(call);
+    }
+}
 
 SceneData sceneData(const scene::DrawList& list) {
   SceneData d;
@@ -213,6 +239,9 @@ SceneData sceneData(const scene::DrawList& list) {
     d.vertices.insert(d.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
     d.indices.insert(d.indices.end(), mesh.indices.begin(), mesh.indices.end());
   }
+  std::vector<DrawCall> perDraw;
+  perDraw.reserve(list.draws.size());
+  d.draws.reserve(list.draws.size());
   for (uint32_t i = 0; i < list.draws.size(); ++i) {
     const scene::Draw& draw = list.draws[i];
     const scene::Mesh& mesh = list.meshes[draw.mesh];
@@ -224,7 +253,7 @@ SceneData sceneData(const scene::DrawList& list) {
     // A mirroring transform turns counter-clockwise faces clockwise on screen.
     bool mirrored = glm::determinant(glm::mat3(draw.worldFromLocal)) < 0.0f;
     bool culled = draw.solid && mesh.topology == scene::Topology::Triangles;
-    d.calls.push_back({.draw = i,
+    perDraw.push_back({.draw = i,
                        .firstIndex = d.meshes[draw.mesh].firstIndex,
                        .indexCount = static_cast<uint32_t>(mesh.indices.size()),
                        .vertexOffset = static_cast<int32_t>(d.meshes[draw.mesh].firstVertex),
@@ -235,6 +264,7 @@ SceneData sceneData(const scene::DrawList& list) {
                        .texture = texture ? static_cast<uint32_t>(draw.texture) + 1 : 0,
                        .worldCenter = glm::vec3(draw.worldFromLocal * glm::vec4(mesh.bounds.center(), 1.0f))});
   }
+  groupInstances(std::move(perDraw), d);
   for (const scene::LightInstance& l : list.lights) d.lights.push_back(gpuLight(l));
   d.background = backgroundEntries(list.background);
   return d;
@@ -256,16 +286,19 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   s.lights = createDeviceBuffer(device, bytes(d.lights), storage);
   s.lightIndices = createDeviceBuffer(device, bytes(d.lightIndices), storage);
   s.backgroundColors = createDeviceBuffer(device, bytes(d.background), storage);
+  s.instances = createDeviceBuffer(device, bytes(d.instances), storage);
   uploadBuffers(device, {{&s.vertices, d.vertices.data(), bytes(d.vertices)},
                          {&s.indices, d.indices.data(), bytes(d.indices)},
                          {&s.draws, d.draws.data(), bytes(d.draws)},
                          {&s.lights, d.lights.data(), bytes(d.lights)},
                          {&s.lightIndices, d.lightIndices.data(), bytes(d.lightIndices)},
-                         {&s.backgroundColors, d.background.data(), bytes(d.background)}});
+                         {&s.backgroundColors, d.background.data(), bytes(d.background)},
+                         {&s.instances, d.instances.data(), bytes(d.instances)}});
   s.drawData = std::move(d.draws);
   s.lightData = std::move(d.lights);
   s.lightIndexData = std::move(d.lightIndices);
   s.backgroundData = std::move(d.background);
+  s.instanceData = std::move(d.instances);
 
   // Texture 0 is one white texel, bound for untextured draws (the shader ignores it).
   scene::Texture white{.width = 1, .height = 1, .channels = 4, .rgba = {255, 255, 255, 255}};
@@ -342,6 +375,7 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   replace(s.lights, s.lightData, d.lights, update.lights);
   replace(s.lightIndices, s.lightIndexData, d.lightIndices, update.lightIndices);
   replace(s.backgroundColors, s.backgroundData, d.background, update.background);
+  replace(s.instances, s.instanceData, d.instances, update.instances);
   for (const BufferUpload& u : uploads) update.bytes += u.size;
   uploadBuffers(device, uploads);
   s.calls = std::move(d.calls);
@@ -357,7 +391,7 @@ void destroyGpuScene(const Device& device, GpuScene& s) {
   }
   if (s.pool) vkDestroyDescriptorPool(device.device, s.pool, nullptr);
   for (Buffer* b : {&s.vertices, &s.indices, &s.draws, &s.lights, &s.lightIndices,
-                    &s.backgroundColors})
+                    &s.backgroundColors, &s.instances})
     destroyBuffer(device, *b);
   s = {};
 }

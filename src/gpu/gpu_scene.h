@@ -16,9 +16,14 @@
 
 namespace gpu {
 
-// One vkCmdDrawIndexed, with the state it needs.
+// One vkCmdDrawIndexed (or vkCmdDraw for lines) of instanceCount instances of one mesh, with
+// the state they share. Instance k draws instanceDraws[firstInstance + k] (bindings.glsl).
+// Opaque draws that follow one another in scene order with the same mesh and state become one
+// instanced call, which keeps their order (and so the picture) while a scene of 20,000 USEs of
+// one Box costs a handful of commands; transparent draws stay one call each, sorted per frame.
 struct DrawCall {
-  uint32_t draw;  // index into the draw buffer (and DrawList::draws)
+  uint32_t draw;  // the first instance's index into the draw buffer (and DrawList::draws)
+  uint32_t firstInstance, instanceCount;
   uint32_t firstIndex, indexCount;
   int32_t vertexOffset;
   scene::Topology topology;
@@ -54,13 +59,14 @@ struct GpuSceneOptions {
 };
 
 struct GpuScene {
-  Buffer vertices, indices, draws, lights, lightIndices, backgroundColors;
+  Buffer vertices, indices, draws, lights, lightIndices, backgroundColors, instances;
   std::vector<MeshRange> meshes;
   // What the draw, light and background buffers hold, to upload only what a frame changes.
   std::vector<GpuDraw> drawData;
   std::vector<GpuLight> lightData;
   std::vector<uint32_t> lightIndexData;
   std::vector<glm::vec4> backgroundData;
+  std::vector<uint32_t> instanceData;  // instance slot -> draw, one slot per draw
   std::vector<GpuTexture> textures;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet sceneSet = VK_NULL_HANDLE;
@@ -78,7 +84,7 @@ void destroyGpuScene(const Device& device, GpuScene& scene);
 struct GpuUpdate {
   bool recreated = false;  // the layout changed: everything made again
   uint32_t meshes = 0;     // meshes re-uploaded in place
-  bool draws = false, lights = false, lightIndices = false, background = false;
+  bool draws = false, lights = false, lightIndices = false, background = false, instances = false;
   VkDeviceSize bytes = 0;  // uploaded in place
 };
 

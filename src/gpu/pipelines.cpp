@@ -71,7 +71,7 @@ std::filesystem::path pipelineCacheFile(const VkPhysicalDeviceProperties& props)
 
 Pipelines::Pipelines(const Device& device) : device_(device) {
   try {
-    std::array<VkDescriptorSetLayoutBinding, 6> scene{};
+    std::array<VkDescriptorSetLayoutBinding, 7> scene{};
     for (uint32_t i = 0; i < scene.size(); ++i)
       scene[i] = {.binding = i,
                   .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,

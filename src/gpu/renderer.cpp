@@ -155,8 +155,13 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
   VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &scene.vertices.buffer, &offset);
   vkCmdBindIndexBuffer(cmd, scene.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+  // One push for every draw: which draw an instance is comes from the instance buffer.
+  vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                     0, sizeof(frame), &frame);
   VkPipeline bound = VK_NULL_HANDLE;
   uint32_t boundTexture = UINT32_MAX;
+  VkCullModeFlags boundCull = VK_CULL_MODE_FLAG_BITS_MAX_ENUM;
+  VkFrontFace boundFront = VK_FRONT_FACE_MAX_ENUM;
   for (uint32_t i : drawOrder(scene, viewFromWorld)) {
     const DrawCall& call = scene.calls[i];
     if (call.indexCount == 0) continue;
@@ -173,18 +178,17 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                               &scene.textures[call.texture].set, 0, nullptr);
       boundTexture = call.texture;
     }
-    vkCmdSetCullMode(cmd, call.cullMode);
+    if (call.cullMode != boundCull) vkCmdSetCullMode(cmd, boundCull = call.cullMode);
     // Upside down, counter-clockwise on screen is clockwise in the framebuffer.
-    vkCmdSetFrontFace(cmd, call.frontFace == VK_FRONT_FACE_COUNTER_CLOCKWISE
-                               ? VK_FRONT_FACE_CLOCKWISE
-                               : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    frame.drawIndex = call.draw;
-    vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                       0, sizeof(frame), &frame);
-    if (call.topology == scene::Topology::Lines)
-      vkCmdDraw(cmd, call.indexCount / 2 * 6, 1, 0, 0);  // lines.vert: 6 vertices a segment
+    VkFrontFace front = call.frontFace == VK_FRONT_FACE_COUNTER_CLOCKWISE
+                            ? VK_FRONT_FACE_CLOCKWISE
+                            : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    if (front != boundFront) vkCmdSetFrontFace(cmd, boundFront = front);
+    if (call.topology == scene::Topology::Lines)  // lines.vert: 6 vertices a segment
+      vkCmdDraw(cmd, call.indexCount / 2 * 6, call.instanceCount, 0, call.firstInstance);
     else
-      vkCmdDrawIndexed(cmd, call.indexCount, 1, call.firstIndex, call.vertexOffset, 0);
+      vkCmdDrawIndexed(cmd, call.indexCount, call.instanceCount, call.firstIndex,
+                       call.vertexOffset, call.firstInstance);
   }
   vkCmdEndRendering(cmd);
 
