@@ -52,8 +52,12 @@ static int run(int argc, char** argv) {
   x3d::Scene& scene = parsedScene.scene;
   scene::Animation animation = scene::prepareAnimation(scene, parsedScene.diagnostics);
   scene::animate(animation, o.time);
+  // The cache keeps a copy of every mesh for the flattens of later frames; one offscreen
+  // frame has none, and a big mesh would cost twice its memory.
   scene::FlattenCache cache;
-  scene::DrawList drawList = scene::flatten(scene, {.headlight = o.headlight, .cache = &cache,
+  const bool flattensAgain = !o.offscreen || o.frames > 1;
+  scene::DrawList drawList = scene::flatten(scene, {.headlight = o.headlight,
+                                                    .cache = flattensAgain ? &cache : nullptr,
                                                     .maxTriangles = o.maxTriangles,
                                                     .maxInstances = o.maxInstances},
                                             parsedScene.diagnostics);

@@ -42,7 +42,7 @@ void printProbes(const Options& o, const scene::DrawList& drawList, const image:
 // changed; the camera and headlight go in the frame's push constants. The PNG (or the ffmpeg
 // pipe) of frame k is written by FrameWriter's thread while frame k+1 renders.
 int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& animation,
-                    scene::FlattenCache& cache, const scene::DrawList& first) {
+                    scene::FlattenCache& cache, scene::DrawList& first) {
   const uint32_t frames = std::max(o.frames, 1u);
   std::string error;
   std::unique_ptr<FrameWriter> writer = FrameWriter::open(o.output, o.width * (o.shadingAll ? 3 : 1), o.height, o.fps, &error);
@@ -64,7 +64,13 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
   gpu::OffscreenContext context(device);
   gpu::GpuScene gpuScene =
       gpu::createGpuScene(device, context.pipelines(), first, {.textureFilter = o.textureFilter});
-  scene::DrawList drawList = first;
+  // One picture without probes needs no mesh on the host once it is on the device: freeing
+  // the vertices there keeps a million-triangle scene from holding them twice.
+  if (frames == 1 && o.probes.empty())
+    for (scene::Mesh& mesh : first.meshes) mesh.vertices = {}, mesh.indices = {};
+  // The first frame draws `first` itself: a copy would double a big mesh's memory.
+  scene::DrawList reflattenedList;
+  const scene::DrawList* drawList = &first;
   uint32_t rebuiltMeshes = 0, reflattened = 0;
   try {
     for (uint32_t k = 0; k < frames; ++k) {
@@ -73,18 +79,19 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
         if (!changes.changed.empty()) {
           // Warnings were reported for the first frame; later frames repeat them.
           x3d::Diagnostics again;
-          drawList = scene::flatten(scene, {.headlight = o.headlight, .cache = &cache,
-                                            .changed = &changes.changed},
-                                    again);
-          gpu::updateGpuScene(device, context.pipelines(), gpuScene, drawList, cache.rebuilt);
+          reflattenedList = scene::flatten(scene, {.headlight = o.headlight, .cache = &cache,
+                                                   .changed = &changes.changed},
+                                           again);
+          drawList = &reflattenedList;
+          gpu::updateGpuScene(device, context.pipelines(), gpuScene, *drawList, cache.rebuilt);
           rebuiltMeshes += static_cast<uint32_t>(cache.rebuilt.size());
           ++reflattened;
         }
       }
       auto renderIn = [&](gpu::Shading shading) {
         settings.shading = shading;
-        return context.render(gpuScene, {.camera = drawList.camera,
-                                         .headlight = drawList.headlight,
+        return context.render(gpuScene, {.camera = drawList->camera,
+                                         .headlight = drawList->headlight,
                                          .shading = shading},
                               settings);
       };
@@ -93,11 +100,11 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
         // The sheet: the same frame in the three modes; probes read the Phong panel.
         std::vector<image::Image> panels{renderIn(gpu::Shading::Flat), renderIn(gpu::Shading::Gouraud),
                                          renderIn(gpu::Shading::Phong)};
-        if (k == 0 && !o.probes.empty()) printProbes(o, drawList, panels[2], gpu::Shading::Phong);
+        if (k == 0 && !o.probes.empty()) printProbes(o, *drawList, panels[2], gpu::Shading::Phong);
         picture = image::sideBySide(panels, {"flat", "Gouraud", "Phong"});
       } else {
         picture = renderIn(o.shading);
-        if (k == 0 && !o.probes.empty()) printProbes(o, drawList, picture, o.shading);
+        if (k == 0 && !o.probes.empty()) printProbes(o, *drawList, picture, o.shading);
       }
       writer->push(std::move(picture), k);
       if (progress) std::cerr << "\rvkx3d: frame " << k + 1 << "/" << frames << std::flush;

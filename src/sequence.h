@@ -7,7 +7,8 @@
 #include "scene/flatten.h"
 #include "x3d/nodes.h"
 
-// `first` is the DrawList of the first frame (at o.time), flattened with `cache`; returns the
-// exit code.
+// `first` is the DrawList of the first frame (at o.time), flattened with `cache` when there are
+// more frames; for one picture without probes its meshes' vertices and indices are freed once
+// they are on the device. Returns the exit code.
 int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& animation,
-                    scene::FlattenCache& cache, const scene::DrawList& first);
+                    scene::FlattenCache& cache, scene::DrawList& first);

@@ -184,11 +184,11 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                          nullptr);
 }
 
-// Everything a GpuScene holds, computed on the CPU: the meshes one after another in one vertex
-// and one index buffer, the draws, the lights and the background.
+// Everything a GpuScene holds, computed on the CPU: where the meshes lie one after another in
+// one vertex and one index buffer (their bytes are copied from the DrawList straight to the
+// device, never gathered in a second host copy), the draws, the lights and the background.
 struct SceneData {
-  std::vector<scene::Vertex> vertices;
-  std::vector<uint32_t> indices;
+  size_t vertexCount = 0, indexCount = 0;
   std::vector<MeshRange> meshes;
   std::vector<GpuDraw> draws;
   std::vector<uint32_t> lightIndices;
@@ -224,7 +224,9 @@ void groupInstances(std::vector<DrawCall> perDraw, SceneData& d) {
 
 SceneData sceneData(const scene::DrawList& list) {
   SceneData d;
-  size_t vertexCount = 0, indexCount = 0;
+  size_t& vertexCount = d.vertexCount;
+  size_t& indexCount = d.indexCount;
+  d.meshes.reserve(list.meshes.size());
   for (const scene::Mesh& mesh : list.meshes) {
     d.meshes.push_back({.firstVertex = static_cast<uint32_t>(vertexCount),
                         .vertexCount = static_cast<uint32_t>(mesh.vertices.size()),
@@ -232,12 +234,6 @@ SceneData sceneData(const scene::DrawList& list) {
                         .indexCount = static_cast<uint32_t>(mesh.indices.size())});
     vertexCount += mesh.vertices.size();
     indexCount += mesh.indices.size();
-  }
-  d.vertices.reserve(vertexCount);
-  d.indices.reserve(indexCount);
-  for (const scene::Mesh& mesh : list.meshes) {
-    d.vertices.insert(d.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
-    d.indices.insert(d.indices.end(), mesh.indices.begin(), mesh.indices.end());
   }
   std::vector<DrawCall> perDraw;
   perDraw.reserve(list.draws.size());
@@ -270,6 +266,15 @@ SceneData sceneData(const scene::DrawList& list) {
   return d;
 }
 
+// A mesh's vertices and indices, into its range of the shared buffers.
+void addMeshUploads(const GpuScene& s, const scene::Mesh& mesh, const MeshRange& r,
+                    std::vector<BufferUpload>& uploads) {
+  uploads.push_back({&s.vertices, mesh.vertices.data(), bytes(mesh.vertices),
+                     r.firstVertex * sizeof(scene::Vertex)});
+  uploads.push_back({&s.indices, mesh.indices.data(), bytes(mesh.indices),
+                     r.firstIndex * sizeof(uint32_t)});
+}
+
 void fill(const Device& device, const Pipelines& pipelines, const scene::DrawList& list,
           const GpuSceneOptions& options, GpuScene& s) {
   s.background = list.background;
@@ -280,20 +285,23 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   // Also storage buffers: lines.vert pulls its vertices from them.
-  s.vertices = createDeviceBuffer(device, bytes(d.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | storage);
-  s.indices = createDeviceBuffer(device, bytes(d.indices), VK_BUFFER_USAGE_INDEX_BUFFER_BIT | storage);
+  s.vertices = createDeviceBuffer(device, d.vertexCount * sizeof(scene::Vertex),
+                                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | storage);
+  s.indices = createDeviceBuffer(device, d.indexCount * sizeof(uint32_t),
+                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT | storage);
   s.draws = createDeviceBuffer(device, bytes(d.draws), storage);
   s.lights = createDeviceBuffer(device, bytes(d.lights), storage);
   s.lightIndices = createDeviceBuffer(device, bytes(d.lightIndices), storage);
   s.backgroundColors = createDeviceBuffer(device, bytes(d.background), storage);
   s.instances = createDeviceBuffer(device, bytes(d.instances), storage);
-  uploadBuffers(device, {{&s.vertices, d.vertices.data(), bytes(d.vertices)},
-                         {&s.indices, d.indices.data(), bytes(d.indices)},
-                         {&s.draws, d.draws.data(), bytes(d.draws)},
+  std::vector<BufferUpload> uploads;
+  for (size_t m = 0; m < list.meshes.size(); ++m) addMeshUploads(s, list.meshes[m], s.meshes[m], uploads);
+  uploads.insert(uploads.end(), {{&s.draws, d.draws.data(), bytes(d.draws)},
                          {&s.lights, d.lights.data(), bytes(d.lights)},
                          {&s.lightIndices, d.lightIndices.data(), bytes(d.lightIndices)},
                          {&s.backgroundColors, d.background.data(), bytes(d.background)},
                          {&s.instances, d.instances.data(), bytes(d.instances)}});
+  uploadBuffers(device, uploads);
   s.drawData = std::move(d.draws);
   s.lightData = std::move(d.lights);
   s.lightIndexData = std::move(d.lightIndices);
@@ -358,11 +366,7 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   std::vector<BufferUpload> uploads;
   for (uint32_t m : rebuiltMeshes) {
     if (m >= d.meshes.size()) continue;
-    const MeshRange& r = d.meshes[m];
-    uploads.push_back({&s.vertices, d.vertices.data() + r.firstVertex,
-                       r.vertexCount * sizeof(scene::Vertex), r.firstVertex * sizeof(scene::Vertex)});
-    uploads.push_back({&s.indices, d.indices.data() + r.firstIndex, r.indexCount * sizeof(uint32_t),
-                       r.firstIndex * sizeof(uint32_t)});
+    addMeshUploads(s, list.meshes[m], d.meshes[m], uploads);
     ++update.meshes;
   }
   auto replace = [&](const Buffer& buffer, auto& kept, auto& now, bool& flag) {

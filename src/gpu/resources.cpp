@@ -1,5 +1,6 @@
 #include "gpu/resources.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace gpu {
@@ -14,10 +15,12 @@ uint32_t memoryType(const Device& device, uint32_t typeBits, VkMemoryPropertyFla
 }
 
 VkDeviceMemory allocate(const Device& device, VkMemoryRequirements req,
-                        VkMemoryPropertyFlags flags) {
+                        VkMemoryPropertyFlags flags, VkMemoryPropertyFlags* chosen = nullptr) {
+  const uint32_t type = memoryType(device, req.memoryTypeBits, flags);
+  if (chosen) *chosen = device.memory.memoryTypes[type].propertyFlags;
   VkMemoryAllocateInfo info{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
                             .allocationSize = req.size,
-                            .memoryTypeIndex = memoryType(device, req.memoryTypeBits, flags)};
+                            .memoryTypeIndex = type};
   VkDeviceMemory memory;
   VK_CHECK(vkAllocateMemory(device.device, &info, nullptr, &memory));
   return memory;
@@ -43,9 +46,12 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
       hasPreferred |= (req.memoryTypeBits & (1u << i)) &&
                       (device.memory.memoryTypes[i].propertyFlags & (required | preferred)) ==
                           (required | preferred);
-    b.memory = allocate(device, req, hasPreferred ? required | preferred : required);
+    VkMemoryPropertyFlags chosen = 0;
+    b.memory = allocate(device, req, hasPreferred ? required | preferred : required, &chosen);
     VK_CHECK(vkBindBufferMemory(device.device, b.buffer, b.memory, 0));
-    if (required & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+    const VkMemoryPropertyFlags mappable =
+        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    if ((chosen & mappable) == mappable)
       VK_CHECK(vkMapMemory(device.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
   } catch (...) {
     destroyBuffer(device, b);
@@ -63,33 +69,64 @@ Buffer createHostBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFl
                       cached ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT : 0);
 }
 
+bool unifiedMemory(const Device& device) {
+  const VkPhysicalDeviceType type = device.properties.deviceType;
+  return type == VK_PHYSICAL_DEVICE_TYPE_CPU || type == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU;
+}
+
 Buffer createDeviceBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage) {
+  // Host-visible device-local memory on a discrete GPU is a small window over the bus (BAR):
+  // there the buffers stay device-only and are staged.
+  const VkMemoryPropertyFlags hostWrite =
+      unifiedMemory(device) ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                            : 0;
   return createBuffer(device, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                      VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0);
+                      VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, hostWrite);
 }
 
 void uploadBuffers(const Device& device, const std::vector<BufferUpload>& uploads) {
-  VkDeviceSize total = 0;
-  for (const BufferUpload& u : uploads) total += (u.size + 15) & ~VkDeviceSize(15);
-  if (total == 0) return;
-  Buffer staging = createHostBuffer(device, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  VkDeviceSize staged = 0;
+  for (const BufferUpload& u : uploads) {
+    if (!u.size) continue;
+    if (u.destination->mapped)  // unified memory: coherent, seen by the next submission
+      std::memcpy(static_cast<char*>(u.destination->mapped) + u.offset, u.data, u.size);
+    else
+      staged += (u.size + 15) & ~VkDeviceSize(15);
+  }
+  if (staged == 0) return;
+  Buffer staging = createHostBuffer(device, std::min(staged, kStagingBytes),
+                                    VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   try {
-    std::vector<VkDeviceSize> offsets;
-    VkDeviceSize offset = 0;
+    struct Copy {
+      VkBuffer destination;
+      VkBufferCopy region;
+    };
+    std::vector<Copy> copies;
+    VkDeviceSize used = 0;
+    auto flush = [&] {
+      if (copies.empty()) return;
+      device.submitAndWait([&](VkCommandBuffer cmd) {
+        for (const Copy& c : copies) vkCmdCopyBuffer(cmd, staging.buffer, c.destination, 1, &c.region);
+        // The fence wait makes the copies visible to every later submission's reads.
+      });
+      copies.clear();
+      used = 0;
+    };
     for (const BufferUpload& u : uploads) {
-      offsets.push_back(offset);
-      if (u.size) std::memcpy(static_cast<char*>(staging.mapped) + offset, u.data, u.size);
-      offset += (u.size + 15) & ~VkDeviceSize(15);
-    }
-    device.submitAndWait([&](VkCommandBuffer cmd) {
-      for (size_t i = 0; i < uploads.size(); ++i) {
-        if (!uploads[i].size) continue;
-        VkBufferCopy region{.srcOffset = offsets[i], .dstOffset = uploads[i].offset,
-                            .size = uploads[i].size};
-        vkCmdCopyBuffer(cmd, staging.buffer, uploads[i].destination->buffer, 1, &region);
+      if (!u.size || u.destination->mapped) continue;
+      // A large upload goes in pieces of what the staging buffer has room for.
+      for (VkDeviceSize done = 0; done < u.size;) {
+        if (used == staging.size) flush();
+        VkDeviceSize piece = std::min(u.size - done, staging.size - used);
+        std::memcpy(static_cast<char*>(staging.mapped) + used,
+                    static_cast<const char*>(u.data) + done, piece);
+        copies.push_back({u.destination->buffer,
+                          {.srcOffset = used, .dstOffset = u.offset + done, .size = piece}});
+        done += piece;
+        used = std::min(staging.size, (used + piece + 15) & ~VkDeviceSize(15));
       }
-      // The fence wait makes the copies visible to every later submission's reads.
-    });
+    }
+    flush();
   } catch (...) {
     destroyBuffer(device, staging);
     throw;

@@ -20,8 +20,12 @@ struct Buffer {
 // the device has it, since the host reads every byte of a readback).
 Buffer createHostBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
                         bool cached = false);
-// A device-local buffer, filled by uploadBuffers (TRANSFER_DST is added to `usage`).
+// A device-local buffer, filled by uploadBuffers (TRANSFER_DST is added to `usage`). On a
+// unified-memory device (a CPU device such as lavapipe, or an integrated GPU) whose
+// device-local memory is also host-visible it is mapped, and uploadBuffers writes it directly.
 Buffer createDeviceBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage);
+// Whether device-local memory is the host's own: then staging only adds a copy.
+bool unifiedMemory(const Device& device);
 void destroyBuffer(const Device& device, Buffer& buffer);
 
 // One copy into a device-local buffer.
@@ -31,9 +35,11 @@ struct BufferUpload {
   VkDeviceSize size;
   VkDeviceSize offset = 0;  // into the destination (a changed part of a buffer)
 };
-// Copies every upload through one staging buffer in one submission, and waits. On a discrete
-// GPU host-visible vertex memory would be read over the bus every frame; on unified-memory
-// devices (lavapipe) the staging copy is one extra memcpy.
+// Writes every upload and waits: a mapped destination (unified memory) by memcpy, the others
+// through a staging buffer of at most kStagingBytes, copied by the device each time it fills,
+// so a mesh of a million triangles needs no second host copy of its size. On a discrete GPU
+// host-visible vertex memory would be read over the bus every frame, hence the staging.
+inline constexpr VkDeviceSize kStagingBytes = 32ull << 20;
 void uploadBuffers(const Device& device, const std::vector<BufferUpload>& uploads);
 
 struct Image {
