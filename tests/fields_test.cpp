@@ -105,3 +105,25 @@ TEST(Fields, Vec2Values) {
   EXPECT_EQ(parseField("", points), "");
   EXPECT_TRUE(points.empty());
 }
+
+// MFInt32's fast path (an optional '-' and up to 9 digits) and the general one behind it
+// must agree at their border: 10 digits, the int32 limits, '+', hex and bad tokens.
+TEST(Fields, IndexListsAcrossTheFastPathsBorder) {
+  std::vector<int32_t> index;
+  EXPECT_EQ(parseField("999999999 -999999999 1000000000 2147483647 -2147483648 +5 0x10 -0 007",
+                       index), "");
+  EXPECT_EQ(index, (std::vector<int32_t>{999999999, -999999999, 1000000000, 2147483647,
+                                         -2147483648, 5, 16, 0, 7}));
+  std::string err = parseField("1 2147483648 - 3 1-2", index);
+  EXPECT_NE(err.find("3 value(s)"), std::string::npos) << err;
+  EXPECT_EQ(index, (std::vector<int32_t>{1, kBadInt32, kBadInt32, 3, kBadInt32}));
+}
+
+TEST(Fields, AMfVec3fReportsItsFirstBadNumber) {
+  std::vector<glm::vec3> points{{1, 1, 1}};
+  std::string err = parseField("1 2 x 4", points);
+  EXPECT_NE(err.find("'x'"), std::string::npos) << err;
+  EXPECT_EQ(points.size(), 1u) << "unchanged on error";
+  EXPECT_EQ(parseField("", points), "");
+  EXPECT_TRUE(points.empty());
+}

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace x3d {
 namespace {
@@ -24,6 +25,33 @@ struct Tokens {
     return true;
   }
 };
+
+// How many tokens `text` holds: one cheap pass, so that a field of millions of numbers is
+// allocated once at its exact size (no growth, no copy, no slack).
+size_t countTokens(std::string_view text) {
+  size_t count = 0;
+  bool inToken = false;
+  for (char c : text) {
+    bool separator = isSeparator(c);
+    count += !separator && !inToken;
+    inToken = !separator;
+  }
+  return count;
+}
+
+// The common case of an MFInt32 token, an optional '-' and up to 9 decimal digits, without
+// from_chars' generality; nullopt sends anything else (hex, '+', overflow) to toNumber.
+std::optional<int32_t> plainDecimal(std::string_view t) {
+  size_t i = t.size() > 1 && t[0] == '-';
+  if (t.size() - i == 0 || t.size() - i > 9) return std::nullopt;
+  int32_t value = 0;
+  for (size_t k = i; k < t.size(); ++k) {
+    unsigned digit = static_cast<unsigned char>(t[k]) - '0';
+    if (digit > 9) return std::nullopt;
+    value = value * 10 + static_cast<int32_t>(digit);
+  }
+  return i ? -value : value;
+}
 
 std::string quoted(std::string_view token) {
   constexpr size_t kMax = 24;
@@ -70,6 +98,7 @@ bool toNumber(std::string_view token, T& out) {
 // Parses every token of `text` as a number into `values`.
 template <class T>
 std::string numbers(std::string_view text, std::vector<T>& values) {
+  values.reserve(values.size() + countTokens(text));
   Tokens tokens{text};
   std::string_view token;
   while (tokens.next(token)) {
@@ -91,17 +120,20 @@ std::string fixed(std::string_view text, float* out) {
   return {};
 }
 
-// MF vectors: a multiple of N numbers.
+// MF vectors: a multiple of N numbers, read straight into the vectors' floats.
 template <int N, class Vec>
 std::string tuples(std::string_view text, std::vector<Vec>& out) {
-  std::vector<float> values;
-  if (auto err = numbers(text, values); !err.empty()) return err;
-  if (values.size() % N != 0)
+  static_assert(sizeof(Vec) == N * sizeof(float));
+  const size_t count = countTokens(text);
+  std::vector<Vec> result((count + N - 1) / N);
+  float* value = result.empty() ? nullptr : &result[0][0];
+  Tokens tokens{text};
+  std::string_view token;
+  while (tokens.next(token))
+    if (!toNumber(token, *value++)) return "expected a finite number, got " + quoted(token);
+  if (count % N != 0)
     return "expected a multiple of " + std::to_string(N) + " numbers, got " +
-           std::to_string(values.size());
-  std::vector<Vec> result(values.size() / N);
-  for (size_t i = 0; i < result.size(); ++i)
-    for (int c = 0; c < N; ++c) result[i][c] = values[i * N + c];
+           std::to_string(count);
   out = std::move(result);
   return {};
 }
@@ -158,11 +190,16 @@ std::string parseField(std::string_view text, std::vector<float>& out) {
 // kBadInt32, which no index or count accepts, so only the faces that use it are dropped.
 std::string parseField(std::string_view text, std::vector<int32_t>& out) {
   std::vector<int32_t> values;
+  values.reserve(countTokens(text));
   Tokens tokens{text};
   std::string_view token;
   size_t bad = 0;
   std::string first;
   while (tokens.next(token)) {
+    if (std::optional<int32_t> plain = plainDecimal(token)) {
+      values.push_back(*plain);
+      continue;
+    }
     int32_t value = 0;
     if (!toNumber(token, value)) {
       if (!bad++) first = quoted(token);
