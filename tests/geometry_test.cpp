@@ -560,3 +560,77 @@ TEST(Geometry, CylinderIsTwentyQuadsAndTwoCaps) {
   EXPECT_EQ(triangles(build("<Cylinder top='false' bottom='false'/>").mesh), 40u);
   EXPECT_EQ(triangles(build("<Cylinder side='false' top='false'/>").mesh), 18u);
 }
+
+namespace {
+
+// A cone of n sides as an IndexedFaceSet: apex 0 at (0, 0, height), rim points 1..n on the unit
+// circle; every side has its own normal, so the apex sees n distinct normals.
+std::string coneXml(int n, float creaseAngle, float height = 1.0f) {
+  std::string points = "0 0 " + std::to_string(height), index;
+  for (int i = 0; i < n; ++i) {
+    double a = 2 * 3.14159265358979 * i / n;
+    points += " " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0";
+    index += "0 " + std::to_string(1 + i) + " " + std::to_string(1 + (i + 1) % n) + " -1 ";
+  }
+  return "<IndexedFaceSet creaseAngle='" + std::to_string(creaseAngle) + "' coordIndex='" +
+         index + "'><Coordinate point='" + points + "'/></IndexedFaceSet>";
+}
+
+struct Smoothed {
+  Mesh mesh;
+  TriangulateReport report;
+  size_t corners = 0;
+};
+
+Smoothed smooth(const std::string& geometryXml) {
+  auto r = x3d::parseString("<X3D><Scene><Shape>" + geometryXml + "</Shape></Scene></X3D>");
+  EXPECT_TRUE(r.ok());
+  auto shape = std::dynamic_pointer_cast<x3d::Shape>(r.scene.roots.at(0));
+  Polygons polygons = polygonsOf(*shape->geometry, r.diagnostics);
+  Smoothed s;
+  s.corners = polygons.corners.size();
+  s.mesh = triangulate(polygons, &s.report);
+  return s;
+}
+
+}  // namespace
+
+// Smoothing is linear in the number of corners whatever meets at one point: the work it counts
+// grows 4x for 4x the sides of a cone (and stays within 257 steps a corner). Counted, not timed.
+TEST(Smoothing, WorkIsLinearInTheCornersAroundOnePoint) {
+  for (float crease : {1.0f, 3.0f}) {  // apex faceted (normals 90 degrees apart) / smoothed
+    SCOPED_TRACE(crease);
+    Smoothed small = smooth(coneXml(5000, crease)), large = smooth(coneXml(20000, crease));
+    EXPECT_LE(large.report.smoothingSteps, 257u * large.corners);
+    EXPECT_LE(double(large.report.smoothingSteps), 4.2 * double(small.report.smoothingSteps));
+    EXPECT_GE(double(large.report.smoothingSteps), 3.8 * double(small.report.smoothingSteps));
+  }
+}
+
+// A cone of 1000 sides at creaseAngle 2: every side is within 90 degrees of every other, so
+// the apex normal averages them all (the axis), as it does for a cone of 100 sides (compared
+// face against face), and each rim point averages its two sides.
+TEST(Smoothing, AnApexOfMoreThan256NormalsWithinTheCreaseIsSmooth) {
+  for (int n : {100, 1000}) {
+    SCOPED_TRACE(n);
+    Smoothed s = smooth(coneXml(n, 2.0f));
+    EXPECT_EQ(s.report.unsmoothedPoints, 0u);
+    ASSERT_EQ(s.mesh.vertices.size(), 3u * n);
+    for (uint32_t t = 0; t < uint32_t(n); ++t) {
+      expectNear(s.mesh.vertices[3 * t].normal, glm::vec3(0, 0, 1));  // the apex corner
+      glm::vec3 rim = s.mesh.vertices[3 * t + 1].position;  // (1 + t): shared with side t - 1
+      glm::vec3 outward = glm::normalize(glm::vec3(rim.x, rim.y, 0.0f));
+      // Both sides' normals tilt 45 degrees up; their average (n large) points almost so.
+      EXPECT_NEAR(s.mesh.vertices[3 * t + 1].normal.z, std::sqrt(0.5f), 2e-3f);
+      EXPECT_GT(glm::dot(s.mesh.vertices[3 * t + 1].normal, outward), 0.7f);
+    }
+  }
+  // Beyond the crease of each other (a tall cone: its sides tilt 79 degrees from the axis, up to
+  // 157 apart, past a crease of 1.5 radians) the apex of 1000 sides keeps faceted normals, and
+  // says so; a low one (11 degrees) is within it.
+  Smoothed tall = smooth(coneXml(1000, 1.5f, 5.0f)), low = smooth(coneXml(1000, 1.5f, 0.2f));
+  EXPECT_EQ(tall.report.unsmoothedPoints, 1u);
+  EXPECT_EQ(tall.mesh.vertices[0].normal, tall.mesh.vertices[0].faceNormal);
+  EXPECT_EQ(low.report.unsmoothedPoints, 0u);
+  expectNear(low.mesh.vertices[0].normal, glm::vec3(0, 0, 1));
+}

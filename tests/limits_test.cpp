@@ -108,7 +108,7 @@ TEST(Limits, RotationAxisOfAnyLength) {
 
 // 200k triangles around one point: smoothing took minutes when it compared every pair of faces
 // at the point. A flat disc smooths to its plane's normal everywhere.
-TEST(Limits, SmoothingAFanOf200kTrianglesIsFast) {
+TEST(Limits, SmoothingAFanOf200kTrianglesGivesThePlanesNormal) {
   const int n = 200000;
   std::string points = "0 0 0", index;
   for (int i = 0; i < n; ++i) {
@@ -119,9 +119,8 @@ TEST(Limits, SmoothingAFanOf200kTrianglesIsFast) {
   auto r = x3d::parseString(wrap("<Shape><IndexedFaceSet creaseAngle='3' coordIndex='" + index +
                                  "'><Coordinate point='" + points + "'/></IndexedFaceSet></Shape>"));
   ASSERT_TRUE(r.ok());
-  const auto start = std::chrono::steady_clock::now();
+  // How fast is counted, not timed: Smoothing.WorkIsLinearInTheCornersAroundOnePoint.
   scene::DrawList list = scene::flatten(r.scene, {}, r.diagnostics);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
   ASSERT_EQ(list.meshes.size(), 1u);
   for (const scene::Vertex& v : list.meshes[0].vertices) {
     EXPECT_NEAR(v.normal.z, 1.0f, 1e-5f);

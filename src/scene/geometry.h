@@ -51,6 +51,9 @@ struct TriangulateReport {
   size_t degenerateFaces = 0;   // zero area: dropped
   size_t unsmoothedPoints = 0;  // too many distinct face normals meet: faceted normals kept
   size_t fannedFaces = 0;       // concave faces past the ear clipping budget: drawn as a fan
+  // Work spent smoothing normals (corners grouped plus normals compared): at most
+  // 257 per corner whatever the mesh, which tests check instead of timing it.
+  uint64_t smoothingSteps = 0;
 };
 // Ear-clipping steps one mesh may spend (well under a second); later concave faces are fans.
 inline constexpr uint64_t kEarClipBudget = 50'000'000;

@@ -145,13 +145,17 @@ namespace {
 // whose angle to this face's normal is within creaseAngle (unweighted, as X_ITE and Castle do).
 // Comparing every pair of faces at a point is quadratic: a fan of 200k triangles around one
 // point took minutes. Faces at a point are grouped by their (exact) normal first, so each
-// corner compares against the distinct normals only, which for a fan, a grid or any smooth
-// surface is a handful. A point with more than kMaxDistinctNormals distinct normals keeps the
-// faceted normal (counted in *unsmoothed).
+// corner compares against the distinct normals only, which for a flat fan, a grid or any
+// smooth surface is a handful. Past kMaxDistinctNormals distinct normals at one point (the apex
+// of a cone of 60k sides), when every normal there lies within creaseAngle of every other (all
+// in a cone of half the crease angle around their mean), each corner gets the same sum, of all
+// the faces: computed once. Otherwise that point keeps faceted normals (counted in
+// *unsmoothed). Either way the work is at most kMaxDistinctNormals + 1 steps per corner,
+// counted in *steps: linear in the number of corners.
 constexpr size_t kMaxDistinctNormals = 256;
 
 std::vector<glm::vec3> smoothCornerNormals(const Polygons& p, const std::vector<glm::vec3>& faceN,
-                                           size_t* unsmoothed) {
+                                           size_t* unsmoothed, uint64_t* steps) {
   std::vector<glm::vec3> result(p.corners.size());
   std::vector<uint32_t> faceOf(p.corners.size());
   for (size_t f = 0; f < p.faceCount(); ++f)
@@ -182,7 +186,8 @@ std::vector<glm::vec3> smoothCornerNormals(const Polygons& p, const std::vector<
     groups.clear();
     groupOf.clear();
     bool tooMany = false;
-    for (uint32_t k = first[q]; k < first[q + 1] && !tooMany; ++k) {
+    for (uint32_t k = first[q]; k < first[q + 1]; ++k) {
+      ++*steps;
       const glm::vec3& n = faceN[faceOf[cornersAt[k]]];
       auto [it, inserted] = groupOf.try_emplace(key(n), static_cast<uint32_t>(groups.size()));
       // A hash collision between different normals is treated as a new group, found linearly.
@@ -195,16 +200,32 @@ std::vector<glm::vec3> smoothCornerNormals(const Polygons& p, const std::vector<
       if (inserted) groups.push_back({n, 0});
       ++groups[g].count;
       ++atPoint[faceOf[cornersAt[k]]];
-      tooMany = groups.size() > kMaxDistinctNormals;
     }
-    if (tooMany && unsmoothed) ++*unsmoothed;
+    tooMany = groups.size() > kMaxDistinctNormals;
+    // Many distinct normals: one sum for all when they are all within the crease of each other.
+    glm::dvec3 total(0.0);
+    bool allWithin = false;
+    if (tooMany) {
+      for (const Group& g : groups) total += glm::dvec3(g.n) * double(g.count);
+      // Each normal within half the crease angle of the mean: any two within the crease.
+      const double length = glm::length(total);
+      const double cosHalf = std::cos(std::min(double(p.creaseAngle), double(x3d::kPi)) / 2);
+      allWithin = length > 0.0;
+      for (const Group& g : groups) allWithin &= glm::dot(glm::dvec3(g.n), total) / length >= cosHalf;
+      *steps += groups.size();
+      if (!allWithin && unsmoothed) ++*unsmoothed;
+    }
     for (uint32_t k = first[q]; k < first[q + 1]; ++k) {
       uint32_t i = cornersAt[k], f = faceOf[i];
       const glm::vec3& own = faceN[f];
       if (tooMany) {
-        result[i] = own;
+        // A face with several corners at the point counts once in its own corner's sum.
+        glm::dvec3 sum = total - glm::dvec3(own) * double(atPoint[f] - 1);
+        double length = glm::length(sum);
+        result[i] = allWithin && length > 0.0 ? glm::vec3(sum / length) : own;
         continue;
       }
+      *steps += groups.size();
       // The sum over the other faces within the crease, plus this face once: the group of
       // this face's own normal holds this face too (once per corner it has at the point).
       const uint32_t self = atPoint[f];
@@ -265,7 +286,7 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
       cornerN[i] = length > 0.0f ? n / length : glm::vec3(0.0f);
     }
   } else if (p.normalPerVertex && p.creaseAngle > 0.0f) {
-    cornerN = smoothCornerNormals(p, faceN, &r.unsmoothedPoints);
+    cornerN = smoothCornerNormals(p, faceN, &r.unsmoothedPoints, &r.smoothingSteps);
   }
 
   Mesh mesh;
