@@ -50,6 +50,12 @@ class ComposedBuilder {
 
   bool hasTexCoord() const { return node_.texCoord != nullptr; }
 
+  // Room for what an index list of `entries` can make, so a big mesh is not grown and copied.
+  void reserve(size_t entries) {
+    out_.corners.reserve(entries);
+    out_.faceStart.reserve(entries / 3 + 2);
+  }
+
   // Rules of the triangle and quad sets: normals and colours indexed like the points, or by face;
   // texture coordinates always like the points.
   Corner corner(int32_t coord, int32_t face) const {
@@ -233,6 +239,7 @@ Polygons indexedFaceSet(const x3d::IndexedFaceSet& node, x3d::Diagnostics& diag)
     return index.empty() ? face : (static_cast<size_t>(face) < index.size() ? index[face] : -1);
   };
   const auto& coordIndex = node.coordIndex;
+  b.reserve(coordIndex.size());
   std::vector<Corner> face;
   int32_t faceNumber = 0;
   for (size_t i = 0; i <= coordIndex.size(); ++i) {

@@ -38,16 +38,6 @@ double perimeter(size_t count, PointAt pointAt) {
   return sum;
 }
 
-// A face is degenerate when it has no area: fewer than three distinct points, or all of them on
-// one line. The tolerance only absorbs double rounding: the differences and products of float
-// coordinates are exact in double, so collinear input points give (almost) exactly zero, while a
-// thin but real sliver is kept and drawn as X_ITE draws it.
-template <class PointAt>
-bool degenerate(size_t count, PointAt pointAt) {
-  if (count < 3) return true;
-  double p = perimeter(count, pointAt);
-  return glm::length(newell(count, pointAt)) <= 1e-12 * p * p;
-}
 
 }  // namespace
 
@@ -270,10 +260,21 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
   std::vector<glm::vec3> faceN(p.faceCount());
   size_t dropped = 0;
   for (size_t f = 0; f < p.faceCount(); ++f) {
-    uint32_t begin = p.faceStart[f];
+    // A face is degenerate when it has no area: fewer than three distinct points, or all of them
+    // on one line. The tolerance only absorbs double rounding: the differences and products of
+    // float coordinates are exact in double, so collinear input points give (almost) exactly
+    // zero, while a thin but real sliver is kept and drawn as X_ITE draws it. Newell's vector is
+    // computed once for the test and the normal (faceNormal() computes the same).
+    uint32_t begin = p.faceStart[f], count = p.faceStart[f + 1] - begin;
     auto pointAt = [&](size_t i) { return p.points[p.corners[begin + i].coord]; };
-    if (degenerate(p.faceStart[f + 1] - begin, pointAt)) ++dropped;
-    else faceN[f] = faceNormal(p, f);
+    if (count < 3) {
+      ++dropped;
+      continue;
+    }
+    glm::dvec3 n = newell(count, pointAt);
+    double length = glm::length(n), around = perimeter(count, pointAt);
+    if (length <= 1e-12 * around * around) ++dropped;
+    else faceN[f] = glm::vec3(n / length);
   }
   r.degenerateFaces = dropped;
 
