@@ -299,7 +299,8 @@ Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
   if (report.unsmoothedPoints)
     diag.warning(geometry.loc, tag(geometry) + ": " + std::to_string(report.unsmoothedPoints) +
                                    " point(s) shared by faces of more than 256 different "
-                                   "normals keep faceted normals (smoothing there is too slow)");
+                                   "normals, not all within creaseAngle of each other, keep "
+                                   "faceted normals (smoothing there would be too slow)");
   // Only faces the scene wrote itself are worth a warning: a flat Box (size 2 2 0) is a common
   // way to make a plane, and its zero-area sides say nothing wrong about the scene.
   if (degenerate && dynamic_cast<const x3d::ComposedGeometryNode*>(&geometry))

@@ -174,7 +174,10 @@ std::vector<glm::vec3> smoothCornerNormals(const Polygons& p, const std::vector<
   };
   for (size_t q = 0; q + 1 < first.size(); ++q) {
     groups.clear();
-    groupOf.clear();
+    // clear() costs the bucket count: after a point of many normals grew the table, each later
+    // point would pay for it again (quadratic). A fresh table costs that once.
+    if (groupOf.bucket_count() > 4 * kMaxDistinctNormals) groupOf = decltype(groupOf)();
+    else groupOf.clear();
     bool tooMany = false;
     for (uint32_t k = first[q]; k < first[q + 1]; ++k) {
       ++*steps;
