@@ -202,6 +202,26 @@ struct TriangleSet2D : GeometryNode {
   std::vector<glm::vec2> vertices;  // three per triangle
 };
 
+// --- Text (ISO/IEC 19775-1, 15): flat glyphs in the local XY plane, front side towards +Z ------
+struct FontStyle : Node {
+  std::vector<std::string> family{"SERIF"};  // the first one available is used
+  std::vector<std::string> justify{"BEGIN"};  // major [, minor]: FIRST, BEGIN, MIDDLE, END
+  std::string style = "PLAIN";                // PLAIN, BOLD, ITALIC, BOLDITALIC
+  std::string language;                       // accepted, no effect
+  float size = 1.0f;                          // the em height, in local units
+  float spacing = 1.0f;                       // between lines (columns), times size
+  bool horizontal = true;
+  bool leftToRight = true;
+  bool topToBottom = true;
+};
+struct Text : GeometryNode {
+  Text() { solid = false; }
+  std::vector<std::string> string;  // UTF-8, one line each
+  std::vector<float> length;        // per line; 0 or missing: the natural length
+  float maxExtent = 0.0f;           // 0: unlimited
+  std::shared_ptr<FontStyle> fontStyle;
+};
+
 struct Shape : Node {
   std::shared_ptr<Appearance> appearance;
   std::shared_ptr<GeometryNode> geometry;
@@ -212,6 +232,11 @@ struct Viewpoint : Node {
   glm::vec3 position{0, 0, 10};
   glm::vec4 orientation{0, 0, 1, 0};
   float fieldOfView = kPi / 4;
+};
+// OrthoViewpoint (23.4.5): an orthographic view of the box minX minY maxX maxY (fieldOfView)
+// in view space; Viewpoint's fieldOfView is not used.
+struct OrthoViewpoint : Viewpoint {
+  std::vector<float> orthoFieldOfView{-1, -1, 1, 1};
 };
 struct NavigationInfo : Node {
   bool headlight = true;
@@ -318,11 +343,18 @@ struct SplineScalarInterpolator : SplineInterpolator<float> {};
 struct Route {
   std::string fromNode, fromField, toNode, toField;
   FileLoc loc;
+  // The nodes, when the parser resolved the names itself: in an inlined file or a prototype
+  // body (their own DEF namespaces), or through a prototype's interface. Null: look the names
+  // up in Scene::defs.
+  NodePtr from, to;
 };
 
 struct Scene {
   std::string file;
   std::vector<NodePtr> roots;  // the children of <Scene>
+  // Nodes that are animated but never drawn: a ProtoBody's nodes after the first (its
+  // TimeSensors, interpolators...). Traversals for animation include them.
+  std::vector<NodePtr> undrawn;
   std::vector<Route> routes;
   // DEF name -> node (the last DEF of a name, as later USEs see it): what ROUTEs, Inline
   // IMPORT/EXPORT and tools address nodes by.
