@@ -12,6 +12,7 @@ layout(location = 4) in vec3 inFrontFactor;
 layout(location = 5) in vec3 inFrontRest;
 layout(location = 6) in vec3 inBackFactor;
 layout(location = 7) in vec3 inBackRest;
+layout(location = 8) flat in uint inDrawIndex;
 
 layout(location = 0) out vec4 outColor;
 
@@ -19,7 +20,7 @@ void main() {
   // Derivatives first, where every lane of the quad takes part (see mappedNormal()).
   vec3 dPdx = dFdx(inWorldPosition), dPdy = dFdy(inWorldPosition);
   vec2 dTdx = dFdx(inTexCoord), dTdy = dFdy(inTexCoord);
-  GpuDraw draw = draws[frame.drawIndex];
+  GpuDraw draw = draws[inDrawIndex];
   vec4 base = baseColor(draw, inColor, inTexCoord);
   // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
   if ((draw.flags & DRAW_ALPHA_MASK) != 0u) {

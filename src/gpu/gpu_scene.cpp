@@ -166,7 +166,7 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   const uint32_t textureSets = static_cast<uint32_t>(s.textureSetKeys.size());
   constexpr uint32_t kBindings = std::tuple_size_v<TextureSetKey>;
   std::array<VkDescriptorPoolSize, 2> sizes{
-      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6},
+      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings}}};
   VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                       .maxSets = 1 + textureSets,
@@ -185,12 +185,13 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   s.sceneSet = sets[0];
   s.textureSets.assign(sets.begin() + 1, sets.end());
 
-  std::array<VkDescriptorBufferInfo, 6> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
+  std::array<VkDescriptorBufferInfo, 7> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lights.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lightIndices.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.backgroundColors.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.vertices.buffer, 0, VK_WHOLE_SIZE},
-                                                 {s.indices.buffer, 0, VK_WHOLE_SIZE}}};
+                                                 {s.indices.buffer, 0, VK_WHOLE_SIZE},
+                                                 {s.instances.buffer, 0, VK_WHOLE_SIZE}}};
   std::vector<VkDescriptorImageInfo> images;
   images.reserve(textureSets * kBindings);
   std::vector<VkWriteDescriptorSet> writes;
@@ -216,23 +217,51 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                          nullptr);
 }
 
-// Everything a GpuScene holds, computed on the CPU: the meshes one after another in one vertex
-// and one index buffer, the draws, the lights and the background.
+// Everything a GpuScene holds, computed on the CPU: where the meshes lie one after another in
+// one vertex and one index buffer (their bytes are copied from the DrawList straight to the
+// device, never gathered in a second host copy), the draws, the lights and the background.
 struct SceneData {
-  std::vector<scene::Vertex> vertices;
-  std::vector<uint32_t> indices;
+  size_t vertexCount = 0, indexCount = 0;
   std::vector<MeshRange> meshes;
   std::vector<GpuDraw> draws;
   std::vector<uint32_t> lightIndices;
   std::vector<GpuLight> lights;
   std::vector<glm::vec4> background;
+  std::vector<uint32_t> instances;
   std::vector<DrawCall> calls;
   std::vector<TextureSetKey> textureSets;  // distinct, in first-use order
 };
 
+bool sameState(const DrawCall& a, const DrawCall& b) {
+  return a.firstIndex == b.firstIndex && a.indexCount == b.indexCount &&
+         a.vertexOffset == b.vertexOffset && a.topology == b.topology && a.cullMode == b.cullMode &&
+         a.frontFace == b.frontFace && a.transparent == b.transparent &&
+         a.textureSet == b.textureSet;
+}
+
+// The instance slots: opaque draws in scene order, then transparent ones. A run of opaque draws
+// of one mesh with one state becomes one call of consecutive slots (see DrawCall).
+void groupInstances(std::vector<DrawCall> perDraw, SceneData& d) {
+  d.instances.reserve(perDraw.size());
+  d.calls.reserve(perDraw.size());
+  for (bool transparent : {false, true})
+    for (DrawCall& call : perDraw) {
+      if (call.transparent != transparent) continue;
+      call.firstInstance = static_cast<uint32_t>(d.instances.size());
+      call.instanceCount = 1;
+      d.instances.push_back(call.draw);
+      if (!transparent && !d.calls.empty() && sameState(d.calls.back(), call))
+        ++d.calls.back().instanceCount;
+      else
+        d.calls.push_back(call);
+    }
+}
+
 SceneData sceneData(const scene::DrawList& list) {
   SceneData d;
-  size_t vertexCount = 0, indexCount = 0;
+  size_t& vertexCount = d.vertexCount;
+  size_t& indexCount = d.indexCount;
+  d.meshes.reserve(list.meshes.size());
   for (const scene::Mesh& mesh : list.meshes) {
     d.meshes.push_back({.firstVertex = static_cast<uint32_t>(vertexCount),
                         .vertexCount = static_cast<uint32_t>(mesh.vertices.size()),
@@ -241,12 +270,9 @@ SceneData sceneData(const scene::DrawList& list) {
     vertexCount += mesh.vertices.size();
     indexCount += mesh.indices.size();
   }
-  d.vertices.reserve(vertexCount);
-  d.indices.reserve(indexCount);
-  for (const scene::Mesh& mesh : list.meshes) {
-    d.vertices.insert(d.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
-    d.indices.insert(d.indices.end(), mesh.indices.begin(), mesh.indices.end());
-  }
+  std::vector<DrawCall> perDraw;
+  perDraw.reserve(list.draws.size());
+  d.draws.reserve(list.draws.size());
   for (uint32_t i = 0; i < list.draws.size(); ++i) {
     const scene::Draw& draw = list.draws[i];
     const scene::Mesh& mesh = list.meshes[draw.mesh];
@@ -262,7 +288,7 @@ SceneData sceneData(const scene::DrawList& list) {
     // A mirroring transform turns counter-clockwise faces clockwise on screen.
     bool mirrored = glm::determinant(glm::mat3(draw.worldFromLocal)) < 0.0f;
     bool culled = draw.solid && mesh.topology == scene::Topology::Triangles;
-    d.calls.push_back({.draw = i,
+    perDraw.push_back({.draw = i,
                        .firstIndex = d.meshes[draw.mesh].firstIndex,
                        .indexCount = static_cast<uint32_t>(mesh.indices.size()),
                        .vertexOffset = static_cast<int32_t>(d.meshes[draw.mesh].firstVertex),
@@ -275,9 +301,19 @@ SceneData sceneData(const scene::DrawList& list) {
                        .textureSet = textureSet,
                        .worldCenter = glm::vec3(draw.worldFromLocal * glm::vec4(mesh.bounds.center(), 1.0f))});
   }
+  groupInstances(std::move(perDraw), d);
   for (const scene::LightInstance& l : list.lights) d.lights.push_back(gpuLight(l));
   d.background = backgroundEntries(list.background);
   return d;
+}
+
+// A mesh's vertices and indices, into its range of the shared buffers.
+void addMeshUploads(const GpuScene& s, const scene::Mesh& mesh, const MeshRange& r,
+                    std::vector<BufferUpload>& uploads) {
+  uploads.push_back({&s.vertices, mesh.vertices.data(), bytes(mesh.vertices),
+                     r.firstVertex * sizeof(scene::Vertex)});
+  uploads.push_back({&s.indices, mesh.indices.data(), bytes(mesh.indices),
+                     r.firstIndex * sizeof(uint32_t)});
 }
 
 void fill(const Device& device, const Pipelines& pipelines, const scene::DrawList& list,
@@ -291,22 +327,28 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   // Also storage buffers: lines.vert pulls its vertices from them.
-  s.vertices = createDeviceBuffer(device, bytes(d.vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | storage);
-  s.indices = createDeviceBuffer(device, bytes(d.indices), VK_BUFFER_USAGE_INDEX_BUFFER_BIT | storage);
+  s.vertices = createDeviceBuffer(device, d.vertexCount * sizeof(scene::Vertex),
+                                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | storage);
+  s.indices = createDeviceBuffer(device, d.indexCount * sizeof(uint32_t),
+                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT | storage);
   s.draws = createDeviceBuffer(device, bytes(d.draws), storage);
   s.lights = createDeviceBuffer(device, bytes(d.lights), storage);
   s.lightIndices = createDeviceBuffer(device, bytes(d.lightIndices), storage);
   s.backgroundColors = createDeviceBuffer(device, bytes(d.background), storage);
-  uploadBuffers(device, {{&s.vertices, d.vertices.data(), bytes(d.vertices)},
-                         {&s.indices, d.indices.data(), bytes(d.indices)},
-                         {&s.draws, d.draws.data(), bytes(d.draws)},
+  s.instances = createDeviceBuffer(device, bytes(d.instances), storage);
+  std::vector<BufferUpload> uploads;
+  for (size_t m = 0; m < list.meshes.size(); ++m) addMeshUploads(s, list.meshes[m], s.meshes[m], uploads);
+  uploads.insert(uploads.end(), {{&s.draws, d.draws.data(), bytes(d.draws)},
                          {&s.lights, d.lights.data(), bytes(d.lights)},
                          {&s.lightIndices, d.lightIndices.data(), bytes(d.lightIndices)},
-                         {&s.backgroundColors, d.background.data(), bytes(d.background)}});
+                         {&s.backgroundColors, d.background.data(), bytes(d.background)},
+                         {&s.instances, d.instances.data(), bytes(d.instances)}});
+  uploadBuffers(device, uploads);
   s.drawData = std::move(d.draws);
   s.lightData = std::move(d.lights);
   s.lightIndexData = std::move(d.lightIndices);
   s.backgroundData = std::move(d.background);
+  s.instanceData = std::move(d.instances);
 
   // Texture 0 is one white texel, bound for untextured draws (the shader ignores it).
   scene::Texture white{.width = 1, .height = 1, .channels = 4, .rgba = {255, 255, 255, 255}};
@@ -367,11 +409,7 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   std::vector<BufferUpload> uploads;
   for (uint32_t m : rebuiltMeshes) {
     if (m >= d.meshes.size()) continue;
-    const MeshRange& r = d.meshes[m];
-    uploads.push_back({&s.vertices, d.vertices.data() + r.firstVertex,
-                       r.vertexCount * sizeof(scene::Vertex), r.firstVertex * sizeof(scene::Vertex)});
-    uploads.push_back({&s.indices, d.indices.data() + r.firstIndex, r.indexCount * sizeof(uint32_t),
-                       r.firstIndex * sizeof(uint32_t)});
+    addMeshUploads(s, list.meshes[m], d.meshes[m], uploads);
     ++update.meshes;
   }
   auto replace = [&](const Buffer& buffer, auto& kept, auto& now, bool& flag) {
@@ -384,6 +422,7 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   replace(s.lights, s.lightData, d.lights, update.lights);
   replace(s.lightIndices, s.lightIndexData, d.lightIndices, update.lightIndices);
   replace(s.backgroundColors, s.backgroundData, d.background, update.background);
+  replace(s.instances, s.instanceData, d.instances, update.instances);
   for (const BufferUpload& u : uploads) update.bytes += u.size;
   uploadBuffers(device, uploads);
   s.calls = std::move(d.calls);
@@ -399,7 +438,7 @@ void destroyGpuScene(const Device& device, GpuScene& s) {
   }
   if (s.pool) vkDestroyDescriptorPool(device.device, s.pool, nullptr);
   for (Buffer* b : {&s.vertices, &s.indices, &s.draws, &s.lights, &s.lightIndices,
-                    &s.backgroundColors})
+                    &s.backgroundColors, &s.instances})
     destroyBuffer(device, *b);
   s = {};
 }

@@ -50,6 +50,12 @@ class ComposedBuilder {
 
   bool hasTexCoord() const { return node_.texCoord != nullptr; }
 
+  // Room for what an index list of `entries` can make, so a big mesh is not grown and copied.
+  void reserve(size_t entries) {
+    out_.corners.reserve(entries);
+    out_.faceStart.reserve(entries / 3 + 2);
+  }
+
   // Rules of the triangle and quad sets: normals and colours indexed like the points, or by face;
   // texture coordinates always like the points.
   Corner corner(int32_t coord, int32_t face) const {
@@ -233,6 +239,7 @@ Polygons indexedFaceSet(const x3d::IndexedFaceSet& node, x3d::Diagnostics& diag)
     return index.empty() ? face : (static_cast<size_t>(face) < index.size() ? index[face] : -1);
   };
   const auto& coordIndex = node.coordIndex;
+  b.reserve(coordIndex.size());
   std::vector<Corner> face;
   int32_t faceNumber = 0;
   for (size_t i = 0; i <= coordIndex.size(); ++i) {
@@ -292,7 +299,8 @@ Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
   if (report.unsmoothedPoints)
     diag.warning(geometry.loc, tag(geometry) + ": " + std::to_string(report.unsmoothedPoints) +
                                    " point(s) shared by faces of more than 256 different "
-                                   "normals keep faceted normals (smoothing there is too slow)");
+                                   "normals, not all within creaseAngle of each other, keep "
+                                   "faceted normals (smoothing there would be too slow)");
   // Only faces the scene wrote itself are worth a warning: a flat Box (size 2 2 0) is a common
   // way to make a plane, and its zero-area sides say nothing wrong about the scene.
   if (degenerate && dynamic_cast<const x3d::ComposedGeometryNode*>(&geometry))
