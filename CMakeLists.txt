@@ -39,7 +39,7 @@ if(VKX3D_FUZZ)
     src/scene/geometry.cpp src/scene/primitives.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
     src/scene/animation.cpp src/scene/textures.cpp src/scene/camera.cpp
-    src/image/png.cpp src/image/icc.cpp src/image/mipmaps.cpp)
+    src/image/png.cpp src/image/png_encode.cpp src/image/icc.cpp src/image/mipmaps.cpp)
   target_include_directories(fuzz_scene PRIVATE src shaders ${STB_INCLUDE_DIR})
   target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
   target_compile_options(fuzz_scene PRIVATE -g -fsanitize=fuzzer,address,undefined
@@ -106,6 +106,7 @@ add_library(vkx3d_core STATIC
   src/gpu/window_input.cpp
   src/gpu/script.cpp
   src/image/png.cpp
+  src/image/png_encode.cpp
   src/image/icc.cpp
   src/image/mipmaps.cpp
   src/image/compare.cpp
@@ -114,6 +115,8 @@ add_library(vkx3d_core STATIC
   src/options.cpp
   src/frame_writer.cpp
   src/sequence.cpp
+  src/stats.cpp
+  src/batch.cpp
   src/probe.cpp
   src/diff_command.cpp
   src/file_watch.cpp

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <regex>
 
@@ -125,7 +126,10 @@ void FrameWriter::work() {
       std::lock_guard lock(mutex_);
       failed = !error_.empty();
     }
-    if (!failed && !write(item.first, item.second)) {
+    const auto start = std::chrono::steady_clock::now();
+    const bool written = failed || write(item.first, item.second);
+    encodeSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!written) {
       std::lock_guard lock(mutex_);
       if (error_.empty()) error_ = "cannot write '" + (pattern_ ? framePath(output_, item.second) : output_) +
                                    "': " + std::strerror(errno);

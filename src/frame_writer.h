@@ -31,6 +31,8 @@ class FrameWriter {
   void push(image::Image frame, uint32_t index);
   // Waits for every queued frame; false with *error set if any write failed.
   bool finish(std::string* error);
+  // Seconds the worker spent encoding and writing (--stats); complete after finish().
+  double encodeSeconds() const { return encodeSeconds_; }
 
  private:
   FrameWriter() = default;
@@ -45,5 +47,6 @@ class FrameWriter {
   std::deque<std::pair<image::Image, uint32_t>> queue_;
   bool closing_ = false;
   std::string error_;
+  double encodeSeconds_ = 0;  // written by the worker only
   std::thread worker_;
 };

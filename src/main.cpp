@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "batch.h"
 #include "diff_command.h"
 #include "gpu/device.h"
 #include "gpu/offscreen.h"
@@ -14,6 +15,7 @@
 #include "scene/animation.h"
 #include "scene/flatten.h"
 #include "sequence.h"
+#include "stats.h"
 #include "x3d/parser.h"
 
 namespace {
@@ -31,7 +33,7 @@ int fail(int code, const std::string& message) {
 }  // namespace
 
 // main() without the last-resort catch below.
-static int run(int argc, char** argv) {
+static int run(int argc, char** argv, bool& stats) {
   // `vkx3d diff A.png B.png`: a subcommand with its own options and exit codes.
   if (argc > 1 && std::strcmp(argv[1], "diff") == 0) return runDiff(argc - 1, argv + 1);
   ParsedOptions parsed = parseOptions(argc, argv);
@@ -40,10 +42,15 @@ static int run(int argc, char** argv) {
     return kExitUsage;
   }
   const Options& o = parsed.options;
+  stats = o.stats;
   if (o.help) return std::cout << helpText(), kExitOk;
   if (o.version) return std::cout << "vkx3d " VKX3D_VERSION "\n", kExitOk;
+  if (o.batch()) return runBatch(o);
 
+  PhaseTimes times;
+  auto phase = Clock::now();
   x3d::ParseResult parsedScene = x3d::parseFile(o.scene);
+  times.parse = secondsSince(phase);
   if (!parsedScene.ok()) {
     report(parsedScene.diagnostics, o.quiet);
     return kExitSceneError;
@@ -52,16 +59,18 @@ static int run(int argc, char** argv) {
   x3d::Scene& scene = parsedScene.scene;
   scene::Animation animation = scene::prepareAnimation(scene, parsedScene.diagnostics);
   scene::animate(animation, o.time);
+  phase = Clock::now();
   scene::FlattenCache cache;
   scene::DrawList drawList = scene::flatten(scene, {.headlight = o.headlight, .cache = &cache,
                                                     .maxTriangles = o.maxTriangles,
                                                     .maxInstances = o.maxInstances},
                                             parsedScene.diagnostics);
+  times.flatten = secondsSince(phase);
   report(parsedScene.diagnostics, o.quiet);
   if (parsedScene.diagnostics.hasErrors()) return kExitSceneError;  // a limit was exceeded
 
   try {
-    if (o.offscreen) return renderOffscreen(o, scene, animation, cache, drawList);
+    if (o.offscreen) return renderOffscreen(o, scene, animation, cache, drawList, times);
     return runPreview(o, scene, animation, cache, drawList);
   } catch (const gpu::Error& e) {
     return fail(kExitDeviceError, e.what());
@@ -75,8 +84,12 @@ static int run(int argc, char** argv) {
 // Every exception ends in a documented exit code with one line (README, --help): running out
 // of memory before the GPU step is the scene's doing (2), anything else uncaught is a bug (5).
 int main(int argc, char** argv) {
+  const auto start = Clock::now();
   try {
-    return run(argc, argv);
+    bool stats = false;
+    int code = run(argc, argv, stats);
+    if (stats) printWallTime(std::cerr, secondsSince(start));
+    return code;
   } catch (const std::bad_alloc&) {
     return fail(kExitSceneError, "out of memory while reading the scene (see --max-triangles "
                                  "and --max-instances)");

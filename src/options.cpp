@@ -56,6 +56,8 @@ std::string helpText() {
                                                   (.jpg/.jpeg: a JPEG; -: a PNG on stdout)
        vkx3d --offscreen --frames N [--fps F] [--time T] SCENE.x3d out_%04d.png|OUT.mp4|OUT.webm
                                                   render N frames of the animation
+       vkx3d --offscreen [options] A.x3d A.png B.x3d B.png ...
+       vkx3d --offscreen [options] --batch LIST|-  many scenes in one process (a batch)
        vkx3d diff A.png B.png [--out DIFF.png] [--threshold T] [--max-mae M]
                   [--max-share S] [--max-bias B]  compare two images (vkx3d diff --help)
 
@@ -91,6 +93,14 @@ options:
                            key 1|2|3|h|m|space|r|s|home|pageup|pagedown|f1|q,
                            resize W H, reload, wait SECONDS, cpu (print the CPU time used)
   --fps F                  frames per second of a sequence (default 30)
+  --batch LIST             offscreen: render every line of LIST (- = stdin), each
+                           "SCENE OUT [options]": blank lines and # comments skipped,
+                           "..." quotes a path with blanks, relative paths relative to
+                           LIST's folder (stdin: the working directory); a line may set
+                           -w -h --size --shading --msaa --headlight --texture-filter
+                           --time --frames --fps --max-triangles --max-instances
+  --stats                  print the phase times to stderr, one line each:
+                           "vkx3d: stats: PHASE MS ms SCENE|total" (README)
   --quiet                  print errors only: no warnings, no progress
   --verbose                also print the validation layer's performance and loader notes
   --max-triangles N        stop with an error past N triangles, lines and points counting
@@ -112,19 +122,30 @@ exit codes:
   3  Vulkan or device error (no Vulkan device, out of memory while rendering)
   4  the output file could not be written
   5  internal error (a bug: please report it with the scene)
+  a batch: 0 when every scene rendered, else the code of its first failed scene (a bad
+  LIST line is 1); a bad scene is reported and skipped, the rest still render
 )";
 }
 
-ParsedOptions parseOptions(int argc, const char* const* argv) {
-  ParsedOptions result;
-  Options& o = result.options;
-  std::vector<std::string> positional;
-  auto fail = [&](std::string message) {
-    result.error = std::move(message);
-    return result;
-  };
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
+namespace {
+
+// What a batch LIST line may set: what changes one picture, not the process.
+bool settablePerScene(const std::string& option) {
+  static const char* const kPerScene[] = {
+      "-w", "--width", "-h", "--height", "--size", "--shading", "--msaa", "--headlight",
+      "--texture-filter", "--time", "--frames", "--fps", "--max-triangles", "--max-instances"};
+  for (const char* name : kPerScene)
+    if (option == name) return true;
+  return false;
+}
+
+// Applies `args` (options and positionals, in order) to `o`; an error message, or "".
+std::string applyArguments(Options& o, const std::vector<std::string>& args,
+                           std::vector<std::string>& positional, bool perScene) {
+  auto fail = [](std::string message) { return message; };
+  const int argc = int(args.size());
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = args[i];
     std::string value;
     // --name=value and --name value both work.
     if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
@@ -134,9 +155,18 @@ ParsedOptions parseOptions(int argc, const char* const* argv) {
     auto takeValue = [&]() -> bool {
       if (!value.empty()) return true;
       if (i + 1 >= argc) return false;
-      value = argv[++i];
+      value = args[++i];
       return true;
     };
+    const bool isOption = arg.size() > 1 && arg[0] == '-';  // "-" alone is stdout, a positional
+    if (perScene && isOption && !settablePerScene(arg)) {
+      static const std::regex known("--(help|version|offscreen|quiet|validation|verbose|probe|"
+                                    "probe-json|script|screenshot|device|stats|batch)");
+      if (std::regex_match(arg, known))
+        return fail("option '" + arg + "' applies to the whole batch, not to one scene: give it "
+                    "on the command line");
+      return fail("unknown option '" + arg + "'");
+    }
     if (arg == "--help") {
       o.help = true;
     } else if (arg == "--version") {
@@ -220,22 +250,26 @@ ParsedOptions parseOptions(int argc, const char* const* argv) {
     } else if (arg == "--screenshot") {
       if (!takeValue() || value.empty()) return fail("--screenshot needs a PNG path");
       o.screenshot = value;
+    } else if (arg == "--stats") {
+      o.stats = true;
+    } else if (arg == "--batch") {
+      if (!takeValue() || value.empty()) return fail("--batch needs a LIST file (or - for stdin)");
+      o.batchList = value;
     } else if (arg == "--device") {
       if (!takeValue() || value.empty()) return fail("--device needs a name");
       o.device = value;
-    } else if (arg.size() > 1 && arg[0] == '-') {  // "-" alone is stdout, a positional
+    } else if (isOption) {
       return fail("unknown option '" + arg + "'");
     } else {
       positional.push_back(arg);
     }
   }
-  if (o.help || o.version) return result;
-  size_t wanted = o.offscreen ? 2 : 1;
-  if (positional.size() != wanted)
-    return fail(o.offscreen ? "--offscreen needs SCENE.x3d and OUT.png"
-                            : "expected one SCENE.x3d (or --offscreen SCENE.x3d OUT.png)");
-  o.scene = positional[0];
-  if (o.offscreen) o.output = positional[1];
+  return "";
+}
+
+// The checks that need every option of one picture: an error message, or "".
+std::string checkScene(const Options& o) {
+  auto fail = [](std::string message) { return message; };
   for (auto [px, py] : o.probes)
     if (px >= o.width || py >= o.height)
       return fail("--probe " + std::to_string(px) + "," + std::to_string(py) + " is outside the " +
@@ -250,5 +284,78 @@ ParsedOptions parseOptions(int argc, const char* const* argv) {
       o.output != "-")
     return fail("--frames " + std::to_string(o.frames) + " needs an output pattern with %d (such as "
                 "out_%04d.png) or a .mp4/.webm file, got '" + o.output + "'");
+  return "";
+}
+
+// A batch writes many files at once from several threads: one stream cannot carry them.
+std::string checkBatchScene(const Options& o) {
+  if (o.output == "-") return "a batch writes files: '-' (stdout) is for a single scene";
+  if (!o.probes.empty()) return "--probe explains one scene: it does not apply in a batch";
+  return checkScene(o);
+}
+
+}  // namespace
+
+ParsedOptions parseOptions(int argc, const char* const* argv) {
+  ParsedOptions result;
+  Options& o = result.options;
+  std::vector<std::string> positional;
+  auto fail = [&](std::string message) {
+    result.error = std::move(message);
+    return result;
+  };
+  std::string error = applyArguments(o, std::vector<std::string>(argv + 1, argv + argc), positional,
+                                     /*perScene=*/false);
+  if (!error.empty()) return fail(error);
+  if (o.help || o.version) return result;
+  if (!o.batchList.empty()) {
+    if (!o.offscreen) return fail("--batch needs --offscreen");
+    if (!positional.empty())
+      return fail("--batch LIST takes its scenes from LIST, not from the command line (got '" +
+                  positional[0] + "')");
+    return result;  // each LIST line is checked when it is read (parseBatchLine)
+  }
+  if (o.offscreen && positional.size() > 2) {
+    if (positional.size() % 2 != 0)
+      return fail("--offscreen with several scenes needs pairs of SCENE.x3d OUT.png, got " +
+                  std::to_string(positional.size()) + " paths");
+    for (size_t i = 0; i < positional.size(); i += 2) {
+      o.jobs.emplace_back(positional[i], positional[i + 1]);
+      Options one = o;
+      one.output = positional[i + 1];
+      if (std::string why = checkBatchScene(one); !why.empty())
+        return fail("'" + positional[i] + " " + positional[i + 1] + "': " + why);
+    }
+    o.scene = o.jobs[0].first;
+    o.output = o.jobs[0].second;
+    return result;
+  }
+  size_t wanted = o.offscreen ? 2 : 1;
+  if (positional.size() != wanted)
+    return fail(o.offscreen ? "--offscreen needs SCENE.x3d and OUT.png"
+                            : "expected one SCENE.x3d (or --offscreen SCENE.x3d OUT.png)");
+  o.scene = positional[0];
+  if (o.offscreen) o.output = positional[1];
+  if (error = checkScene(o); !error.empty()) return fail(error);
+  return result;
+}
+
+ParsedOptions parseBatchLine(const Options& base, const std::vector<std::string>& words) {
+  ParsedOptions result;
+  result.options = base;
+  Options& o = result.options;
+  o.batchList.clear();
+  o.jobs.clear();
+  std::vector<std::string> positional;
+  result.error = applyArguments(o, words, positional, /*perScene=*/true);
+  if (!result.error.empty()) return result;
+  if (positional.size() != 2) {
+    result.error = "expected SCENE OUT [options], got " + std::to_string(positional.size()) +
+                   " path(s)";
+    return result;
+  }
+  o.scene = positional[0];
+  o.output = positional[1];
+  result.error = checkBatchScene(o);
   return result;
 }

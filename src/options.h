@@ -45,6 +45,12 @@ struct Options {
   bool shadingAll = false;  // --shading all: flat, Gouraud and Phong side by side (offscreen)
   std::vector<std::pair<uint32_t, uint32_t>> probes;  // --probe X,Y (pixels of one panel)
   bool probeJson = false;                             // --probe-json: the probes as JSON
+  bool stats = false;     // --stats: phase times on stderr (stats.h has the format)
+  // Batch mode (offscreen): --batch LIST ("-": stdin), or more than one SCENE OUT pair on the
+  // command line (`jobs`, in order; o.scene/o.output hold the first).
+  std::string batchList;
+  std::vector<std::pair<std::string, std::string>> jobs;
+  bool batch() const { return !batchList.empty() || jobs.size() > 1; }
 };
 
 struct ParsedOptions {
@@ -53,6 +59,10 @@ struct ParsedOptions {
 };
 
 ParsedOptions parseOptions(int argc, const char* const* argv);
+// One line of a batch LIST, already split into words: SCENE OUT and the options that make sense
+// per scene (size, shading, msaa, headlight, texture filter, time, frames, fps, limits), applied
+// on top of `base` (the command line's). Anything else is an error naming the option.
+ParsedOptions parseBatchLine(const Options& base, const std::vector<std::string>& words);
 bool isFramePattern(const std::string& output);  // has %d, %4d or %04d
 bool isVideoOutput(const std::string& output);   // ends in .mp4 or .webm
 std::string helpText();

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <chrono>
 #include <cstring>
 #include <iostream>
 
@@ -41,14 +40,11 @@ void printProbes(const Options& o, const scene::DrawList& drawList, const image:
 // in place plus whichever of the draw (transforms, materials), light and background buffers
 // changed; the camera and headlight go in the frame's push constants. The PNG (or the ffmpeg
 // pipe) of frame k is written by FrameWriter's thread while frame k+1 renders.
-int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& animation,
-                    scene::FlattenCache& cache, const scene::DrawList& first) {
+int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenContext& context,
+                 x3d::Scene& scene, scene::Animation& animation, scene::FlattenCache& cache,
+                 const scene::DrawList& first, FrameWriter& writer, PhaseTimes& times,
+                 bool progress) {
   const uint32_t frames = std::max(o.frames, 1u);
-  std::string error;
-  std::unique_ptr<FrameWriter> writer = FrameWriter::open(o.output, o.width * (o.shadingAll ? 3 : 1), o.height, o.fps, &error);
-  if (!writer) return fail(kExitUsage, error);
-
-  gpu::Device device({.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
   if (o.width > device.properties.limits.maxImageDimension2D ||
       o.height > device.properties.limits.maxImageDimension2D)
     return fail(kExitDeviceError, "image size exceeds the device's limit of " +
@@ -58,16 +54,17 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
                                .shading = o.shading,
                                .samples = gpu::chooseSamples(device, o.msaa, o.quiet),
                                .textureFilter = o.textureFilter};
-  const bool progress = frames > 1 && !o.quiet && isatty(STDERR_FILENO);
-  const auto start = std::chrono::steady_clock::now();
-
-  gpu::OffscreenContext context(device);
+  const auto start = Clock::now();
+  auto phase = Clock::now();
   gpu::GpuScene gpuScene =
       gpu::createGpuScene(device, context.pipelines(), first, {.textureFilter = o.textureFilter});
+  times.upload += secondsSince(phase);
   scene::DrawList drawList = first;
   uint32_t rebuiltMeshes = 0, reflattened = 0;
   try {
     for (uint32_t k = 0; k < frames; ++k) {
+      phase = Clock::now();
+      double inRender = 0;  // this frame's renders, split into their phases below
       if (k > 0) {
         scene::AnimateResult changes = scene::animate(animation, o.time + k / o.fps);
         if (!changes.changed.empty()) {
@@ -83,10 +80,15 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
       }
       auto renderIn = [&](gpu::Shading shading) {
         settings.shading = shading;
-        return context.render(gpuScene, {.camera = drawList.camera,
-                                         .headlight = drawList.headlight,
-                                         .shading = shading},
-                              settings);
+        image::Image picture = context.render(gpuScene, {.camera = drawList.camera,
+                                                         .headlight = drawList.headlight,
+                                                         .shading = shading},
+                                              settings);
+        const gpu::OffscreenContext::RenderTimes& t = context.lastTimes();
+        times.pipelines += t.pipelines;
+        times.readback += t.readback;
+        inRender += t.pipelines + t.readback;
+        return picture;
       };
       image::Image picture;
       if (o.shadingAll) {
@@ -99,7 +101,8 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
         picture = renderIn(o.shading);
         if (k == 0 && !o.probes.empty()) printProbes(o, drawList, picture, o.shading);
       }
-      writer->push(std::move(picture), k);
+      (k == 0 ? times.firstFrame : times.laterFrames) += secondsSince(phase) - inRender;
+      writer.push(std::move(picture), k);
       if (progress) std::cerr << "\rvkx3d: frame " << k + 1 << "/" << frames << std::flush;
     }
   } catch (...) {
@@ -107,13 +110,33 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
     throw;
   }
   gpu::destroyGpuScene(device, gpuScene);
-  bool written = writer->finish(&error);
   if (progress) {
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double seconds = secondsSince(start);
     std::cerr << "\rvkx3d: " << frames << " frames in " << seconds << " s (" << frames / seconds
               << " fps); " << reflattened << " re-flattened, " << rebuiltMeshes
               << " meshes rebuilt\n";
   }
+  return kExitOk;
+}
+
+int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& animation,
+                    scene::FlattenCache& cache, const scene::DrawList& first, PhaseTimes& times) {
+  std::string error;
+  std::unique_ptr<FrameWriter> writer = FrameWriter::open(o.output, o.width * (o.shadingAll ? 3 : 1), o.height, o.fps, &error);
+  if (!writer) return fail(kExitUsage, error);
+
+  auto phase = Clock::now();
+  gpu::Device device({.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
+  times.device += secondsSince(phase);
+  phase = Clock::now();
+  gpu::OffscreenContext context(device);
+  times.pipelines += secondsSince(phase);
+  const bool progress = o.frames > 1 && !o.quiet && isatty(STDERR_FILENO);
+  int code = renderFrames(o, device, context, scene, animation, cache, first, *writer, times, progress);
+  if (code != kExitOk) return code;
+  bool written = writer->finish(&error);
+  times.png += writer->encodeSeconds();
+  if (o.stats) printPhaseTimes(std::cerr, times, o.scene);
   if (!written) return fail(kExitOutputError, error);
   if (o.validation && device.validationMessages() > 0)
     return fail(kExitDeviceError, std::to_string(device.validationMessages()) +

@@ -2,12 +2,24 @@
 // process: one device, one OffscreenContext (pipelines, target, readback), one GpuScene
 // updated in place from frame to frame.
 #pragma once
+#include "frame_writer.h"
+#include "gpu/device.h"
+#include "gpu/offscreen.h"
 #include "options.h"
+#include "stats.h"
 #include "scene/animation.h"
 #include "scene/flatten.h"
 #include "x3d/nodes.h"
 
 // `first` is the DrawList of the first frame (at o.time), flattened with `cache`; returns the
-// exit code.
+// exit code. With o.stats, prints the phase times (`times` holds parse and flatten already).
 int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& animation,
-                    scene::FlattenCache& cache, const scene::DrawList& first);
+                    scene::FlattenCache& cache, const scene::DrawList& first, PhaseTimes& times);
+
+// The frames of one scene on a device and context that outlive it (one picture, a sequence, or
+// one scene of a batch), each pushed to `writer`. Returns kExitOk, or an exit code with its
+// message printed; throws gpu::Error when Vulkan fails. Adds its phases to `times`.
+int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenContext& context,
+                 x3d::Scene& scene, scene::Animation& animation, scene::FlattenCache& cache,
+                 const scene::DrawList& first, FrameWriter& writer, PhaseTimes& times,
+                 bool progress);

@@ -3,7 +3,7 @@ include(GoogleTest)
 # ../shared/refs beside the checkout holds the reference images (CI always has it).
 get_filename_component(REFS_DIR ${CMAKE_SOURCE_DIR}/../shared/refs ABSOLUTE)
 
-foreach(name fields parser geometry appearance geometry2d flatten lighting compare render conformance cli animation probe tools navigation window bad_input limits)
+foreach(name fields parser geometry appearance geometry2d flatten lighting compare render conformance cli animation probe tools navigation window bad_input limits batch png)
   add_executable(${name}_test ${name}_test.cpp test_support.cpp)
   target_link_libraries(${name}_test PRIVATE vkx3d_core GTest::gtest_main)
   target_compile_definitions(${name}_test PRIVATE
@@ -35,3 +35,4 @@ endif()
 target_compile_definitions(tools_test PRIVATE VKX3D_PYTHON="${Python3_EXECUTABLE}")
 add_dependencies(window_test vkx3d)
 add_dependencies(bad_input_test vkx3d)
+add_dependencies(batch_test vkx3d)

@@ -1,5 +1,7 @@
 #include "gpu/offscreen.h"
 
+#include <chrono>
+
 namespace gpu {
 namespace {
 
@@ -65,12 +67,23 @@ image::Image OffscreenContext::render(const scene::DrawList& drawList,
 
 image::Image OffscreenContext::render(const GpuScene& scene, const FrameParams& frame,
                                       const RenderSettings& settings) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point from, Clock::time_point to) {
+    return std::chrono::duration<double>(to - from).count();
+  };
+  const auto start = Clock::now();
+  const double pipelinesBefore = pipelines_.creationSeconds();
   prepareTarget(settings);
   device_.submitAndWait([&](VkCommandBuffer cmd) {
     record(cmd, target_, pipelines_, scene, frame);
     recordReadback(cmd, target_, readback_);
   });
-  return imageFromReadback(readback_, target_.extent);
+  const auto drawn = Clock::now();
+  image::Image out = imageFromReadback(readback_, target_.extent);
+  lastTimes_.pipelines = pipelines_.creationSeconds() - pipelinesBefore;
+  lastTimes_.frame = seconds(start, drawn) - lastTimes_.pipelines;
+  lastTimes_.readback = seconds(drawn, Clock::now());
+  return out;
 }
 
 image::Image readTarget(const Device& device, const RenderTarget& target) {

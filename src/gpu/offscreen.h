@@ -32,6 +32,14 @@ class OffscreenContext {
 
   Pipelines& pipelines() { return pipelines_; }
 
+  // Where the last render(GpuScene) spent its time (seconds; --stats).
+  struct RenderTimes {
+    double pipelines = 0;  // pipelines made while recording (first use)
+    double frame = 0;      // recording, submitting and waiting for the GPU, minus `pipelines`
+    double readback = 0;   // the mapped RGBA rows to the RGB image
+  };
+  const RenderTimes& lastTimes() const { return lastTimes_; }
+
  private:
   void prepareTarget(const RenderSettings& settings);
 
@@ -39,6 +47,7 @@ class OffscreenContext {
   Pipelines pipelines_;
   RenderTarget target_;
   Buffer readback_;
+  RenderTimes lastTimes_;
 };
 
 // Reads back what `target` holds now (after record(), as the window does for a screenshot):

@@ -1,5 +1,7 @@
 #include "gpu/pipelines.h"
 
+#include <chrono>
+
 #include <array>
 #include <cstdlib>
 #include <cstring>
@@ -156,7 +158,9 @@ void Pipelines::release() {
 VkPipeline Pipelines::get(const PipelineKey& key) {
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
+  auto start = std::chrono::steady_clock::now();
   VkPipeline pipeline = create(key);
+  creationSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   pipelines_.emplace(key, pipeline);
   return pipeline;
 }

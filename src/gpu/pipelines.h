@@ -37,6 +37,8 @@ class Pipelines {
   Pipelines& operator=(const Pipelines&) = delete;
 
   VkPipeline get(const PipelineKey& key);
+  // Seconds spent making pipelines so far (for --stats; a cache hit costs nothing here).
+  double creationSeconds() const { return creationSeconds_; }
 
   VkDescriptorSetLayout sceneSetLayout = VK_NULL_HANDLE;    // set 0: draws, lights, background
   VkDescriptorSetLayout textureSetLayout = VK_NULL_HANDLE;  // set 1: one sampled texture
@@ -50,6 +52,7 @@ class Pipelines {
   VkPipelineCache cache_ = VK_NULL_HANDLE;
   std::filesystem::path cacheFile_;  // empty: no cache on disk
   std::map<PipelineKey, VkPipeline> pipelines_;
+  double creationSeconds_ = 0;
 };
 
 // Where the pipeline cache lives; VKX3D_PIPELINE_CACHE=off disables it.

@@ -1,7 +1,5 @@
 #include "image/png.h"
 
-#include <zlib.h>
-
 #include <unistd.h>
 
 #include <cerrno>
@@ -14,21 +12,7 @@
 #include <iterator>
 
 #include "image/icc.h"
-
-// stb_image_write's own deflate took over half the time of a 300x200 frame sequence; zlib's
-// fastest level is several times quicker, and its files are about as small for rendered
-// pictures (large flat areas).
-static unsigned char* zlibCompress(unsigned char* data, int length, int* outLength, int /*quality*/) {
-  uLongf size = compressBound(static_cast<uLong>(length));
-  auto* out = static_cast<unsigned char*>(std::malloc(size));
-  if (!out || compress2(out, &size, data, static_cast<uLong>(length), Z_BEST_SPEED) != Z_OK) {
-    std::free(out);
-    return nullptr;
-  }
-  *outLength = static_cast<int>(size);
-  return out;
-}
-#define STBIW_ZLIB_COMPRESS zlibCompress
+#include "image/png_encode.h"
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -39,12 +23,25 @@ static unsigned char* zlibCompress(unsigned char* data, int length, int* outLeng
 
 namespace image {
 
+// PNGs come from encodePng (png_encode.h: a 1920x1080 picture in about half stb_image_write's
+// time even with zlib's fastest level under it); stb writes JPEGs and reads both.
+//
 // Written to a temporary file beside `path`, then renamed over it: a run that fails or is
 // killed midway never leaves a partial image, and a reader never sees half a file.
 bool writePng(const std::string& path, const Image& img) {
   const std::string temporary = path + ".tmp" + std::to_string(::getpid());
-  bool ok = stbi_write_png(temporary.c_str(), int(img.width), int(img.height), 3, img.rgb.data(),
-                           int(img.width) * 3) != 0;
+  std::vector<uint8_t> png;
+  try {
+    png = encodePng(img);
+  } catch (const std::exception&) {  // out of memory, or zlib refused: not written
+    return false;
+  }
+  FILE* file = std::fopen(temporary.c_str(), "wb");
+  bool ok = file != nullptr;
+  if (file) {
+    ok = std::fwrite(png.data(), 1, png.size(), file) == png.size();
+    ok = std::fclose(file) == 0 && ok;
+  }
   if (ok) ok = std::rename(temporary.c_str(), path.c_str()) == 0;
   if (!ok) std::remove(temporary.c_str());
   return ok;
@@ -67,17 +64,15 @@ bool writeJpeg(const std::string& path, const Image& img, int quality) {
   return stbi_write_jpg(path.c_str(), int(img.width), int(img.height), 3, img.rgb.data(), quality) != 0;
 }
 
-namespace {
-void toStdout(void* ok, void* data, int size) {
-  if (std::fwrite(data, 1, size_t(size), stdout) != size_t(size)) *static_cast<bool*>(ok) = false;
-}
-}  // namespace
-
 bool writeImage(const std::string& path, const Image& img) {
   if (path == "-") {
-    bool ok = true;
-    ok = stbi_write_png_to_func(toStdout, &ok, int(img.width), int(img.height), 3, img.rgb.data(),
-                                int(img.width) * 3) != 0 && ok;
+    std::vector<uint8_t> png;
+    try {
+      png = encodePng(img);
+    } catch (const std::exception&) {
+      return false;
+    }
+    bool ok = std::fwrite(png.data(), 1, png.size(), stdout) == png.size();
     return std::fflush(stdout) == 0 && ok;
   }
   if (formatForPath(path) == FileFormat::Jpeg) return writeJpeg(path, img);

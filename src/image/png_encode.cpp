@@ -1,0 +1,154 @@
+#include "image/png_encode.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+namespace image {
+namespace {
+
+void put32(std::vector<uint8_t>& out, uint32_t v) {
+  const uint8_t bytes[4] = {uint8_t(v >> 24), uint8_t(v >> 16), uint8_t(v >> 8), uint8_t(v)};
+  out.insert(out.end(), bytes, bytes + 4);
+}
+
+// Appends a chunk: length, type, data, and the CRC of type and data.
+void putChunk(std::vector<uint8_t>& out, const char type[4], const uint8_t* data, size_t size) {
+  put32(out, uint32_t(size));
+  const size_t typeAt = out.size();
+  out.insert(out.end(), type, type + 4);
+  if (size) out.insert(out.end(), data, data + size);
+  uLong crc = crc32(0L, out.data() + typeAt, uInt(4 + size));
+  put32(out, uint32_t(crc));
+}
+
+uint8_t paeth(int a, int b, int c) {
+  int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  return uint8_t(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+}
+
+// Row y filtered into `out` (1 + stride bytes: the filter type, then the bytes).
+void filterRow(const Image& img, uint32_t y, int filter, uint8_t* out) {
+  const size_t stride = size_t(img.width) * 3;
+  const uint8_t* row = img.rgb.data() + y * stride;
+  const uint8_t* up = y > 0 ? row - stride : nullptr;
+  out[0] = uint8_t(filter);
+  uint8_t* dst = out + 1;
+  switch (filter) {
+    case 1:
+      for (size_t i = 0; i < stride; ++i) dst[i] = uint8_t(row[i] - (i >= 3 ? row[i - 3] : 0));
+      break;
+    case 2:
+      if (up)
+        for (size_t i = 0; i < stride; ++i) dst[i] = uint8_t(row[i] - up[i]);
+      else
+        std::memcpy(dst, row, stride);
+      break;
+    case 4:
+      for (size_t i = 0; i < stride; ++i) {
+        int a = i >= 3 ? row[i - 3] : 0, b = up ? up[i] : 0, c = up && i >= 3 ? up[i - 3] : 0;
+        dst[i] = uint8_t(row[i] - paeth(a, b, c));
+      }
+      break;
+    default:
+      out[0] = 0;
+      std::memcpy(dst, row, stride);
+  }
+}
+
+// Rows [begin, end) filtered and raw-deflated; the last strip finishes the stream, the others
+// end with a sync flush (byte-aligned, so the strips concatenate). Returns the adler32 of the
+// filtered bytes, for combining.
+uLong deflateStrip(const Image& img, uint32_t begin, uint32_t end, bool last,
+                   const PngEncodeOptions& o, std::vector<uint8_t>& out) {
+  const size_t rowBytes = size_t(img.width) * 3 + 1;
+  std::vector<uint8_t> filtered(rowBytes * (end - begin));
+  for (uint32_t y = begin; y < end; ++y) filterRow(img, y, o.filter, filtered.data() + (y - begin) * rowBytes);
+  uLong adler = adler32(1L, filtered.data(), uInt(filtered.size()));
+
+  z_stream z{};
+  if (deflateInit2(&z, o.level, Z_DEFLATED, -15, 8, o.strategy) != Z_OK)
+    throw std::runtime_error("deflateInit2 failed");
+  out.resize(deflateBound(&z, uLong(filtered.size())) + 16);
+  z.next_in = filtered.data();
+  z.avail_in = uInt(filtered.size());
+  z.next_out = out.data();
+  z.avail_out = uInt(out.size());
+  int result = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool ok = last ? result == Z_STREAM_END : result == Z_OK && z.avail_in == 0;
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (!ok) throw std::runtime_error("deflate failed");
+  return adler;
+}
+
+}  // namespace
+
+std::vector<uint8_t> encodePng(const Image& img, const PngEncodeOptions& o) {
+  const size_t rowBytes = size_t(img.width) * 3 + 1;
+  const size_t rawBytes = rowBytes * img.height;
+  // A strip per thread, none smaller than about 256 KiB: a small picture is one strip.
+  unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  threads = unsigned(std::clamp<size_t>(std::min<size_t>(threads, rawBytes / (256 << 10)), 1,
+                                        std::max<uint32_t>(img.height, 1)));
+  std::vector<std::vector<uint8_t>> strips(threads);
+  std::vector<uLong> adlers(threads);
+  std::vector<uint32_t> first(threads + 1);
+  for (unsigned s = 0; s <= threads; ++s) first[s] = uint32_t(uint64_t(img.height) * s / threads);
+  auto run = [&](unsigned s) {
+    adlers[s] = deflateStrip(img, first[s], first[s + 1], s + 1 == threads, o, strips[s]);
+  };
+  if (threads == 1) {
+    run(0);
+  } else {
+    std::vector<std::thread> workers;
+    std::exception_ptr failure;
+    for (unsigned s = 1; s < threads; ++s)
+      workers.emplace_back([&, s] {
+        try {
+          run(s);
+        } catch (...) {
+          failure = std::current_exception();
+        }
+      });
+    try {
+      run(0);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    for (std::thread& t : workers) t.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+  uLong adler = adlers[0];
+  for (unsigned s = 1; s < threads; ++s) {
+    size_t length = rowBytes * (first[s + 1] - first[s]);
+    adler = adler32_combine(adler, adlers[s], z_off_t(length));
+  }
+
+  size_t compressed = 2 + 4;
+  for (const auto& strip : strips) compressed += strip.size();
+  std::vector<uint8_t> idat;
+  idat.reserve(compressed);
+  idat.push_back(0x78);  // deflate, 32 KiB window
+  idat.push_back(0x01);  // fastest, no dictionary; (0x78 * 256 + 0x01) % 31 == 0
+  for (const auto& strip : strips) idat.insert(idat.end(), strip.begin(), strip.end());
+  put32(idat, uint32_t(adler));
+
+  std::vector<uint8_t> png;
+  png.reserve(idat.size() + 64);
+  const uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  png.insert(png.end(), signature, signature + 8);
+  std::vector<uint8_t> header;
+  put32(header, img.width);
+  put32(header, img.height);
+  header.insert(header.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, adaptive filters, no interlace
+  putChunk(png, "IHDR", header.data(), header.size());
+  putChunk(png, "IDAT", idat.data(), idat.size());
+  putChunk(png, "IEND", nullptr, 0);
+  return png;
+}
+
+}  // namespace image

@@ -1,0 +1,217 @@
+// Batch mode end to end (README "Batch mode"): both forms, stdin, relative paths, a bad scene
+// in the middle, exit codes, --stats, and pictures identical to single-scene renders.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "image/png.h"
+#include "test_support.h"
+
+using namespace testing_support;
+namespace fs = std::filesystem;
+
+namespace {
+
+CommandResult vkx3d(const std::string& args, const std::string& prefix = "") {
+  return runCommand(prefix + " " + std::string(VKX3D_BINARY) + " " + args + " 2>&1");
+}
+
+fs::path tempDir() { return testTempDir("vkx3d_batch_test"); }
+
+std::string writeFile(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Three scenes that render differently: a lit box, a red sphere, a green cone.
+std::string shapeScene(const std::string& shape, const std::string& colour) {
+  return "<X3D><Scene><Shape><Appearance><Material diffuseColor='" + colour +
+         "'/></Appearance><" + shape + "/></Shape></Scene></X3D>\n";
+}
+
+const std::string kBroken = "<X3D>\n<Scene>\n<Shape>\n  <Box/>\n</Scene>\n</X3D>\n";
+const std::string kDevice = "--device llvmpipe ";
+
+}  // namespace
+
+TEST(Batch, PairsOnTheCommandLineMatchSingleRenders) {
+  REQUIRE_DEVICE(device);
+  fs::path dir = tempDir();
+  std::string a = writeFile(dir / "a.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  std::string b = writeFile(dir / "b.x3d", shapeScene("Sphere", "1 0 0"));
+  CommandResult batch = vkx3d("--offscreen --validation " + kDevice + "--size 64x48 " + a + " " +
+                              (dir / "a.png").string() + " " + b + " " + (dir / "b.png").string());
+  ASSERT_EQ(batch.exitCode, 0) << batch.output;
+  for (const char* name : {"a", "b"}) {
+    fs::path single = dir / (std::string(name) + "-single.png");
+    CommandResult one = vkx3d("--offscreen --quiet " + kDevice + "--size 64x48 " +
+                              (dir / (std::string(name) + ".x3d")).string() + " " + single.string());
+    ASSERT_EQ(one.exitCode, 0) << one.output;
+    EXPECT_EQ(readBytes(dir / (std::string(name) + ".png")), readBytes(single))
+        << name << ": a batch must render what a single run does";
+  }
+  EXPECT_NE(readBytes(dir / "a.png"), readBytes(dir / "b.png"));
+}
+
+TEST(Batch, ListPathsAreRelativeToTheListAndLinesSetOptions) {
+  REQUIRE_DEVICE(device);
+  fs::path dir = tempDir();
+  writeFile(dir / "scenes" / "a.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  writeFile(dir / "scenes" / "b c.x3d", shapeScene("Cone", "0 1 0"));
+  fs::create_directories(dir / "scenes" / "out");
+  std::string list = writeFile(dir / "scenes" / "list.txt",
+                               "# scene output options\n"
+                               "\n"
+                               "a.x3d out/a.png --size 40x30\n"
+                               "   \"b c.x3d\" out/bc.png -w 20 -h 10 --shading flat  # a comment\n"
+                               "a.x3d " + (dir / "abs.png").string() + "\n");
+  // Run from elsewhere: the paths must not depend on the working directory.
+  CommandResult r = vkx3d("--offscreen --quiet " + kDevice + "--batch " + list, "cd / &&");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto a = image::readPng((dir / "scenes" / "out" / "a.png").string());
+  auto bc = image::readPng((dir / "scenes" / "out" / "bc.png").string());
+  auto abs = image::readPng((dir / "abs.png").string());
+  ASSERT_TRUE(a && bc && abs);
+  EXPECT_EQ(a->width, 40u);
+  EXPECT_EQ(a->height, 30u);
+  EXPECT_EQ(bc->width, 20u);
+  EXPECT_EQ(bc->height, 10u);
+  EXPECT_EQ(abs->width, 800u) << "a line without options takes the command line's (default) size";
+}
+
+TEST(Batch, StdinPathsAreRelativeToTheWorkingDirectory) {
+  REQUIRE_DEVICE(device);
+  fs::path dir = tempDir();
+  writeFile(dir / "a.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  CommandResult r = vkx3d("--offscreen --quiet " + kDevice + "--size 16x16 --batch -",
+                          "cd " + dir.string() + " && printf 'a.x3d a.png\\na.x3d b.png --size 8x8\\n' |");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto a = image::readPng((dir / "a.png").string());
+  auto b = image::readPng((dir / "b.png").string());
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->width, 16u);
+  EXPECT_EQ(b->width, 8u);
+}
+
+TEST(Batch, ABadSceneIsReportedAndSkippedAndTheRestRender) {
+  REQUIRE_DEVICE(device);
+  fs::path dir = tempDir();
+  std::string good = writeFile(dir / "good.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  std::string broken = writeFile(dir / "broken.x3d", kBroken);
+  std::string list = writeFile(dir / "list.txt", "good.x3d 1.png\nbroken.x3d 2.png\nmissing.x3d 3.png\ngood.x3d 4.png\n");
+  CommandResult r = vkx3d("--offscreen " + kDevice + "--size 32x24 --batch " + list);
+  EXPECT_EQ(r.exitCode, 2) << "a scene error: " << r.output;
+  EXPECT_NE(r.output.find(broken + ":"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": error: malformed XML"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((dir / "missing.x3d").string() + ":0: error: cannot open file"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("vkx3d: batch: 2 of 4 scenes failed"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "1.png"));
+  EXPECT_FALSE(fs::exists(dir / "2.png"));
+  EXPECT_FALSE(fs::exists(dir / "3.png"));
+  EXPECT_TRUE(fs::exists(dir / "4.png")) << "the scenes after a bad one still render";
+  EXPECT_EQ(readBytes(dir / "1.png"), readBytes(dir / "4.png"));
+}
+
+TEST(Batch, BadListLinesNameTheLineAndTheRestRender) {
+  REQUIRE_DEVICE(device);
+  fs::path dir = tempDir();
+  writeFile(dir / "good.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  std::string list = writeFile(dir / "list.txt",
+                               "good.x3d 1.png --size 8x8\n"
+                               "good.x3d 2.png --bogus\n"
+                               "good.x3d 3.png --device llvmpipe\n"
+                               "good.x3d\n"
+                               "good.x3d 5.png --size 0x3\n"
+                               "\"good.x3d 6.png\n"
+                               "good.x3d 7.png --size 8x8\n");
+  CommandResult r = vkx3d("--offscreen " + kDevice + "--batch " + list);
+  EXPECT_EQ(r.exitCode, 1) << "the first failure is a usage error: " << r.output;
+  EXPECT_NE(r.output.find(list + ":2: error: unknown option '--bogus'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(list + ":3: error: option '--device' applies to the whole batch"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(list + ":4: error: expected SCENE OUT [options]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(list + ":5: error: --size must be WxH"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(list + ":6: error: unterminated \" quote"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "1.png"));
+  EXPECT_TRUE(fs::exists(dir / "7.png"));
+  for (const char* n : {"2.png", "3.png", "5.png", "6.png"}) EXPECT_FALSE(fs::exists(dir / n)) << n;
+}
+
+TEST(Batch, UsageErrors) {
+  CommandResult odd = vkx3d("--offscreen a.x3d a.png b.x3d");
+  EXPECT_EQ(odd.exitCode, 1);
+  EXPECT_NE(odd.output.find("pairs of SCENE.x3d OUT.png, got 3 paths"), std::string::npos) << odd.output;
+  EXPECT_EQ(vkx3d("--batch list.txt").exitCode, 1) << "--batch needs --offscreen";
+  EXPECT_EQ(vkx3d("--offscreen --batch list.txt a.x3d a.png").exitCode, 1);
+  CommandResult missing = vkx3d("--offscreen --batch /nonexistent/list.txt");
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.output.find("cannot read the batch list '/nonexistent/list.txt'"), std::string::npos)
+      << missing.output;
+  EXPECT_EQ(vkx3d("--offscreen a.x3d - b.x3d b.png").exitCode, 1) << "stdout cannot carry a batch";
+}
+
+TEST(Batch, AnUnwritableOutputExitsWith4AndTheRestRender) {
+  REQUIRE_DEVICE(device);
+  fs::path dir = tempDir();
+  std::string good = writeFile(dir / "good.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  CommandResult r = vkx3d("--offscreen --quiet " + kDevice + "--size 8x8 " + good +
+                          " /nonexistent-dir/x.png " + good + " " + (dir / "ok.png").string());
+  EXPECT_EQ(r.exitCode, 4) << r.output;
+  EXPECT_NE(r.output.find("cannot write '/nonexistent-dir/x.png'"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "ok.png"));
+}
+
+TEST(Batch, DeviceApplies) {
+  fs::path dir = tempDir();
+  std::string good = writeFile(dir / "good.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  CommandResult none = vkx3d("--offscreen --device no-such-gpu " + good + " " + (dir / "a.png").string() +
+                             " " + good + " " + (dir / "b.png").string());
+  EXPECT_EQ(none.exitCode, 3) << none.output;
+  EXPECT_NE(none.output.find("no-such-gpu"), std::string::npos) << none.output;
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+}
+
+// The documented format: one line per phase and scope, milliseconds, then the wall time.
+TEST(Batch, StatsPrintEveryPhasePerSceneAndInTotal) {
+  REQUIRE_DEVICE(device);
+  fs::path dir = tempDir();
+  std::string a = writeFile(dir / "a.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  CommandResult r = vkx3d("--offscreen --quiet --stats " + kDevice + "--size 16x16 " + a + " " +
+                          (dir / "1.png").string() + " " + a + " " + (dir / "2.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::regex line("vkx3d: stats: ([a-z-]+) ([0-9]+\\.[0-9]{3}) ms (.+)");
+  std::map<std::string, std::map<std::string, double>> byScope;
+  std::istringstream lines(r.output);
+  for (std::string l; std::getline(lines, l);) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(l, m, line)) << "not a stats line: " << l;
+    byScope[m[3]][m[1]] = std::stod(m[2]);
+  }
+  ASSERT_EQ(byScope.size(), 2u) << r.output;  // the scene (twice, same path) and total
+  for (const char* phase : {"parse", "flatten", "device", "pipelines", "upload", "first-frame",
+                            "later-frames", "readback", "png"}) {
+    EXPECT_TRUE(byScope[a].count(phase)) << phase;
+    EXPECT_TRUE(byScope["total"].count(phase)) << phase;
+  }
+  EXPECT_GT(byScope["total"]["device"], 0.0);
+  EXPECT_GT(byScope["total"]["first-frame"], 0.0);
+  EXPECT_GT(byScope["total"]["wall"], byScope["total"]["first-frame"]);
+
+  CommandResult single = vkx3d("--offscreen --quiet --stats " + kDevice + "--size 16x16 " + a + " " +
+                               (dir / "3.png").string());
+  ASSERT_EQ(single.exitCode, 0) << single.output;
+  EXPECT_NE(single.output.find("vkx3d: stats: device "), std::string::npos) << single.output;
+  EXPECT_NE(single.output.find("vkx3d: stats: wall "), std::string::npos) << single.output;
+}
