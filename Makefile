@@ -3,6 +3,8 @@
 # make report : the conformance cases side by side with their references, in build/report/index.html
 # make test-asan : every test again, built with AddressSanitizer + UBSan (in build-asan)
 # make fuzz : the libFuzzer target over parse/animate/flatten for FUZZ_SECONDS (needs clang)
+# make bench : vkx3d, view3dscene and the floor side by side on the issue-8 cases (not in CI)
+# make bench-scaling : vkx3d's end-to-end time against triangle count and resolution
 BUILD    ?= build
 JOBS     ?= $(shell nproc)
 PACKAGES := cmake ninja-build g++ make pkg-config \
@@ -18,7 +20,11 @@ SAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_r
            LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
            UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: all deps deps-fuzz configure build demo test report test-asan fuzz clean
+# The floor (../shared/tools/floor): bare Vulkan, one mesh, stb PNG; what bench compares with.
+FLOOR_SRC := $(CURDIR)/../shared/tools/floor
+BENCH_ARGS ?=
+
+.PHONY: all deps deps-fuzz configure build demo test report test-asan fuzz clean bench bench-scaling floor
 
 all: build
 
@@ -77,6 +83,20 @@ fuzz: deps-fuzz
 	$(FUZZ_BUILD)/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	  -max_len=65536 -dict=tests/fuzz/x3d.dict -print_final_stats=1 \
 	  -artifact_prefix=$(FUZZ_BUILD)/findings/ $(FUZZ_BUILD)/corpus scenes tests/bad
+
+floor: configure
+	cmake -S $(FLOOR_SRC) -B $(BUILD)/floor -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD)/floor
+
+# view3dscene comes from its Debian package; the driver starts one Xvfb for it.
+bench: floor
+	cmake --build $(BUILD) -j $(JOBS) --target vkx3d
+	@command -v view3dscene > /dev/null || echo "note: view3dscene is not installed (apt-get install view3dscene); its column stays empty"
+	python3 bench/bench.py --vkx3d $(BUILD)/vkx3d --floor $(BUILD)/floor/floor $(BENCH_ARGS)
+
+bench-scaling: floor
+	cmake --build $(BUILD) -j $(JOBS) --target vkx3d
+	python3 bench/bench.py --scaling --vkx3d $(BUILD)/vkx3d --floor $(BUILD)/floor/floor $(BENCH_ARGS)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) out

@@ -215,3 +215,28 @@ TEST(Batch, StatsPrintEveryPhasePerSceneAndInTotal) {
   EXPECT_NE(single.output.find("vkx3d: stats: device "), std::string::npos) << single.output;
   EXPECT_NE(single.output.find("vkx3d: stats: wall "), std::string::npos) << single.output;
 }
+
+// `make bench`'s driver, cheaply: one vkx3d run of one case, and its markdown table parses.
+TEST(Bench, QuickRunPrintsATable) {
+  REQUIRE_DEVICE(device);
+  CommandResult r = runCommand(std::string(VKX3D_PYTHON) + " '" VKX3D_SOURCE_DIR "/bench/bench.py' --quick --vkx3d '" +
+                               VKX3D_BINARY + "' 2>&1");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string l; std::getline(lines, l);) {
+    ASSERT_TRUE(l.size() > 2 && l.front() == '|' && l.back() == '|') << "not a table row: " << l;
+    std::vector<std::string> cells;
+    std::istringstream cellStream(l.substr(1, l.size() - 2));
+    for (std::string c; std::getline(cellStream, c, '|');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 3u) << r.output;  // header, rule, mineiro
+  EXPECT_EQ(rows[0].size(), 8u);
+  EXPECT_NE(rows[2][0].find("mineiro"), std::string::npos);
+  EXPECT_NE(rows[2][1].find("vkx3d"), std::string::npos);
+  double wall = std::stod(rows[2][2]), cpu = std::stod(rows[2][3]), rss = std::stod(rows[2][4]);
+  EXPECT_GT(wall, 0.0);
+  EXPECT_GT(cpu, 0.0);
+  EXPECT_GT(rss, 10.0) << "peak RSS in MB";
+}

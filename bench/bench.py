@@ -1,0 +1,308 @@
+#!/usr/bin/env python3
+"""vkx3d against view3dscene and the Vulkan floor, whole process, side by side (issue 8).
+
+  bench/bench.py [--runs N] [--cases a,b,...] [--scaling] [--quick] [--work DIR]
+
+Each case is run --runs times (default 5) per program, the programs alternating, after one
+untimed warm-up each (the pipeline cache and the file cache are warm, as a user's second run
+is). A run is one whole process (a list of processes for view3dscene's batch: one per scene),
+measured with os.wait4: wall time, CPU time (user + system, children included) and peak RSS.
+The table shows medians and the ratios vkx3d / view3dscene and vkx3d / floor of the wall
+times (CPU-time ratios in brackets). All at 4x MSAA.
+
+--scaling prints vkx3d's end-to-end time (and the floor's, given the same mesh) against the
+triangle count (1k ... 4M at 600x400) and against the resolution (a 100k-triangle mesh at
+600x400, 1920x1080, 3840x2160).
+
+view3dscene needs an X server: an Xvfb is started once, before any timing, when one is needed.
+--quick (for the test suite) runs vkx3d alone on mineiro, once, and prints the same table.
+Standard library only.
+"""
+import argparse
+import os
+import shutil
+import signal
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+REFS = os.path.normpath(os.path.join(ROOT, "..", "shared", "refs", "scenes"))
+
+
+class Run:
+    def __init__(self, wall, cpu, rss_mb):
+        self.wall, self.cpu, self.rss_mb = wall, cpu, rss_mb
+
+
+def run_one(argv, cwd, env, timeout):
+    """One process: wall seconds, CPU seconds, peak RSS in MB; raises on a failure."""
+    start = time.monotonic()
+    proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE)
+    # wait4 reports the process's own rusage; stderr is read after it ends (it is small).
+    deadline = start + timeout
+    while True:
+        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+        if pid:
+            break
+        if time.monotonic() > deadline:
+            proc.kill()
+            os.wait4(proc.pid, 0)
+            raise RuntimeError("timed out after %d s: %s" % (timeout, " ".join(argv)))
+        time.sleep(0.002)
+    wall = time.monotonic() - start
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    err = proc.stderr.read().decode(errors="replace")
+    proc.stderr.close()
+    if proc.returncode != 0:
+        raise RuntimeError("exit %d: %s\n%s" % (proc.returncode, " ".join(argv), err[-2000:]))
+    return Run(wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0)
+
+
+def run_all(commands, cwd, env, timeout):
+    """Several processes one after another (view3dscene's batch): summed times, largest RSS."""
+    runs = [run_one(c, cwd, env, timeout) for c in commands]
+    return Run(sum(r.wall for r in runs), sum(r.cpu for r in runs), max(r.rss_mb for r in runs))
+
+
+class Bench:
+    def __init__(self, args):
+        self.args = args
+        self.work = args.work or tempfile.mkdtemp(prefix="vkx3d-bench-")
+        os.makedirs(self.work, exist_ok=True)
+        self.vkx3d = os.path.abspath(args.vkx3d)
+        self.floor = os.path.abspath(args.floor) if args.floor else ""
+        self.view3dscene = shutil.which("view3dscene") if not args.quick else None
+        self.env = dict(os.environ)
+        self.xvfb = None
+
+    def start_xvfb(self):
+        if self.xvfb or not self.view3dscene:
+            return
+        read, write = os.pipe()
+        self.xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1920x1200x24",
+                                      "-nolisten", "tcp"], pass_fds=(write,),
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write)
+        display = b""
+        while not display.endswith(b"\n"):
+            chunk = os.read(read, 16)
+            if not chunk:
+                raise RuntimeError("Xvfb did not start")
+            display += chunk
+        os.close(read)
+        self.env["DISPLAY"] = ":" + display.decode().strip()
+
+    def stop(self):
+        if self.xvfb:
+            self.xvfb.send_signal(signal.SIGTERM)
+            self.xvfb.wait()
+
+    def path(self, *names):
+        p = os.path.join(self.work, *names)
+        os.makedirs(os.path.dirname(p), exist_ok=True)
+        return p
+
+    def generated(self, kind, count):
+        """bench/make_mesh.py's files, made once per work folder."""
+        if kind == "grid":
+            x3d, raw = self.path("gen", "grid_%d.x3d" % count), self.path("gen", "grid_%d.raw" % count)
+            if not os.path.exists(raw):
+                subprocess.run([sys.executable, os.path.join(HERE, "make_mesh.py"), "grid", str(count), x3d, raw],
+                               check=True, stdout=subprocess.DEVNULL)
+            return x3d, raw
+        x3d = self.path("gen", "uses_%d.x3d" % count)
+        mesh, raw = self.path("gen", "uses_%d_mesh.x3d" % count), self.path("gen", "uses_%d_mesh.raw" % count)
+        if not os.path.exists(raw):
+            subprocess.run([sys.executable, os.path.join(HERE, "make_mesh.py"), "uses", str(count), x3d, mesh, raw],
+                           check=True, stdout=subprocess.DEVNULL)
+        return x3d, mesh, raw
+
+    # Per program: a function of the run's output folder giving the list of commands.
+    def vk(self, scene, w, h, *extra):
+        return lambda out: [[self.vkx3d, "--offscreen", "--quiet", "--msaa", "4", "--size", "%dx%d" % (w, h),
+                             *extra, scene, os.path.join(out, "out.png")]]
+
+    def v3d(self, scene, w, h):
+        return lambda out: [[self.view3dscene, scene, "--geometry", "%dx%d" % (w, h), "--anti-alias", "4",
+                             "--screenshot", "0", os.path.join(out, "out.png")]]
+
+    def fl(self, w, h, tris=None, raw=None):
+        mesh = ["--obj-raw", raw] if raw else ["--tris", str(tris)]
+        return lambda out: [[self.floor, *mesh, "--width", str(w), "--height", str(h), "--msaa", "4",
+                             "--png", os.path.join(out, "out.png")]]
+
+    def cases(self):
+        """name -> (description, {program: commands(out)}, unit, count): count items per run
+        (frames, scenes) for the per-second column."""
+        mineiro = os.path.join(ROOT, "scenes", "mineiro.x3d")
+        coelho = os.path.join(REFS, "coelho", "coelho.x3d")
+        onda = os.path.join(ROOT, "scenes", "onda.x3d")
+        c = {}
+        c["mineiro"] = ("mineiro 600x400", {"vkx3d": self.vk(mineiro, 600, 400),
+                                           "view3dscene": self.v3d(mineiro, 600, 400),
+                                           "floor": self.fl(600, 400, tris=1)}, "", 1)
+        if self.args.quick:
+            return c
+        c["coelho"] = ("coelho (69,451 triangles) 600x400",
+                       {"vkx3d": self.vk(coelho, 600, 400), "view3dscene": self.v3d(coelho, 600, 400),
+                        "floor": self.fl(600, 400, tris=69451)}, "", 1)
+        grid, grid_raw = self.generated("grid", 1000000)
+        c["mesh1m"] = ("IndexedFaceSet 1M triangles 1920x1080",
+                       {"vkx3d": self.vk(grid, 1920, 1080), "view3dscene": self.v3d(grid, 1920, 1080),
+                        "floor": self.fl(1920, 1080, raw=grid_raw)}, "", 1)
+
+        def onda_v3d(out):
+            return [[self.view3dscene, onda, "--geometry", "300x200", "--anti-alias", "4",
+                     "--screenshot-range", "0", "0.25", "120", os.path.join(out, "out_%d.png")]]
+        # vkx3d's --fps 480 renders t = 0 ... 0.248 s; both re-flatten every frame (onda moves).
+        c["sequence"] = ("onda sequence, 120 frames 300x200",
+                         {"vkx3d": lambda out: [[self.vkx3d, "--offscreen", "--quiet", "--msaa", "4", "--size",
+                                                 "300x200", "--frames", "120", "--fps", "480", onda,
+                                                 os.path.join(out, "out_%04d.png")]],
+                          "view3dscene": onda_v3d}, "frames/s", 120)
+        scenes = sorted(os.path.join(REFS, d, d + ".x3d") for d in os.listdir(REFS)
+                        if os.path.exists(os.path.join(REFS, d, d + ".x3d")))
+        listing = self.path("batch.list")
+        with open(listing, "w") as f:
+            for s in scenes:
+                f.write('"%s" "%s"\n' % (s, os.path.basename(s)[:-4] + ".png"))
+
+        def batch_vk(out):
+            # The LIST's outputs are relative to its folder: one LIST per output folder.
+            own = os.path.join(out, "batch.list")
+            shutil.copy(listing, own)
+            return [[self.vkx3d, "--offscreen", "--quiet", "--msaa", "4", "--size", "300x200", "--batch", own]]
+
+        def batch_v3d(out):
+            return [[self.view3dscene, s, "--geometry", "300x200", "--anti-alias", "4", "--screenshot", "0",
+                     os.path.join(out, os.path.basename(s)[:-4] + ".png")] for s in scenes]
+        c["batch"] = ("batch of %d scenes 300x200" % len(scenes), {"vkx3d": batch_vk, "view3dscene": batch_v3d},
+                      "scenes/s", len(scenes))
+        uses, uses_mesh, uses_raw = self.generated("uses", 20000)
+        c["uses"] = ("20,000 USEs of one Box 600x400",
+                     {"vkx3d": self.vk(uses, 600, 400), "view3dscene": self.v3d(uses, 600, 400),
+                      "floor": self.fl(600, 400, raw=uses_raw)}, "", 1)
+        c["uses-mesh"] = ("the same 240,000 triangles as one mesh 600x400",
+                          {"vkx3d": self.vk(uses_mesh, 600, 400), "view3dscene": self.v3d(uses_mesh, 600, 400),
+                           "floor": self.fl(600, 400, raw=uses_raw)}, "", 1)
+        return c
+
+    def measure(self, programs, runs):
+        """{program: [Run]}, the programs alternating; None for a program that failed."""
+        results = {p: [] for p in programs}
+        failed = {}
+        for i in range(runs + 1):  # run 0 is the untimed warm-up
+            for name, commands in programs.items():
+                if name in failed:
+                    continue
+                out = self.path("out", name, str(i), "x")[:-2]
+                shutil.rmtree(out, ignore_errors=True)
+                os.makedirs(out)
+                try:
+                    r = run_all(commands(out), out, self.env, self.args.timeout)
+                except RuntimeError as e:
+                    failed[name] = str(e)
+                    print("bench: %s failed: %s" % (name, e), file=sys.stderr)
+                    continue
+                if i > 0:
+                    results[name].append(r)
+                shutil.rmtree(out, ignore_errors=True)
+        return {p: (results[p] if p not in failed else None) for p in programs}
+
+    def available(self, programs):
+        keep = {}
+        for name, commands in programs.items():
+            if name == "view3dscene" and not self.view3dscene:
+                continue
+            if name == "floor" and not (self.floor and os.path.exists(self.floor)):
+                continue
+            keep[name] = commands
+        return keep
+
+    def table(self):
+        cases = self.cases()
+        wanted = self.args.cases.split(",") if self.args.cases else list(cases)
+        print("| case | program | wall (s) | CPU (s) | peak RSS (MB) | per second | vkx3d / view3dscene | vkx3d / floor |")
+        print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+        for key in wanted:
+            desc, programs, unit, count = cases[key]
+            programs = self.available(programs)
+            if "view3dscene" in programs:
+                self.start_xvfb()
+            results = self.measure(programs, self.args.runs)
+            med = {}
+            for name, runs in results.items():
+                if runs:
+                    med[name] = Run(statistics.median(r.wall for r in runs), statistics.median(r.cpu for r in runs),
+                                    statistics.median(r.rss_mb for r in runs))
+
+            def ratio(other):
+                if "vkx3d" not in med or other not in med:
+                    return "—"
+                return "%.2f (%.2f)" % (med["vkx3d"].wall / med[other].wall, med["vkx3d"].cpu / med[other].cpu)
+            for name in programs:
+                m = med.get(name)
+                if not m:
+                    print("| %s | %s | failed | | | | | |" % (desc, name))
+                    continue
+                rate = "%.1f %s" % (count / m.wall, unit) if unit else ""
+                first = name == "vkx3d"
+                print("| %s | %s | %.3f | %.3f | %.0f | %s | %s | %s |" % (
+                    desc, name, m.wall, m.cpu, m.rss_mb, rate,
+                    ratio("view3dscene") if first else "", ratio("floor") if first else ""))
+            sys.stdout.flush()
+
+    def scaling(self):
+        runs = max(1, self.args.runs)
+        print("\n| triangles | resolution | vkx3d wall (s) | vkx3d CPU (s) | vkx3d RSS (MB) | floor wall (s) | vkx3d / floor |")
+        print("| --- | --- | --- | --- | --- | --- | --- |")
+        points = [(n, 600, 400) for n in (1000, 10000, 100000, 1000000, 4000000)]
+        points += [(100000, 1920, 1080), (100000, 3840, 2160)]
+        for n, w, h in points:
+            x3d, raw = self.generated("grid", n)
+            programs = self.available({"vkx3d": self.vk(x3d, w, h), "floor": self.fl(w, h, raw=raw)})
+            res = self.measure(programs, runs)
+            vk = res.get("vkx3d")
+            fl = res.get("floor")
+            vw = statistics.median(r.wall for r in vk) if vk else float("nan")
+            vc = statistics.median(r.cpu for r in vk) if vk else float("nan")
+            vr = statistics.median(r.rss_mb for r in vk) if vk else float("nan")
+            fw = statistics.median(r.wall for r in fl) if fl else float("nan")
+            print("| %s | %dx%d | %.3f | %.3f | %.0f | %s | %s |" % (
+                format(n, ","), w, h, vw, vc, vr, "%.3f" % fw if fl else "—", "%.2f" % (vw / fw) if fl else "—"))
+            sys.stdout.flush()
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--runs", type=int, default=5)
+    p.add_argument("--cases", default="", help="comma-separated: mineiro,coelho,mesh1m,sequence,batch,uses,uses-mesh")
+    p.add_argument("--scaling", action="store_true", help="the scaling tables instead of the cases")
+    p.add_argument("--quick", action="store_true", help="vkx3d on mineiro once (a test of the driver)")
+    p.add_argument("--vkx3d", default=os.path.join(ROOT, "build", "vkx3d"))
+    p.add_argument("--floor", default=os.path.join(ROOT, "build", "floor", "floor"))
+    p.add_argument("--work", default="", help="folder for generated scenes and outputs (default: a temporary one)")
+    p.add_argument("--timeout", type=int, default=300, help="seconds per process")
+    args = p.parse_args()
+    if args.quick:
+        args.runs, args.floor = 1, ""
+    bench = Bench(args)
+    try:
+        if args.scaling:
+            bench.scaling()
+        else:
+            bench.table()
+    finally:
+        bench.stop()
+        if not args.work:
+            shutil.rmtree(bench.work, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""Generated benchmark scenes, each with its twin for the floor (../shared/tools/floor).
+
+  make_mesh.py grid TRIANGLES OUT.x3d OUT.raw
+      A wavy grid of about TRIANGLES triangles as one IndexedFaceSet (faceted: creaseAngle 0),
+      and the same triangles as the floor's --obj-raw file (float32 xyz, 9 per triangle), so
+      both programs are given the same mesh.
+  make_mesh.py uses COUNT USES.x3d ONE_MESH.x3d ONE_MESH.raw
+      COUNT Transforms in a grid, each USE-ing one DEF'd Box; and one IndexedFaceSet holding
+      the same triangles (12 per box, at the same places), plus its raw twin.
+
+Standard library only; the grid is written row by row so 4M triangles stay within memory.
+"""
+import math
+import struct
+import sys
+
+HEADER = """<?xml version="1.0" encoding="UTF-8"?>
+<X3D profile="Interchange" version="3.3"><Scene>
+<Viewpoint position="0 0 10"/>
+"""
+FOOTER = "</Scene></X3D>\n"
+
+
+def grid_size(triangles):
+    # nx by ny quads, two triangles each, 3:2 like the pictures.
+    quads = max(1, triangles // 2)
+    ny = max(1, round(math.sqrt(quads * 2 / 3)))
+    nx = max(1, round(quads / ny))
+    return nx, ny
+
+
+def grid_point(i, j, nx, ny):
+    x = -6.0 + 12.0 * i / nx
+    y = -4.0 + 8.0 * j / ny
+    z = 0.3 * math.sin(3 * x) * math.cos(2 * y)
+    return x, y, z
+
+
+def grid(triangles, x3d_path, raw_path):
+    nx, ny = grid_size(triangles)
+    with open(x3d_path, "w") as out:
+        out.write(HEADER)
+        out.write('<Shape><Appearance><Material diffuseColor="0.8 0.6 0.3"/></Appearance>\n')
+        out.write('<IndexedFaceSet coordIndex="')
+        for j in range(ny):
+            row = []
+            for i in range(nx):
+                a = j * (nx + 1) + i
+                b, c, d = a + 1, a + nx + 2, a + nx + 1
+                row.append(f"{a} {b} {c} -1 {a} {c} {d} -1")
+            out.write(" ".join(row) + "\n")
+        out.write('">\n<Coordinate point="')
+        for j in range(ny + 1):
+            out.write(", ".join("%.5f %.5f %.5f" % grid_point(i, j, nx, ny) for i in range(nx + 1)) + "\n")
+        out.write('"/></IndexedFaceSet></Shape>\n')
+        out.write(FOOTER)
+    with open(raw_path, "wb") as raw:
+        for j in range(ny):
+            p = [grid_point(i, j, nx, ny) for i in range(nx + 1)]
+            q = [grid_point(i, j + 1, nx, ny) for i in range(nx + 1)]
+            floats = []
+            for i in range(nx):
+                floats += [*p[i], *p[i + 1], *q[i + 1], *p[i], *q[i + 1], *q[i]]
+            raw.write(struct.pack("<%df" % len(floats), *floats))
+    return 2 * nx * ny
+
+
+# A Box of size s: 6 faces, 2 triangles each, counter-clockwise seen from outside.
+BOX_FACES = [  # (axis, sign)
+    (0, 1), (0, -1), (1, 1), (1, -1), (2, 1), (2, -1)]
+
+
+def box_triangles(cx, cy, cz, h):
+    tris = []
+    for axis, sign in BOX_FACES:
+        u, v = [a for a in range(3) if a != axis]
+        if sign < 0:
+            u, v = v, u
+        corners = []
+        for du, dv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            p = [cx, cy, cz]
+            p[axis] += sign * h
+            p[u] += du * h
+            p[v] += dv * h
+            corners.append(tuple(p))
+        tris.append((corners[0], corners[1], corners[2]))
+        tris.append((corners[0], corners[2], corners[3]))
+    return tris
+
+
+def uses(count, uses_path, mesh_path, raw_path):
+    cols = max(1, round(math.sqrt(count * 1.5)))
+    rows = math.ceil(count / cols)
+    step = min(12.0 / cols, 8.0 / rows)
+    size = step * 0.6
+    places = []
+    for k in range(count):
+        i, j = k % cols, k // cols
+        places.append((-6.0 + step * (i + 0.5), -4.0 + step * (j + 0.5), 0.0))
+    with open(uses_path, "w") as out:
+        out.write(HEADER)
+        first = True
+        for x, y, z in places:
+            out.write(f'<Transform translation="{x:.5f} {y:.5f} {z:.5f}">')
+            if first:
+                out.write(f'<Shape DEF="B"><Appearance><Material diffuseColor="0.3 0.6 0.9"/></Appearance>'
+                          f'<Box size="{size:.5f} {size:.5f} {size:.5f}"/></Shape>')
+                first = False
+            else:
+                out.write('<Shape USE="B"/>')
+            out.write("</Transform>\n")
+        out.write(FOOTER)
+    triangles = [t for (x, y, z) in places for t in box_triangles(x, y, z, size / 2)]
+    with open(mesh_path, "w") as out:
+        out.write(HEADER)
+        out.write('<Shape><Appearance><Material diffuseColor="0.3 0.6 0.9"/></Appearance>\n')
+        out.write('<IndexedFaceSet coordIndex="')
+        out.write(" ".join(f"{3 * n} {3 * n + 1} {3 * n + 2} -1" for n in range(len(triangles))))
+        out.write('">\n<Coordinate point="')
+        out.write(", ".join("%.5f %.5f %.5f" % p for t in triangles for p in t))
+        out.write('"/></IndexedFaceSet></Shape>\n')
+        out.write(FOOTER)
+    with open(raw_path, "wb") as raw:
+        for t in triangles:
+            raw.write(struct.pack("<9f", *t[0], *t[1], *t[2]))
+    return len(triangles)
+
+
+def main(argv):
+    if len(argv) == 5 and argv[1] == "grid":
+        n = grid(int(argv[2]), argv[3], argv[4])
+    elif len(argv) == 6 and argv[1] == "uses":
+        n = uses(int(argv[2]), argv[3], argv[4], argv[5])
+    else:
+        sys.stderr.write(__doc__)
+        return 1
+    print(f"{n} triangles")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
