@@ -214,11 +214,12 @@ int runBatch(const Options& o) {
     std::string error;
     if (!readBatchList(o, o.batchList, jobs, &error)) return printError(error), kExitUsage;
   } else {
+    Options base = o;
+    base.jobs.clear();  // each job's copy of the options without the whole list
     for (const auto& [scenePath, output] : o.jobs) {
-      BatchJob job{.options = o};
+      BatchJob job{.options = base};
       job.options.scene = scenePath;
       job.options.output = output;
-      job.options.jobs.clear();
       jobs.push_back(std::move(job));
     }
   }

@@ -319,12 +319,12 @@ ParsedOptions parseOptions(int argc, const char* const* argv) {
     if (positional.size() % 2 != 0)
       return fail("--offscreen with several scenes needs pairs of SCENE.x3d OUT.png, got " +
                   std::to_string(positional.size()) + " paths");
+    Options one = o;  // before o.jobs grows: a copy per pair would be quadratic
     for (size_t i = 0; i < positional.size(); i += 2) {
-      o.jobs.emplace_back(positional[i], positional[i + 1]);
-      Options one = o;
       one.output = positional[i + 1];
       if (std::string why = checkBatchScene(one); !why.empty())
         return fail("'" + positional[i] + " " + positional[i + 1] + "': " + why);
+      o.jobs.emplace_back(positional[i], positional[i + 1]);
     }
     o.scene = o.jobs[0].first;
     o.output = o.jobs[0].second;

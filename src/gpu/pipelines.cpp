@@ -114,6 +114,7 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
                                         .initialDataSize = initial.size(),
                                         .pInitialData = initial.empty() ? nullptr : initial.data()};
     VK_CHECK(vkCreatePipelineCache(device_.device, &cacheInfo, nullptr, &cache_));
+    loadedCacheSize_ = initial.size();
   } catch (...) {
     release();
     throw;
@@ -125,7 +126,10 @@ Pipelines::~Pipelines() {
   // half-written cache. A cache that cannot be written costs only time.
   if (!cacheFile_.empty() && cache_ && !pipelines_.empty()) {
     size_t size = 0;
-    if (vkGetPipelineCacheData(device_.device, cache_, &size, nullptr) == VK_SUCCESS && size) {
+    // A run whose pipelines all came from the cache adds nothing to it: rewriting the same
+    // bytes would cost every later run a file write at exit (most of them, once warm).
+    if (vkGetPipelineCacheData(device_.device, cache_, &size, nullptr) == VK_SUCCESS && size &&
+        size != loadedCacheSize_) {
       std::vector<char> data(size);
       if (vkGetPipelineCacheData(device_.device, cache_, &size, data.data()) == VK_SUCCESS) {
         std::error_code ec;

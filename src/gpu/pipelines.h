@@ -53,6 +53,7 @@ class Pipelines {
   std::filesystem::path cacheFile_;  // empty: no cache on disk
   std::map<PipelineKey, VkPipeline> pipelines_;
   double creationSeconds_ = 0;
+  size_t loadedCacheSize_ = 0;  // bytes read from cacheFile_ at start
 };
 
 // Where the pipeline cache lives; VKX3D_PIPELINE_CACHE=off disables it.
