@@ -259,8 +259,9 @@ class Bench:
 
     def scaling(self):
         runs = max(1, self.args.runs)
-        print("\n| triangles | resolution | vkx3d wall (s) | vkx3d CPU (s) | vkx3d RSS (MB) | floor wall (s) | vkx3d / floor |")
-        print("| --- | --- | --- | --- | --- | --- | --- |")
+        print("\n| triangles | resolution | vkx3d wall (s) | vkx3d CPU (s) | vkx3d RSS (MB) | floor wall (s) | "
+              "floor CPU (s) | vkx3d / floor |")
+        print("| --- | --- | --- | --- | --- | --- | --- | --- |")
         points = [(n, 600, 400) for n in (1000, 10000, 100000, 1000000, 4000000)]
         points += [(100000, 1920, 1080), (100000, 3840, 2160)]
         for n, w, h in points:
@@ -273,8 +274,10 @@ class Bench:
             vc = statistics.median(r.cpu for r in vk) if vk else float("nan")
             vr = statistics.median(r.rss_mb for r in vk) if vk else float("nan")
             fw = statistics.median(r.wall for r in fl) if fl else float("nan")
-            print("| %s | %dx%d | %.3f | %.3f | %.0f | %s | %s |" % (
-                format(n, ","), w, h, vw, vc, vr, "%.3f" % fw if fl else "—", "%.2f" % (vw / fw) if fl else "—"))
+            fc = statistics.median(r.cpu for r in fl) if fl else float("nan")
+            print("| %s | %dx%d | %.3f | %.3f | %.0f | %s | %s | %s |" % (
+                format(n, ","), w, h, vw, vc, vr, "%.3f" % fw if fl else "—", "%.3f" % fc if fl else "—",
+                "%.2f (%.2f)" % (vw / fw, vc / fc) if fl else "—"))
             sys.stdout.flush()
 
 
