@@ -223,6 +223,10 @@ int runBatch(const Options& o) {
       jobs.push_back(std::move(job));
     }
   }
+  if (jobs.empty()) {  // nothing to render: no device start either
+    if (!o.quiet) std::cerr << "vkx3d: batch: no scenes in '" << o.batchList << "'\n";
+    return kExitOk;
+  }
   std::vector<int> codes(jobs.size(), kExitOk);
   const size_t cores = std::max(1u, std::thread::hardware_concurrency());
   // One core stays with the GPU thread (and lavapipe's own threads); more than 4 parsers

@@ -240,3 +240,11 @@ TEST(Bench, QuickRunPrintsATable) {
   EXPECT_GT(cpu, 0.0);
   EXPECT_GT(rss, 10.0) << "peak RSS in MB";
 }
+
+TEST(Batch, AListWithNoScenesRendersNothingAndSucceeds) {
+  fs::path dir = tempDir();
+  std::string list = writeFile(dir / "list.txt", "# only a comment\n\n   \n");
+  CommandResult r = vkx3d("--offscreen --device no-such-gpu --batch " + list);
+  EXPECT_EQ(r.exitCode, 0) << "no scene needs no device: " << r.output;
+  EXPECT_NE(r.output.find("no scenes"), std::string::npos) << r.output;
+}
