@@ -298,14 +298,17 @@ int runBatch(const Options& o) {
     p.reset();  // the scene's memory goes before the next one is taken
     if (pending.size() > cores) retire();
   }
-  while (!pending.empty()) retire();
+  // The device is torn down while the last pictures are encoded.
   context.reset();  // writes the pipeline cache
+  const uint32_t validationMessages = device->validationMessages();
+  device.reset();
+  while (!pending.empty()) retire();
 
   const size_t failed = size_t(std::count_if(codes.begin(), codes.end(), [](int c) { return c != kExitOk; }));
   int code = failed ? *std::find_if(codes.begin(), codes.end(), [](int c) { return c != kExitOk; })
                     : kExitOk;
-  if (o.validation && device->validationMessages() > 0) {
-    printError(std::to_string(device->validationMessages()) + " Vulkan validation message(s)");
+  if (o.validation && validationMessages > 0) {
+    printError(std::to_string(validationMessages) + " Vulkan validation message(s)");
     if (code == kExitOk) code = kExitDeviceError;
   }
   const double seconds = secondsSince(start);

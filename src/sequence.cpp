@@ -125,21 +125,24 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
   std::unique_ptr<FrameWriter> writer = FrameWriter::open(o.output, o.width * (o.shadingAll ? 3 : 1), o.height, o.fps, &error);
   if (!writer) return fail(kExitUsage, error);
 
-  auto phase = Clock::now();
-  gpu::Device device({.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
-  times.device += secondsSince(phase);
-  phase = Clock::now();
-  gpu::OffscreenContext context(device);
-  times.pipelines += secondsSince(phase);
-  const bool progress = o.frames > 1 && !o.quiet && isatty(STDERR_FILENO);
-  int code = renderFrames(o, device, context, scene, animation, cache, first, *writer, times, progress);
-  if (code != kExitOk) return code;
+  uint32_t validationMessages = 0;
+  {
+    auto phase = Clock::now();
+    gpu::Device device({.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
+    times.device += secondsSince(phase);
+    phase = Clock::now();
+    gpu::OffscreenContext context(device);
+    times.pipelines += secondsSince(phase);
+    const bool progress = o.frames > 1 && !o.quiet && isatty(STDERR_FILENO);
+    int code = renderFrames(o, device, context, scene, animation, cache, first, *writer, times, progress);
+    if (code != kExitOk) return code;
+    validationMessages = device.validationMessages();
+  }  // the device is torn down while the writer encodes the last picture
   bool written = writer->finish(&error);
   times.png += writer->encodeSeconds();
   if (o.stats) printPhaseTimes(std::cerr, times, o.scene);
   if (!written) return fail(kExitOutputError, error);
-  if (o.validation && device.validationMessages() > 0)
-    return fail(kExitDeviceError, std::to_string(device.validationMessages()) +
-                                      " Vulkan validation message(s)");
+  if (o.validation && validationMessages > 0)
+    return fail(kExitDeviceError, std::to_string(validationMessages) + " Vulkan validation message(s)");
   return kExitOk;
 }
