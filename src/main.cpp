@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <future>
+#include <system_error>
 #include <iostream>
 
 #include "batch.h"
@@ -47,6 +49,16 @@ static int run(int argc, char** argv, bool& stats) {
   if (o.version) return std::cout << "vkx3d " VKX3D_VERSION "\n", kExitOk;
   if (o.batch()) return runBatch(o);
 
+  // The device starts on a thread while the scene is read; a scene error still comes first
+  // (the future's destructor waits for the thread, and drops what it threw).
+  std::future<OffscreenGpu> gpuStart;
+  if (o.offscreen) {
+    try {
+      gpuStart = std::async(std::launch::async, [&o] { return startOffscreen(o); });
+    } catch (const std::system_error&) {  // no thread to spare: start it when it is needed
+    }
+  }
+
   PhaseTimes times;
   auto phase = Clock::now();
   x3d::ParseResult parsedScene = x3d::parseFile(o.scene);
@@ -70,7 +82,9 @@ static int run(int argc, char** argv, bool& stats) {
   if (parsedScene.diagnostics.hasErrors()) return kExitSceneError;  // a limit was exceeded
 
   try {
-    if (o.offscreen) return renderOffscreen(o, scene, animation, cache, drawList, times);
+    if (o.offscreen)
+      return renderOffscreen(o, gpuStart.valid() ? gpuStart.get() : startOffscreen(o), scene,
+                             animation, cache, drawList, times);
     return runPreview(o, scene, animation, cache, drawList);
   } catch (const gpu::Error& e) {
     return fail(kExitDeviceError, e.what());

@@ -119,25 +119,36 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
   return kExitOk;
 }
 
-int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& animation,
-                    scene::FlattenCache& cache, const scene::DrawList& first, PhaseTimes& times) {
+OffscreenGpu startOffscreen(const Options& o) {
+  OffscreenGpu gpu;
+  auto phase = Clock::now();
+  gpu.device = std::make_unique<gpu::Device>(
+      gpu::DeviceOptions{.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
+  gpu.deviceSeconds = secondsSince(phase);
+  phase = Clock::now();
+  gpu.context = std::make_unique<gpu::OffscreenContext>(*gpu.device);
+  gpu.context->pipelines().get({.shading = o.shading,
+                                .topology = scene::Topology::Triangles,
+                                .samples = gpu.device->supportedSamples(o.msaa)});
+  gpu.pipelineSeconds = secondsSince(phase);
+  return gpu;
+}
+
+int renderOffscreen(const Options& o, OffscreenGpu gpu, x3d::Scene& scene,
+                    scene::Animation& animation, scene::FlattenCache& cache,
+                    const scene::DrawList& first, PhaseTimes& times) {
   std::string error;
   std::unique_ptr<FrameWriter> writer = FrameWriter::open(o.output, o.width * (o.shadingAll ? 3 : 1), o.height, o.fps, &error);
   if (!writer) return fail(kExitUsage, error);
 
-  uint32_t validationMessages = 0;
-  {
-    auto phase = Clock::now();
-    gpu::Device device({.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
-    times.device += secondsSince(phase);
-    phase = Clock::now();
-    gpu::OffscreenContext context(device);
-    times.pipelines += secondsSince(phase);
-    const bool progress = o.frames > 1 && !o.quiet && isatty(STDERR_FILENO);
-    int code = renderFrames(o, device, context, scene, animation, cache, first, *writer, times, progress);
-    if (code != kExitOk) return code;
-    validationMessages = device.validationMessages();
-  }  // the device is torn down while the writer encodes the last picture
+  times.device += gpu.deviceSeconds;
+  times.pipelines += gpu.pipelineSeconds;
+  const bool progress = o.frames > 1 && !o.quiet && isatty(STDERR_FILENO);
+  int code = renderFrames(o, *gpu.device, *gpu.context, scene, animation, cache, first, *writer, times, progress);
+  if (code != kExitOk) return code;
+  const uint32_t validationMessages = gpu.device->validationMessages();
+  gpu.context.reset();  // the device is torn down while the writer encodes the last picture
+  gpu.device.reset();
   bool written = writer->finish(&error);
   times.png += writer->encodeSeconds();
   if (o.stats) printPhaseTimes(std::cerr, times, o.scene);

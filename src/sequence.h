@@ -11,10 +11,24 @@
 #include "scene/flatten.h"
 #include "x3d/nodes.h"
 
+#include <memory>
+
+// The device, the OffscreenContext, and the pipeline the first picture draws its triangles
+// with (lavapipe takes 15-20 ms to make it): started on a thread while the scene is parsed
+// and flattened, which neither needs. Members in this order, so the context goes first.
+struct OffscreenGpu {
+  std::unique_ptr<gpu::Device> device;
+  std::unique_ptr<gpu::OffscreenContext> context;
+  double deviceSeconds = 0, pipelineSeconds = 0;
+};
+// Throws gpu::Error.
+OffscreenGpu startOffscreen(const Options& o);
+
 // `first` is the DrawList of the first frame (at o.time), flattened with `cache`; returns the
 // exit code. With o.stats, prints the phase times (`times` holds parse and flatten already).
-int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& animation,
-                    scene::FlattenCache& cache, const scene::DrawList& first, PhaseTimes& times);
+int renderOffscreen(const Options& o, OffscreenGpu gpu, x3d::Scene& scene,
+                    scene::Animation& animation, scene::FlattenCache& cache,
+                    const scene::DrawList& first, PhaseTimes& times);
 
 // The frames of one scene on a device and context that outlive it (one picture, a sequence, or
 // one scene of a batch), each pushed to `writer`. Returns kExitOk, or an exit code with its
