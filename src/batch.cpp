@@ -233,20 +233,20 @@ int runBatch(const Options& o) {
   // rarely pay off.
   Preparer preparer(jobs, std::clamp<size_t>(cores - 1, 1, 4));
 
-  // The device starts while the first scenes are parsed.
+  // The device starts, and the command line's first pipeline is made, while the first scenes
+  // are parsed.
   PhaseTimes total;
-  auto phase = Clock::now();
   std::unique_ptr<gpu::Device> device;
+  std::unique_ptr<gpu::OffscreenContext> context;
   try {
-    device = std::make_unique<gpu::Device>(
-        gpu::DeviceOptions{.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
+    OffscreenGpu gpu = startOffscreen(o);
+    total.device = gpu.deviceSeconds;
+    total.pipelines = gpu.pipelineSeconds;
+    device = std::move(gpu.device);
+    context = std::move(gpu.context);
   } catch (const gpu::Error& e) {
     return printError(e.what()), kExitDeviceError;
   }
-  total.device = secondsSince(phase);
-  phase = Clock::now();
-  auto context = std::make_unique<gpu::OffscreenContext>(*device);
-  total.pipelines = secondsSince(phase);
 
   // Scenes whose pictures are still being encoded: up to one per core, oldest first.
   struct Pending {
