@@ -69,9 +69,9 @@ static int run(int argc, char** argv, bool& stats) {
   }
   // The scene at --time (animation.h says how a time is evaluated without stepping from 0).
   x3d::Scene& scene = parsedScene.scene;
+  phase = Clock::now();  // --stats counts animating to --time as flattening, as a batch does
   scene::Animation animation = scene::prepareAnimation(scene, parsedScene.diagnostics);
   scene::animate(animation, o.time);
-  phase = Clock::now();
   scene::FlattenCache cache;
   scene::DrawList drawList = scene::flatten(scene, {.headlight = o.headlight, .cache = &cache,
                                                     .maxTriangles = o.maxTriangles,
