@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <chrono>
 #include <cstring>
 #include <iostream>
 
@@ -41,14 +40,11 @@ void printProbes(const Options& o, const scene::DrawList& drawList, const image:
 // in place plus whichever of the draw (transforms, materials), light and background buffers
 // changed; the camera and headlight go in the frame's push constants. The PNG (or the ffmpeg
 // pipe) of frame k is written by FrameWriter's thread while frame k+1 renders.
-int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& animation,
-                    scene::FlattenCache& cache, scene::DrawList& first) {
+int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenContext& context,
+                 x3d::Scene& scene, scene::Animation& animation, scene::FlattenCache& cache,
+                 scene::DrawList& first, FrameWriter& writer, PhaseTimes& times,
+                 bool progress) {
   const uint32_t frames = std::max(o.frames, 1u);
-  std::string error;
-  std::unique_ptr<FrameWriter> writer = FrameWriter::open(o.output, o.width * (o.shadingAll ? 3 : 1), o.height, o.fps, &error);
-  if (!writer) return fail(kExitUsage, error);
-
-  gpu::Device device({.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
   if (o.width > device.properties.limits.maxImageDimension2D ||
       o.height > device.properties.limits.maxImageDimension2D)
     return fail(kExitDeviceError, "image size exceeds the device's limit of " +
@@ -58,12 +54,11 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
                                .shading = o.shading,
                                .samples = gpu::chooseSamples(device, o.msaa, o.quiet),
                                .textureFilter = o.textureFilter};
-  const bool progress = frames > 1 && !o.quiet && isatty(STDERR_FILENO);
-  const auto start = std::chrono::steady_clock::now();
-
-  gpu::OffscreenContext context(device);
+  const auto start = Clock::now();
+  auto phase = Clock::now();
   gpu::GpuScene gpuScene =
       gpu::createGpuScene(device, context.pipelines(), first, {.textureFilter = o.textureFilter});
+  times.upload += secondsSince(phase);
   // One picture without probes needs no mesh on the host once it is on the device: freeing
   // the vertices there keeps a million-triangle scene from holding them twice.
   if (frames == 1 && o.probes.empty())
@@ -74,6 +69,8 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
   uint32_t rebuiltMeshes = 0, reflattened = 0;
   try {
     for (uint32_t k = 0; k < frames; ++k) {
+      phase = Clock::now();
+      double inRender = 0;  // this frame's renders, split into their phases below
       if (k > 0) {
         scene::AnimateResult changes = scene::animate(animation, o.time + k / o.fps);
         if (!changes.changed.empty()) {
@@ -90,10 +87,15 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
       }
       auto renderIn = [&](gpu::Shading shading) {
         settings.shading = shading;
-        return context.render(gpuScene, {.camera = drawList->camera,
-                                         .headlight = drawList->headlight,
-                                         .shading = shading},
-                              settings);
+        image::Image picture = context.render(gpuScene, {.camera = drawList->camera,
+                                                         .headlight = drawList->headlight,
+                                                         .shading = shading},
+                                              settings);
+        const gpu::OffscreenContext::RenderTimes& t = context.lastTimes();
+        times.pipelines += t.pipelines;
+        times.readback += t.readback;
+        inRender += t.pipelines + t.readback;
+        return picture;
       };
       image::Image picture;
       if (o.shadingAll) {
@@ -106,7 +108,8 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
         picture = renderIn(o.shading);
         if (k == 0 && !o.probes.empty()) printProbes(o, *drawList, picture, o.shading);
       }
-      writer->push(std::move(picture), k);
+      (k == 0 ? times.firstFrame : times.laterFrames) += secondsSince(phase) - inRender;
+      writer.push(std::move(picture), k);
       if (progress) std::cerr << "\rvkx3d: frame " << k + 1 << "/" << frames << std::flush;
     }
   } catch (...) {
@@ -114,16 +117,50 @@ int renderOffscreen(const Options& o, x3d::Scene& scene, scene::Animation& anima
     throw;
   }
   gpu::destroyGpuScene(device, gpuScene);
-  bool written = writer->finish(&error);
   if (progress) {
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double seconds = secondsSince(start);
     std::cerr << "\rvkx3d: " << frames << " frames in " << seconds << " s (" << frames / seconds
               << " fps); " << reflattened << " re-flattened, " << rebuiltMeshes
               << " meshes rebuilt\n";
   }
+  return kExitOk;
+}
+
+OffscreenGpu startOffscreen(const Options& o) {
+  OffscreenGpu gpu;
+  auto phase = Clock::now();
+  gpu.device = std::make_unique<gpu::Device>(
+      gpu::DeviceOptions{.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
+  gpu.deviceSeconds = secondsSince(phase);
+  phase = Clock::now();
+  gpu.context = std::make_unique<gpu::OffscreenContext>(*gpu.device);
+  gpu.context->pipelines().get({.shading = o.shading,
+                                .topology = scene::Topology::Triangles,
+                                .samples = gpu.device->supportedSamples(o.msaa)});
+  gpu.pipelineSeconds = secondsSince(phase);
+  return gpu;
+}
+
+int renderOffscreen(const Options& o, OffscreenGpu gpu, x3d::Scene& scene,
+                    scene::Animation& animation, scene::FlattenCache& cache,
+                    scene::DrawList& first, PhaseTimes& times) {
+  std::string error;
+  std::unique_ptr<FrameWriter> writer = FrameWriter::open(o.output, o.width * (o.shadingAll ? 3 : 1), o.height, o.fps, &error);
+  if (!writer) return fail(kExitUsage, error);
+
+  times.device += gpu.deviceSeconds;
+  times.pipelines += gpu.pipelineSeconds;
+  const bool progress = o.frames > 1 && !o.quiet && isatty(STDERR_FILENO);
+  int code = renderFrames(o, *gpu.device, *gpu.context, scene, animation, cache, first, *writer, times, progress);
+  if (code != kExitOk) return code;
+  const uint32_t validationMessages = gpu.device->validationMessages();
+  gpu.context.reset();  // the device is torn down while the writer encodes the last picture
+  gpu.device.reset();
+  bool written = writer->finish(&error);
+  times.png += writer->encodeSeconds();
+  if (o.stats) printPhaseTimes(std::cerr, times, o.scene);
   if (!written) return fail(kExitOutputError, error);
-  if (o.validation && device.validationMessages() > 0)
-    return fail(kExitDeviceError, std::to_string(device.validationMessages()) +
-                                      " Vulkan validation message(s)");
+  if (o.validation && validationMessages > 0)
+    return fail(kExitDeviceError, std::to_string(validationMessages) + " Vulkan validation message(s)");
   return kExitOk;
 }

@@ -1,5 +1,7 @@
 #include "gpu/pipelines.h"
 
+#include <chrono>
+
 #include <array>
 #include <cstdlib>
 #include <cstring>
@@ -114,6 +116,7 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
                                         .initialDataSize = initial.size(),
                                         .pInitialData = initial.empty() ? nullptr : initial.data()};
     VK_CHECK(vkCreatePipelineCache(device_.device, &cacheInfo, nullptr, &cache_));
+    loadedCacheSize_ = initial.size();
   } catch (...) {
     release();
     throw;
@@ -125,7 +128,10 @@ Pipelines::~Pipelines() {
   // half-written cache. A cache that cannot be written costs only time.
   if (!cacheFile_.empty() && cache_ && !pipelines_.empty()) {
     size_t size = 0;
-    if (vkGetPipelineCacheData(device_.device, cache_, &size, nullptr) == VK_SUCCESS && size) {
+    // A run whose pipelines all came from the cache adds nothing to it: rewriting the same
+    // bytes would cost every later run a file write at exit (most of them, once warm).
+    if (vkGetPipelineCacheData(device_.device, cache_, &size, nullptr) == VK_SUCCESS && size &&
+        size != loadedCacheSize_) {
       std::vector<char> data(size);
       if (vkGetPipelineCacheData(device_.device, cache_, &size, data.data()) == VK_SUCCESS) {
         std::error_code ec;
@@ -158,7 +164,9 @@ void Pipelines::release() {
 VkPipeline Pipelines::get(const PipelineKey& key) {
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
+  auto start = std::chrono::steady_clock::now();
   VkPipeline pipeline = create(key);
+  creationSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   pipelines_.emplace(key, pipeline);
   return pipeline;
 }
