@@ -225,8 +225,10 @@ const Measured kOwn[] = {
     {"inline",            "xite/inline-flat.png",                  Flat,     0.008,  0.015,   0.019},
     {"prototypes",        "xite/prototypes.png",                   Phong,    0.028,  0.049,   0.006},
     {"prototypes",        "xite/prototypes-flat.png",              Flat,     0.028,  0.049,   0.017},
-    {"inline_proto",      "xite/inline_proto.png",                 Phong,    0.003,  0.007,   0.006},
-    {"inline_proto",      "xite/inline_proto-flat.png",            Flat,     0.003,  0.007,   0.006},
+    // Inline -> ProtoInstance -> Text; X_ITE given the DejaVu files (make_text_refs.sh). What
+    // differs is mostly DejaVu's kerning, which X_ITE does not apply ("Proto Text").
+    {"inline_proto",      "xite/inline_proto-dejavu.png",          Phong,    0.722,  0.744,   0.065},
+    {"inline_proto",      "xite/inline_proto-dejavu-flat.png",     Flat,     0.722,  0.744,   0.065},
     // X3D 4 materials (X_ITE's PBR without image-based lighting: see shaders/physical.glsl).
     {"unlit_material",    "xite/unlit_material.png",              Phong,    0.069,  0.138,   0.080},
     {"unlit_material",    "xite/unlit_material-flat.png",         Flat,     0.069,  0.138,   0.080},

@@ -145,3 +145,27 @@ TEST(Inline, LimitsHoldAcrossInlines) {
 }
 
 }  // namespace
+
+// The acceptance chain, on the bundled pair (its picture is a conformance case): a
+// scene Inlines another, whose ProtoInstances hold a Text fed through IS.
+TEST(Inline, AnInlinedPrototypeHoldsAText) {
+  Loaded l = load(fs::path(VKX3D_SOURCE_DIR) / "scenes/inline_proto.x3d");
+  EXPECT_TRUE(l.parsed.diagnostics.items.empty()) << all(l.parsed.diagnostics);
+  std::vector<size_t> texts, plates;
+  for (size_t i = 0; i < l.list.draws.size(); ++i)
+    (l.list.origins[i].nodeType == "Text" ? texts : plates).push_back(i);
+  ASSERT_EQ(texts.size(), 2u);
+  ASSERT_EQ(plates.size(), 2u);
+  // Each instance's tint reached its plate's Material through IS, and its words its Text.
+  ASSERT_TRUE(l.list.draws[plates[0]].material && l.list.draws[plates[1]].material);
+  EXPECT_FLOAT_EQ(l.list.draws[plates[0]].material->diffuseColor.b, 0.9f);
+  EXPECT_FLOAT_EQ(l.list.draws[plates[1]].material->diffuseColor.r, 0.8f);
+  const scene::Mesh& inlineWord = l.list.meshes[l.list.draws[texts[0]].mesh];
+  const scene::Mesh& protoText = l.list.meshes[l.list.draws[texts[1]].mesh];
+  EXPECT_GT(inlineWord.indices.size(), 100u);
+  // "Proto Text" (10 characters) is wider than "Inline" (6), both centred by justify MIDDLE.
+  float inlineWidth = inlineWord.bounds.max.x - inlineWord.bounds.min.x;
+  float protoWidth = protoText.bounds.max.x - protoText.bounds.min.x;
+  EXPECT_GT(protoWidth, 1.4f * inlineWidth);
+  EXPECT_NEAR(protoText.bounds.center().x, 0.0f, 0.05f);
+}
