@@ -34,21 +34,6 @@ void writeQuadrants(const std::filesystem::path& file, uint8_t alpha = 255) {
   ASSERT_TRUE(stbi_write_png(file.string().c_str(), 2, 2, 4, px, 8));
 }
 
-struct Flattened {
-  DrawList list;
-  x3d::Diagnostics diagnostics;
-};
-
-Flattened flattenFile(const std::filesystem::path& file, const std::string& body) {
-  std::ofstream(file) << "<X3D><Scene>" << body << "</Scene></X3D>";
-  auto r = x3d::parseFile(file.string());
-  EXPECT_TRUE(r.ok());
-  Flattened f;
-  f.diagnostics = r.diagnostics;
-  f.list = flatten(r.scene, {}, f.diagnostics);
-  return f;
-}
-
 const char* kQuad =
     "<IndexedFaceSet coordIndex='0 1 2 3'><Coordinate point='-1 -1 0 1 -1 0 1 1 0 -1 1 0'/>"
     "</IndexedFaceSet>";
@@ -65,7 +50,7 @@ TEST(Textures, UrlListIsTriedInOrderRelativeToTheScene) {
   std::filesystem::create_directories(dir / "img");
   writeQuadrants(dir / "img" / "q.png");
   Flattened f = flattenFile(dir / "s.x3d", texturedShape("\"missing.png\" \"img/q.png\""));
-  EXPECT_TRUE(f.diagnostics.items.empty()) << f.diagnostics.items.at(0).format();
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << f.parsed.diagnostics.items.at(0).format();
   ASSERT_EQ(f.list.textures.size(), 1u);
   ASSERT_EQ(f.list.draws.at(0).texture, 0);
   const Texture& t = f.list.textures[0];
@@ -83,11 +68,11 @@ TEST(Textures, MissingOrCorruptImageIsOneWarningAndNoTexture) {
   std::ofstream(dir / "bad.png") << "not a png";
   Flattened f = flattenFile(dir / "s.x3d", texturedShape("\"nothere.png\" \"bad.png\"") +
                                                texturedShape("\"http://example.org/x.png\""));
-  ASSERT_EQ(f.diagnostics.items.size(), 2u);
-  EXPECT_EQ(f.diagnostics.items[0].loc.line, 1);
-  EXPECT_NE(f.diagnostics.items[0].message.find("nothere.png"), std::string::npos);
-  EXPECT_NE(f.diagnostics.items[0].message.find("bad.png"), std::string::npos);
-  EXPECT_NE(f.diagnostics.items[1].message.find("not a local file"), std::string::npos);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 2u);
+  EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 1);
+  EXPECT_NE(f.parsed.diagnostics.items[0].message.find("nothere.png"), std::string::npos);
+  EXPECT_NE(f.parsed.diagnostics.items[0].message.find("bad.png"), std::string::npos);
+  EXPECT_NE(f.parsed.diagnostics.items[1].message.find("not a local file"), std::string::npos);
   ASSERT_EQ(f.list.draws.size(), 2u) << "the shapes are still drawn";
   EXPECT_EQ(f.list.draws[0].texture, -1);
   EXPECT_TRUE(f.list.textures.empty());
@@ -126,7 +111,7 @@ TEST(Transparency, MaterialAndColorRgbaMakeADrawBlended) {
       "</Shape><Shape><Appearance><Material/></Appearance>" + kQuad + "</Shape>"
       "<Shape><IndexedFaceSet coordIndex='0 1 2'><Coordinate point='0 0 0 1 0 0 0 1 0'/>"
       "<ColorRGBA color='1 0 0 0.5 1 0 0 0.5 1 0 0 0.5'/></IndexedFaceSet></Shape>");
-  EXPECT_TRUE(f.diagnostics.items.empty());
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty());
   ASSERT_EQ(f.list.draws.size(), 3u);
   EXPECT_TRUE(f.list.draws[0].transparent);
   EXPECT_FALSE(f.list.draws[1].transparent);
@@ -137,8 +122,8 @@ TEST(Background, FirstIsBoundAndBadAngleListsAreCut) {
   Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Background skyColor='0 0 1 0 1 0 1 0 0' skyAngle='1 0.5' groundColor='0 0 0 1 1 1' "
       "groundAngle='1'/><Background skyColor='1 1 1'/>");
-  ASSERT_EQ(f.diagnostics.items.size(), 1u) << "the sky angles decrease";
-  EXPECT_NE(f.diagnostics.items[0].message.find("skyColor"), std::string::npos);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << "the sky angles decrease";
+  EXPECT_NE(f.parsed.diagnostics.items[0].message.find("skyColor"), std::string::npos);
   const scene::Background& b = f.list.background;
   EXPECT_EQ(b.skyColor.size(), 2u) << "cut to the valid part";
   EXPECT_EQ(b.skyAngle, std::vector<float>{1.0f});
@@ -149,13 +134,13 @@ TEST(Fog, TypeAndRangeInWorldUnits) {
   Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Transform scale='2 2 2'><Fog fogType='EXPONENTIAL' visibilityRange='10' color='1 0 0'/>"
       "</Transform>");
-  EXPECT_TRUE(f.diagnostics.items.empty());
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty());
   EXPECT_EQ(f.list.fog.type, FogType::Exponential);
   EXPECT_FLOAT_EQ(f.list.fog.visibilityRange, 20.0f) << "the Fog's own units, scaled by 2";
   Flattened none = flattenFile(tempDir() / "t.x3d", "<Fog visibilityRange='0'/>");
   EXPECT_EQ(none.list.fog.type, FogType::None) << "visibilityRange 0 disables fog";
   Flattened bad = flattenFile(tempDir() / "u.x3d", "<Fog fogType='CLOUDY' visibilityRange='5'/>");
-  EXPECT_EQ(bad.diagnostics.items.size(), 1u);
+  EXPECT_EQ(bad.parsed.diagnostics.items.size(), 1u);
   EXPECT_EQ(bad.list.fog.type, FogType::Linear);
 }
 
@@ -193,7 +178,7 @@ TEST(TextureRender, UnlitTextureShowsItsTexelsWithTheRightOrientation) {
       "</Appearance><IndexedFaceSet coordIndex='0 1 2 3' texCoordIndex='0 1 2 3'>"
       "<Coordinate point='-4 -4 0 4 -4 0 4 4 0 -4 4 0'/>"
       "<TextureCoordinate point='0 0 1 0 1 1 0 1'/></IndexedFaceSet></Shape>");
-  for (const auto& d : f.diagnostics.items) ADD_FAILURE() << d.format();
+  for (const auto& d : f.parsed.diagnostics.items) ADD_FAILURE() << d.format();
   uint32_t before = device->validationMessages();
   image::Image img = renderSquare(*device, f.list);
   EXPECT_EQ(device->validationMessages(), before);

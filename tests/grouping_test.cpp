@@ -8,30 +8,15 @@
 #include "scene/flatten.h"
 #include "scene/grouping.h"
 #include "scene/raycast.h"
+#include "test_support.h"
 #include "x3d/parser.h"
 
 namespace {
 
-std::string wrap(const std::string& body) {
-  return "<?xml version=\"1.0\"?>\n<X3D>\n<Scene>\n" + body + "\n</Scene>\n</X3D>\n";
-}
-
-std::string all(const x3d::Diagnostics& d) {
-  std::string s;
-  for (const auto& item : d.items) s += item.format() + "\n";
-  return s;
-}
-
-struct Flat {
-  x3d::ParseResult parsed;
-  scene::DrawList list;
-};
-
-Flat flattenXml(const std::string& body, const scene::FlattenOptions& options = {}) {
-  Flat f{x3d::parseString(wrap(body), "g.x3d"), {}};
-  f.list = scene::flatten(f.parsed.scene, options, f.parsed.diagnostics);
-  return f;
-}
+using testing_support::allDiagnostics;
+using testing_support::Flattened;
+using testing_support::flattenXml;
+using testing_support::x3dDocument;
 
 // The draws' world-space x translations, in order.
 std::vector<float> drawXs(const scene::DrawList& list) {
@@ -51,14 +36,14 @@ scene::Camera cameraAt(glm::vec3 p) {
 }
 
 TEST(Grouping, ChildrenOfCollisionAnchorStaticGroupAndCadAreDrawnButNotTheProxy) {
-  Flat f = flattenXml(
+  Flattened f = flattenXml(
       "<Collision><Shape containerField='proxy'><Box/></Shape>" + shapeAt(1) + "</Collision>"
       "<Anchor url='\"x.x3d\"' description='d'>" + shapeAt(2) + "</Anchor>"
       "<StaticGroup>" + shapeAt(3) + "</StaticGroup>"
       "<CADAssembly name='a'><CADLayer name='l'><CADPart name='p' translation='4 0 0'>"
       "<CADFace name='f'><Shape containerField='shape'><Box/></Shape></CADFace>"
       "</CADPart></CADLayer></CADAssembly>");
-  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << all(f.parsed.diagnostics);
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
   EXPECT_EQ(drawXs(f.list), (std::vector<float>{1, 2, 3, 4}));
 }
 
@@ -80,7 +65,7 @@ TEST(Grouping, LodPicksTheLevelByDistanceFromTwoCameras) {
                           shapeAt(0) + shapeAt(1) + shapeAt(2) + "</LOD></Transform>";
   // The center is at z = -4 in the world.
   auto levelFor = [&](glm::vec3 eye) {
-    Flat f = flattenXml(lod, {.viewer = cameraAt(eye)});
+    Flattened f = flattenXml(lod, "test.x3d", {.viewer = cameraAt(eye)});
     EXPECT_TRUE(f.list.viewDependent);
     return drawXs(f.list);
   };
@@ -89,17 +74,17 @@ TEST(Grouping, LodPicksTheLevelByDistanceFromTwoCameras) {
   EXPECT_EQ(levelFor({0, 0, 16.5f}), (std::vector<float>{2}));  // 20.5
   EXPECT_EQ(levelFor({30, 0, -4}), (std::vector<float>{2}));
   // Without a viewer: the bound Viewpoint, even when it comes after the LOD.
-  Flat bound = flattenXml(lod + "<Viewpoint position='0 0 10'/>");
+  Flattened bound = flattenXml(lod + "<Viewpoint position='0 0 10'/>");
   EXPECT_EQ(drawXs(bound.list), (std::vector<float>{1}));  // 14 from the center
   EXPECT_EQ(drawXs(flattenXml(lod).list), (std::vector<float>{1})) << "the default viewpoint";
 }
 
 TEST(Grouping, LodWithoutRangeDrawsTheFirstLevelAndClampsToTheLast) {
   EXPECT_EQ(drawXs(flattenXml("<LOD>" + shapeAt(0) + shapeAt(1) + "</LOD>",
-                              {.viewer = cameraAt({0, 0, 1000})}).list),
+                              "test.x3d", {.viewer = cameraAt({0, 0, 1000})}).list),
             (std::vector<float>{0}));
   EXPECT_EQ(drawXs(flattenXml("<LOD range='1 2 3'>" + shapeAt(0) + shapeAt(1) + "</LOD>",
-                              {.viewer = cameraAt({0, 0, 1000})}).list),
+                              "test.x3d", {.viewer = cameraAt({0, 0, 1000})}).list),
             (std::vector<float>{1}));
 }
 
@@ -136,8 +121,8 @@ TEST(Grouping, ScreenAlignedBillboardFollowsTheViewersUp) {
 
 TEST(Grouping, BillboardInTheDrawListFollowsTheCamera) {
   const std::string xml = "<Billboard><Shape><Box/></Shape></Billboard>";
-  Flat a = flattenXml(xml, {.viewer = cameraAt({10, 0, 0})});
-  Flat b = flattenXml(xml, {.viewer = cameraAt({0, 0, 10})});
+  Flattened a = flattenXml(xml, "test.x3d", {.viewer = cameraAt({10, 0, 0})});
+  Flattened b = flattenXml(xml, "test.x3d", {.viewer = cameraAt({0, 0, 10})});
   ASSERT_EQ(a.list.draws.size(), 1u);
   EXPECT_TRUE(a.list.viewDependent);
   EXPECT_NEAR(a.list.draws[0].worldFromLocal[2].x, 1.0f, 1e-5f);
@@ -147,7 +132,7 @@ TEST(Grouping, BillboardInTheDrawListFollowsTheCamera) {
 
 TEST(Grouping, ANewLodLevelMarksItsMeshIndexForUpload) {
   // The same mesh index holds another geometry after the level changes: it must be uploaded.
-  auto parsed = x3d::parseString(wrap("<LOD range='10'><Shape><Box/></Shape><Shape><Box size='1 1 1'/></Shape></LOD>"));
+  auto parsed = x3d::parseString(x3dDocument("<LOD range='10'><Shape><Box/></Shape><Shape><Box size='1 1 1'/></Shape></LOD>"));
   scene::FlattenCache cache;
   x3d::Diagnostics d;
   scene::flatten(parsed.scene, {.cache = &cache, .viewer = cameraAt({0, 0, 5})}, d);
@@ -158,7 +143,7 @@ TEST(Grouping, ANewLodLevelMarksItsMeshIndexForUpload) {
 }
 
 TEST(OrthoViewpoint, ProjectsItsBoxWidenedToTheViewport) {
-  Flat f = flattenXml("<OrthoViewpoint position='0 0 10' fieldOfView='-3 -2 5 4'/>");
+  Flattened f = flattenXml("<OrthoViewpoint position='0 0 10' fieldOfView='-3 -2 5 4'/>");
   ASSERT_TRUE(f.list.camera.orthographic);
   glm::mat4 clipFromView = scene::clipFromView(f.list.camera, 600, 400);
   auto ndc = [&](glm::vec3 v) { return glm::vec3(clipFromView * glm::vec4(v, 1.0f)); };
@@ -177,7 +162,7 @@ TEST(OrthoViewpoint, ProjectsItsBoxWidenedToTheViewport) {
 TEST(OrthoViewpoint, PixelRaysAreParallel) {
   // A small box off the axis at x = 2: a perspective ray through its pixel from the eye
   // would pass it at an angle; the orthographic one goes straight down -Z and hits its front.
-  Flat f = flattenXml("<OrthoViewpoint position='0 0 10' fieldOfView='-3 -3 3 3'/>"
+  Flattened f = flattenXml("<OrthoViewpoint position='0 0 10' fieldOfView='-3 -3 3 3'/>"
                       "<Transform translation='2 0 -20'><Shape><Box size='0.2 0.2 0.2'/></Shape></Transform>");
   // x = 2 of [-3, 3] across 60 pixels: column 50.
   auto hit = scene::castRay(f.list, 60, 60, 50, 30);
@@ -186,9 +171,9 @@ TEST(OrthoViewpoint, PixelRaysAreParallel) {
 }
 
 TEST(OrthoViewpoint, ABadBoxWarnsAndKeepsTheDefault) {
-  Flat f = flattenXml("<OrthoViewpoint fieldOfView='1 1 -1 -1'/>");
+  Flattened f = flattenXml("<OrthoViewpoint fieldOfView='1 1 -1 -1'/>");
   EXPECT_EQ(f.list.camera.orthoBox, glm::vec4(-1, -1, 1, 1));
-  EXPECT_NE(all(f.parsed.diagnostics).find("OrthoViewpoint fieldOfView needs"), std::string::npos);
+  EXPECT_NE(allDiagnostics(f.parsed.diagnostics).find("OrthoViewpoint fieldOfView needs"), std::string::npos);
 }
 
 }  // namespace

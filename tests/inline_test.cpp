@@ -12,21 +12,16 @@
 
 namespace {
 
-namespace fs = std::filesystem;
+using testing_support::allDiagnostics;
+using testing_support::Flattened;
+using testing_support::flattenXml;
+using testing_support::x3dDocument;
 
-std::string wrap(const std::string& body) {
-  return "<?xml version=\"1.0\"?>\n<X3D>\n<Scene>\n" + body + "\n</Scene>\n</X3D>\n";
-}
+namespace fs = std::filesystem;
 
 void write(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   std::ofstream(path) << text;
-}
-
-std::string all(const x3d::Diagnostics& d) {
-  std::string s;
-  for (const auto& item : d.items) s += item.format() + "\n";
-  return s;
 }
 
 struct Loaded {
@@ -42,51 +37,51 @@ Loaded load(const fs::path& path) {
 
 TEST(Inline, UrlsAreRelativeToTheIncludingFileAndTriedInOrder) {
   fs::path dir = testing_support::testTempDir("inline_relative");
-  write(dir / "parts/box.x3d", wrap("<Shape><Box/></Shape>"));
+  write(dir / "parts/box.x3d", x3dDocument("<Shape><Box/></Shape>"));
   // parts/nested.x3d includes box.x3d relative to parts/, not to the main file.
-  write(dir / "parts/nested.x3d", wrap("<Transform translation='1 0 0'><Inline url='\"box.x3d\"'/></Transform>"));
-  write(dir / "main.x3d", wrap("<Inline url='\"parts/none.x3d\" \"https://x.org/a.x3d\" \"parts/nested.x3d\"'/>"));
+  write(dir / "parts/nested.x3d", x3dDocument("<Transform translation='1 0 0'><Inline url='\"box.x3d\"'/></Transform>"));
+  write(dir / "main.x3d", x3dDocument("<Inline url='\"parts/none.x3d\" \"https://x.org/a.x3d\" \"parts/nested.x3d\"'/>"));
   Loaded l = load(dir / "main.x3d");
-  EXPECT_TRUE(l.parsed.diagnostics.items.empty()) << all(l.parsed.diagnostics);
+  EXPECT_TRUE(l.parsed.diagnostics.items.empty()) << allDiagnostics(l.parsed.diagnostics);
   ASSERT_EQ(l.list.draws.size(), 1u);
   EXPECT_FLOAT_EQ(l.list.draws[0].worldFromLocal[3].x, 1.0f);
 }
 
 TEST(Inline, LoadFalseDrawsNothingAndAMissingFileWarns) {
   fs::path dir = testing_support::testTempDir("inline_load");
-  write(dir / "box.x3d", wrap("<Shape><Box/></Shape>"));
-  write(dir / "main.x3d", wrap("<Inline load='false' url='\"box.x3d\"'/>\n<Inline url='\"gone.x3d\"'/>"));
+  write(dir / "box.x3d", x3dDocument("<Shape><Box/></Shape>"));
+  write(dir / "main.x3d", x3dDocument("<Inline load='false' url='\"box.x3d\"'/>\n<Inline url='\"gone.x3d\"'/>"));
   Loaded l = load(dir / "main.x3d");
   EXPECT_TRUE(l.list.draws.empty());
-  ASSERT_EQ(l.parsed.diagnostics.items.size(), 1u) << all(l.parsed.diagnostics);
+  ASSERT_EQ(l.parsed.diagnostics.items.size(), 1u) << allDiagnostics(l.parsed.diagnostics);
   EXPECT_EQ(l.parsed.diagnostics.items[0].loc.line, 5);
   EXPECT_NE(l.parsed.diagnostics.items[0].message.find("gone.x3d (no such file)"), std::string::npos);
 }
 
 TEST(Inline, ACycleIsRefusedWithItsChainNamed) {
   fs::path dir = testing_support::testTempDir("inline_cycle");
-  write(dir / "a.x3d", wrap("<Shape><Box/></Shape><Inline url='\"b.x3d\"'/>"));
-  write(dir / "b.x3d", wrap("<Shape><Sphere/></Shape><Inline url='\"a.x3d\"'/>"));
+  write(dir / "a.x3d", x3dDocument("<Shape><Box/></Shape><Inline url='\"b.x3d\"'/>"));
+  write(dir / "b.x3d", x3dDocument("<Shape><Sphere/></Shape><Inline url='\"a.x3d\"'/>"));
   Loaded l = load(dir / "a.x3d");
   EXPECT_TRUE(l.parsed.ok());
   EXPECT_EQ(l.list.draws.size(), 2u) << "a's box and b's sphere; a again is refused";
-  ASSERT_EQ(l.parsed.diagnostics.items.size(), 1u) << all(l.parsed.diagnostics);
+  ASSERT_EQ(l.parsed.diagnostics.items.size(), 1u) << allDiagnostics(l.parsed.diagnostics);
   const x3d::Diagnostic& d = l.parsed.diagnostics.items[0];
   EXPECT_EQ(d.loc.file, (dir / "b.x3d").string());
   EXPECT_NE(d.message.find("Inline cycle: a.x3d -> b.x3d -> a.x3d"), std::string::npos) << d.message;
   // A file that includes itself directly.
-  write(dir / "self.x3d", wrap("<Inline url='\"self.x3d\"'/>"));
-  EXPECT_NE(all(load(dir / "self.x3d").parsed.diagnostics).find("self.x3d -> self.x3d"), std::string::npos);
+  write(dir / "self.x3d", x3dDocument("<Inline url='\"self.x3d\"'/>"));
+  EXPECT_NE(allDiagnostics(load(dir / "self.x3d").parsed.diagnostics).find("self.x3d -> self.x3d"), std::string::npos);
 }
 
 TEST(Inline, DefNamesAreItsOwnAndExportImportShareThem) {
   fs::path dir = testing_support::testTempDir("inline_export");
   write(dir / "part.x3d",
-        wrap("<Shape><Appearance><Material DEF='m' diffuseColor='1 0 0'/></Appearance><Box DEF='b'/></Shape>"
+        x3dDocument("<Shape><Appearance><Material DEF='m' diffuseColor='1 0 0'/></Appearance><Box DEF='b'/></Shape>"
              "<Transform DEF='t'><Shape><Sphere/></Shape></Transform>"
              "<EXPORT localDEF='m' AS='paint'/><EXPORT localDEF='t'/>"));
   write(dir / "main.x3d",
-        wrap("<Inline DEF='I' url='\"part.x3d\"'/>\n"
+        x3dDocument("<Inline DEF='I' url='\"part.x3d\"'/>\n"
              "<IMPORT inlineDEF='I' importedDEF='paint' AS='red'/>\n"
              "<IMPORT inlineDEF='I' importedDEF='t'/>\n"
              "<Shape><Appearance><Material USE='red'/></Appearance><Box DEF='b' size='3 3 3'/></Shape>\n"
@@ -101,13 +96,13 @@ TEST(Inline, DefNamesAreItsOwnAndExportImportShareThem) {
   // The two files' "b" are different boxes.
   EXPECT_NE(l.list.draws[0].mesh, l.list.draws[2].mesh);
   // Only what is EXPORTed can be IMPORTed.
-  ASSERT_EQ(l.parsed.diagnostics.items.size(), 1u) << all(l.parsed.diagnostics);
+  ASSERT_EQ(l.parsed.diagnostics.items.size(), 1u) << allDiagnostics(l.parsed.diagnostics);
   EXPECT_EQ(l.parsed.diagnostics.items[0].loc.line, 12);
   EXPECT_NE(l.parsed.diagnostics.items[0].message.find("EXPORTs no 'm'"), std::string::npos);
   // A ROUTE in the main file moves the IMPORTed Transform.
   x3d::Diagnostics d;
   scene::Animation a = scene::prepareAnimation(l.parsed.scene, d);
-  EXPECT_TRUE(d.items.empty()) << all(d);
+  EXPECT_TRUE(d.items.empty()) << allDiagnostics(d);
   scene::animate(a, 0.5);
   auto list = scene::flatten(l.parsed.scene, {}, d);
   EXPECT_FLOAT_EQ(list.draws[1].worldFromLocal[3].x, 2.0f);
@@ -115,13 +110,13 @@ TEST(Inline, DefNamesAreItsOwnAndExportImportShareThem) {
 
 TEST(Inline, ProblemsInTheInlinedFileNameThatFileAndLine) {
   fs::path dir = testing_support::testTempDir("inline_errors");
-  write(dir / "warn.x3d", wrap("<Shape>\n<Box sise='1 1 1'/>\n</Shape>\n<ROUTE fromNode='a' fromField='b' toNode='c' toField='d'/>"));
+  write(dir / "warn.x3d", x3dDocument("<Shape>\n<Box sise='1 1 1'/>\n</Shape>\n<ROUTE fromNode='a' fromField='b' toNode='c' toField='d'/>"));
   write(dir / "broken.x3d", "<?xml version='1.0'?>\n<X3D>\n<Scene>\n<Shape>\n");
-  write(dir / "main.x3d", wrap("<Inline url='\"warn.x3d\"'/>\n<Inline url='\"broken.x3d\"'/>\n<Shape><Sphere/></Shape>"));
+  write(dir / "main.x3d", x3dDocument("<Inline url='\"warn.x3d\"'/>\n<Inline url='\"broken.x3d\"'/>\n<Shape><Sphere/></Shape>"));
   Loaded l = load(dir / "main.x3d");
   EXPECT_TRUE(l.parsed.ok()) << "an unusable Inline is a warning: the rest renders";
   EXPECT_EQ(l.list.draws.size(), 2u);
-  std::string text = all(l.parsed.diagnostics);
+  std::string text = allDiagnostics(l.parsed.diagnostics);
   const std::string warn = (dir / "warn.x3d").string(), broken = (dir / "broken.x3d").string();
   EXPECT_NE(text.find(warn + ":5: warning: unknown field 'sise' of <Box>"), std::string::npos) << text;
   EXPECT_NE(text.find(warn + ":7: warning: ROUTE fromNode 'a' names no DEF in this file"), std::string::npos) << text;
@@ -133,15 +128,15 @@ TEST(Inline, ProblemsInTheInlinedFileNameThatFileAndLine) {
 TEST(Inline, LimitsHoldAcrossInlines) {
   fs::path dir = testing_support::testTempDir("inline_limits");
   // Each level inlines the one below twice: 2^20 boxes from 21 small files.
-  write(dir / "l0.x3d", wrap("<Shape><Box/></Shape>"));
+  write(dir / "l0.x3d", x3dDocument("<Shape><Box/></Shape>"));
   for (int i = 1; i <= 20; ++i)
     write(dir / ("l" + std::to_string(i) + ".x3d"),
-          wrap("<Inline url='\"l" + std::to_string(i - 1) + ".x3d\"'/><Inline url='\"l" + std::to_string(i - 1) + ".x3d\"'/>"));
+          x3dDocument("<Inline url='\"l" + std::to_string(i - 1) + ".x3d\"'/><Inline url='\"l" + std::to_string(i - 1) + ".x3d\"'/>"));
   x3d::ParseResult parsed = x3d::parseFile((dir / "l20.x3d").string());
   ASSERT_TRUE(parsed.ok()) << "each file is parsed once";
   auto list = scene::flatten(parsed.scene, {.maxTriangles = 1000}, parsed.diagnostics);
   EXPECT_FALSE(parsed.ok());
-  EXPECT_NE(all(parsed.diagnostics).find("the limit is --max-triangles"), std::string::npos);
+  EXPECT_NE(allDiagnostics(parsed.diagnostics).find("the limit is --max-triangles"), std::string::npos);
 }
 
 }  // namespace
@@ -150,7 +145,7 @@ TEST(Inline, LimitsHoldAcrossInlines) {
 // scene Inlines another, whose ProtoInstances hold a Text fed through IS.
 TEST(Inline, AnInlinedPrototypeHoldsAText) {
   Loaded l = load(fs::path(VKX3D_SOURCE_DIR) / "scenes/inline_proto.x3d");
-  EXPECT_TRUE(l.parsed.diagnostics.items.empty()) << all(l.parsed.diagnostics);
+  EXPECT_TRUE(l.parsed.diagnostics.items.empty()) << allDiagnostics(l.parsed.diagnostics);
   std::vector<size_t> texts, plates;
   for (size_t i = 0; i < l.list.draws.size(); ++i)
     (l.list.origins[i].nodeType == "Text" ? texts : plates).push_back(i);

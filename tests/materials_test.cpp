@@ -35,21 +35,6 @@ void writeSolid(const std::filesystem::path& file, glm::u8vec4 c) {
   ASSERT_TRUE(stbi_write_png(file.string().c_str(), 2, 2, 4, px, 8));
 }
 
-struct Flattened {
-  DrawList list;
-  x3d::Diagnostics diagnostics;
-};
-
-Flattened flattenText(const std::filesystem::path& file, const std::string& body) {
-  std::ofstream(file) << "<X3D><Scene>" << body << "</Scene></X3D>";
-  auto r = x3d::parseFile(file.string());
-  EXPECT_TRUE(r.ok());
-  Flattened f;
-  f.diagnostics = r.diagnostics;
-  f.list = flatten(r.scene, {}, f.diagnostics);
-  return f;
-}
-
 const char* kQuad =
     "<IndexedFaceSet coordIndex='0 1 2 3'><Coordinate point='-1 -1 0 1 -1 0 1 1 0 -1 1 0'/>"
     "</IndexedFaceSet>";
@@ -70,7 +55,7 @@ TEST(Materials, UnlitMaterialDefaultsAndModel) {
   EXPECT_EQ(u.normalScale, 1.0f);
   EXPECT_TRUE(r.diagnostics.items.empty());
 
-  Flattened f = flattenText(tempDir() / "s.x3d",
+  Flattened f = flattenFile(tempDir() / "s.x3d",
                             shape("><UnlitMaterial emissiveColor='0.1 0.2 0.3' transparency='0.25'/>"));
   ASSERT_EQ(f.list.draws.size(), 1u);
   const Draw& d = f.list.draws[0];
@@ -111,7 +96,7 @@ TEST(Materials, MaterialTexturesAndWhichTextureWins) {
   writeSolid(dir / "b.png", {0, 255, 0, 255});
   writeSolid(dir / "c.png", {0, 0, 255, 255});
   // Material.diffuseTexture is used in place of Appearance.texture and always multiplies.
-  Flattened f = flattenText(dir / "s.x3d",
+  Flattened f = flattenFile(dir / "s.x3d",
       shape("><Material><ImageTexture containerField='diffuseTexture' url='\"a.png\"'/>"
             "<ImageTexture containerField='emissiveTexture' url='\"b.png\"'/></Material>"
             "<ImageTexture url='\"c.png\"'/>") +
@@ -121,7 +106,7 @@ TEST(Materials, MaterialTexturesAndWhichTextureWins) {
             "</PhysicalMaterial>") +
       shape("><UnlitMaterial><ImageTexture containerField='emissiveTexture' url='\"b.png\"'/>"
             "</UnlitMaterial><ImageTexture url='\"c.png\"'/>"));
-  EXPECT_TRUE(f.diagnostics.items.empty()) << f.diagnostics.items.at(0).format();
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << f.parsed.diagnostics.items.at(0).format();
   ASSERT_EQ(f.list.draws.size(), 4u);
   auto url = [&](int32_t texture) { return f.list.textures.at(texture).rgba[0] ? "a" : f.list.textures.at(texture).rgba[1] ? "b" : "c"; };
   const Draw& material = f.list.draws[0];
@@ -143,18 +128,18 @@ TEST(Materials, MaterialTexturesAndWhichTextureWins) {
 TEST(Materials, UndrawnMaterialTexturesWarnOnce) {
   auto dir = tempDir();
   writeSolid(dir / "a.png", {255, 0, 0, 255});
-  Flattened f = flattenText(dir / "s.x3d",
+  Flattened f = flattenFile(dir / "s.x3d",
       shape("><Material><ImageTexture containerField='specularTexture' url='\"a.png\"'/>"
             "</Material>"));
-  ASSERT_EQ(f.diagnostics.items.size(), 1u);
-  EXPECT_NE(f.diagnostics.items[0].format().find("specularTexture is not drawn"),
-            std::string::npos) << f.diagnostics.items[0].format();
-  EXPECT_NE(f.diagnostics.items[0].format().find("s.x3d:1"), std::string::npos);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u);
+  EXPECT_NE(f.parsed.diagnostics.items[0].format().find("specularTexture is not drawn"),
+            std::string::npos) << f.parsed.diagnostics.items[0].format();
+  EXPECT_NE(f.parsed.diagnostics.items[0].format().find("s.x3d:1"), std::string::npos);
 }
 
 TEST(AlphaMode, DecidesWhetherADrawIsBlended) {
   auto dir = tempDir();
-  Flattened f = flattenText(dir / "s.x3d",
+  Flattened f = flattenFile(dir / "s.x3d",
       shape(" alphaMode='AUTO'><Material transparency='0.5'/>") +
       shape(" alphaMode='OPAQUE'><Material transparency='0.5'/>") +
       shape(" alphaMode='MASK' alphaCutoff='0.3'><Material transparency='0.5'/>") +
@@ -171,8 +156,8 @@ TEST(AlphaMode, DecidesWhetherADrawIsBlended) {
   EXPECT_FALSE(f.list.draws[4].transparent);
   EXPECT_EQ(f.list.draws[4].alphaMode, AlphaMode::Auto) << "the default";
   EXPECT_FLOAT_EQ(f.list.draws[4].alphaCutoff, 0.5f);
-  ASSERT_EQ(f.diagnostics.items.size(), 1u);
-  EXPECT_NE(f.diagnostics.items[0].format().find("alphaMode 'SOMETIMES'"), std::string::npos);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u);
+  EXPECT_NE(f.parsed.diagnostics.items[0].format().find("alphaMode 'SOMETIMES'"), std::string::npos);
 }
 
 // --- On the device --------------------------------------------------------------------------
@@ -188,7 +173,7 @@ image::Image renderSquare(const gpu::Device& device, const DrawList& list,
 
 TEST(MaterialsRender, UnlitMaterialIgnoresLightsInEveryShadingMode) {
   REQUIRE_DEVICE(device);
-  Flattened f = flattenText(tempDir() / "s.x3d",
+  Flattened f = flattenFile(tempDir() / "s.x3d",
       "<DirectionalLight direction='0 0 -1' intensity='1' ambientIntensity='1'/>" +
       shape("><UnlitMaterial emissiveColor='0.2 0.4 0.6'/>"));
   for (gpu::Shading s : {gpu::Shading::Flat, gpu::Shading::Gouraud, gpu::Shading::Phong})
@@ -203,7 +188,7 @@ TEST(MaterialsRender, PhysicalPixelIsTheCpuTwin) {
                                "metallic='1' roughness='0.3' baseColor='0.9 0.7 0.3'",
                                "metallic='0.5' roughness='1' baseColor='0.2 0.9 0.4' "
                                "emissiveColor='0.05 0 0.1'"}) {
-    Flattened f = flattenText(tempDir() / "s.x3d",
+    Flattened f = flattenFile(tempDir() / "s.x3d",
         "<PointLight location='1 1 3' intensity='6' color='1 0.9 0.8'/>" +
         shape(std::string("><PhysicalMaterial ") + material + "/>"));
     image::Image img = renderSquare(*device, f.list);
@@ -224,7 +209,7 @@ TEST(MaterialsRender, MaskDiscardsBelowTheCutoffAndOpaqueIgnoresAlpha) {
   // An unlit Material-less quad... with a Material of emissive white and transparency 0.6
   // (alpha 0.4) over the black background.
   auto render = [&](const std::string& mode) {
-    Flattened f = flattenText(tempDir() / "s.x3d",
+    Flattened f = flattenFile(tempDir() / "s.x3d",
         shape(" " + mode + "><Material diffuseColor='0 0 0' emissiveColor='1 1 1' transparency='0.6'/>"));
     return pixelAt(renderSquare(*device, f.list), 50, 50);
   };
@@ -238,11 +223,11 @@ TEST(Materials, BackMaterialDrawsTheBackFacesOfATwoSidedShape) {
   const std::string two = "<Appearance><Material emissiveColor='1 0 0' diffuseColor='0 0 0'/>"
                           "<UnlitMaterial containerField='backMaterial' emissiveColor='0 1 0'/>"
                           "</Appearance>";
-  Flattened f = flattenText(tempDir() / "s.x3d",
+  Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Shape>" + two + "<IndexedFaceSet solid='false' coordIndex='0 1 2 3'>"
       "<Coordinate point='-1 -1 0 1 -1 0 1 1 0 -1 1 0'/></IndexedFaceSet></Shape>"
       "<Shape>" + two + kQuad + "</Shape>");
-  EXPECT_TRUE(f.diagnostics.items.empty());
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty());
   ASSERT_EQ(f.list.draws.size(), 3u) << "solid FALSE: front and back draws; solid TRUE: one";
   EXPECT_TRUE(f.list.draws[0].solid);
   EXPECT_EQ(f.list.draws[0].material->model, MaterialModel::Phong);
@@ -256,7 +241,7 @@ TEST(Materials, BackMaterialDrawsTheBackFacesOfATwoSidedShape) {
 TEST(MaterialsRender, BackMaterialColoursTheBackFaces) {
   REQUIRE_DEVICE(device);
   auto pixel = [&](const char* rotation) {
-    Flattened f = flattenText(tempDir() / "s.x3d",
+    Flattened f = flattenFile(tempDir() / "s.x3d",
         std::string("<NavigationInfo headlight='false'/><Transform rotation='") + rotation +
         "'><Shape><Appearance><UnlitMaterial emissiveColor='1 0 0'/>"
         "<UnlitMaterial containerField='backMaterial' emissiveColor='0 1 0'/></Appearance>"
@@ -273,12 +258,12 @@ TEST(MaterialsRender, BackMaterialColoursTheBackFaces) {
 TEST(Materials, NormalTextureAndNormalScaleReachTheDraw) {
   auto dir = tempDir();
   writeSolid(dir / "n.png", {128, 128, 255, 255});
-  Flattened f = flattenText(dir / "s.x3d",
+  Flattened f = flattenFile(dir / "s.x3d",
       shape("><PhysicalMaterial normalScale='0.5'><ImageTexture containerField='normalTexture' "
             "url='\"n.png\"'/></PhysicalMaterial>") +
       shape("><Material normalScale='2'><ImageTexture containerField='normalTexture' "
             "url='\"n.png\"'/></Material>"));
-  EXPECT_TRUE(f.diagnostics.items.empty());
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty());
   ASSERT_EQ(f.list.draws.size(), 2u);
   EXPECT_GE(f.list.draws[0].normalTexture, 0);
   EXPECT_FLOAT_EQ(f.list.draws[0].material->normalScale, 0.5f);
@@ -295,7 +280,7 @@ TEST(MaterialsRender, NormalTextureBendsTheNormal) {
   writeSolid(dir / "flat.png", {128, 128, 255, 255});
   writeSolid(dir / "tilted.png", {218, 128, 218, 255});  // (0.71, 0, 0.71)
   auto pixel = [&](const std::string& texture) {
-    Flattened f = flattenText(dir / "s.x3d",
+    Flattened f = flattenFile(dir / "s.x3d",
         shape("><Material diffuseColor='1 1 1' ambientIntensity='0'>" + texture + "</Material>"));
     return pixelAt(renderSquare(*device, f.list), 50, 50);
   };

@@ -12,28 +12,12 @@
 
 namespace {
 
+using testing_support::allDiagnostics;
+using testing_support::Flattened;
+using testing_support::flattenXml;
+using testing_support::x3dDocument;
+
 namespace fs = std::filesystem;
-
-std::string wrap(const std::string& body) {
-  return "<?xml version=\"1.0\"?>\n<X3D>\n<Scene>\n" + body + "\n</Scene>\n</X3D>\n";
-}
-
-std::string all(const x3d::Diagnostics& d) {
-  std::string s;
-  for (const auto& item : d.items) s += item.format() + "\n";
-  return s;
-}
-
-struct Flat {
-  x3d::ParseResult parsed;
-  scene::DrawList list;
-};
-
-Flat flattenXml(const std::string& body) {
-  Flat f{x3d::parseString(wrap(body), "p.x3d"), {}};
-  f.list = scene::flatten(f.parsed.scene, {}, f.parsed.diagnostics);
-  return f;
-}
 
 // A Transform holding a Box, its translation and the Material's colour on the interface.
 const std::string kPost =
@@ -48,11 +32,11 @@ const std::string kPost =
     "</ProtoBody></ProtoDeclare>\n";
 
 TEST(Prototypes, FieldValuesAndDefaultsReachTheBodyThroughIs) {
-  Flat f = flattenXml(kPost +
+  Flattened f = flattenXml(kPost +
                       "<ProtoInstance name='Post'><fieldValue name='where' value='1 2 3'/>"
                       "<fieldValue name='tint' value='1 0 0'/><fieldValue name='size' value='1 1 1'/></ProtoInstance>"
                       "<ProtoInstance name='Post'/>");
-  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << all(f.parsed.diagnostics);
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
   ASSERT_EQ(f.list.draws.size(), 2u);
   EXPECT_EQ(glm::vec3(f.list.draws[0].worldFromLocal[3]), glm::vec3(1, 2, 3));
   EXPECT_EQ(f.list.draws[0].material->diffuseColor, glm::vec3(1, 0, 0));
@@ -72,9 +56,9 @@ TEST(Prototypes, NodeValuedFieldsTakeFieldValueChildrenAndDefaultToNull) {
       "</ProtoInterface><ProtoBody><Group><IS><connect nodeField='children' protoField='kids'/></IS></Group>"
       "<Shape><Appearance><Material diffuseColor='0 1 0'/><IS><connect nodeField='material' protoField='m'/></IS></Appearance><Box/></Shape>"
       "</ProtoBody></ProtoDeclare>\n";
-  Flat f = flattenXml(decl + "<ProtoInstance name='Look'><fieldValue name='kids'><Shape><Box/></Shape><Shape><Cone/></Shape></fieldValue></ProtoInstance>"
+  Flattened f = flattenXml(decl + "<ProtoInstance name='Look'><fieldValue name='kids'><Shape><Box/></Shape><Shape><Cone/></Shape></fieldValue></ProtoInstance>"
                              "<ProtoInstance name='Look'/>");
-  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << all(f.parsed.diagnostics);
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
   ASSERT_EQ(f.list.draws.size(), 3u) << "two given children, then the default one";
   EXPECT_EQ(f.list.origins[0].nodeType, "Box");
   EXPECT_EQ(f.list.origins[1].nodeType, "Cone");
@@ -87,20 +71,20 @@ TEST(Prototypes, TheFirstBodyNodeDecidesWhereAnInstanceFits) {
   const std::string decls =
       "<ProtoDeclare name='Ball'><ProtoBody><Sphere radius='2'/></ProtoBody></ProtoDeclare>"
       "<ProtoDeclare name='Red'><ProtoBody><Material diffuseColor='1 0 0'/></ProtoBody></ProtoDeclare>\n";
-  Flat f = flattenXml(decls +
+  Flattened f = flattenXml(decls +
                       "<Shape><Appearance><ProtoInstance name='Red' containerField='material'/></Appearance>"
                       "<ProtoInstance name='Ball' containerField='geometry'/></Shape>\n"
                       "<Shape><ProtoInstance name='Red' containerField='geometry'/></Shape>");
   ASSERT_EQ(f.list.draws.size(), 1u);
   EXPECT_EQ(f.list.draws[0].material->diffuseColor, glm::vec3(1, 0, 0));
   EXPECT_EQ(f.list.origins[0].nodeType, "Sphere");
-  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << all(f.parsed.diagnostics);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
   EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 6);
   EXPECT_NE(f.parsed.diagnostics.items[0].message.find("cannot hold a <ProtoInstance>"), std::string::npos);
 }
 
 TEST(Prototypes, NestedPrototypesHandTheirFieldsOn) {
-  Flat f = flattenXml(kPost +
+  Flattened f = flattenXml(kPost +
                       "<ProtoDeclare name='Pair'><ProtoInterface>"
                       "<field name='tint' type='SFColor' accessType='inputOutput' value='0 0 1'/></ProtoInterface>"
                       "<ProtoBody><Group>"
@@ -108,7 +92,7 @@ TEST(Prototypes, NestedPrototypesHandTheirFieldsOn) {
                       "<ProtoInstance name='Post'><fieldValue name='where' value='1 0 0'/><IS><connect nodeField='tint' protoField='tint'/></IS></ProtoInstance>"
                       "</Group></ProtoBody></ProtoDeclare>"
                       "<ProtoInstance name='Pair'><fieldValue name='tint' value='0 1 0'/></ProtoInstance><ProtoInstance name='Pair'/>");
-  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << all(f.parsed.diagnostics);
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
   ASSERT_EQ(f.list.draws.size(), 4u);
   EXPECT_EQ(f.list.draws[1].material->diffuseColor, glm::vec3(0, 1, 0));
   EXPECT_FLOAT_EQ(f.list.draws[1].worldFromLocal[3].x, 1.0f);
@@ -118,7 +102,7 @@ TEST(Prototypes, NestedPrototypesHandTheirFieldsOn) {
 TEST(Prototypes, RoutesThroughTheInterfaceAnimateTheBody) {
   // The clock and the interpolator are in the body, after the drawn Transform; the outer file
   // routes to the instance's interface field too.
-  const std::string xml = wrap(
+  const std::string xml = x3dDocument(
       "<ProtoDeclare name='Spinner'><ProtoInterface>"
       "<field name='period' type='SFTime' accessType='inputOutput' value='2'/>"
       "<field name='set_where' type='SFVec3f' accessType='inputOnly'/>"
@@ -138,11 +122,11 @@ TEST(Prototypes, RoutesThroughTheInterfaceAnimateTheBody) {
       "<ROUTE fromNode='outer' fromField='fraction_changed' toNode='opi' toField='set_fraction'/>\n"
       "<ROUTE fromNode='opi' fromField='value_changed' toNode='b' toField='set_where'/>\n"
       "<ROUTE fromNode='a' fromField='where_changed' toNode='follower' toField='set_translation'/>");
-  x3d::ParseResult parsed = x3d::parseString(xml, "p.x3d");
-  EXPECT_TRUE(parsed.diagnostics.items.empty()) << all(parsed.diagnostics);
+  x3d::ParseResult parsed = x3d::parseString(xml, "test.x3d");
+  EXPECT_TRUE(parsed.diagnostics.items.empty()) << allDiagnostics(parsed.diagnostics);
   x3d::Diagnostics d;
   scene::Animation a = scene::prepareAnimation(parsed.scene, d);
-  EXPECT_TRUE(d.items.empty()) << all(d);
+  EXPECT_TRUE(d.items.empty()) << allDiagnostics(d);
   scene::animate(a, 1.0);
   auto list = scene::flatten(parsed.scene, {}, d);
   ASSERT_EQ(list.draws.size(), 3u);
@@ -154,16 +138,16 @@ TEST(Prototypes, RoutesThroughTheInterfaceAnimateTheBody) {
 }
 
 TEST(Prototypes, DeclarationComesBeforeUse) {
-  Flat f = flattenXml("<ProtoInstance name='Later'/>\n"
+  Flattened f = flattenXml("<ProtoInstance name='Later'/>\n"
                       "<ProtoDeclare name='Later'><ProtoBody><Shape><Box/></Shape></ProtoBody></ProtoDeclare>");
   EXPECT_TRUE(f.list.draws.empty());
-  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << all(f.parsed.diagnostics);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
   EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 4);
   EXPECT_NE(f.parsed.diagnostics.items[0].message.find("requires declaration before use"), std::string::npos);
 }
 
 TEST(Prototypes, BadConnectsAndFieldValuesWarnWithTheirLines) {
-  Flat f = flattenXml(kPost +
+  Flattened f = flattenXml(kPost +
                       "<ProtoDeclare name='Bad'><ProtoBody><Shape><Box><IS>\n"
                       "<connect nodeField='size' protoField='nothing'/>\n"
                       "</IS></Box></Shape></ProtoBody></ProtoDeclare>\n"
@@ -171,17 +155,17 @@ TEST(Prototypes, BadConnectsAndFieldValuesWarnWithTheirLines) {
                       "<ProtoInstance name='Post'><fieldValue name='colour' value='1 0 0'/></ProtoInstance>\n"
                       "<Shape><Box><IS><connect nodeField='size' protoField='x'/></IS></Box></Shape>");
   EXPECT_EQ(f.list.draws.size(), 3u);
-  std::string text = all(f.parsed.diagnostics);
-  EXPECT_NE(text.find("p.x3d:6: warning: prototype 'Bad' has no field 'nothing'"), std::string::npos) << text;
-  EXPECT_NE(text.find("p.x3d:9: warning: prototype 'Post' has no field 'colour'"), std::string::npos) << text;
-  EXPECT_NE(text.find("p.x3d:10: warning: <IS> outside a ProtoBody"), std::string::npos) << text;
+  std::string text = allDiagnostics(f.parsed.diagnostics);
+  EXPECT_NE(text.find("test.x3d:6: warning: prototype 'Bad' has no field 'nothing'"), std::string::npos) << text;
+  EXPECT_NE(text.find("test.x3d:9: warning: prototype 'Post' has no field 'colour'"), std::string::npos) << text;
+  EXPECT_NE(text.find("test.x3d:10: warning: <IS> outside a ProtoBody"), std::string::npos) << text;
 }
 
 TEST(Prototypes, ExternProtoDeclareResolvesFromAnX3dFileOrWarnsOnce) {
   fs::path dir = testing_support::testTempDir("extern_proto");
-  std::ofstream(dir / "lib.x3d") << wrap(kPost);
+  std::ofstream(dir / "lib.x3d") << x3dDocument(kPost);
   std::ofstream(dir / "main.x3d")
-      << wrap("<ExternProtoDeclare name='P' url='\"missing.x3d#Post\" \"lib.x3d#Post\"'>"
+      << x3dDocument("<ExternProtoDeclare name='P' url='\"missing.x3d#Post\" \"lib.x3d#Post\"'>"
               "<field name='where' type='SFVec3f' accessType='inputOutput'/></ExternProtoDeclare>\n"
               "<ExternProtoDeclare name='Gone' url='\"https://x.org/lib.x3d#Gone\" \"lib.x3d#Gone\"'/>\n"
               "<ProtoInstance name='P'><fieldValue name='where' value='5 0 0'/></ProtoInstance>\n"
@@ -190,24 +174,24 @@ TEST(Prototypes, ExternProtoDeclareResolvesFromAnX3dFileOrWarnsOnce) {
   auto list = scene::flatten(parsed.scene, {}, parsed.diagnostics);
   ASSERT_EQ(list.draws.size(), 1u);
   EXPECT_FLOAT_EQ(list.draws[0].worldFromLocal[3].x, 5.0f);
-  ASSERT_EQ(parsed.diagnostics.items.size(), 1u) << all(parsed.diagnostics);
+  ASSERT_EQ(parsed.diagnostics.items.size(), 1u) << allDiagnostics(parsed.diagnostics);
   EXPECT_EQ(parsed.diagnostics.items[0].loc.line, 5);
   EXPECT_NE(parsed.diagnostics.items[0].message.find("ExternProtoDeclare 'Gone'"), std::string::npos);
 }
 
 TEST(Prototypes, AnInstanceOfAnUnresolvedExternProtoTakesItsRoutesSilently) {
   // The one warning is the ExternProtoDeclare's; its DEFed instance and the ROUTEs to it add none.
-  Flat f = flattenXml("<ExternProtoDeclare name='Rotor' url='\"https://x.org/Rotor.x3d\"'/>\n"
+  Flattened f = flattenXml("<ExternProtoDeclare name='Rotor' url='\"https://x.org/Rotor.x3d\"'/>\n"
                       "<ProtoInstance name='Rotor' DEF='r'/><TimeSensor DEF='c'/>"
                       "<ROUTE fromNode='c' fromField='time' toNode='r' toField='set_startTime'/>"
                       "<Transform DEF='t'/><ROUTE fromNode='r' fromField='rotation_changed' toNode='t' toField='rotation'/>");
   scene::prepareAnimation(f.parsed.scene, f.parsed.diagnostics);
-  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << all(f.parsed.diagnostics);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
   EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 4);
 }
 
 TEST(WarningPolicy, OneScriptWarningPerFileAndOnePerUnknownType) {
-  Flat f = flattenXml("<Script DEF='s1'><field name='x' type='SFBool' accessType='inputOutput'/></Script>\n"
+  Flattened f = flattenXml("<Script DEF='s1'><field name='x' type='SFBool' accessType='inputOutput'/></Script>\n"
                       "<Script DEF='s2'/>\n"
                       "<HAnimHumanoid/><Group><HAnimHumanoid/><HAnimHumanoid/><ParticleSystem/></Group>\n"
                       "<Shape><Box/></Shape>\n"
@@ -217,14 +201,14 @@ TEST(WarningPolicy, OneScriptWarningPerFileAndOnePerUnknownType) {
   EXPECT_EQ(f.list.draws.size(), 1u) << "the rest still renders";
   x3d::Diagnostics& d = f.parsed.diagnostics;
   scene::Animation a = scene::prepareAnimation(f.parsed.scene, d);
-  ASSERT_EQ(d.items.size(), 3u) << all(d);
-  EXPECT_EQ(d.items[0].format(), "p.x3d:4: warning: <Script> (2 in this file) is not run: vkx3d has no scripting; ignored");
-  EXPECT_EQ(d.items[1].format(), "p.x3d:6: warning: unknown node <HAnimHumanoid> (3 in this file); they and their children are ignored");
-  EXPECT_EQ(d.items[2].format(), "p.x3d:6: warning: unknown node <ParticleSystem>; it and its children are ignored");
+  ASSERT_EQ(d.items.size(), 3u) << allDiagnostics(d);
+  EXPECT_EQ(d.items[0].format(), "test.x3d:4: warning: <Script> (2 in this file) is not run: vkx3d has no scripting; ignored");
+  EXPECT_EQ(d.items[1].format(), "test.x3d:6: warning: unknown node <HAnimHumanoid> (3 in this file); they and their children are ignored");
+  EXPECT_EQ(d.items[2].format(), "test.x3d:6: warning: unknown node <ParticleSystem>; it and its children are ignored");
 }
 
 TEST(WarningPolicy, NodesWithNoPictureAreAcceptedSilently) {
-  Flat f = flattenXml(
+  Flattened f = flattenXml(
       "<WorldInfo title='t' info='\"i\"'><MetadataString name='a' value='\"b\"'/></WorldInfo>"
       "<Group bboxCenter='0 0 0' bboxSize='1 1 1'><MetadataSet name='s'><MetadataInteger name='i' value='1' containerField='value'/></MetadataSet>"
       "<TouchSensor DEF='touch' description='x'/><ProximitySensor size='1 1 1'/><VisibilitySensor/>"
@@ -234,7 +218,7 @@ TEST(WarningPolicy, NodesWithNoPictureAreAcceptedSilently) {
       "<TimeSensor DEF='c'/><ROUTE fromNode='touch' fromField='touchTime' toNode='c' toField='startTime'/>");
   x3d::Diagnostics& d = f.parsed.diagnostics;
   scene::prepareAnimation(f.parsed.scene, d);
-  EXPECT_TRUE(d.items.empty()) << all(d);
+  EXPECT_TRUE(d.items.empty()) << allDiagnostics(d);
   EXPECT_EQ(f.list.draws.size(), 1u);
 }
 
@@ -252,7 +236,7 @@ TEST(RealWorld, FilesRenderWithoutWarnings) {
     scene::Animation a = scene::prepareAnimation(parsed.scene, parsed.diagnostics);
     scene::animate(a, 1.0);
     auto list = scene::flatten(parsed.scene, {}, parsed.diagnostics);
-    EXPECT_TRUE(parsed.diagnostics.items.empty()) << all(parsed.diagnostics);
+    EXPECT_TRUE(parsed.diagnostics.items.empty()) << allDiagnostics(parsed.diagnostics);
     EXPECT_FALSE(list.draws.empty());
   }
   EXPECT_GE(files, 4);
@@ -272,10 +256,10 @@ TEST(Prototypes, InstancesOfInstancesStopAtALimit) {
   }
   xml += "\n<ProtoInstance name='P24'/>";
   auto start = std::chrono::steady_clock::now();
-  x3d::ParseResult parsed = x3d::parseString(wrap(xml), "p.x3d");
+  x3d::ParseResult parsed = x3d::parseString(x3dDocument(xml), "test.x3d");
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LT(seconds, 20.0);
-  std::string text = all(parsed.diagnostics);
+  std::string text = allDiagnostics(parsed.diagnostics);
   EXPECT_NE(text.find("this and later instances are ignored"), std::string::npos) << text;
   EXPECT_EQ(parsed.diagnostics.items.size(), 1u) << "one warning, not one per instance";
 }

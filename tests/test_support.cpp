@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <sys/wait.h>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -44,6 +45,31 @@ scene::DrawList drawListOf(const std::string& xml) {
   x3d::ParseResult parsed = x3d::parseString(xml, "inline.x3d");
   for (const auto& d : parsed.diagnostics.items) ADD_FAILURE() << d.format();
   return scene::flatten(parsed.scene, {}, parsed.diagnostics);
+}
+
+std::string x3dDocument(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<X3D>\n<Scene>\n" + body + "\n</Scene>\n</X3D>\n";
+}
+
+std::string allDiagnostics(const x3d::Diagnostics& diagnostics) {
+  std::string s;
+  for (const auto& item : diagnostics.items) s += item.format() + "\n";
+  return s;
+}
+
+Flattened flattenXml(const std::string& body, const std::string& fileName,
+                     const scene::FlattenOptions& options) {
+  Flattened f{x3d::parseString(x3dDocument(body), fileName), {}};
+  f.list = scene::flatten(f.parsed.scene, options, f.parsed.diagnostics);
+  return f;
+}
+
+Flattened flattenFile(const std::filesystem::path& file, const std::string& body) {
+  std::ofstream(file) << "<X3D><Scene>" << body << "</Scene></X3D>";
+  Flattened f{x3d::parseFile(file.string()), {}};
+  EXPECT_TRUE(f.parsed.ok()) << allDiagnostics(f.parsed.diagnostics);
+  f.list = scene::flatten(f.parsed.scene, {}, f.parsed.diagnostics);
+  return f;
 }
 
 image::Image render(const gpu::Device& device, const scene::DrawList& drawList, uint32_t width,

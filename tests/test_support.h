@@ -16,6 +16,7 @@
 #include "gpu/offscreen.h"
 #include "image/image.h"
 #include "scene/drawlist.h"
+#include "scene/flatten.h"
 #include "scene/raycast.h"
 #include "x3d/parser.h"
 
@@ -42,6 +43,22 @@ gpu::Device* testDevice(std::string* why);
 
 // Parses inline XML (asserting no errors) and flattens it.
 scene::DrawList drawListOf(const std::string& xml);
+
+// `body` inside <X3D><Scene>, one element per line from line 4 on when it starts with one.
+std::string x3dDocument(const std::string& body);
+// Every diagnostic, formatted, one per line (for test failure messages).
+std::string allDiagnostics(const x3d::Diagnostics& diagnostics);
+// A scene as parsed (with its diagnostics, flatten's included) and its DrawList.
+struct Flattened {
+  x3d::ParseResult parsed;
+  scene::DrawList list;
+};
+// x3dDocument(body), parsed as if read from `fileName`, then flattened.
+Flattened flattenXml(const std::string& body, const std::string& fileName = "test.x3d",
+                     const scene::FlattenOptions& options = {});
+// Writes "<X3D><Scene>body</Scene></X3D>" on one line to `file` (so that urls in it are
+// relative to the file's folder), parses it expecting no error, and flattens it.
+Flattened flattenFile(const std::filesystem::path& file, const std::string& body);
 
 image::Image render(const gpu::Device& device, const scene::DrawList& drawList, uint32_t width,
                     uint32_t height, gpu::Shading shading, uint32_t samples = 1,
