@@ -438,3 +438,21 @@ TEST(Routes, InterpolatorsAndSensorsThatCannotRunSaySo) {
   ASSERT_TRUE(interpolate(s));
   EXPECT_FLOAT_EQ(s.value_changed, 1.0f);
 }
+
+// isBound, bindTime and set_bind are valid X3D events of every bindable node; vkx3d binds the
+// first of each and never rebinds, so such ROUTEs go nowhere, without a warning. A field the
+// node does not have is still a warning.
+TEST(Routes, BindingEventsAreValidAndGoNowhere) {
+  auto r = x3d::parseString(wrap(R"(<Viewpoint DEF='v1'/><Viewpoint DEF='v2'/>
+<Background DEF='bg'/><TimeSensor DEF='clock'/>
+<ROUTE fromNode='v1' fromField='isBound' toNode='v2' toField='set_bind'/>
+<ROUTE fromNode='bg' fromField='bindTime' toNode='clock' toField='startTime'/>
+<ROUTE fromNode='v2' fromField='noSuchField' toNode='v1' toField='set_bind'/>)"));
+  ASSERT_TRUE(r.ok());
+  x3d::Diagnostics d;
+  Animation a = prepareAnimation(r.scene, d);
+  EXPECT_TRUE(a.routes.empty());
+  ASSERT_EQ(d.items.size(), 1u) << all(d);
+  EXPECT_NE(d.items[0].message.find("'v2' has no field 'noSuchField'"), std::string::npos)
+      << d.items[0].message;
+}

@@ -130,6 +130,23 @@ TEST(Background, FirstIsBoundAndBadAngleListsAreCut) {
   EXPECT_EQ(b.groundColor.size(), 2u);
 }
 
+// Files write pi/2 and pi rounded up: 1.5708 is the horizon, not an angle past it.
+TEST(Background, AnglesRoundedUpToTheLimitAreTheLimit) {
+  Flattened f = flattenFile(tempDir() / "s.x3d",
+      "<Background skyColor='0 0 1 0 1 0 1 0 0' skyAngle='1.5708 3.1416' "
+      "groundColor='0 0 0 1 1 1 1 0 0' groundAngle='1 1.5708'/>");
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+  const scene::Background& b = f.list.background;
+  ASSERT_EQ(b.groundAngle.size(), 2u);
+  EXPECT_FLOAT_EQ(b.groundAngle[1], x3d::kPi / 2);
+  ASSERT_EQ(b.skyAngle.size(), 2u);
+  EXPECT_FLOAT_EQ(b.skyAngle[1], x3d::kPi);
+  // Past the rounding, the list is still cut with the warning.
+  Flattened past = flattenFile(tempDir() / "p.x3d",
+      "<Background groundColor='0 0 0 1 1 1' groundAngle='1.58'/>");
+  EXPECT_EQ(past.parsed.diagnostics.items.size(), 1u);
+}
+
 TEST(Fog, TypeAndRangeInWorldUnits) {
   Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Transform scale='2 2 2'><Fog fogType='EXPONENTIAL' visibilityRange='10' color='1 0 0'/>"

@@ -233,3 +233,15 @@ TEST(Parser, FieldsByNameWithTypesAndSetChangedNames) {
   EXPECT_EQ(findField(*ts, "set_fraction_changed"), nullptr) << "set_ only names inputOutput fields";
   EXPECT_EQ(findField(*findNodeType("Color"), "color")->type, FieldType::MFColor);
 }
+
+// UNIT statements are not applied: one warning each for those that would change a value.
+TEST(Parser, UnitStatementsThatChangeValuesWarn) {
+  auto r = parseString(
+      "<X3D version='4.0'>\n<head>\n<unit category='length' name='km' conversionFactor='1000'/>\n"
+      "<unit category='angle' name='radian' conversionFactor='1'/>\n</head>\n<Scene/>\n</X3D>\n");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.items.size(), 1u) << all(r.diagnostics);
+  EXPECT_TRUE(hasMessage(r.diagnostics, 3, Severity::Warning,
+                         "UNIT length (conversionFactor 1000) is not applied"))
+      << all(r.diagnostics);
+}

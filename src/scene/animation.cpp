@@ -1,5 +1,6 @@
 #include "scene/animation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -16,6 +17,16 @@ const char* accessName(x3d::Access a) {
     case x3d::Access::OutputOnly: return "outputOnly";
     default: return "inputOutput";
   }
+}
+
+// A field the type accepts without modelling it, by its own name or as set_x / x_changed.
+bool isInertField(const x3d::NodeType& type, std::string_view name) {
+  auto inert = [&](std::string_view n) {
+    return std::find(type.inertFields.begin(), type.inertFields.end(), n) != type.inertFields.end();
+  };
+  if (inert(name)) return true;
+  if (name.starts_with("set_") && inert(name.substr(4))) return true;
+  return name.ends_with("_changed") && inert(name.substr(0, name.size() - 8));
 }
 
 void collect(x3d::Node* node, std::unordered_set<const x3d::Node*>& seen,
@@ -160,6 +171,9 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
       // TouchSensor): the ROUTE goes nowhere, silently.
       if (!type || type->noPicture) return false;
       field = type ? x3d::findField(*type, fieldName) : nullptr;
+      // Valid X3D fields that change nothing in the picture (Viewpoint isBound, a bindable's
+      // set_bind...): the ROUTE is valid and goes nowhere, silently.
+      if (!field && isInertField(*type, fieldName)) return false;
       if (!field || !field->get || !field->set) {
         diag.warning(r.loc, "ROUTE: <" + std::string(node->typeName) + "> '" + nodeName +
                                 "' has no field '" + fieldName + "'; ROUTE ignored");

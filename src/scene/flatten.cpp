@@ -192,10 +192,15 @@ class Flattener {
     out.transparency = std::clamp(b.transparency, 0.0f, 1.0f);
     auto check = [&](std::vector<glm::vec3>& colors, std::vector<float>& angles, float limit,
                      const char* name) {
+      // Files write pi/2 and pi rounded up (1.5708, 3.1416): within 1e-4 rad of the limit
+      // counts as the limit.
+      constexpr float kRoundedLimit = 1e-4f;
       size_t valid = 0;
       while (valid < angles.size() && angles[valid] >= (valid ? angles[valid - 1] : 0.0f) &&
-             angles[valid] <= limit + 1e-6f)
+             angles[valid] <= limit + kRoundedLimit) {
+        angles[valid] = std::min(angles[valid], limit);
         ++valid;
+      }
       size_t keep = std::min(colors.size(), valid + 1);
       if (colors.size() > 1 && (keep != colors.size() || angles.size() != colors.size() - 1))
         diag_.warning(b.loc, std::string("<Background> ") + name + ": " +

@@ -136,12 +136,16 @@ std::function<NodePtr()> creator() {
   return [] { return std::make_shared<N>(); };
 }
 
-std::vector<FieldBinding> concat(std::vector<FieldBinding> a, const std::vector<FieldBinding>& b) {
+template <class T>
+std::vector<T> concat(std::vector<T> a, const std::vector<T>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }
 
 const std::vector<std::string_view> kBoundsFields = {"bboxCenter", "bboxSize"};
+// The binding events of Viewpoint, Background, Fog...: vkx3d binds the first of each and
+// nothing rebinds it, so ROUTEs to set_bind or from isBound/bindTime go nowhere.
+const std::vector<std::string_view> kBindableEvents = {"set_bind", "isBound", "bindTime"};
 
 // X3D 4 material textures name a TextureCoordinate mapping; vkx3d has one set of texture
 // coordinates per geometry, which every material texture uses (as X_ITE does for one set).
@@ -492,24 +496,25 @@ std::vector<NodeType> makeTypes() {
       {"Viewpoint", "children", creator<Viewpoint>(),
        {field("position", &Viewpoint::position), field("orientation", &Viewpoint::orientation),
         field("fieldOfView", &Viewpoint::fieldOfView)},
-       {}, {"description", "centerOfRotation", "jump", "retainUserOffsets"}},
+       {}, concat(kBindableEvents, {"description", "centerOfRotation", "jump", "retainUserOffsets"})},
       {"OrthoViewpoint", "children", creator<OrthoViewpoint>(),
        {field("position", &Viewpoint::position), field("orientation", &Viewpoint::orientation),
         field("fieldOfView", &OrthoViewpoint::orthoFieldOfView)},
-       {}, {"description", "centerOfRotation", "jump", "retainUserOffsets"}},
+       {}, concat(kBindableEvents, {"description", "centerOfRotation", "jump", "retainUserOffsets"})},
       {"NavigationInfo", "children", creator<NavigationInfo>(),
        {field("headlight", &NavigationInfo::headlight)}, {},
-       {"type", "speed", "avatarSize", "visibilityLimit", "transitionType", "transitionTime"}},
+       concat(kBindableEvents, {"type", "speed", "avatarSize", "visibilityLimit", "transitionType",
+                                "transitionTime", "transitionComplete"})},
       {"Background", "children", creator<Background>(),
        {field("skyColor", &Background::skyColor, FieldType::MFColor), field("skyAngle", &Background::skyAngle),
         field("groundColor", &Background::groundColor, FieldType::MFColor),
         field("groundAngle", &Background::groundAngle),
         field("transparency", &Background::transparency)},
-       {}, {}},
+       {}, kBindableEvents},
       {"Fog", "children", creator<Fog>(),
        {field("color", &Fog::color, FieldType::SFColor), field("fogType", &Fog::fogType),
         field("visibilityRange", &Fog::visibilityRange)},
-       {}, {}},
+       {}, kBindableEvents},
       {"DirectionalLight", "children", creator<DirectionalLight>(),
        concat(lightFields(), {field("direction", &DirectionalLight::direction)}),
        {}, {}},

@@ -60,6 +60,7 @@ void Parser::parseDocument(const tinyxml2::XMLDocument& doc, Scene& scene) {
     diag_.error(at(root->GetLineNum()), "<X3D> has no <Scene>");
     return;
   }
+  warnUnappliedUnits(*root);
   parseSceneChildren(*sceneElement, scene.roots);
   resolveRoutes(top);
   reportUnsupported();
@@ -67,6 +68,22 @@ void Parser::parseDocument(const tinyxml2::XMLDocument& doc, Scene& scene) {
   scene.routes = std::move(resolved_);  // in document order per namespace
   scene.undrawn = std::move(undrawn_);
   ns_ = nullptr;
+}
+
+// X3D 4.3.6: a UNIT statement scales every value of its category (length, angle, mass, force)
+// in the file. vkx3d reads values in the default units; a file whose lengths are in km would
+// otherwise render wrong without a word.
+void Parser::warnUnappliedUnits(const XMLElement& root) {
+  const XMLElement* head = root.FirstChildElement("head");
+  for (const XMLElement* u = head ? head->FirstChildElement("unit") : nullptr; u;
+       u = u->NextSiblingElement("unit")) {
+    double factor = u->DoubleAttribute("conversionFactor", 1.0);
+    if (factor == 1.0) continue;
+    const char* category = u->Attribute("category");
+    warn(*u, std::string("UNIT ") + (category ? category : "?") + " (conversionFactor " +
+                 (u->Attribute("conversionFactor") ? u->Attribute("conversionFactor") : "") +
+                 ") is not applied: values are read in the default units");
+  }
 }
 
 void Parser::parseSceneChildren(const XMLElement& sceneElement, std::vector<NodePtr>& roots) {

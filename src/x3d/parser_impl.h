@@ -116,6 +116,8 @@ class Parser {
   // ROUTE, ProtoDeclare, ExternProtoDeclare, IMPORT, EXPORT: true if `e` was one.
   bool statement(const XMLElement& e);
   void parseSceneChildren(const XMLElement& sceneElement, std::vector<NodePtr>& roots);
+  // One warning per UNIT statement of <head> that would change a value: they are not applied.
+  void warnUnappliedUnits(const XMLElement& root);
   NodePtr resolveUse(const XMLElement& e, const char* use);
   void parseFields(const XMLElement& e, const NodeType& type, Node& node);
   int parseChildren(const XMLElement& e, const NodeType& type, Node& node);

@@ -64,6 +64,7 @@ const InlinedFile* Parser::inlinedFile(const XMLElement& e, const std::string& p
   Namespace* outer = ns_;
   ns_ = &theirs;
   fileChain_.push_back(path);
+  warnUnappliedUnits(*doc->RootElement());
   parseSceneChildren(*doc->RootElement()->FirstChildElement("Scene"), file.roots);
   resolveRoutes(theirs);
   fileChain_.pop_back();
