@@ -164,3 +164,35 @@ TEST(Inline, AnInlinedPrototypeHoldsAText) {
   EXPECT_GT(protoWidth, 1.4f * inlineWidth);
   EXPECT_NEAR(protoText.bounds.center().x, 0.0f, 0.05f);
 }
+
+// An inlined file's urls (textures, font files) are relative to that file, not to the main one.
+TEST(Inline, TexturesAreRelativeToTheInlinedFile) {
+  fs::path dir = testing_support::testTempDir("inline_texture");
+  fs::create_directories(dir / "parts");
+  fs::copy_file(fs::path(VKX3D_SOURCE_DIR) / "scenes/textures/checker.png", dir / "parts/checker.png",
+                fs::copy_options::overwrite_existing);
+  write(dir / "parts/tex.x3d",
+        x3dDocument("<Shape><Appearance><ImageTexture url='\"checker.png\"'/></Appearance><Box/></Shape>"));
+  write(dir / "main.x3d", x3dDocument("<Inline url='\"parts/tex.x3d\"'/>"));
+  Loaded l = load(dir / "main.x3d");
+  EXPECT_TRUE(l.parsed.diagnostics.items.empty()) << allDiagnostics(l.parsed.diagnostics);
+  ASSERT_EQ(l.list.draws.size(), 1u);
+  EXPECT_GE(l.list.draws[0].texture, 0);
+}
+
+// Messages name an inlined file as the main file was named: relative to the working folder.
+TEST(Inline, MessagesNameTheInlinedFileAsTheMainFileIsNamed) {
+  fs::path dir = testing_support::testTempDir("inline_names");
+  write(dir / "b.x3d", x3dDocument("<Bar/>"));
+  write(dir / "a.x3d", x3dDocument("<Inline url='\"b.x3d\"'/>"));
+  fs::path cwd = fs::current_path();
+  fs::current_path(dir.parent_path());
+  x3d::ParseResult relative = x3d::parseFile((dir.filename() / "a.x3d").string());
+  fs::current_path(cwd);
+  ASSERT_EQ(relative.diagnostics.items.size(), 1u) << allDiagnostics(relative.diagnostics);
+  EXPECT_EQ(relative.diagnostics.items[0].loc.file, (dir.filename() / "b.x3d").string());
+  x3d::ParseResult absolute = x3d::parseFile((dir / "a.x3d").string());
+  ASSERT_EQ(absolute.diagnostics.items.size(), 1u);
+  EXPECT_EQ(absolute.diagnostics.items[0].loc.file,
+            fs::weakly_canonical(dir / "b.x3d").string());
+}

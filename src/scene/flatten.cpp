@@ -362,7 +362,7 @@ class Flattener {
   // geometry.cpp's.
   Mesh build(const x3d::GeometryNode& geometry) {
     if (auto* text = dynamic_cast<const x3d::Text*>(&geometry))
-      return textMesh(*text, fonts_, sceneFile_, diag_, maxTriangles_);
+      return textMesh(*text, fonts_, fileOf(*text), diag_, maxTriangles_);
     return buildMesh(geometry, diag_);
   }
 
@@ -374,10 +374,10 @@ class Flattener {
       if (cache_) {
         auto cached = cache_->textures.find(&node);
         if (cached == cache_->textures.end())
-          cached = cache_->textures.emplace(&node, loadTexture(node, sceneFile_, diag_)).first;
+          cached = cache_->textures.emplace(&node, loadTexture(node, fileOf(node), diag_)).first;
         texture = cached->second;
       } else {
-        texture = loadTexture(node, sceneFile_, diag_);
+        texture = loadTexture(node, fileOf(node), diag_);
       }
       if (texture) {
         it->second = static_cast<int32_t>(out_.textures.size());
@@ -389,6 +389,11 @@ class Flattener {
 
   DrawList& out_;
   x3d::Diagnostics& diag_;
+  // The file a node was read from (an Inline's or an ExternProto's own), which its urls are
+  // relative to.
+  const std::string& fileOf(const x3d::Node& node) const {
+    return node.loc.file.empty() ? sceneFile_ : node.loc.file;
+  }
   std::string sceneFile_;
   bool viewpointBound_ = false, backgroundBound_ = false, fogBound_ = false;
   std::unordered_map<const x3d::GeometryNode*, uint32_t> meshOfGeometry_;

@@ -48,6 +48,7 @@ void Parser::parseDocument(const tinyxml2::XMLDocument& doc, Scene& scene) {
   std::error_code ec;
   std::filesystem::path canonical = std::filesystem::weakly_canonical(scene.file, ec);
   fileChain_.push_back(ec ? scene.file : canonical.string());
+  relativeNames_ = std::filesystem::path(scene.file).is_relative();
   const XMLElement* root = doc.RootElement();
   if (!root || std::string_view(root->Name()) != "X3D") {
     diag_.error(at(root ? root->GetLineNum() : 1),

@@ -152,6 +152,9 @@ class Parser {
   void exportDef(const XMLElement& e);
   // The canonical path of `url` relative to the current file, or "" if it is not a local file.
   std::string localPath(const std::string& url) const;
+  // How messages name an inlined file: as the main file is named (relative to the working
+  // folder when it was given so), while `canonical` stays its identity.
+  std::string shownPath(const std::string& canonical) const;
   std::string chainTo(const std::string& path) const;  // "a.x3d -> b.x3d -> path"
   // Reads and parses an included file's XML; problems are warnings naming that file.
   const tinyxml2::XMLDocument* loadDocument(const XMLElement& from, const std::string& path,
@@ -164,6 +167,7 @@ class Parser {
   std::unordered_set<const Node*> ancestors_;    // nodes being parsed: a USE of one is a cycle
   std::unordered_map<const Node*, int> height_;  // levels below and including each node
   std::vector<std::string> fileChain_;           // files being parsed, outermost first
+  bool relativeNames_ = false;                   // the main file was named relative
   std::unordered_map<std::string, InlinedFile> inlined_;  // by canonical path
   std::unordered_map<std::string, ProtoMap> externFiles_;  // by canonical path
   std::unordered_map<const Node*, const InlinedFile*> inlineOf_;  // Inline node -> its file

@@ -27,6 +27,13 @@ std::string Parser::localPath(const std::string& url) const {
   return ec ? path.lexically_normal().string() : canonical.string();
 }
 
+std::string Parser::shownPath(const std::string& canonical) const {
+  if (!relativeNames_) return canonical;
+  std::error_code ec;
+  std::filesystem::path cwd = std::filesystem::current_path(ec);
+  return ec ? canonical : std::filesystem::path(canonical).lexically_proximate(cwd).string();
+}
+
 std::string Parser::chainTo(const std::string& path) const {
   std::string chain;
   for (const std::string& f : fileChain_) chain += std::filesystem::path(f).filename().string() + " -> ";
@@ -60,7 +67,7 @@ const InlinedFile* Parser::inlinedFile(const XMLElement& e, const std::string& p
   const tinyxml2::XMLDocument* doc = loadDocument(e, path, "Inline");
   if (!doc) return nullptr;
   InlinedFile file;
-  Namespace theirs{.file = path};
+  Namespace theirs{.file = shownPath(path)};
   Namespace* outer = ns_;
   ns_ = &theirs;
   fileChain_.push_back(path);

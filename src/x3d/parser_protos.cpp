@@ -80,7 +80,7 @@ void Parser::declareExternProto(const XMLElement& e) {
       const XMLElement* root = doc ? doc->RootElement() : nullptr;
       const XMLElement* scene = root ? root->FirstChildElement("Scene") : nullptr;
       if (scene) {
-        Namespace theirs{.file = path};
+        Namespace theirs{.file = shownPath(path)};
         Namespace* outer = ns_;
         ns_ = &theirs;
         fileChain_.push_back(path);
