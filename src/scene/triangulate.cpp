@@ -38,6 +38,16 @@ double perimeter(size_t count, PointAt pointAt) {
   return sum;
 }
 
+// At least perimeter(): the edges' L1 lengths, with no square root.
+template <class PointAt>
+double perimeterBound(size_t count, PointAt pointAt) {
+  double sum = 0.0;
+  for (size_t i = 0; i < count; ++i) {
+    glm::dvec3 d = glm::dvec3(pointAt(i)) - glm::dvec3(pointAt(i + 1 < count ? i + 1 : 0));
+    sum += std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+  }
+  return sum;
+}
 
 }  // namespace
 
@@ -275,7 +285,15 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
       continue;
     }
     glm::dvec3 n = newell(count, pointAt);
-    double length = glm::length(n), around = perimeter(count, pointAt);
+    double length = glm::length(n);
+    // The perimeter's square roots only when the test is close: the sum of the edges' L1
+    // lengths is at least the perimeter, so a face that passes with it passes with the perimeter.
+    double bound = perimeterBound(count, pointAt);
+    if (length > 1e-12 * bound * bound) {
+      faceN[f] = glm::vec3(n / length);
+      continue;
+    }
+    double around = perimeter(count, pointAt);
     if (length <= 1e-12 * around * around) ++dropped;
     else faceN[f] = glm::vec3(n / length);
   }
@@ -306,6 +324,7 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
     const uint32_t first = static_cast<uint32_t>(mesh.vertices.size());
     for (uint32_t i = begin; i < end; ++i) {
       const Corner& c = p.corners[i];
+      mesh.bounds.add(p.points[c.coord]);  // here, not in a second pass over all the vertices
       mesh.vertices.push_back(
           Vertex{.position = p.points[c.coord],
                  .normal = cornerN.empty() ? faceN[f] : cornerN[i],
@@ -313,10 +332,13 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
                  .color = mesh.hasColor ? p.colors[c.color] : glm::vec4(1.0f),
                  .texCoord = c.texCoord >= 0 ? p.texCoords[c.texCoord] : glm::vec2(0.0f)});
     }
+    if (end - begin == 3) {  // most faces: no fan or ear clipping to set up
+      mesh.indices.insert(mesh.indices.end(), {first, first + 1, first + 2});
+      continue;
+    }
     faceTriangles(p, f, local, budget, r.fannedFaces);
     for (uint32_t k : local) mesh.indices.push_back(first + k);
   }
-  mesh.computeBounds();
   return mesh;
 }
 
