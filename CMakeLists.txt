@@ -113,6 +113,7 @@ add_library(vkx3d_core STATIC
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
   src/gpu/gpu_scene.cpp
+  src/gpu/gpu_vertex.cpp
   src/gpu/renderer.cpp
   src/gpu/offscreen.cpp
   src/gpu/swapchain.cpp

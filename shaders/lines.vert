@@ -10,7 +10,7 @@
 // strict lines (lavapipe) are rectangles one pixel across perpendicular to the line, whose
 // MSAA coverage of a diagonal differs visibly. The vertices are pulled from the same buffers
 // the mesh pipelines bind as vertex and index buffers.
-layout(std430, set = 0, binding = 4) readonly buffer VertexBlock { float vertexData[]; };
+layout(std430, set = 0, binding = 4) readonly buffer VertexBlock { uint vertexData[]; };
 layout(std430, set = 0, binding = 5) readonly buffer IndexBlock { uint indexData[]; };
 
 layout(location = 0) out vec3 outWorldPosition;
@@ -23,11 +23,11 @@ layout(location = 6) out vec3 outBackFactor;
 layout(location = 7) out vec3 outBackRest;
 layout(location = 8) flat out uint outDrawIndex;
 
-const uint kFloatsPerVertex = 15;  // position 3, normal 3, faceNormal 3, color 4, texCoord 2
+// GpuVertex (shared.h): position 3 floats, the two packed normals, RGBA16 colour, texCoord 2 floats.
 
 vec3 positionOf(uint v) {
-  uint at = v * kFloatsPerVertex;
-  return vec3(vertexData[at], vertexData[at + 1], vertexData[at + 2]);
+  uint at = v * GPU_VERTEX_UINTS;
+  return uintBitsToFloat(uvec3(vertexData[at], vertexData[at + 1], vertexData[at + 2]));
 }
 
 void main() {
@@ -54,11 +54,11 @@ void main() {
   vec4 clip = kEnd[corner] == 0u ? clip0 : clip1;
   clip.xy += kSide[corner] * offsetPixels / halfViewport * clip.w;
 
-  uint at = v * kFloatsPerVertex;
+  uint at = v * GPU_VERTEX_UINTS;
   outWorldPosition = (kEnd[corner] == 0u ? world0 : world1).xyz;
   outWorldNormal = vec3(0.0, 0.0, 1.0);
-  outColor = vec4(vertexData[at + 9], vertexData[at + 10], vertexData[at + 11], vertexData[at + 12]);
-  outTexCoord = vec2(vertexData[at + 13], vertexData[at + 14]);
+  outColor = vec4(unpackUnorm2x16(vertexData[at + 5]), unpackUnorm2x16(vertexData[at + 6]));
+  outTexCoord = uintBitsToFloat(uvec2(vertexData[at + 7], vertexData[at + 8]));
   outFrontFactor = outFrontRest = outBackFactor = outBackRest = vec3(0.0);
   gl_Position = clip;
 }

@@ -5,8 +5,9 @@
 #include "lighting.glsl"
 
 layout(location = 0) in vec3 inPosition;
-layout(location = 1) in vec3 inNormal;      // smooth normal (X3D rules)
-layout(location = 2) in vec3 inFaceNormal;  // the triangle's normal
+// GpuVertex (shared.h): each normal is two snorm16 (octahedral) in a uint, the colour RGBA16.
+layout(location = 1) in uint inPackedNormal;      // smooth normal (X3D rules)
+layout(location = 2) in uint inPackedFaceNormal;  // the triangle's normal
 layout(location = 3) in vec4 inColor;
 layout(location = 4) in vec2 inTexCoord;
 
@@ -21,6 +22,14 @@ layout(location = 5) out vec3 outFrontRest;
 layout(location = 6) out vec3 outBackFactor;
 layout(location = 7) out vec3 outBackRest;
 layout(location = 8) flat out uint outDrawIndex;
+
+// The octahedral encoding's inverse (shared.h GpuVertex); the length is normalized later.
+vec3 unpackNormal(uint packed) {
+  vec2 e = unpackSnorm2x16(packed);
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(e.x >= 0.0 ? 1.0 : -1.0, e.y >= 0.0 ? 1.0 : -1.0);
+  return n;
+}
 
 void gouraud(GpuDraw draw, vec3 P, vec3 N, out vec3 factor, out vec3 rest) {
   // An emissive texture is added per fragment (mesh.frag), so the sum stays unclamped here.
@@ -39,7 +48,7 @@ void main() {
   outDrawIndex = instanceDraws[gl_InstanceIndex];
   GpuDraw draw = draws[outDrawIndex];
   vec4 world = draw.worldFromLocal * vec4(inPosition, 1.0);
-  vec3 normal = SHADING == SHADING_FLAT ? inFaceNormal : inNormal;
+  vec3 normal = unpackNormal(SHADING == SHADING_FLAT ? inPackedFaceNormal : inPackedNormal);
   vec3 N = normalize(mat3(draw.normalFromLocal) * normal);
   outWorldPosition = world.xyz;
   outWorldNormal = N;

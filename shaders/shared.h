@@ -75,6 +75,23 @@ struct GpuLight {
   uint pad2;
 };
 
+// A vertex as the GPU reads it: 36 bytes where scene::Vertex has 60 (a million-triangle mesh
+// is 3M vertices: 108 MB instead of 180, less to write and to fetch). Each normal is an
+// octahedral encoding in two snorm16 (direction error ~1e-4), the colour RGBA unorm16:
+// 10-bit normals and 8-bit colours both gave the conformance scenes a measurable bias (strips_fans,
+// crease_angle, mineiro). Position and texture coordinates stay float (repeated textures
+// need their precision).
+#ifdef __cplusplus
+struct GpuVertex {
+  glm::vec3 position;
+  uint normal;      // smooth normal, octahedral snorm16 x2
+  uint faceNormal;  // the triangle's own normal, the same
+  uint color[2];    // RGBA unorm16
+  glm::vec2 texCoord;
+};
+#endif
+#define GPU_VERTEX_UINTS 9u  // lines.vert reads the vertex buffer as uints
+
 struct GpuDraw {
   mat4 worldFromLocal;
   mat4 normalFromLocal;  // inverse transpose of worldFromLocal (upper 3x3 used)
@@ -100,7 +117,8 @@ static_assert(sizeof(GpuFrame) == 128);
 static_assert(sizeof(GpuBackgroundFrame) <= sizeof(GpuFrame));
 static_assert(sizeof(GpuLight) == 96);
 static_assert(sizeof(GpuDraw) == 256 && offsetof(GpuDraw, firstLight) == 208);
-static_assert(sizeof(float) * 15 == 60);  // scene::Vertex as lines.vert reads it
+static_assert(sizeof(GpuVertex) == GPU_VERTEX_UINTS * 4 && offsetof(GpuVertex, color) == 20 &&
+              offsetof(GpuVertex, texCoord) == 28);  // as lines.vert reads it
 }  // namespace gpu
 #endif
 

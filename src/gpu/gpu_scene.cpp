@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "gpu/gpu_vertex.h"
 #include "shared.h"
 
 namespace gpu {
@@ -310,8 +312,11 @@ SceneData sceneData(const scene::DrawList& list) {
 // A mesh's vertices and indices, into its range of the shared buffers.
 void addMeshUploads(const GpuScene& s, const scene::Mesh& mesh, const MeshRange& r,
                     std::vector<BufferUpload>& uploads) {
-  uploads.push_back({&s.vertices, mesh.vertices.data(), bytes(mesh.vertices),
-                     r.firstVertex * sizeof(scene::Vertex)});
+  uploads.push_back({.destination = &s.vertices,
+                     .data = mesh.vertices.data(),
+                     .size = mesh.vertices.size() * sizeof(GpuVertex),
+                     .offset = r.firstVertex * sizeof(GpuVertex),
+                     .write = writeGpuVertices});
   uploads.push_back({&s.indices, mesh.indices.data(), bytes(mesh.indices),
                      r.firstIndex * sizeof(uint32_t)});
 }
@@ -327,7 +332,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   // Also storage buffers: lines.vert pulls its vertices from them.
-  s.vertices = createDeviceBuffer(device, d.vertexCount * sizeof(scene::Vertex),
+  s.vertices = createDeviceBuffer(device, d.vertexCount * sizeof(GpuVertex),
                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | storage);
   s.indices = createDeviceBuffer(device, d.indexCount * sizeof(uint32_t),
                                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT | storage);

@@ -205,14 +205,14 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
   }};
 
   VkVertexInputBindingDescription binding{.binding = 0,
-                                          .stride = sizeof(scene::Vertex),
+                                          .stride = sizeof(GpuVertex),
                                           .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
   std::array<VkVertexInputAttributeDescription, 5> attributes{{
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
-      {2, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, faceNormal)},
-      {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, color)},
-      {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, texCoord)},
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
+      {1, 0, VK_FORMAT_R32_UINT, offsetof(GpuVertex, normal)},  // unpacked by mesh.vert
+      {2, 0, VK_FORMAT_R32_UINT, offsetof(GpuVertex, faceNormal)},
+      {3, 0, VK_FORMAT_R16G16B16A16_UNORM, offsetof(GpuVertex, color)},
+      {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, texCoord)},
   }};
   VkPipelineVertexInputStateCreateInfo vertexInput{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,

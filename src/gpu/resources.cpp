@@ -88,13 +88,17 @@ void uploadBuffers(const Device& device, const std::vector<BufferUpload>& upload
   VkDeviceSize staged = 0;
   for (const BufferUpload& u : uploads) {
     if (!u.size) continue;
-    if (u.destination->mapped)  // unified memory: coherent, seen by the next submission
-      std::memcpy(static_cast<char*>(u.destination->mapped) + u.offset, u.data, u.size);
+    char* mapped = static_cast<char*>(u.destination->mapped);
+    if (mapped && u.write)  // unified memory: coherent, seen by the next submission
+      u.write(mapped + u.offset, u.data, 0, u.size);
+    else if (mapped)
+      std::memcpy(mapped + u.offset, u.data, u.size);
     else
-      staged += (u.size + 15) & ~VkDeviceSize(15);
+      staged += (u.size + kUploadAlignment - 1) / kUploadAlignment * kUploadAlignment;
   }
   if (staged == 0) return;
-  Buffer staging = createHostBuffer(device, std::min(staged, kStagingBytes),
+  // Whole pieces of every upload fit it: its size is a multiple of the alignment too.
+  Buffer staging = createHostBuffer(device, std::min(staged, kStagingBytes / kUploadAlignment * kUploadAlignment),
                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   try {
     struct Copy {
@@ -118,12 +122,14 @@ void uploadBuffers(const Device& device, const std::vector<BufferUpload>& upload
       for (VkDeviceSize done = 0; done < u.size;) {
         if (used == staging.size) flush();
         VkDeviceSize piece = std::min(u.size - done, staging.size - used);
-        std::memcpy(static_cast<char*>(staging.mapped) + used,
-                    static_cast<const char*>(u.data) + done, piece);
+        char* out = static_cast<char*>(staging.mapped) + used;
+        if (u.write) u.write(out, u.data, done, piece);
+        else std::memcpy(out, static_cast<const char*>(u.data) + done, piece);
         copies.push_back({u.destination->buffer,
                           {.srcOffset = used, .dstOffset = u.offset + done, .size = piece}});
         done += piece;
-        used = std::min(staging.size, (used + piece + 15) & ~VkDeviceSize(15));
+        used = std::min(staging.size,
+                        (used + piece + kUploadAlignment - 1) / kUploadAlignment * kUploadAlignment);
       }
     }
     flush();

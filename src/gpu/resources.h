@@ -34,7 +34,15 @@ struct BufferUpload {
   const void* data;
   VkDeviceSize size;
   VkDeviceSize offset = 0;  // into the destination (a changed part of a buffer)
+  // Set: the destination's bytes are made by write(out, data, first, size), which fills `size`
+  // bytes of the converted data from byte `first` on (`first` a multiple of kUploadAlignment,
+  // `size` of the element size):
+  // a conversion streamed into mapped memory or the staging buffer, with no host copy between.
+  void (*write)(void* out, const void* data, VkDeviceSize first, VkDeviceSize size) = nullptr;
 };
+// Where the pieces of an upload start and end in the staging buffer: a multiple of 16 and of
+// every written upload's element size (gpu::GpuVertex: 36 bytes).
+inline constexpr VkDeviceSize kUploadAlignment = 144;
 // Writes every upload and waits: a mapped destination (unified memory) by memcpy, the others
 // through a staging buffer of at most kStagingBytes, copied by the device each time it fills,
 // so a mesh of a million triangles needs no second host copy of its size. On a discrete GPU

@@ -1,0 +1,46 @@
+// scene::Vertex -> the GPU's compact vertex (shared.h GpuVertex), written while uploading.
+#include "gpu/gpu_vertex.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gpu {
+
+// A direction as its octahedral encoding in two snorm16 (mesh.vert's unpackNormal undoes it);
+// a zero vector (lines, points) becomes +Z.
+uint32_t packNormal(const glm::vec3& n) {
+  float l1 = std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
+  glm::vec2 e = l1 > 0.0f ? glm::vec2(n.x, n.y) / l1 : glm::vec2(0.0f);
+  if (n.z < 0.0f)
+    e = (1.0f - glm::abs(glm::vec2(e.y, e.x))) *
+        glm::vec2(e.x >= 0.0f ? 1.0f : -1.0f, e.y >= 0.0f ? 1.0f : -1.0f);
+  auto q = [](float x) {
+    return uint32_t(int32_t(std::floor(std::clamp(x, -1.0f, 1.0f) * 32767.0f + 0.5f))) & 0xffffu;
+  };
+  return q(e.x) | q(e.y) << 16;
+}
+
+// RG and BA as unorm16 pairs.
+std::array<uint32_t, 2> packUnorm16x4(const glm::vec4& c) {
+  auto q = [](float x) { return uint32_t(std::clamp(x, 0.0f, 1.0f) * 65535.0f + 0.5f); };
+  return {q(c.r) | q(c.g) << 16, q(c.b) | q(c.a) << 16};
+}
+
+GpuVertex gpuVertex(const scene::Vertex& v) {
+  const std::array<uint32_t, 2> color = packUnorm16x4(v.color);
+  return {.position = v.position,
+          .normal = packNormal(v.normal),
+          .faceNormal = packNormal(v.faceNormal),
+          .color = {color[0], color[1]},
+          .texCoord = v.texCoord};
+}
+
+void writeGpuVertices(void* out, const void* data, VkDeviceSize first, VkDeviceSize size) {
+  const auto* in = static_cast<const scene::Vertex*>(data) + first / sizeof(GpuVertex);
+  auto* gpu = static_cast<GpuVertex*>(out);
+  for (size_t i = 0, n = size / sizeof(GpuVertex); i < n; ++i) gpu[i] = gpuVertex(in[i]);
+}
+
+static_assert(kUploadAlignment % sizeof(GpuVertex) == 0);
+
+}  // namespace gpu
