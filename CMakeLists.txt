@@ -112,6 +112,7 @@ add_library(vkx3d_core STATIC
   src/gpu/device.cpp
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
+  src/gpu/shader_features.cpp
   src/gpu/gpu_scene.cpp
   src/gpu/renderer.cpp
   src/gpu/offscreen.cpp

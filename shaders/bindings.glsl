@@ -2,6 +2,17 @@
 #include "shared.h"
 
 layout(constant_id = 0) const int SHADING = SHADING_PHONG;
+// The FEATURE_* bits of shared.h, one constant each (ids 1 + the bit's position); all on by
+// default, as a pipeline for any scene.
+layout(constant_id = 1) const bool HAS_LIT = true;
+layout(constant_id = 2) const bool HAS_PHYSICAL = true;
+layout(constant_id = 3) const bool HAS_TEXTURE = true;
+layout(constant_id = 4) const bool HAS_EMISSIVE_TEXTURE = true;
+layout(constant_id = 5) const bool HAS_METALLIC_ROUGHNESS_TEXTURE = true;
+layout(constant_id = 6) const bool HAS_NORMAL_TEXTURE = true;
+layout(constant_id = 7) const bool HAS_LIGHTS = true;
+layout(constant_id = 8) const bool HAS_FOG = true;
+layout(constant_id = 9) const bool HAS_ALPHA_MODE = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };

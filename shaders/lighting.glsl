@@ -67,8 +67,9 @@ GpuLight headlightLight() {
 Lit lightSurface(GpuDraw draw, vec3 P, vec3 N, vec3 emissive) {
   vec3 V = normalize(frame.eyeWorld.xyz - P);
   Lit lit = Lit(vec3(0.0), emissive);
-  for (uint i = 0; i < draw.lightCount; ++i)
-    addLight(lit, draw, lights[lightIndices[draw.firstLight + i]], P, N, V);
+  if (HAS_LIGHTS)
+    for (uint i = 0; i < draw.lightCount; ++i)
+      addLight(lit, draw, lights[lightIndices[draw.firstLight + i]], P, N, V);
   if (frame.headlight.w > 0.0) addLight(lit, draw, headlightLight(), P, N, V);
   return lit;
 }
@@ -131,9 +132,9 @@ vec3 physicalOutput(vec3 c) { return clamp(pow(max(c, vec3(0.0)), vec3(1.0 / 2.2
 // PhysicalMaterial, emissiveColor (or Color, times texture) for UnlitMaterial, and the colour
 // itself without a material.
 vec4 baseColor(GpuDraw draw, vec4 vertexColor, vec2 texCoord) {
-  vec4 t = sampleMapped(surfaceTexture, draw, texCoord);
-  bool lit = (draw.flags & DRAW_LIT) != 0u;
-  bool physical = lit && draw.model == MODEL_PHYSICAL;
+  vec4 t = HAS_TEXTURE ? sampleMapped(surfaceTexture, draw, texCoord) : vec4(1.0);
+  bool lit = HAS_LIT && (draw.flags & DRAW_LIT) != 0u;
+  bool physical = HAS_PHYSICAL && lit && draw.model == MODEL_PHYSICAL;
   bool ownColor = lit || draw.model == MODEL_UNLIT;  // a material node gives the colour
   bool vertexColored = (draw.flags & DRAW_VERTEX_COLOR) != 0u;
   vec4 c = vec4(ownColor ? draw.diffuse.rgb : vec3(1.0), 1.0);
@@ -144,7 +145,7 @@ vec4 baseColor(GpuDraw draw, vec4 vertexColor, vec2 texCoord) {
     else if (lit && !vertexColored) c.rgb = draw.emissive.rgb;
   }
   if (ownColor) c.a *= draw.diffuse.a;  // 1 - transparency
-  if ((draw.flags & DRAW_TEXTURE) != 0u) {
+  if (HAS_TEXTURE && (draw.flags & DRAW_TEXTURE) != 0u) {
     if (physical) t.rgb = decodeGamma(t.rgb);
     c.rgb = (draw.flags & DRAW_TEXTURE_MODULATE) != 0u ? c.rgb * t.rgb : t.rgb;
     c.a *= t.a;
@@ -155,7 +156,7 @@ vec4 baseColor(GpuDraw draw, vec4 vertexColor, vec2 texCoord) {
 // OE: emissiveColor, times the emissive texture (linear for PhysicalMaterial).
 vec3 emissiveColor(GpuDraw draw, vec2 texCoord) {
   vec3 e = draw.emissive.rgb;
-  if ((draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u) {
+  if (HAS_EMISSIVE_TEXTURE && (draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u) {
     vec3 t = sampleMapped(emissiveTexture, draw, texCoord).rgb;
     e *= draw.model == MODEL_PHYSICAL ? decodeGamma(t) : t;
   }
@@ -164,7 +165,7 @@ vec3 emissiveColor(GpuDraw draw, vec2 texCoord) {
 
 // X3D 24.4.2: I' = f * I + (1 - f) * Cf, with f from the distance to the viewer.
 vec3 applyFog(vec3 color, vec3 P) {
-  if (frame.fogType == FOG_NONE || frame.fog.a <= 0.0) return color;
+  if (!HAS_FOG || frame.fogType == FOG_NONE || frame.fog.a <= 0.0) return color;
   float d = length(frame.eyeWorld.xyz - P);
   float range = frame.fog.a;
   float f = d >= range ? 0.0

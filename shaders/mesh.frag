@@ -23,22 +23,22 @@ void main() {
   GpuDraw draw = draws[inDrawIndex];
   vec4 base = baseColor(draw, inColor, inTexCoord);
   // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
-  if ((draw.flags & DRAW_ALPHA_MASK) != 0u) {
+  if (HAS_ALPHA_MODE && (draw.flags & DRAW_ALPHA_MASK) != 0u) {
     if (base.a < draw.physical.z) discard;
     base.a = 1.0;
   }
-  if ((draw.flags & DRAW_ALPHA_OPAQUE) != 0u) base.a = 1.0;
+  if (HAS_ALPHA_MODE && (draw.flags & DRAW_ALPHA_OPAQUE) != 0u) base.a = 1.0;
   vec3 color = base.rgb;
-  bool lit = (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
+  bool lit = HAS_LIT && (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
   // Flat: the face normal at every fragment (as interpolated it is constant); Phong: the
   // interpolated smooth normal. Back faces (only drawn when solid is FALSE) are lit from
   // their own side.
   vec3 N = normalize(inWorldNormal);
-  if ((draw.flags & DRAW_NORMAL_TEXTURE) != 0u)
+  if (HAS_NORMAL_TEXTURE && (draw.flags & DRAW_NORMAL_TEXTURE) != 0u)
     N = mappedNormal(draw, N, gl_FrontFacing, dPdx, dPdy, dTdx, dTdy, inTexCoord);
   else if (!gl_FrontFacing)
     N = -N;
-  if (lit && draw.model == MODEL_PHYSICAL) {
+  if (HAS_PHYSICAL && lit && draw.model == MODEL_PHYSICAL) {
     // Lit per fragment in every shading mode (X_ITE has no per-vertex physical lighting); fog
     // is applied in linear colour before the encoding, as X_ITE does.
     vec3 linear = physicalColor(draw, base.rgb, emissiveColor(draw, inTexCoord),
@@ -46,14 +46,15 @@ void main() {
     outColor = vec4(physicalOutput(applyFog(linear, inWorldPosition)), base.a);
     return;
   }
-  if ((draw.flags & (DRAW_POINTS_LINES | DRAW_LIT)) == (DRAW_POINTS_LINES | DRAW_LIT) &&
+  if (HAS_PHYSICAL &&
+      (draw.flags & (DRAW_POINTS_LINES | DRAW_LIT)) == (DRAW_POINTS_LINES | DRAW_LIT) &&
       draw.model == MODEL_PHYSICAL) {
     outColor = vec4(physicalOutput(applyFog(color, inWorldPosition)), base.a);
     return;
   }
   if (lit && SHADING == SHADING_GOURAUD) {
     // The emissive texture is per fragment; the vertices lit without it.
-    vec3 emissive = (draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u ? emissiveColor(draw, inTexCoord)
+    vec3 emissive = HAS_EMISSIVE_TEXTURE && (draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u ? emissiveColor(draw, inTexCoord)
                                                                 : vec3(0.0);
     color = gl_FrontFacing ? clamp(inFrontRest + emissive + inFrontFactor * base.rgb, 0.0, 1.0)
                            : clamp(inBackRest + emissive + inBackFactor * base.rgb, 0.0, 1.0);

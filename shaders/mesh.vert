@@ -24,9 +24,9 @@ layout(location = 8) flat out uint outDrawIndex;
 
 void gouraud(GpuDraw draw, vec3 P, vec3 N, out vec3 factor, out vec3 rest) {
   // An emissive texture is added per fragment (mesh.frag), so the sum stays unclamped here.
-  bool emissiveTextured = (draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u;
+  bool emissiveTextured = HAS_EMISSIVE_TEXTURE && (draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u;
   Lit lit = lightSurface(draw, P, N, emissiveTextured ? vec3(0.0) : draw.emissive.rgb);
-  if ((draw.flags & DRAW_TEXTURE) != 0u || emissiveTextured) {
+  if ((HAS_TEXTURE && (draw.flags & DRAW_TEXTURE) != 0u) || emissiveTextured) {
     factor = lit.diffuseFactor;
     rest = lit.rest;
   } else {
@@ -46,7 +46,7 @@ void main() {
   outColor = inColor;
   outTexCoord = inTexCoord;
   outFrontFactor = outFrontRest = outBackFactor = outBackRest = vec3(0.0);
-  bool lit = (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
+  bool lit = HAS_LIT && (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
   if (SHADING == SHADING_GOURAUD && lit && draw.model == MODEL_PHONG) {
     gouraud(draw, world.xyz, N, outFrontFactor, outFrontRest);
     gouraud(draw, world.xyz, -N, outBackFactor, outBackRest);

@@ -73,7 +73,7 @@ vec3 physicalLight(GpuLight light, vec3 base, float metallic, float a, vec3 P, v
 // Linear colour at P (world) with unit normal N: emissive plus every light's contribution.
 vec3 physicalColor(GpuDraw draw, vec3 base, vec3 emissive, vec3 P, vec3 N, vec2 texCoord) {
   float metallic = draw.physical.x, roughness = draw.physical.y;
-  if ((draw.flags & DRAW_METALLIC_ROUGHNESS_TEXTURE) != 0u) {
+  if (HAS_METALLIC_ROUGHNESS_TEXTURE && (draw.flags & DRAW_METALLIC_ROUGHNESS_TEXTURE) != 0u) {
     vec4 mr = sampleMapped(metallicRoughnessTexture, draw, texCoord);
     metallic *= mr.b;
     roughness *= mr.g;
@@ -82,8 +82,9 @@ vec3 physicalColor(GpuDraw draw, vec3 base, vec3 emissive, vec3 P, vec3 N, vec2 
   float a = clamp(roughness, 0.0, 1.0) * clamp(roughness, 0.0, 1.0);
   vec3 V = normalize(frame.eyeWorld.xyz - P);
   vec3 color = emissive;
-  for (uint i = 0; i < draw.lightCount; ++i)
-    color += physicalLight(lights[lightIndices[draw.firstLight + i]], base, metallic, a, P, N, V);
+  if (HAS_LIGHTS)
+    for (uint i = 0; i < draw.lightCount; ++i)
+      color += physicalLight(lights[lightIndices[draw.firstLight + i]], base, metallic, a, P, N, V);
   if (frame.headlight.w > 0.0) color += physicalLight(headlightLight(), base, metallic, a, P, N, V);
   return color;
 }

@@ -32,6 +32,22 @@ using uint = uint32_t;
 #define DRAW_ALPHA_MASK 256u      // alphaMode MASK: discard below alphaCutoff, else alpha 1
 #define DRAW_NORMAL_TEXTURE 512u  // binding 3: tangent-space normals (per fragment only)
 
+// Shader features a scene may need (gpu/shader_features.h): each is a specialization constant
+// of the mesh shaders (bindings.glsl), so a pipeline made for scenes without one has none of
+// its code for the driver to compile and run (lavapipe's LLVM compiles per pipeline). A draw
+// flag whose feature is off is never set; the flags still choose per draw within a pipeline.
+#define FEATURE_LIT 1u               // a Material or PhysicalMaterial (lighting at all)
+#define FEATURE_PHYSICAL 2u          // a PhysicalMaterial
+#define FEATURE_TEXTURE 4u           // DRAW_TEXTURE
+#define FEATURE_EMISSIVE_TEXTURE 8u  // DRAW_EMISSIVE_TEXTURE
+#define FEATURE_METALLIC_ROUGHNESS_TEXTURE 16u
+#define FEATURE_NORMAL_TEXTURE 32u
+#define FEATURE_LIGHTS 64u           // light nodes (beyond the headlight)
+#define FEATURE_FOG 128u
+#define FEATURE_ALPHA_MODE 256u      // DRAW_ALPHA_OPAQUE or DRAW_ALPHA_MASK (MASK discards)
+#define FEATURE_COUNT 9
+#define FEATURES_ALL 511u
+
 // GpuDraw::model: which lighting equation (X3D 4 17.2.2).
 #define MODEL_PHONG 0u     // Material
 #define MODEL_UNLIT 1u     // UnlitMaterial: the colour is emissiveColor (in `diffuse`)

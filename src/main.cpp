@@ -11,6 +11,7 @@
 #include "diff_command.h"
 #include "gpu/device.h"
 #include "gpu/offscreen.h"
+#include "gpu/shader_features.h"
 #include "gpu/window.h"
 #include "options.h"
 #include "preview.h"
@@ -51,13 +52,25 @@ static int run(int argc, char** argv, bool& stats) {
 
   // The device starts on a thread while the scene is read; a scene error still comes first
   // (the future's destructor waits for the thread, and drops what it threw).
+  std::promise<uint32_t> featuresPromise;
+  std::shared_future<uint32_t> features = featuresPromise.get_future().share();
   std::future<OffscreenGpu> gpuStart;
   if (o.offscreen) {
     try {
-      gpuStart = std::async(std::launch::async, [&o] { return startOffscreen(o); });
+      gpuStart = std::async(std::launch::async, [&o, features] { return startOffscreen(o, features); });
     } catch (const std::system_error&) {  // no thread to spare: start it when it is needed
     }
   }
+  // Declared after gpuStart, so it is destroyed first: a return before the features are known
+  // releases the thread (which makes no pipeline) before gpuStart's destructor waits for it.
+  struct FeaturesGuard {
+    std::promise<uint32_t>& promise;
+    bool set = false;
+    void operator()(uint32_t value) { promise.set_value(value), set = true; }
+    ~FeaturesGuard() {
+      if (!set) promise.set_value(kNoFeatures);
+    }
+  } setFeatures{featuresPromise};
 
   PhaseTimes times;
   auto phase = Clock::now();
@@ -84,10 +97,11 @@ static int run(int argc, char** argv, bool& stats) {
   times.flatten = secondsSince(phase);
   report(parsedScene.diagnostics, o.quiet);
   if (parsedScene.diagnostics.hasErrors()) return kExitSceneError;  // a limit was exceeded
+  setFeatures(gpu::shaderFeatures(drawList));
 
   try {
     if (o.offscreen)
-      return renderOffscreen(o, gpuStart.valid() ? gpuStart.get() : startOffscreen(o), scene,
+      return renderOffscreen(o, gpuStart.valid() ? gpuStart.get() : startOffscreen(o, features), scene,
                              animation, cache, drawList, times);
     return runPreview(o, scene, animation, cache, drawList);
   } catch (const gpu::Error& e) {

@@ -126,7 +126,7 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
   return kExitOk;
 }
 
-OffscreenGpu startOffscreen(const Options& o) {
+OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> features) {
   OffscreenGpu gpu;
   auto phase = Clock::now();
   gpu.device = std::make_unique<gpu::Device>(
@@ -134,9 +134,17 @@ OffscreenGpu startOffscreen(const Options& o) {
   gpu.deviceSeconds = secondsSince(phase);
   phase = Clock::now();
   gpu.context = std::make_unique<gpu::OffscreenContext>(*gpu.device);
+  uint32_t needed = FEATURES_ALL;
+  if (features.valid()) {
+    needed = features.get();  // the scene's, once it is flattened
+    if (needed == kNoFeatures) return gpu;
+  } else {
+    gpu.context->pipelines().setSpecialized(false);
+  }
   gpu.context->pipelines().get({.shading = o.shading,
                                 .topology = scene::Topology::Triangles,
-                                .samples = gpu.device->supportedSamples(o.msaa)});
+                                .samples = gpu.device->supportedSamples(o.msaa),
+                                .features = needed});
   gpu.pipelineSeconds = secondsSince(phase);
   return gpu;
 }

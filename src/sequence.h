@@ -11,18 +11,25 @@
 #include "scene/flatten.h"
 #include "x3d/nodes.h"
 
+#include <cstdint>
+#include <future>
 #include <memory>
 
 // The device, the OffscreenContext, and the pipeline the first picture draws its triangles
 // with (lavapipe takes 15-20 ms to make it): started on a thread while the scene is parsed
-// and flattened, which neither needs. Members in this order, so the context goes first.
+// and flattened. The device needs no scene; the pipeline is specialized to the scene's shader
+// features (gpu/shader_features.h), so the thread waits for them once the device is up.
+// Members in this order, so the context goes first.
 struct OffscreenGpu {
   std::unique_ptr<gpu::Device> device;
   std::unique_ptr<gpu::OffscreenContext> context;
   double deviceSeconds = 0, pipelineSeconds = 0;
 };
-// Throws gpu::Error.
-OffscreenGpu startOffscreen(const Options& o);
+// `features`: the scene's FEATURE_* bits, or kNoFeatures (no pipeline made: the scene failed).
+// Without it (a batch, where scenes differ) the pipelines are not specialized: one serves
+// every scene. Throws gpu::Error.
+constexpr uint32_t kNoFeatures = UINT32_MAX;
+OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> features = {});
 
 // `first` is the DrawList of the first frame (at o.time), flattened with `cache`; for one
 // picture without probes its meshes' vertices and indices are freed once they are on the

@@ -1,4 +1,5 @@
 #include "gpu/gpu_scene.h"
+#include "gpu/shader_features.h"
 
 #include <algorithm>
 #include <array>
@@ -320,6 +321,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
           const GpuSceneOptions& options, GpuScene& s) {
   s.background = list.background;
   s.fog = list.fog;
+  s.features = shaderFeatures(list);
   SceneData d = sceneData(list);
   s.calls = std::move(d.calls);
   s.meshes = std::move(d.meshes);
@@ -428,6 +430,7 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   s.calls = std::move(d.calls);
   s.background = list.background;
   s.fog = list.fog;
+  s.features = shaderFeatures(list);
   return update;
 }
 

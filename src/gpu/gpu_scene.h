@@ -77,6 +77,7 @@ struct GpuScene {
   std::vector<DrawCall> calls;
   scene::Background background;
   scene::Fog fog;
+  uint32_t features = FEATURES_ALL;  // the shader features its draws need (shader_features.h)
   GpuSceneOptions options;  // kept for a re-creation by updateGpuScene
 };
 

@@ -161,7 +161,8 @@ void Pipelines::release() {
   textureSetLayout = sceneSetLayout = VK_NULL_HANDLE;
 }
 
-VkPipeline Pipelines::get(const PipelineKey& key) {
+VkPipeline Pipelines::get(PipelineKey key) {
+  if (key.kind == PipelineKey::Kind::Background || !specialized_) key.features = FEATURES_ALL;
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
   auto start = std::chrono::steady_clock::now();
@@ -189,12 +190,18 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
     vkDestroyShaderModule(device_.device, vert, nullptr);
     throw;
   }
-  int32_t shadingValue = static_cast<int32_t>(key.shading);
-  VkSpecializationMapEntry entry{.constantID = 0, .offset = 0, .size = sizeof(int32_t)};
-  VkSpecializationInfo spec{.mapEntryCount = 1,
-                            .pMapEntries = &entry,
-                            .dataSize = sizeof(int32_t),
-                            .pData = &shadingValue};
+  // Constant 0: SHADING; 1 + i: FEATURE bit i as a VkBool32 (bindings.glsl).
+  std::array<uint32_t, 1 + FEATURE_COUNT> specValues{};
+  std::array<VkSpecializationMapEntry, 1 + FEATURE_COUNT> entries{};
+  specValues[0] = static_cast<uint32_t>(key.shading);
+  for (uint32_t i = 0; i < specValues.size(); ++i) {
+    if (i > 0) specValues[i] = (key.features >> (i - 1)) & 1u;
+    entries[i] = {.constantID = i, .offset = uint32_t(i * sizeof(uint32_t)), .size = sizeof(uint32_t)};
+  }
+  VkSpecializationInfo spec{.mapEntryCount = uint32_t(entries.size()),
+                            .pMapEntries = entries.data(),
+                            .dataSize = sizeof(specValues),
+                            .pData = specValues.data()};
   std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
       {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
        .stage = VK_SHADER_STAGE_VERTEX_BIT, .module = vert, .pName = "main",

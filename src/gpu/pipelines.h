@@ -10,6 +10,7 @@
 
 #include "gpu/device.h"
 #include "scene/drawlist.h"
+#include "shared.h"
 
 namespace gpu {
 
@@ -24,8 +25,11 @@ struct PipelineKey {
   scene::Topology topology = scene::Topology::Triangles;
   bool blended = false;  // transparent: alpha blending, no depth writes
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  // FEATURE_* bits (shaders/shared.h) the mesh shaders are specialized to; ignored for the
+  // background.
+  uint32_t features = FEATURES_ALL;
   // Cull mode and front face are dynamic state: they change per draw without a new pipeline.
-  auto tie() const { return std::tie(kind, shading, topology, blended, samples); }
+  auto tie() const { return std::tie(kind, shading, topology, blended, samples, features); }
   bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
 };
 
@@ -36,7 +40,10 @@ class Pipelines {
   Pipelines(const Pipelines&) = delete;
   Pipelines& operator=(const Pipelines&) = delete;
 
-  VkPipeline get(const PipelineKey& key);
+  VkPipeline get(PipelineKey key);
+  // Off: every mesh pipeline has all features, so one pipeline serves any scene (a batch of
+  // many scenes compiles it once instead of a variant per combination). On by default.
+  void setSpecialized(bool on) { specialized_ = on; }
   // Seconds spent making pipelines so far (for --stats; a cache hit costs nothing here).
   double creationSeconds() const { return creationSeconds_; }
 
@@ -53,6 +60,7 @@ class Pipelines {
   std::filesystem::path cacheFile_;  // empty: no cache on disk
   std::map<PipelineKey, VkPipeline> pipelines_;
   double creationSeconds_ = 0;
+  bool specialized_ = true;
   size_t loadedCacheSize_ = 0;  // bytes read from cacheFile_ at start
 };
 

@@ -168,7 +168,8 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
     VkPipeline pipeline = pipelines.get({.shading = params.shading,
                                          .topology = call.topology,
                                          .blended = call.transparent,
-                                         .samples = target.samples});
+                                         .samples = target.samples,
+                                         .features = scene.features});
     if (pipeline != bound) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
       bound = pipeline;

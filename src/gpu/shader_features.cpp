@@ -1,0 +1,26 @@
+#include "gpu/shader_features.h"
+
+#include "shared.h"
+
+namespace gpu {
+
+uint32_t shaderFeatures(const scene::DrawList& list) {
+  uint32_t features = 0;
+  for (const scene::Draw& d : list.draws) {
+    if (d.material && d.material->model != scene::MaterialModel::Unlit) features |= FEATURE_LIT;
+    if (d.material && d.material->model == scene::MaterialModel::Physical)
+      features |= FEATURE_PHYSICAL;
+    if (d.texture >= 0) features |= FEATURE_TEXTURE;
+    if (d.emissiveTexture >= 0) features |= FEATURE_EMISSIVE_TEXTURE;
+    if (d.metallicRoughnessTexture >= 0) features |= FEATURE_METALLIC_ROUGHNESS_TEXTURE;
+    if (d.normalTexture >= 0) features |= FEATURE_NORMAL_TEXTURE;
+    if (!d.lights.empty()) features |= FEATURE_LIGHTS;
+    if (d.alphaMode != scene::AlphaMode::Auto) features |= FEATURE_ALPHA_MODE;
+  }
+  // As applyFog() reads it: a fog without range changes nothing.
+  if (list.fog.type != scene::FogType::None && list.fog.visibilityRange > 0.0f)
+    features |= FEATURE_FOG;
+  return features;
+}
+
+}  // namespace gpu
