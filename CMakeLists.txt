@@ -81,6 +81,23 @@ foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag)
     COMMENT "Compiling shader ${shader}")
   list(APPEND SHADER_HEADERS ${out})
 endforeach()
+# The mesh shaders again, precompiled for common feature sets (cmake/mesh_variants.cmake says
+# why). Without spirv-opt (Debian: spirv-tools) the table is empty and every pipeline uses
+# the full shaders with specialization constants: slower to make on lavapipe, same pictures.
+find_program(SPIRV_OPT spirv-opt)
+if(NOT SPIRV_OPT)
+  message(STATUS "spirv-opt not found: mesh shaders not precompiled per feature set")
+  set(SPIRV_OPT "")
+endif()
+set(MESH_VARIANTS ${SHADER_HEADERS_DIR}/mesh_variants.h)
+add_custom_command(
+  OUTPUT ${MESH_VARIANTS}
+  COMMAND ${CMAKE_COMMAND} -DGLSLANG=$<TARGET_FILE:Vulkan::glslangValidator> -DSPIRV_OPT=${SPIRV_OPT}
+          -DSRC=${CMAKE_SOURCE_DIR}/shaders -DOUT=${MESH_VARIANTS}
+          -DWORK=${CMAKE_BINARY_DIR}/shader_variants -P ${CMAKE_SOURCE_DIR}/cmake/mesh_variants.cmake
+  DEPENDS shaders/mesh.vert shaders/mesh.frag ${SHADER_INCLUDES} cmake/mesh_variants.cmake
+  COMMENT "Precompiling the mesh shaders per feature set")
+list(APPEND SHADER_HEADERS ${MESH_VARIANTS})
 add_custom_target(shaders DEPENDS ${SHADER_HEADERS})
 
 # Everything but main.cpp lives in one library so the tests link the same code.
@@ -129,6 +146,7 @@ add_library(vkx3d_core STATIC
   src/image/sheet.cpp
   src/options.cpp
   src/frame_writer.cpp
+  src/process_exit.cpp
   src/sequence.cpp
   src/stats.cpp
   src/batch.cpp

@@ -15,6 +15,7 @@
 #include "gpu/window.h"
 #include "options.h"
 #include "preview.h"
+#include "process_exit.h"
 #include "scene/animation.h"
 #include "scene/flatten.h"
 #include "sequence.h"
@@ -117,6 +118,7 @@ static int run(int argc, char** argv, bool& stats) {
 // of memory before the GPU step is the scene's doing (2), anything else uncaught is a bug (5).
 int main(int argc, char** argv) {
   const auto start = Clock::now();
+  noteProcessStart();
   try {
     bool stats = false;
     int code = run(argc, argv, stats);

@@ -1,5 +1,7 @@
 #include "sequence.h"
 
+#include "process_exit.h"
+
 #include <unistd.h>
 
 #include <cstring>
@@ -162,13 +164,22 @@ int renderOffscreen(const Options& o, OffscreenGpu gpu, x3d::Scene& scene,
   int code = renderFrames(o, *gpu.device, *gpu.context, scene, animation, cache, first, *writer, times, progress);
   if (code != kExitOk) return code;
   const uint32_t validationMessages = gpu.device->validationMessages();
-  gpu.context.reset();  // the device is torn down while the writer encodes the last picture
-  gpu.device.reset();
+  // With the validation layer, which checks that everything is destroyed, the device is torn
+  // down while the writer encodes the last picture; without it the process exits once the
+  // picture is written, with no teardown at all (process_exit.h).
+  const bool teardown = o.validation;
+  if (teardown) {
+    gpu.context.reset();
+    gpu.device.reset();
+  } else {
+    gpu.context->pipelines().saveCache();
+  }
   bool written = writer->finish(&error);
   times.png += writer->encodeSeconds();
   if (o.stats) printPhaseTimes(std::cerr, times, o.scene);
   if (!written) return fail(kExitOutputError, error);
   if (o.validation && validationMessages > 0)
     return fail(kExitDeviceError, std::to_string(validationMessages) + " Vulkan validation message(s)");
+  if (!teardown) exitWithoutTeardown(kExitOk, o.stats);
   return kExitOk;
 }

@@ -15,6 +15,7 @@
 #include "background_vert.h"
 #include "lines_vert.h"
 #include "mesh_frag.h"
+#include "mesh_variants.h"
 #include "mesh_vert.h"
 #include "shared.h"
 
@@ -54,6 +55,14 @@ std::vector<char> readCache(const std::filesystem::path& file,
       std::memcmp(data.data() + 16, props.pipelineCacheUUID, VK_UUID_SIZE) != 0)
     return {};
   return data;
+}
+
+// The smallest precompiled mesh shader pair (cmake/mesh_variants.cmake) with every feature in
+// `features`, in this shading mode; nullptr: none, the full shaders.
+const MeshShaderVariant* meshVariant(Shading shading, uint32_t features) {
+  for (const MeshShaderVariant* v = kMeshShaderVariants; v->shading >= 0; ++v)
+    if (v->shading == static_cast<int32_t>(shading) && (features & ~v->features) == 0) return v;
+  return nullptr;
 }
 
 }  // namespace
@@ -124,6 +133,11 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
 }
 
 Pipelines::~Pipelines() {
+  saveCache();
+  release();
+}
+
+void Pipelines::saveCache() {
   // Written to a temporary file and renamed, so processes running side by side never read a
   // half-written cache. A cache that cannot be written costs only time.
   if (!cacheFile_.empty() && cache_ && !pipelines_.empty()) {
@@ -139,14 +153,15 @@ Pipelines::~Pipelines() {
         std::filesystem::path tmp = cacheFile_;
         tmp += "." + std::to_string(::getpid()) + ".tmp";
         std::ofstream out(tmp, std::ios::binary);
-        if (out.write(data.data(), std::streamsize(size)) && (out.close(), !out.fail()))
+        if (out.write(data.data(), std::streamsize(size)) && (out.close(), !out.fail())) {
           std::filesystem::rename(tmp, cacheFile_, ec);
-        else
+          loadedCacheSize_ = size;  // saved: a second call writes nothing new
+        } else {
           std::filesystem::remove(tmp, ec);
+        }
       }
     }
   }
-  release();
 }
 
 void Pipelines::release() {
@@ -163,6 +178,8 @@ void Pipelines::release() {
 
 VkPipeline Pipelines::get(PipelineKey key) {
   if (key.kind == PipelineKey::Kind::Background || !specialized_) key.features = FEATURES_ALL;
+  // Keys that get the same precompiled shaders share one pipeline.
+  else if (const MeshShaderVariant* v = meshVariant(key.shading, key.features)) key.features = v->features;
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
   auto start = std::chrono::steady_clock::now();
@@ -177,15 +194,21 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
   // Lines are drawn as triangles by lines.vert, which pulls its own vertices.
   const bool lines = !background && key.topology == scene::Topology::Lines;
   const bool pulled = background || lines;
+  // Precompiled mesh shaders have their constants frozen: the specialization info below
+  // names constants they no longer have, which Vulkan ignores. Lines keep lines.vert.
+  const MeshShaderVariant* variant =
+      background || key.features == FEATURES_ALL ? nullptr : meshVariant(key.shading, key.features);
   VkShaderModule vert =
       background ? createShaderModule(device_.device, background_vert_spv, sizeof(background_vert_spv))
       : lines    ? createShaderModule(device_.device, lines_vert_spv, sizeof(lines_vert_spv))
+      : variant  ? createShaderModule(device_.device, variant->vert, variant->vertBytes)
                  : createShaderModule(device_.device, mesh_vert_spv, sizeof(mesh_vert_spv));
   VkShaderModule frag = VK_NULL_HANDLE;
   try {
     frag = background
                ? createShaderModule(device_.device, background_frag_spv, sizeof(background_frag_spv))
-               : createShaderModule(device_.device, mesh_frag_spv, sizeof(mesh_frag_spv));
+           : variant ? createShaderModule(device_.device, variant->frag, variant->fragBytes)
+                     : createShaderModule(device_.device, mesh_frag_spv, sizeof(mesh_frag_spv));
   } catch (...) {
     vkDestroyShaderModule(device_.device, vert, nullptr);
     throw;

@@ -36,7 +36,10 @@ struct PipelineKey {
 class Pipelines {
  public:
   explicit Pipelines(const Device& device);
-  ~Pipelines();  // writes the cache back to disk
+  ~Pipelines();  // writes the cache back to disk (saveCache())
+  // Writes the cache to disk when this process added to it (also before an exit that skips
+  // the destructor: process_exit.h).
+  void saveCache();
   Pipelines(const Pipelines&) = delete;
   Pipelines& operator=(const Pipelines&) = delete;
 
