@@ -138,7 +138,10 @@ OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> featu
   gpu.context = std::make_unique<gpu::OffscreenContext>(*gpu.device);
   uint32_t needed = FEATURES_ALL;
   if (features.valid()) {
-    needed = features.get();  // the scene's, once it is flattened
+    // The scene's, once it is flattened; the wait is the scene's time, not the pipelines'.
+    gpu.pipelineSeconds = secondsSince(phase);
+    needed = features.get();
+    phase = Clock::now();
     if (needed == kNoFeatures) return gpu;
   } else {
     gpu.context->pipelines().setSpecialized(false);
@@ -147,7 +150,7 @@ OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> featu
                                 .topology = scene::Topology::Triangles,
                                 .samples = gpu.device->supportedSamples(o.msaa),
                                 .features = needed});
-  gpu.pipelineSeconds = secondsSince(phase);
+  gpu.pipelineSeconds += secondsSince(phase);
   return gpu;
 }
 
