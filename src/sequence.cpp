@@ -136,15 +136,15 @@ OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> featu
   gpu.deviceSeconds = secondsSince(phase);
   phase = Clock::now();
   gpu.context = std::make_unique<gpu::OffscreenContext>(*gpu.device);
-  uint32_t needed = FEATURES_ALL;
+  // A batch, which knows no scene yet: the pipeline of Material-only scenes (precompiled,
+  // cheap), the most common kind. Each scene's own are made on first use and kept.
+  uint32_t needed = FEATURE_LIT;
   if (features.valid()) {
     // The scene's, once it is flattened; the wait is the scene's time, not the pipelines'.
     gpu.pipelineSeconds = secondsSince(phase);
     needed = features.get();
     phase = Clock::now();
     if (needed == kNoFeatures) return gpu;
-  } else {
-    gpu.context->pipelines().setSpecialized(false);
   }
   gpu.context->pipelines().get({.shading = o.shading,
                                 .topology = scene::Topology::Triangles,

@@ -26,8 +26,8 @@ struct OffscreenGpu {
   double deviceSeconds = 0, pipelineSeconds = 0;
 };
 // `features`: the scene's FEATURE_* bits, or kNoFeatures (no pipeline made: the scene failed).
-// Without it (a batch, where scenes differ) the pipelines are not specialized: one serves
-// every scene. Throws gpu::Error.
+// Without it (a batch) the pipeline made is the one for Material-only scenes. Throws
+// gpu::Error.
 constexpr uint32_t kNoFeatures = UINT32_MAX;
 OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> features = {});
 

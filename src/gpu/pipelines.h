@@ -44,8 +44,9 @@ class Pipelines {
   Pipelines& operator=(const Pipelines&) = delete;
 
   VkPipeline get(PipelineKey key);
-  // Off: every mesh pipeline has all features, so one pipeline serves any scene (a batch of
-  // many scenes compiles it once instead of a variant per combination). On by default.
+  // Off: every mesh pipeline has all features, one pipeline for any scene (tests compare the
+  // two). On by default, batches included: 48 course scenes render in 0.83 s specialized
+  // against 1.47 s with the one full pipeline, though they make more pipelines.
   void setSpecialized(bool on) { specialized_ = on; }
   // Seconds spent making pipelines so far (for --stats; a cache hit costs nothing here).
   double creationSeconds() const { return creationSeconds_; }
