@@ -1,5 +1,7 @@
 #include "sequence.h"
 
+#include "process_exit.h"
+
 #include <unistd.h>
 
 #include <cstring>
@@ -126,7 +128,7 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
   return kExitOk;
 }
 
-OffscreenGpu startOffscreen(const Options& o) {
+OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> features) {
   OffscreenGpu gpu;
   auto phase = Clock::now();
   gpu.device = std::make_unique<gpu::Device>(
@@ -134,10 +136,21 @@ OffscreenGpu startOffscreen(const Options& o) {
   gpu.deviceSeconds = secondsSince(phase);
   phase = Clock::now();
   gpu.context = std::make_unique<gpu::OffscreenContext>(*gpu.device);
+  // A batch, which knows no scene yet: the pipeline of Material-only scenes (precompiled,
+  // cheap), the most common kind. Each scene's own are made on first use and kept.
+  uint32_t needed = FEATURE_LIT;
+  if (features.valid()) {
+    // The scene's, once it is flattened; the wait is the scene's time, not the pipelines'.
+    gpu.pipelineSeconds = secondsSince(phase);
+    needed = features.get();
+    phase = Clock::now();
+    if (needed == kNoFeatures) return gpu;
+  }
   gpu.context->pipelines().get({.shading = o.shading,
                                 .topology = scene::Topology::Triangles,
-                                .samples = gpu.device->supportedSamples(o.msaa)});
-  gpu.pipelineSeconds = secondsSince(phase);
+                                .samples = gpu.device->supportedSamples(o.msaa),
+                                .features = needed});
+  gpu.pipelineSeconds += secondsSince(phase);
   return gpu;
 }
 
@@ -154,13 +167,22 @@ int renderOffscreen(const Options& o, OffscreenGpu gpu, x3d::Scene& scene,
   int code = renderFrames(o, *gpu.device, *gpu.context, scene, animation, cache, first, *writer, times, progress);
   if (code != kExitOk) return code;
   const uint32_t validationMessages = gpu.device->validationMessages();
-  gpu.context.reset();  // the device is torn down while the writer encodes the last picture
-  gpu.device.reset();
+  // With the validation layer, which checks that everything is destroyed, the device is torn
+  // down while the writer encodes the last picture; without it the process exits once the
+  // picture is written, with no teardown at all (process_exit.h).
+  const bool teardown = o.validation;
+  if (teardown) {
+    gpu.context.reset();
+    gpu.device.reset();
+  } else {
+    gpu.context->pipelines().saveCache();
+  }
   bool written = writer->finish(&error);
   times.png += writer->encodeSeconds();
   if (o.stats) printPhaseTimes(std::cerr, times, o.scene);
   if (!written) return fail(kExitOutputError, error);
   if (o.validation && validationMessages > 0)
     return fail(kExitDeviceError, std::to_string(validationMessages) + " Vulkan validation message(s)");
+  if (!teardown) exitWithoutTeardown(kExitOk, o.stats);
   return kExitOk;
 }

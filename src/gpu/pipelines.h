@@ -10,6 +10,7 @@
 
 #include "gpu/device.h"
 #include "scene/drawlist.h"
+#include "shared.h"
 
 namespace gpu {
 
@@ -24,19 +25,29 @@ struct PipelineKey {
   scene::Topology topology = scene::Topology::Triangles;
   bool blended = false;  // transparent: alpha blending, no depth writes
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  // FEATURE_* bits (shaders/shared.h) the mesh shaders are specialized to; ignored for the
+  // background.
+  uint32_t features = FEATURES_ALL;
   // Cull mode and front face are dynamic state: they change per draw without a new pipeline.
-  auto tie() const { return std::tie(kind, shading, topology, blended, samples); }
+  auto tie() const { return std::tie(kind, shading, topology, blended, samples, features); }
   bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
 };
 
 class Pipelines {
  public:
   explicit Pipelines(const Device& device);
-  ~Pipelines();  // writes the cache back to disk
+  ~Pipelines();  // writes the cache back to disk (saveCache())
+  // Writes the cache to disk when this process added to it (also before an exit that skips
+  // the destructor: process_exit.h).
+  void saveCache();
   Pipelines(const Pipelines&) = delete;
   Pipelines& operator=(const Pipelines&) = delete;
 
-  VkPipeline get(const PipelineKey& key);
+  VkPipeline get(PipelineKey key);
+  // Off: every mesh pipeline has all features, one pipeline for any scene (tests compare the
+  // two). On by default, batches included: 48 course scenes render in 0.83 s specialized
+  // against 1.47 s with the one full pipeline, though they make more pipelines.
+  void setSpecialized(bool on) { specialized_ = on; }
   // Seconds spent making pipelines so far (for --stats; a cache hit costs nothing here).
   double creationSeconds() const { return creationSeconds_; }
 
@@ -53,6 +64,7 @@ class Pipelines {
   std::filesystem::path cacheFile_;  // empty: no cache on disk
   std::map<PipelineKey, VkPipeline> pipelines_;
   double creationSeconds_ = 0;
+  bool specialized_ = true;
   size_t loadedCacheSize_ = 0;  // bytes read from cacheFile_ at start
 };
 
