@@ -634,3 +634,222 @@ TEST(Smoothing, AnApexOfMoreThan256NormalsWithinTheCreaseIsSmooth) {
   EXPECT_EQ(low.report.unsmoothedPoints, 0u);
   expectNear(low.mesh.vertices[0].normal, glm::vec3(0, 0, 1));
 }
+
+// --- Extrusion (X3D 13.3.5) ----------------------------------------------------------------
+
+namespace {
+
+// Twice the signed area of triangle `t` (corners 3t .. 3t+2) as a vector along its normal.
+glm::vec3 areaVector(const std::vector<Vertex>& corners, size_t t) {
+  return glm::cross(corners[3 * t + 1].position - corners[3 * t].position,
+                    corners[3 * t + 2].position - corners[3 * t].position);
+}
+
+std::string repeated(const std::string& item, size_t count) {
+  std::string out;
+  for (size_t i = 0; i < count; ++i) out += item;
+  return out;
+}
+
+}  // namespace
+
+TEST(Extrusion, DefaultIsAnOutwardFacingBoxWithCaps) {
+  // Default spine (0 0 0)-(0 1 0) and the closed square crossSection of side 2.
+  Built b = build("<Extrusion/>");
+  EXPECT_TRUE(b.diagnostics.items.empty());
+  ASSERT_EQ(triangles(b.mesh), 12u) << "4 sides of 2 triangles, 2 caps of 2";
+  int beginCap = 0, endCap = 0;
+  for (size_t t = 0; t < 12; ++t) {
+    glm::vec3 a = areaVector(b.corners, t);
+    glm::vec3 centre = (b.corners[3 * t].position + b.corners[3 * t + 1].position +
+                        b.corners[3 * t + 2].position) / 3.0f;
+    glm::vec3 outward = std::abs(a.y) > 0.5f ? glm::vec3(0, centre.y - 0.5f, 0)
+                                             : glm::vec3(centre.x, 0, centre.z);
+    EXPECT_GT(glm::dot(a, outward), 0.0f) << "triangle " << t << " faces inward";
+    EXPECT_GT(glm::dot(b.corners[3 * t].normal, outward), 0.0f);
+    if (a.y < -0.5f) ++beginCap;
+    if (a.y > 0.5f) ++endCap;
+  }
+  EXPECT_EQ(beginCap, 2) << "the begin cap faces -Y, back along the spine";
+  EXPECT_EQ(endCap, 2) << "the end cap faces +Y";
+}
+
+TEST(Extrusion, CcwFalseAndNoCapsFlipAndDropThem) {
+  Built b = build("<Extrusion ccw='false' beginCap='false' endCap='false'/>");
+  ASSERT_EQ(triangles(b.mesh), 8u);
+  for (size_t t = 0; t < 8; ++t) {
+    glm::vec3 c = b.corners[3 * t].position;
+    EXPECT_LT(glm::dot(areaVector(b.corners, t), glm::vec3(c.x, 0, c.z)), 0.0f);
+  }
+}
+
+TEST(Extrusion, BodyTextureCoordinatesFollowCrossSectionAndSpine) {
+  Built b = build("<Extrusion endCap='false' beginCap='false' spine='0 0 0 0 2 0 0 4 0'/>");
+  ASSERT_EQ(triangles(b.mesh), 16u);
+  for (const Vertex& v : b.corners) {
+    EXPECT_NEAR(v.texCoord.y, v.position.y / 4.0f, 1e-6f) << "T runs 0..1 along the spine";
+    EXPECT_GE(v.texCoord.x, 0.0f);
+    EXPECT_LE(v.texCoord.x, 1.0f);
+  }
+}
+
+TEST(Extrusion, CollinearSpineTurnsPlusZWithTheSpine) {
+  // 13.3.5 f: a straight spine along +Z: Y is +Z, Z is +Z rotated the way +Y turns onto the
+  // spine (about +X by 90 degrees): -Y; X = Y x Z = +X.
+  auto frames = extrusionFrames({{0, 0, 0}, {0, 0, 2}, {0, 0, 5}}, false);
+  ASSERT_EQ(frames.size(), 3u);
+  for (const glm::mat3& f : frames) {
+    expectNear(f[0], {1, 0, 0});
+    expectNear(f[1], {0, 0, 1});
+    expectNear(f[2], {0, -1, 0});
+  }
+  // Along +Y the SCP is the identity: the cross-section lies in XZ as written.
+  for (const glm::mat3& f : extrusionFrames({{0, 0, 0}, {0, 1, 0}, {0, 3, 0}}, false))
+    for (int c = 0; c < 3; ++c) expectNear(f[c], glm::mat3(1.0f)[c]);
+  // Coincident spine points keep the last defined axis instead of an undefined one.
+  auto repeatedPoint = extrusionFrames({{0, 0, 0}, {0, 0, 1}, {0, 0, 1}, {0, 0, 3}}, false);
+  for (const glm::mat3& f : repeatedPoint) expectNear(f[1], {0, 0, 1});
+}
+
+TEST(Extrusion, BentSpineZIsNormalToItsPlaneWithoutFlipping) {
+  // A zigzag in the XY plane: the cross product alternates sign, rule g keeps Z one way.
+  auto frames = extrusionFrames({{0, 0, 0}, {1, 1, 0}, {2, 0, 0}, {3, 1, 0}, {4, 0, 0}}, false);
+  for (const glm::mat3& f : frames) {
+    EXPECT_NEAR(std::abs(f[2].z), 1.0f, 1e-5f);
+    EXPECT_NEAR(f[2].z, frames[0][2].z, 1e-5f) << "Z flipped along the spine";
+    EXPECT_NEAR(glm::dot(f[1], f[2]), 0.0f, 1e-5f);
+  }
+  expectNear(frames[2][1], {1, 0, 0});  // Y at a bend bisects the two segments
+}
+
+TEST(Extrusion, ClosedSpineSharesTheSeam) {
+  // A square ring in the XZ plane; the spine ends where it starts.
+  const char* ring = "spine='1 0 0 0 0 -1 -1 0 0 0 0 1 1 0 0' crossSection='0.2 0.2 0.2 -0.2 "
+                     "-0.2 -0.2 -0.2 0.2 0.2 0.2'";
+  x3d::Extrusion node;
+  node.spine = {{1, 0, 0}, {0, 0, -1}, {-1, 0, 0}, {0, 0, 1}, {1, 0, 0}};
+  EXPECT_TRUE(extrusionSpineClosed(node));
+  auto frames = extrusionFrames(node.spine, true);
+  for (int c = 0; c < 3; ++c) expectNear(frames.front()[c], frames.back()[c]);
+  expectNear(frames[0][1], {0, 0, -1});  // Y at the seam, from its neighbours across it
+  node.scale = {{1, 1}, {2, 2}};
+  EXPECT_FALSE(extrusionSpineClosed(node)) << "ends scaled differently do not close";
+
+  x3d::Diagnostics diagnostics;
+  auto r = x3d::parseString(std::string("<X3D><Scene><Shape><Extrusion beginCap='false' "
+                                        "endCap='false' ") + ring + "/></Shape></Scene></X3D>");
+  auto shape = std::dynamic_pointer_cast<x3d::Shape>(r.scene.roots.at(0));
+  Polygons p = polygonsOf(*shape->geometry, diagnostics);
+  EXPECT_TRUE(diagnostics.items.empty());
+  EXPECT_EQ(p.faceCount(), 4u * 4u * 2u);
+  // The last spine row and last cross-section column wrap to the first: 4 x 4 points in use.
+  for (const Corner& c : p.corners) {
+    EXPECT_LT(c.coord, 4 * 5) << "a corner on the seam row";
+    EXPECT_NE(c.coord % 5, 4) << "a corner on the seam column";
+  }
+}
+
+TEST(Extrusion, CreaseAngleSmoothsTheBodyButNotTheCaps) {
+  const std::string octagon =
+      "crossSection='1 0 0.7071 -0.7071 0 -1 -0.7071 -0.7071 -1 0 -0.7071 0.7071 0 1 "
+      "0.7071 0.7071 1 0'";
+  Built flat = build("<Extrusion " + octagon + "/>");
+  Built smooth = build("<Extrusion creaseAngle='1' " + octagon + "/>");
+  ASSERT_EQ(triangles(flat.mesh), 16u + 12u);
+  ASSERT_EQ(triangles(smooth.mesh), 16u + 12u);
+  for (const Vertex& v : flat.corners) expectNear(v.normal, v.faceNormal);
+  for (const Vertex& v : smooth.corners) {
+    if (std::abs(v.faceNormal.y) > 0.5f) {
+      expectNear(v.normal, v.faceNormal);  // a cap: 90 degrees from the sides
+    } else {
+      // Smoothed: horizontal and nearer the radial direction than either face there (which are
+      // 22.5 degrees off); X_ITE's average is per triangle, so not exactly radial.
+      const glm::vec3 radial = glm::normalize(glm::vec3(v.position.x, 0, v.position.z));
+      EXPECT_NEAR(v.normal.y, 0.0f, 1e-5f);
+      EXPECT_GT(glm::dot(v.normal, radial), std::cos(0.2f));
+    }
+  }
+}
+
+TEST(Extrusion, NonConvexCapIsEarClipped) {
+  // A U-shaped cross-section (counter-clockwise seen from +Y, so its faces point out): a fan
+  // from its first corner would cover the notch between the arms.
+  const std::string ell =
+      "crossSection='0 0 3 0 3 -2 2 -2 2 -1 1 -1 1 -2 0 -2 0 0' spine='0 0 0 0 1 0'";
+  Built clipped = build("<Extrusion convex='false' " + ell + "/>");
+  Built fanned = build("<Extrusion " + ell + "/>");
+  auto capArea = [](const Built& b) {
+    float area = 0;
+    for (size_t t = 0; t < triangles(b.mesh); ++t) {
+      glm::vec3 a = areaVector(b.corners, t);
+      if (std::abs(a.y) > 1e-6f) area += std::abs(a.y) / 2;
+    }
+    return area;
+  };
+  EXPECT_NEAR(capArea(clipped), 2 * 5.0f, 1e-4f) << "two caps of area 5";
+  EXPECT_EQ(triangles(clipped.mesh), 16u + 2 * 6u);
+  // Both caps still face out of the body.
+  for (size_t t = 0; t < triangles(clipped.mesh); ++t) {
+    glm::vec3 a = areaVector(clipped.corners, t);
+    if (std::abs(a.y) > 1e-6f) {
+      EXPECT_EQ(a.y > 0, clipped.corners[3 * t].position.y > 0.5f) << "cap triangle " << t;
+    }
+  }
+  EXPECT_NE(capArea(fanned), capArea(clipped)) << "convex TRUE is a fan, as X_ITE draws it";
+}
+
+TEST(Extrusion, ScaleAndOrientationApplyPerSpinePoint) {
+  Built b = build("<Extrusion beginCap='false' endCap='false' spine='0 0 0 0 1 0' "
+                  "scale='1 1 0.5 2' orientation='0 1 0 0 0 1 0 1.5708'/>");
+  ASSERT_EQ(triangles(b.mesh), 8u);
+  for (const Vertex& v : b.corners) {
+    if (v.position.y < 0.5f) continue;
+    // (x, z) scaled by (0.5, 2) then turned 90 degrees about Y: |x| = 2, |z| = 0.5.
+    EXPECT_NEAR(std::abs(v.position.x), 2.0f, 1e-4f);
+    EXPECT_NEAR(std::abs(v.position.z), 0.5f, 1e-4f);
+  }
+}
+
+TEST(Extrusion, TooFewPointsWarnWithTheLineAndDrawNothing) {
+  for (const char* bad : {"<Extrusion spine='0 0 0'/>", "<Extrusion spine=''/>",
+                          "<Extrusion crossSection='1 1'/>", "<Extrusion crossSection=''/>"}) {
+    Built b = build(bad);
+    EXPECT_EQ(triangles(b.mesh), 0u) << bad;
+    ASSERT_EQ(b.diagnostics.items.size(), 1u) << bad;
+    EXPECT_GT(b.diagnostics.items[0].loc.line, 0) << bad;
+    EXPECT_NE(b.diagnostics.items[0].message.find("nothing drawn"), std::string::npos) << bad;
+  }
+}
+
+TEST(Extrusion, MismatchedScaleAndOrientationCountsWarnAndRepeatTheLast) {
+  Built b = build("<Extrusion spine='0 0 0 0 1 0 0 2 0' scale='1 1 2 2' "
+                  "orientation='0 1 0 0 0 1 0 1'/>");
+  ASSERT_EQ(b.diagnostics.items.size(), 2u);
+  EXPECT_NE(b.diagnostics.items[0].message.find("2 scale values for 3 spine points"),
+            std::string::npos);
+  EXPECT_NE(b.diagnostics.items[1].message.find("2 orientation values"), std::string::npos);
+  EXPECT_EQ(triangles(b.mesh), 16u + 4u);
+  for (const Vertex& v : b.corners) {
+    if (v.position.y > 0.5f) {
+      // Scale 2 (and orientation 1 rad) at spine points 1 and 2: the corners at 2 sqrt 2.
+      EXPECT_NEAR(glm::length(glm::vec2(v.position.x, v.position.z)), 2 * std::sqrt(2.0f), 1e-4f);
+    }
+  }
+}
+
+TEST(Extrusion, HugeSpineTimesCrossSectionIsRefused) {
+  std::string spine, section;
+  for (int i = 0; i < 1001; ++i) spine += "0 " + std::to_string(i) + " 0 ";
+  section = repeated("1 0 0 1 ", 501);
+  Built b = build("<Extrusion spine='" + spine + "' crossSection='" + section + "'/>");
+  EXPECT_EQ(triangles(b.mesh), 0u);
+  ASSERT_EQ(b.diagnostics.items.size(), 1u);
+  EXPECT_NE(b.diagnostics.items[0].message.find("nothing drawn"), std::string::npos);
+}
+
+TEST(Extrusion, CoincidentSpinePointsDropTheirEmptyQuads) {
+  // The middle segment has zero length: its quads cover nothing and are left out.
+  Built b = build("<Extrusion beginCap='false' endCap='false' spine='0 0 0 0 1 0 0 1 0 0 2 0'/>");
+  EXPECT_EQ(triangles(b.mesh), 16u);
+  EXPECT_TRUE(b.diagnostics.items.empty());
+}

@@ -282,6 +282,7 @@ Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
   if (auto* n = dynamic_cast<const Sphere*>(&geometry)) return spherePolygons(*n);
   if (auto* n = dynamic_cast<const Cone*>(&geometry)) return conePolygons(*n);
   if (auto* n = dynamic_cast<const Cylinder*>(&geometry)) return cylinderPolygons(*n);
+  if (auto* n = dynamic_cast<const Extrusion*>(&geometry)) return extrusionPolygons(*n, diag);
   diag.warning(geometry.loc, tag(geometry) + " is not drawn yet");
   return {};
 }

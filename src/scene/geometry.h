@@ -88,4 +88,14 @@ Polygons spherePolygons(const x3d::Sphere& sphere);
 Polygons conePolygons(const x3d::Cone& cone);
 Polygons cylinderPolygons(const x3d::Cylinder& cylinder);
 
+// Extrusion (extrusion.cpp). An extrusion of more than kMaxExtrusionPoints points (spine times
+// crossSection) is not built: a hostile file of two long lists would ask for billions.
+inline constexpr uint64_t kMaxExtrusionPoints = 1'000'000;
+Polygons extrusionPolygons(const x3d::Extrusion& extrusion, x3d::Diagnostics& diagnostics);
+// Whether the spine is treated as closed: its ends, and those of orientation and scale, coincide.
+bool extrusionSpineClosed(const x3d::Extrusion& extrusion);
+// The spine-aligned cross-section planes (13.3.5): for each spine point the columns X, Y, Z, Y
+// along the spine's tangent there, Z normal to the plane of the neighbouring segments.
+std::vector<glm::mat3> extrusionFrames(const std::vector<glm::vec3>& spine, bool closed);
+
 }  // namespace scene

@@ -174,6 +174,18 @@ struct Cylinder : GeometryNode {
   bool top = true;
   bool bottom = true;
 };
+// X3D 13.3.5: crossSection swept along spine, scaled and rotated at each spine point.
+struct Extrusion : GeometryNode {
+  bool beginCap = true;
+  bool endCap = true;
+  bool ccw = true;
+  bool convex = true;
+  float creaseAngle = 0.0f;
+  std::vector<glm::vec2> crossSection{{1, 1}, {1, -1}, {-1, -1}, {-1, 1}, {1, 1}};
+  std::vector<glm::vec4> orientation{{0, 0, 1, 0}};  // axis xyz, angle w (radians)
+  std::vector<glm::vec2> scale{{1, 1}};
+  std::vector<glm::vec3> spine{{0, 0, 0}, {0, 1, 0}};
+};
 
 // Lines and points have no faces to cull and no solid field; solid FALSE says so to the
 // renderer.
