@@ -136,6 +136,21 @@ void generate(const fs::path& dir, const std::string& wanted) {
     write("concave_star_50k.x3d", face(all, star.str()));
     write("self_intersecting_5000.x3d", face(first, random.str()));
   }
+  // Extrusion: spine times crossSection points. 2000 x 2000 (4M points, 8M triangles from
+  // 60 KB) is refused; 1000 x 1000, the most that is built, must still be quick.
+  for (int n : {2000, 1000}) {
+    std::string name = "extrusion_" + std::to_string(n) + "x" + std::to_string(n);
+    if (!want(name)) continue;
+    std::ostringstream spine, section;
+    for (int i = 0; i < n; ++i) {
+      double a = 2 * 3.14159265358979 * i / n;
+      spine << "0 " << i * 0.01 << " 0 ";
+      section << std::cos(a) << ' ' << -std::sin(a) << ' ';
+    }
+    write(name + ".x3d", std::string(kHead) + "<Shape><Appearance><Material/></Appearance>" +
+                             "<Extrusion creaseAngle='1' spine='" + spine.str() +
+                             "' crossSection='" + section.str() + "'/></Shape>\n" + kTail);
+  }
   if (want("text_1m_chars")) {  // one Text string of a million glyphs with holes
     std::string line(1000000, 'B');
     write("text_1m_chars.x3d", std::string(kHead) + "<Shape><Text string='\"" + line +
