@@ -38,8 +38,8 @@ if(VKX3D_FUZZ)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp
     src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/node_types.cpp src/x3d/parser.cpp
     src/x3d/parser_protos.cpp src/x3d/parser_inline.cpp src/scene/grouping.cpp
-    src/scene/geometry.cpp src/scene/primitives.cpp src/scene/extrusion.cpp src/scene/geometry2d.cpp
-    src/scene/lines.cpp
+    src/scene/geometry.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
+    src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
     src/scene/animation.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
     src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
@@ -96,6 +96,7 @@ add_library(vkx3d_core STATIC
   src/scene/grouping.cpp
   src/scene/primitives.cpp
   src/scene/extrusion.cpp
+  src/scene/elevation_grid.cpp
   src/scene/geometry2d.cpp
   src/scene/lines.cpp
   src/scene/triangulate.cpp

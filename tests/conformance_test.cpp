@@ -211,6 +211,8 @@ const Measured kOwn[] = {
     {"concave",           "xite/concave-flat.png",                 Flat,     0.017,  0.047,   0.001},
     {"extrusion",         "xite/extrusion.png",                    Phong,    0.030,  0.068,   0.034},
     {"extrusion",         "xite/extrusion-flat.png",               Flat,     0.030,  0.097,   0.024},
+    {"elevation_grid",    "xite/elevation_grid.png",               Phong,    0.021,  0.053,   0.061},
+    {"elevation_grid",    "xite/elevation_grid-flat.png",          Flat,     0.025,  0.065,   0.072},
     // Text: X_ITE draws SERIF, SANS and TYPEWRITER with Droid Serif, Ubuntu and Ubuntu Mono,
     // vkx3d with DejaVu, so every glyph differs (text.png, under the Text limits below);
     // text-dejavu.png is X_ITE given the DejaVu files themselves (make_text_refs.sh), where

@@ -853,3 +853,78 @@ TEST(Extrusion, CoincidentSpinePointsDropTheirEmptyQuads) {
   EXPECT_EQ(triangles(b.mesh), 16u);
   EXPECT_TRUE(b.diagnostics.items.empty());
 }
+
+// --- ElevationGrid (X3D 13.3.4) ------------------------------------------------------------
+
+TEST(ElevationGrid, CellsAreTwoUpwardTrianglesWithGridTexCoords) {
+  Built b = build("<ElevationGrid xDimension='3' zDimension='2' xSpacing='2' zSpacing='0.5' "
+                  "height='0 1 2 3 4 5'/>");
+  EXPECT_TRUE(b.diagnostics.items.empty());
+  ASSERT_EQ(triangles(b.mesh), 4u);
+  for (size_t t = 0; t < 4; ++t) EXPECT_GT(areaVector(b.corners, t).y, 0.0f) << "faces +Y";
+  for (const Vertex& v : b.corners) {
+    // Point (i, j) at (2 i, height[i + 3 j], 0.5 j), texture (i / 2, j).
+    const float i = v.position.x / 2, j = v.position.z / 0.5f;
+    EXPECT_NEAR(v.position.y, i + 3 * j, 1e-6f);
+    EXPECT_NEAR(v.texCoord.x, i / 2, 1e-6f);
+    EXPECT_NEAR(v.texCoord.y, j, 1e-6f);
+  }
+  Built cw = build("<ElevationGrid ccw='false' xDimension='2' zDimension='2'/>");
+  ASSERT_EQ(triangles(cw.mesh), 2u);
+  EXPECT_LT(areaVector(cw.corners, 0).y, 0.0f) << "ccw FALSE: the front is underneath";
+  expectNear(cw.corners[0].normal, {0, -1, 0});
+}
+
+TEST(ElevationGrid, CreaseAngleSmoothsAcrossCells) {
+  // A ridge along Z: x = 0 and 2 at height 0, x = 1 at height 1 (45-degree slopes).
+  const char* ridge = "xDimension='3' zDimension='2' height='0 1 0 0 1 0'";
+  Built sharp = build(std::string("<ElevationGrid ") + ridge + "/>");
+  Built smooth = build(std::string("<ElevationGrid creaseAngle='1.6' ") + ridge + "/>");
+  for (const Vertex& v : sharp.corners) expectNear(v.normal, v.faceNormal);
+  // On the ridge the slopes' normals (45 degrees each way) are averaged per triangle, as X_ITE
+  // does: nearer +Y than either slope, though not exactly +Y (a point has 1 or 2 triangles of
+  // each cell).
+  for (const Vertex& v : smooth.corners) {
+    if (v.position.x == 1.0f) {
+      EXPECT_GT(v.normal.y, 0.9f);
+      EXPECT_NEAR(v.normal.z, 0.0f, 1e-6f);
+    } else {
+      expectNear(v.normal, v.faceNormal);
+    }
+  }
+}
+
+TEST(ElevationGrid, ColoursAndNormalsPerCell) {
+  Built b = build("<ElevationGrid xDimension='3' zDimension='2' colorPerVertex='false' "
+                  "normalPerVertex='false'><Color color='1 0 0 0 0 1'/>"
+                  "<Normal vector='0 1 0 1 0 0'/></ElevationGrid>");
+  ASSERT_EQ(triangles(b.mesh), 4u);
+  // Triangles 0-1 are cell 0, 2-3 cell 1.
+  for (size_t t = 0; t < 4; ++t) {
+    const glm::vec4 colour = t < 2 ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 0, 1, 1);
+    const glm::vec3 normal = t < 2 ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(b.corners[3 * t + k].color, colour) << "triangle " << t;
+      expectNear(b.corners[3 * t + k].normal, normal);
+    }
+  }
+}
+
+TEST(ElevationGrid, BadDimensionsAndShortListsWarnWithTheLine) {
+  for (const char* bad : {"<ElevationGrid/>", "<ElevationGrid xDimension='1' zDimension='5'/>",
+                          "<ElevationGrid xDimension='-3' zDimension='2'/>",
+                          "<ElevationGrid xDimension='2000000' zDimension='2000000'/>"}) {
+    Built b = build(bad);
+    EXPECT_EQ(triangles(b.mesh), 0u) << bad;
+    ASSERT_EQ(b.diagnostics.items.size(), 1u) << bad;
+    EXPECT_GT(b.diagnostics.items[0].loc.line, 0) << bad;
+    EXPECT_NE(b.diagnostics.items[0].message.find("nothing drawn"), std::string::npos) << bad;
+  }
+  Built shortLists = build("<ElevationGrid xDimension='2' zDimension='2' height='1'>"
+                           "<Color color='1 0 0'/><TextureCoordinate point='0 0'/></ElevationGrid>");
+  EXPECT_EQ(triangles(shortLists.mesh), 2u);
+  ASSERT_EQ(shortLists.diagnostics.items.size(), 3u);
+  EXPECT_NE(shortLists.diagnostics.items[0].message.find("1 height values for 4 points"),
+            std::string::npos);
+  EXPECT_FALSE(shortLists.mesh.hasColor);
+}

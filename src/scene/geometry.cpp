@@ -283,6 +283,8 @@ Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
   if (auto* n = dynamic_cast<const Cone*>(&geometry)) return conePolygons(*n);
   if (auto* n = dynamic_cast<const Cylinder*>(&geometry)) return cylinderPolygons(*n);
   if (auto* n = dynamic_cast<const Extrusion*>(&geometry)) return extrusionPolygons(*n, diag);
+  if (auto* n = dynamic_cast<const ElevationGrid*>(&geometry))
+    return elevationGridPolygons(*n, diag);
   diag.warning(geometry.loc, tag(geometry) + " is not drawn yet");
   return {};
 }

@@ -88,6 +88,12 @@ Polygons spherePolygons(const x3d::Sphere& sphere);
 Polygons conePolygons(const x3d::Cone& cone);
 Polygons cylinderPolygons(const x3d::Cylinder& cylinder);
 
+// ElevationGrid (elevation_grid.cpp). A grid of more than kMaxGridPoints points is not built:
+// two dimensions of a few digits each would ask for billions of triangles. 1025 x 1025 (a
+// 1024-cell square terrain) is the largest.
+inline constexpr uint64_t kMaxGridPoints = 1025 * 1025;
+Polygons elevationGridPolygons(const x3d::ElevationGrid& grid, x3d::Diagnostics& diagnostics);
+
 // Extrusion (extrusion.cpp). An extrusion of more than kMaxExtrusionPoints points (spine times
 // crossSection) is not built: a hostile file of two long lists would ask for billions.
 inline constexpr uint64_t kMaxExtrusionPoints = 1'000'000;

@@ -174,6 +174,21 @@ struct Cylinder : GeometryNode {
   bool top = true;
   bool bottom = true;
 };
+// X3D 13.3.4: a height field over xDimension x zDimension points in the local XZ plane.
+struct ElevationGrid : GeometryNode {
+  bool ccw = true;
+  bool colorPerVertex = true;
+  bool normalPerVertex = true;
+  float creaseAngle = 0.0f;
+  int32_t xDimension = 0;
+  int32_t zDimension = 0;
+  float xSpacing = 1.0f;
+  float zSpacing = 1.0f;
+  std::vector<float> height;  // row by row: point (i, j) is height[i + j * xDimension]
+  std::shared_ptr<ColorNode> color;
+  std::shared_ptr<Normal> normal;
+  std::shared_ptr<TextureCoordinate> texCoord;
+};
 // X3D 13.3.5: crossSection swept along spine, scaled and rotated at each spine point.
 struct Extrusion : GeometryNode {
   bool beginCap = true;
