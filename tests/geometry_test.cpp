@@ -706,6 +706,13 @@ TEST(Extrusion, CollinearSpineTurnsPlusZWithTheSpine) {
   // Along +Y the SCP is the identity: the cross-section lies in XZ as written.
   for (const glm::mat3& f : extrusionFrames({{0, 0, 0}, {0, 1, 0}, {0, 3, 0}}, false))
     for (int c = 0; c < 3; ++c) expectNear(f[c], glm::mat3(1.0f)[c]);
+  // Straight down (+Y turned half round): the turn is about +Z, so Z stays +Z and X becomes -X,
+  // as X_ITE draws it (an L-shaped cross-section checked against its render).
+  for (const glm::mat3& f : extrusionFrames({{0, 1, 0}, {0, -1, 0}}, false)) {
+    expectNear(f[0], {-1, 0, 0});
+    expectNear(f[1], {0, -1, 0});
+    expectNear(f[2], {0, 0, 1});
+  }
   // Coincident spine points keep the last defined axis instead of an undefined one.
   auto repeatedPoint = extrusionFrames({{0, 0, 0}, {0, 0, 1}, {0, 0, 1}, {0, 0, 3}}, false);
   for (const glm::mat3& f : repeatedPoint) expectNear(f[1], {0, 0, 1});
