@@ -1,5 +1,6 @@
 // The hostile-input corpus (tests/bad/cases.txt): every input runs through the vkx3d binary,
-// as a user would run it, and must end with its expected exit code and message within 10 s,
+// as a user would run it, and must end with its expected exit code and message within 10 s
+// (30 s in the AddressSanitizer build, which runs the largest valid cases 4-5x slower),
 // leaving no image behind when it fails. The large cases are generated here, not committed.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -27,7 +28,12 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kBad = fs::path(VKX3D_SOURCE_DIR) / "tests" / "bad";
+// A guard against hangs and runaway work, not a benchmark.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kTimeoutSeconds = 30.0;
+#else
 constexpr double kTimeoutSeconds = 10.0;
+#endif
 
 struct Case {
   std::string input;    // a file in tests/bad, "gen:NAME" (generated), or "missing:NAME"
