@@ -157,6 +157,13 @@ void generate(const fs::path& dir, const std::string& wanted) {
                              "<Extrusion creaseAngle='1' spine='" + spine.str() +
                              "' crossSection='" + section.str() + "'/></Shape>\n" + kTail);
   }
+  // The largest ElevationGrid that is built (1025 x 1025 points, all heights missing), generated
+  // rather than kept in tests/bad, which also seeds the fuzzer: a valid scene this big is a
+  // load test there, slower than its 10 s per input under ASan and -O1.
+  write("elevation_grid_largest.x3d",
+        std::string(kHead) + "<Shape><Appearance><Material/></Appearance><ElevationGrid "
+                             "xDimension='1025' zDimension='1025' creaseAngle='1'/></Shape>\n" +
+            kTail);
   if (want("text_1m_chars")) {  // one Text string of a million glyphs with holes
     std::string line(1000000, 'B');
     write("text_1m_chars.x3d", std::string(kHead) + "<Shape><Text string='\"" + line +
