@@ -12,6 +12,7 @@
 #include "scene/outline.h"
 #include "scene/text.h"
 #include "scene/text_layout.h"
+#include "test_support.h"
 #include "x3d/parser.h"
 
 using namespace scene;
@@ -229,7 +230,7 @@ TEST(Outline, DejaVuGlyphsWithHolesAndPartsKeepTheirArea) {
   for (const char* family : {"SERIF", "SANS", "TYPEWRITER"})
     for (const char* style : {"PLAIN", "BOLD"}) {
       const Fonts::Face* face = dejavu(fonts, family, style);
-      if (!face) GTEST_SKIP() << "DejaVu " << family << " " << style << " not installed";
+      if (!face) SKIP_OR_FAIL(std::string("DejaVu ") + family + " " + style + " not installed");
       for (char32_t c : std::u32string(U"B8%@\u00E9AOQgij&\u00C5\u00D8")) {
         SCOPED_TRACE(std::string(family) + " " + style + " U+" + std::to_string(uint32_t(c)));
         const uint32_t index = fonts.glyphIndex(face, c);
@@ -248,7 +249,7 @@ TEST(Outline, DejaVuGlyphsWithHolesAndPartsKeepTheirArea) {
 TEST(Fonts, GlyphsAreTriangulatedOncePerFonts) {
   Fonts fonts;
   const Fonts::Face* face = dejavu(fonts, "SANS", "PLAIN");
-  if (!face) GTEST_SKIP() << "DejaVu Sans not installed";
+  if (!face) SKIP_OR_FAIL("DejaVu Sans not installed");
   const uint32_t b = fonts.glyphIndex(face, U'B');
   EXPECT_EQ(&fonts.glyph(face, b), &fonts.glyph(face, b));
   EXPECT_GT(fonts.glyph(face, fonts.glyphIndex(face, U' ')).advance, 0.0f);
@@ -284,7 +285,7 @@ bool fontsInstalled() {
 }
 
 TEST(TextNode, IsAFlatTwoSidedMeshFacingPlusZ) {
-  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   Flattened f = flattenXml("<Shape><Text string='\"Hi\"'/></Shape>");
   EXPECT_TRUE(f.diag.items.empty());
   ASSERT_EQ(f.list.draws.size(), 1u);
@@ -300,7 +301,7 @@ TEST(TextNode, IsAFlatTwoSidedMeshFacingPlusZ) {
 }
 
 TEST(TextNode, SizeScalesAndSpacingSeparatesLines) {
-  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   auto bounds = [](const std::string& style, const std::string& strings) {
     Flattened f = flattenXml("<Shape><Text string='" + strings + "'>" + style + "</Text></Shape>");
     return f.list.meshes.at(0).bounds;
@@ -314,7 +315,7 @@ TEST(TextNode, SizeScalesAndSpacingSeparatesLines) {
 }
 
 TEST(TextNode, TextureCoordinatesStartAtTheFirstStringsOriginOneUnitPerSize) {
-  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   // BEGIN FIRST: the first string starts at (0, 0), so (s, t) = position / size.
   Flattened f = flattenXml("<Shape><Text string='\"HH\" \"H\"'><FontStyle size='2'/></Text></Shape>");
   for (const Vertex& v : f.list.meshes.at(0).vertices) {
@@ -335,7 +336,7 @@ TEST(TextNode, TextureCoordinatesStartAtTheFirstStringsOriginOneUnitPerSize) {
 }
 
 TEST(TextNode, AFamilyCanNameAFontFile) {
-  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   const std::string file = fontDirectory() + "/DejaVuSansMono.ttf";
   Flattened mono = flattenXml("<Shape><Text string='\"iiii\"'><FontStyle family='\"" + file +
                               "\"'/></Text></Shape>");
@@ -347,7 +348,7 @@ TEST(TextNode, AFamilyCanNameAFontFile) {
 }
 
 TEST(TextNode, UnknownFamilyFallsBackWithOneWarning) {
-  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   Flattened f = flattenXml(
       "<Shape><Text string='\"a\"'><FontStyle family='\"Nope\"'/></Text></Shape>"
       "<Shape><Text string='\"b\"'><FontStyle family='\"Nope\" \"SANS\"'/></Text></Shape>");
@@ -375,7 +376,7 @@ TEST(TextNode, MissingFontsWarnAndDrawNothing) {
 }
 
 TEST(TextNode, HugeSizeAndBadNumbersNeverCrash) {
-  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   Flattened f = flattenXml(
       "<Shape><Text string='\"big\"'><FontStyle size='1e38'/></Text></Shape>"
       "<Shape><Text string='\"neg\"'><FontStyle size='-1'/></Text></Shape>"
@@ -388,7 +389,7 @@ TEST(TextNode, HugeSizeAndBadNumbersNeverCrash) {
 }
 
 TEST(TextNode, AVeryLongStringStopsAtTheTriangleLimit) {
-  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   const std::string line(200000, 'B');
   Flattened f = flattenXml("<Shape><Text string='\"" + line + "\"'/></Shape>", 10000);
   EXPECT_TRUE(f.list.draws.empty());
@@ -397,7 +398,7 @@ TEST(TextNode, AVeryLongStringStopsAtTheTriangleLimit) {
 }
 
 TEST(TextNode, InvalidUtf8IsDrawnWithReplacementCharactersAndWarned) {
-  if (!fontsInstalled()) GTEST_SKIP() << "DejaVu fonts not installed";
+  if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   Flattened f = flattenXml("<Shape>\n<Text string='\"ok\" \"b\xFF" "d\"'/></Shape>");
   ASSERT_EQ(f.diag.items.size(), 1u);
   EXPECT_EQ(f.diag.items[0].format(),
