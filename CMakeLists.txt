@@ -36,8 +36,9 @@ if(VKX3D_FUZZ)
   find_package(Freetype REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp
-    src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/node_types.cpp src/x3d/parser.cpp
-    src/x3d/parser_protos.cpp src/x3d/parser_inline.cpp src/scene/grouping.cpp
+    src/huge_pages.cpp src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp
+    src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/parser_protos.cpp src/x3d/parser_inline.cpp
+    src/scene/grouping.cpp
     src/scene/geometry.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
     src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
@@ -105,6 +106,7 @@ add_custom_target(shaders DEPENDS ${SHADER_HEADERS})
 add_library(vkx3d_core STATIC
   src/x3d/diagnostics.cpp
   src/x3d/fields.cpp
+  src/x3d/long_attributes.cpp
   src/x3d/node_types.cpp
   src/x3d/parser.cpp
   src/x3d/parser_protos.cpp
@@ -150,6 +152,7 @@ add_library(vkx3d_core STATIC
   src/image/sheet.cpp
   src/options.cpp
   src/frame_writer.cpp
+  src/huge_pages.cpp
   src/process_exit.cpp
   src/sequence.cpp
   src/stats.cpp

@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <charconv>
+#include <random>
+#include <string>
+
 #include "x3d/fields.h"
 
 using namespace x3d;
@@ -126,4 +131,84 @@ TEST(Fields, AMfVec3fReportsItsFirstBadNumber) {
   EXPECT_EQ(points.size(), 1u) << "unchanged on error";
   EXPECT_EQ(parseField("", points), "");
   EXPECT_TRUE(points.empty());
+}
+
+// The fast decimal path (plainFloatAt) must give the float from_chars gives, the nearest one,
+// for every spelling: few and many digits, exponents, signs, leading and trailing zeros.
+TEST(Fields, FastFloatsAreTheNearestFloat) {
+  std::mt19937 random(7);
+  std::vector<std::string> tokens = {"-0", ".5", "5.", "+1.5", "1e10", "1e-10", "1E+3",
+                                     "16777215", "16777216", "16777217", "0.1", "0.3",
+                                     "3.4028235e38", "1.17549435e-38", "0.000001", "-00012.500"};
+  for (int i = 0; i < 200000; ++i) {
+    std::string t = random() % 2 ? "-" : "";
+    const int whole = random() % 8, fraction = random() % 10;
+    for (int k = 0; k < whole; ++k) t += char('0' + random() % 10);
+    if (fraction || !whole) t += ".";
+    for (int k = 0; k < fraction || (!whole && k == 0); ++k) t += char('0' + random() % 10);
+    if (random() % 4 == 0) t += "e" + std::to_string(int(random() % 25) - 12);
+    tokens.push_back(t);
+  }
+  std::string text;
+  for (const std::string& t : tokens) text += t + " ";
+  std::vector<float> values;
+  ASSERT_EQ(parseField(text, values), "");
+  ASSERT_EQ(values.size(), tokens.size());
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    float expected = 0;
+    std::string_view t = tokens[i][0] == '+' ? std::string_view(tokens[i]).substr(1) : tokens[i];
+    std::from_chars(t.data(), t.data() + t.size(), expected);
+    ASSERT_EQ(std::bit_cast<uint32_t>(values[i]), std::bit_cast<uint32_t>(expected)) << tokens[i];
+  }
+}
+
+// A list of over 1 MB is read in pieces on several threads: the same values, and the same
+// message for the first bad token, as one piece would give.
+TEST(Fields, BigListsReadInPiecesAsInOne) {
+  std::string ints, floats;
+  for (int i = 0; i < 400000; ++i) ints += std::to_string(i * 7 - 1000) + (i % 10 ? " " : ",\n");
+  for (int i = 0; i < 399999; ++i) floats += std::to_string(i * 0.25) + (i % 3 == 2 ? ", " : " ");
+  ASSERT_GT(ints.size(), size_t(1) << 21);
+  std::vector<int32_t> indices;
+  ASSERT_EQ(parseField(ints, indices), "");
+  ASSERT_EQ(indices.size(), 400000u);
+  for (int i = 0; i < 400000; ++i) ASSERT_EQ(indices[i], i * 7 - 1000) << i;
+  std::vector<glm::vec3> points;
+  ASSERT_EQ(parseField(floats, points), "");
+  ASSERT_EQ(points.size(), 133333u);
+  EXPECT_EQ(points.back(), glm::vec3(399996 * 0.25f, 399997 * 0.25f, 399998 * 0.25f));
+
+  // Bad tokens near the start and near the end: both counted, the first one quoted.
+  std::string bad = "x1 " + ints + " y2";
+  std::string message = parseField(bad, indices);
+  EXPECT_NE(message.find("2 value(s)"), std::string::npos) << message;
+  EXPECT_NE(message.find("'x1'"), std::string::npos) << message;
+  ASSERT_EQ(indices.size(), 400002u);
+  EXPECT_EQ(indices.front(), kBadInt32);
+  EXPECT_EQ(indices.back(), kBadInt32);
+  EXPECT_EQ(indices[1], -1000);
+  message = parseField(floats + " 1 2 z3 4", points);
+  EXPECT_NE(message.find("'z3'"), std::string::npos) << message;
+  EXPECT_EQ(points.size(), 133333u) << "unchanged on error";
+}
+
+// Token counting reads 16 bytes at a time: every mix of separators and lengths around the
+// block edges counts the same as reading byte by byte.
+TEST(Fields, TokenCountsAcrossBlockEdges) {
+  std::mt19937 random(3);
+  const char alphabet[] = " ,\t\n\r17-";
+  for (int round = 0; round < 20000; ++round) {
+    std::string s;
+    for (int i = random() % 70; i > 0; --i) s += alphabet[random() % 9];
+    size_t expected = 0;
+    bool previousSeparator = true;
+    for (char c : s) {
+      bool separator = c == ' ' || c == ',' || c == '\t' || c == '\n' || c == '\r';
+      expected += previousSeparator && !separator;
+      previousSeparator = separator;
+    }
+    std::vector<int32_t> values;
+    parseField(s, values);  // every token is kept (bad ones as kBadInt32)
+    ASSERT_EQ(values.size(), expected) << "'" << s << "'";
+  }
 }

@@ -12,7 +12,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "huge_pages.h"
 #include "x3d/fields.h"
+#include "x3d/long_attributes.h"
 #include "x3d/node_types.h"
 #include "x3d/parser_impl.h"
 
@@ -358,9 +360,14 @@ NodePtr Parser::parseNode(const XMLElement& e) {
 
 // --- Reading files ------------------------------------------------------------------------------
 
-bool loadXml(tinyxml2::XMLDocument& doc, std::string_view xml, const std::string& fileName,
+bool loadXml(tinyxml2::XMLDocument& doc, std::string& xml, const std::string& fileName,
              Diagnostics& diagnostics, Severity severity) {
-  if (doc.Parse(xml.data(), xml.size()) == tinyxml2::XML_SUCCESS) return true;
+  const LiftedXml lifted = liftLongAttributes(xml);
+  const std::string_view text = lifted.lifted() ? std::string_view(lifted.text) : xml;
+  if (doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS) {
+    restoreLongAttributes(doc, lifted);
+    return true;
+  }
   auto report = [&](int line, std::string message) {
     if (severity == Severity::Error) diagnostics.error({fileName, line}, std::move(message));
     else diagnostics.warning({fileName, line}, std::move(message));
@@ -418,7 +425,10 @@ bool readSceneFile(const std::string& path, std::string& text, Diagnostics& diag
   if (regular) {
     uintmax_t size = std::filesystem::file_size(path, ec);
     if (!ec && size > limit) return tooLarge();
-    if (!ec) text.reserve(static_cast<size_t>(size));
+    if (!ec) {
+      text.reserve(static_cast<size_t>(size));
+      adviseHugePages(text.data(), text.capacity());
+    }
   }
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
@@ -432,13 +442,23 @@ bool readSceneFile(const std::string& path, std::string& text, Diagnostics& diag
 
 namespace x3d {
 
-ParseResult parseString(std::string_view xml, const std::string& fileName) {
+namespace {
+
+// `text` is used up (loadXml).
+ParseResult parseText(std::string& text, const std::string& fileName) {
   ParseResult result;
   result.scene.file = fileName;
   tinyxml2::XMLDocument doc;
-  if (!detail::loadXml(doc, xml, fileName, result.diagnostics, Severity::Error)) return result;
+  if (!detail::loadXml(doc, text, fileName, result.diagnostics, Severity::Error)) return result;
   detail::Parser(result.diagnostics).parseDocument(doc, result.scene);
   return result;
+}
+
+}  // namespace
+
+ParseResult parseString(std::string_view xml, const std::string& fileName) {
+  std::string text(xml);
+  return parseText(text, fileName);
 }
 
 ParseResult parseFile(const std::string& path) {
@@ -446,7 +466,7 @@ ParseResult parseFile(const std::string& path) {
   ParseResult failed;
   failed.scene.file = path;
   if (!detail::readSceneFile(path, text, failed.diagnostics, Severity::Error)) return failed;
-  return parseString(text, path);
+  return parseText(text, path);
 }
 
 }  // namespace x3d

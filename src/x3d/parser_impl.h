@@ -184,8 +184,9 @@ class Parser {
 };
 
 // Shared with parser.cpp's public functions: XML text -> document, errors as diagnostics of
-// `severity` naming `fileName`.
-bool loadXml(tinyxml2::XMLDocument& doc, std::string_view xml, const std::string& fileName,
+// `severity` naming `fileName`. The text is used up: long attribute values are cut out of it in
+// place (long_attributes.h).
+bool loadXml(tinyxml2::XMLDocument& doc, std::string& xml, const std::string& fileName,
              Diagnostics& diagnostics, Severity severity);
 // Reads a scene file within the size limits; false (with a diagnostic) if it cannot.
 bool readSceneFile(const std::string& path, std::string& text, Diagnostics& diagnostics,
