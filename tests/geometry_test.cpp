@@ -935,3 +935,57 @@ TEST(ElevationGrid, BadDimensionsAndShortListsWarnWithTheLine) {
             std::string::npos);
   EXPECT_FALSE(shortLists.mesh.hasColor);
 }
+
+// A mesh of more than 100k faces is triangulated in pieces on several threads: the result is
+// the concatenation of its quarters triangulated alone, degenerate faces, quads, colours and
+// given normals included, and the bounds are those of all the vertices.
+TEST(Geometry, BigMeshesTriangulatedInPiecesAsInOne) {
+  auto grid = [](int rows, int firstRow) {
+    Polygons p;
+    const int columns = 400;
+    for (int r = 0; r <= rows; ++r)
+      for (int c = 0; c <= columns; ++c) {
+        const float y = float(r + firstRow);
+        p.points.push_back({float(c), y, std::sin(0.1f * c) * std::cos(0.07f * y)});
+        p.colors.push_back({c / 400.0f, 0.5f, y / 300.0f, 1.0f});
+      }
+    auto at = [&](int r, int c) {
+      int32_t i = r * (columns + 1) + c;
+      return Corner{.coord = i, .color = i, .texCoord = -1};
+    };
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < columns; ++c) {
+        if ((r + c) % 5 == 0) {
+          p.addFace({at(r, c), at(r, c + 1), at(r + 1, c + 1), at(r + 1, c)});  // a quad
+        } else {
+          p.addFace({at(r, c), at(r, c + 1), at(r + 1, c + 1)});
+          p.addFace({at(r, c), at(r + 1, c + 1), at(r + 1, c)});
+        }
+        if ((r * columns + c) % 1000 == 0) p.addFace({at(r, c), at(r, c), at(r, c + 1)});
+      }
+    return p;
+  };
+  Mesh whole = triangulate(grid(300, 0));
+  ASSERT_GT(whole.primitiveCount(), 200000u);
+  // Quarters are below the size that is cut into pieces: each is triangulated on one thread.
+  Mesh parts;
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    Mesh part = triangulate(grid(75, 75 * quarter));
+    ASSERT_LT(part.primitiveCount(), 100000u);
+    const uint32_t offset = static_cast<uint32_t>(parts.vertices.size());
+    parts.vertices.insert(parts.vertices.end(), part.vertices.begin(), part.vertices.end());
+    for (uint32_t i : part.indices) parts.indices.push_back(i + offset);
+    parts.bounds.add(part.bounds);
+  }
+  ASSERT_EQ(whole.vertices.size(), parts.vertices.size());
+  ASSERT_EQ(whole.indices, parts.indices);
+  for (size_t i = 0; i < whole.vertices.size(); ++i) {
+    const Vertex &a = whole.vertices[i], &b = parts.vertices[i];
+    ASSERT_EQ(a.position, b.position) << i;
+    ASSERT_EQ(a.normal, b.normal) << i;
+    ASSERT_EQ(a.faceNormal, b.faceNormal) << i;
+    ASSERT_EQ(a.color, b.color) << i;
+  }
+  EXPECT_EQ(whole.bounds.min, parts.bounds.min);
+  EXPECT_EQ(whole.bounds.max, parts.bounds.max);
+}

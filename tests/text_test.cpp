@@ -326,7 +326,7 @@ TEST(TextNode, TextureCoordinatesStartAtTheFirstStringsOriginOneUnitPerSize) {
   // it, still one unit per size.
   Flattened m = flattenXml("<Shape><Text string='\"HH\" \"H\"'><FontStyle size='2' "
                            "justify='\"MIDDLE\" \"MIDDLE\"'/></Text></Shape>");
-  const std::vector<Vertex>& vs = m.list.meshes.at(0).vertices;
+  const Vertices& vs = m.list.meshes.at(0).vertices;
   const glm::vec2 origin = glm::vec2(vs[0].position) - vs[0].texCoord * 2.0f;
   EXPECT_LT(origin.x, -0.5f) << "the first line is centred on x = 0";
   for (const Vertex& v : vs) {

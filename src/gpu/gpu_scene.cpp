@@ -13,8 +13,8 @@
 namespace gpu {
 namespace {
 
-template <class T>
-VkDeviceSize bytes(const std::vector<T>& v) {
+template <class T, class A>
+VkDeviceSize bytes(const std::vector<T, A>& v) {
   return v.size() * sizeof(T);
 }
 

@@ -4,8 +4,10 @@
 #pragma once
 #include <glm/glm.hpp>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "x3d/diagnostics.h"
@@ -20,6 +22,31 @@ struct Vertex {
   glm::vec2 texCoord;    // TextureCoordinate or the geometry's default texture coordinates
 };
 
+// std::allocator, except that resize() leaves new elements default-initialized (for Vertex and
+// indices: unwritten) instead of zeroing them. A big mesh's vertices and indices are written
+// once, by several threads, right after the resize (triangulate.cpp); zeroing them first would
+// write all of that memory twice, and fault it in on one thread.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using Vertices = std::vector<Vertex, DefaultInitAllocator<Vertex>>;
+using Indices = std::vector<uint32_t, DefaultInitAllocator<uint32_t>>;
+
 enum class Topology : uint32_t { Triangles = 0, Lines = 1, Points = 2 };
 
 // An axis-aligned box in local space; empty until a point is added.
@@ -31,14 +58,18 @@ struct Bounds {
     min = glm::min(min, p);
     max = glm::max(max, p);
   }
+  void add(const Bounds& b) {
+    min = glm::min(min, b.min);
+    max = glm::max(max, b.max);
+  }
   glm::vec3 center() const { return empty() ? glm::vec3(0.0f) : (min + max) * 0.5f; }
 };
 
 // Indexed primitives: triangles (3 indices each, counter-clockwise front faces: ccw FALSE is
 // already undone), line segments (2 each) or points (1 each).
 struct Mesh {
-  std::vector<Vertex> vertices;
-  std::vector<uint32_t> indices;
+  Vertices vertices;
+  Indices indices;
   Topology topology = Topology::Triangles;
   bool hasColor = false;     // vertex colours come from a Color/ColorRGBA node
   bool hasColorAlpha = false;  // ... a ColorRGBA whose alpha makes the shape transparent

@@ -6,17 +6,30 @@
 #include <numeric>
 #include <string>
 
+#include "huge_pages.h"
+#include "parallel.h"
+
 namespace scene {
 namespace {
 
 std::string tag(const x3d::Node& node) { return "<" + std::string(node.typeName) + ">"; }
 
+// Meshes of at least this many corners are worked on in pieces, one per core.
+constexpr size_t kParallelCorners = 300'000;
+
 // X3D 13.3.6 default texture coordinates: S runs from 0 to 1 along the longest side of the
 // bounding box of the points in use, T along the second longest, from 0 to its length over the
 // longest (so the texture keeps its aspect). Ties go to X, then Y, as in X_ITE.
 void boundingBoxTexCoords(Polygons& p) {
+  // A big mesh's corners and points in pieces, one per core.
+  const unsigned pieces = p.corners.size() >= kParallelCorners ? parallelPieces() : 1;
+  std::vector<Bounds> boxes(pieces);
+  runPieces(pieces, [&](unsigned i) {
+    auto [begin, end] = pieceRange(i, pieces, p.corners.size());
+    for (size_t k = begin; k < end; ++k) boxes[i].add(p.points[p.corners[k].coord]);
+  });
   Bounds box;
-  for (const Corner& c : p.corners) box.add(p.points[c.coord]);
+  for (const Bounds& b : boxes) box.add(b);
   if (box.empty()) return;
   glm::vec3 size = box.max - box.min;
   int s, t;
@@ -24,12 +37,17 @@ void boundingBoxTexCoords(Polygons& p) {
   else if (size.y >= size.x && size.y >= size.z) s = 1, t = size.x >= size.z ? 0 : 2;
   else s = 2, t = size.x >= size.y ? 0 : 1;
   const float scale = size[s] > 0.0f ? 1.0f / size[s] : 0.0f;
+  reserveHuge(p.texCoords, p.points.size());
   p.texCoords.resize(p.points.size());
-  for (size_t i = 0; i < p.points.size(); ++i) {
-    glm::vec3 d = p.points[i] - box.min;
-    p.texCoords[i] = {d[s] * scale, d[t] * scale};
-  }
-  for (Corner& c : p.corners) c.texCoord = c.coord;
+  runPieces(pieces, [&](unsigned piece) {
+    auto [begin, end] = pieceRange(piece, pieces, p.points.size());
+    for (size_t i = begin; i < end; ++i) {
+      glm::vec3 d = p.points[i] - box.min;
+      p.texCoords[i] = {d[s] * scale, d[t] * scale};
+    }
+    std::tie(begin, end) = pieceRange(piece, pieces, p.corners.size());
+    for (size_t k = begin; k < end; ++k) p.corners[k].texCoord = p.corners[k].coord;
+  });
 }
 
 // Builds Polygons from a composed geometry node, checking every index and reporting problems
@@ -38,7 +56,10 @@ class ComposedBuilder {
  public:
   ComposedBuilder(const x3d::ComposedGeometryNode& node, x3d::Diagnostics& diag)
       : node_(node), diag_(diag) {
-    if (node.coord) out_.points = node.coord->point;
+    if (node.coord) {
+      reserveHuge(out_.points, node.coord->point.size());
+      out_.points = node.coord->point;
+    }
     if (node.normal) out_.normals = node.normal->vector;
     if (node.color) {
       out_.colors = node.color->color;
@@ -52,8 +73,8 @@ class ComposedBuilder {
 
   // Room for what an index list of `entries` can make, so a big mesh is not grown and copied.
   void reserve(size_t entries) {
-    out_.corners.reserve(entries);
-    out_.faceStart.reserve(entries / 3 + 2);
+    reserveHuge(out_.corners, entries);
+    reserveHuge(out_.faceStart, entries / 3 + 2);
   }
 
   // Rules of the triangle and quad sets: normals and colours indexed like the points, or by face;
@@ -65,7 +86,8 @@ class ComposedBuilder {
             .texCoord = hasTexCoord() ? coord : -1};
   }
 
-  void addFace(std::vector<Corner> face) {
+  // The face may be reversed in place (ccw FALSE).
+  void addFace(std::span<Corner> face) {
     if (face.size() < 3) {
       ++shortFaces_;
       return;
@@ -142,16 +164,20 @@ void forEachRun(const std::vector<int32_t>& index, Run run) {
 void addStrip(ComposedBuilder& b, const int32_t* points, size_t count, int32_t& triangle) {
   for (size_t k = 0; k + 2 < count; ++k, ++triangle) {
     bool odd = k % 2 == 1;
-    b.addFace({b.corner(points[odd ? k + 1 : k], triangle),
-               b.corner(points[odd ? k : k + 1], triangle), b.corner(points[k + 2], triangle)});
+    Corner face[] = {b.corner(points[odd ? k + 1 : k], triangle),
+                     b.corner(points[odd ? k : k + 1], triangle),
+                     b.corner(points[k + 2], triangle)};
+    b.addFace(face);
   }
 }
 
 // A fan of points: triangle k is (0, k+1, k+2).
 void addFan(ComposedBuilder& b, const int32_t* points, size_t count, int32_t& triangle) {
-  for (size_t k = 1; k + 1 < count; ++k, ++triangle)
-    b.addFace({b.corner(points[0], triangle), b.corner(points[k], triangle),
-               b.corner(points[k + 1], triangle)});
+  for (size_t k = 1; k + 1 < count; ++k, ++triangle) {
+    Corner face[] = {b.corner(points[0], triangle), b.corner(points[k], triangle),
+                     b.corner(points[k + 1], triangle)};
+    b.addFace(face);
+  }
 }
 
 // TriangleStripSet and TriangleFanSet: runs of consecutive points, counts[i] points each.
@@ -195,9 +221,10 @@ Polygons groupsOfPoints(const x3d::ComposedGeometryNode& node, int32_t n, x3d::D
     diag.warning(node.loc, tag(node) + " has " + std::to_string(points) +
                                " points, not a multiple of " + std::to_string(n) + "; the last " +
                                std::to_string(points % n) + " are ignored");
+  b.reserve(points);
+  std::vector<Corner> face(n);
   for (int32_t f = 0; f < static_cast<int32_t>(points / n); ++f) {
-    std::vector<Corner> face;
-    for (int32_t k = 0; k < n; ++k) face.push_back(b.corner(n * f + k, f));
+    for (int32_t k = 0; k < n; ++k) face[k] = b.corner(n * f + k, f);
     b.addFace(face);
   }
   return b.finish(kSmoothAll);
@@ -211,9 +238,10 @@ Polygons groupsOfIndices(const x3d::ComposedGeometryNode& node, const std::vecto
     diag.warning(node.loc, tag(node) + " index has " + std::to_string(index.size()) +
                                " entries, not a multiple of " + std::to_string(n) +
                                "; the rest is ignored");
+  b.reserve(index.size());
+  std::vector<Corner> face(n);
   for (int32_t f = 0; f < static_cast<int32_t>(index.size() / n); ++f) {
-    std::vector<Corner> face;
-    for (int32_t k = 0; k < n; ++k) face.push_back(b.corner(index[n * f + k], f));
+    for (int32_t k = 0; k < n; ++k) face[k] = b.corner(index[n * f + k], f);
     b.addFace(face);
   }
   return b.finish(kSmoothAll);

@@ -1,7 +1,9 @@
 // X3D geometry nodes -> meshes (triangles with the normals X3D prescribes, lines, points).
 #pragma once
 #include <glm/glm.hpp>
+#include <initializer_list>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "scene/drawlist.h"
@@ -37,7 +39,8 @@ struct Polygons {
   bool convex = true;
 
   size_t faceCount() const { return faceStart.size() - 1; }
-  void addFace(const std::vector<Corner>& face);
+  void addFace(std::span<const Corner> face);
+  void addFace(std::initializer_list<Corner> face) { addFace(std::span(face.begin(), face.size())); }
 };
 
 // Newell's normal of face f (unit length; zero for a degenerate face).

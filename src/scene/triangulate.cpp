@@ -5,11 +5,16 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "huge_pages.h"
+#include "parallel.h"
 #include "scene/geometry.h"
 
 namespace scene {
 
-void Polygons::addFace(const std::vector<Corner>& face) {
+// One per face: the unit normal, or zero for a degenerate face.
+using FaceNormals = std::vector<glm::vec3, DefaultInitAllocator<glm::vec3>>;
+
+void Polygons::addFace(std::span<const Corner> face) {
   corners.insert(corners.end(), face.begin(), face.end());
   faceStart.push_back(static_cast<uint32_t>(corners.size()));
 }
@@ -154,7 +159,7 @@ namespace {
 // counted in *steps: linear in the number of corners.
 constexpr size_t kMaxDistinctNormals = 256;
 
-std::vector<glm::vec3> smoothCornerNormals(const Polygons& p, const std::vector<glm::vec3>& faceN,
+std::vector<glm::vec3> smoothCornerNormals(const Polygons& p, const FaceNormals& faceN,
                                            size_t* unsmoothed, uint64_t* steps) {
   std::vector<glm::vec3> result(p.corners.size());
   std::vector<uint32_t> faceOf(p.corners.size());
@@ -265,48 +270,92 @@ void faceTriangles(const Polygons& p, size_t f, std::vector<uint32_t>& out, uint
   }
 }
 
+// Meshes of at least this many faces are triangulated in pieces of faces, one per core.
+constexpr size_t kParallelFaces = 100'000;
+
+// The face's unit Newell normal, or zero when it is degenerate: it has no area, fewer than three
+// distinct points or all of them on one line. The tolerance only absorbs double rounding: the
+// differences and products of float coordinates are exact in double, so collinear input points
+// give (almost) exactly zero, while a thin but real sliver is kept and drawn as X_ITE draws it.
+// Newell's vector is computed once for the test and the normal (faceNormal() computes the same).
+glm::vec3 keptFaceNormal(const Polygons& p, size_t f) {
+  uint32_t begin = p.faceStart[f], count = p.faceStart[f + 1] - begin;
+  if (count < 3) return glm::vec3(0.0f);
+  auto pointAt = [&](size_t i) { return p.points[p.corners[begin + i].coord]; };
+  glm::dvec3 n = newell(count, pointAt);
+  double length = glm::length(n);
+  // The perimeter's square roots only when the test is close: the sum of the edges' L1
+  // lengths is at least the perimeter, so a face that passes with it passes with the perimeter.
+  double bound = perimeterBound(count, pointAt);
+  if (length > 1e-12 * bound * bound) return glm::vec3(n / length);
+  double around = perimeter(count, pointAt);
+  return length <= 1e-12 * around * around ? glm::vec3(0.0f) : glm::vec3(n / length);
+}
+
+// The vertex of corner i of face f.
+Vertex cornerVertex(const Polygons& p, const FaceNormals& faceN,
+                    const std::vector<glm::vec3>& cornerN, size_t f, uint32_t i, bool hasColor) {
+  const Corner& c = p.corners[i];
+  return Vertex{.position = p.points[c.coord],
+                .normal = cornerN.empty() ? faceN[f] : cornerN[i],
+                .faceNormal = faceN[f],
+                .color = hasColor ? p.colors[c.color] : glm::vec4(1.0f),
+                .texCoord = c.texCoord >= 0 ? p.texCoords[c.texCoord] : glm::vec2(0.0f)};
+}
+
+// The vertices of faces [begin, end) from mesh.vertices[vertex] on, and their triangles (fans:
+// the faces are convex or triangles) from mesh.indices[index] on; their bounds into *bounds.
+void emitFans(const Polygons& p, const FaceNormals& faceN,
+              const std::vector<glm::vec3>& cornerN, size_t begin, size_t end, size_t vertex,
+              size_t index, Mesh& mesh, Bounds* bounds) {
+  for (size_t f = begin; f < end; ++f) {
+    if (faceN[f] == glm::vec3(0.0f)) continue;  // degenerate: covers no pixel
+    const uint32_t first = static_cast<uint32_t>(vertex);
+    for (uint32_t i = p.faceStart[f]; i < p.faceStart[f + 1]; ++i) {
+      mesh.vertices[vertex] = cornerVertex(p, faceN, cornerN, f, i, mesh.hasColor);
+      bounds->add(mesh.vertices[vertex++].position);  // here, not in a second pass
+    }
+    for (uint32_t k = first + 1; k + 1 < vertex; ++k) {
+      mesh.indices[index++] = first;
+      mesh.indices[index++] = k;
+      mesh.indices[index++] = k + 1;
+    }
+  }
+}
+
 }  // namespace
 
 Mesh triangulate(const Polygons& p, TriangulateReport* report) {
   TriangulateReport ignored;
   TriangulateReport& r = report ? *report : ignored;
-  std::vector<glm::vec3> faceN(p.faceCount());
-  size_t dropped = 0;
-  for (size_t f = 0; f < p.faceCount(); ++f) {
-    // A face is degenerate when it has no area: fewer than three distinct points, or all of them
-    // on one line. The tolerance only absorbs double rounding: the differences and products of
-    // float coordinates are exact in double, so collinear input points give (almost) exactly
-    // zero, while a thin but real sliver is kept and drawn as X_ITE draws it. Newell's vector is
-    // computed once for the test and the normal (faceNormal() computes the same).
-    uint32_t begin = p.faceStart[f], count = p.faceStart[f + 1] - begin;
-    auto pointAt = [&](size_t i) { return p.points[p.corners[begin + i].coord]; };
-    if (count < 3) {
-      ++dropped;
-      continue;
-    }
-    glm::dvec3 n = newell(count, pointAt);
-    double length = glm::length(n);
-    // The perimeter's square roots only when the test is close: the sum of the edges' L1
-    // lengths is at least the perimeter, so a face that passes with it passes with the perimeter.
-    double bound = perimeterBound(count, pointAt);
-    if (length > 1e-12 * bound * bound) {
-      faceN[f] = glm::vec3(n / length);
-      continue;
-    }
-    double around = perimeter(count, pointAt);
-    if (length <= 1e-12 * around * around) ++dropped;
-    else faceN[f] = glm::vec3(n / length);
-  }
-  r.degenerateFaces = dropped;
+  const size_t faces = p.faceCount();
+  // The loops that treat each face (or corner) alone run in pieces, one per core.
+  const unsigned pieces = faces >= kParallelFaces ? parallelPieces() : 1;
+
+  FaceNormals faceN;  // each written by its piece below
+  reserveHuge(faceN, faces);
+  faceN.resize(faces);
+  std::vector<size_t> dropped(pieces, 0);
+  runPieces(pieces, [&](unsigned i) {
+    auto [begin, end] = pieceRange(i, pieces, faces);
+    for (size_t f = begin; f < end; ++f)
+      if ((faceN[f] = keptFaceNormal(p, f)) == glm::vec3(0.0f)) ++dropped[i];
+  });
+  r.degenerateFaces = 0;
+  for (size_t d : dropped) r.degenerateFaces += d;
 
   std::vector<glm::vec3> cornerN;
   if (!p.normals.empty()) {
+    reserveHuge(cornerN, p.corners.size());
     cornerN.resize(p.corners.size());
-    for (size_t i = 0; i < p.corners.size(); ++i) {
-      glm::vec3 n = p.normals[p.corners[i].normal];
-      float length = glm::length(n);
-      cornerN[i] = length > 0.0f ? n / length : glm::vec3(0.0f);
-    }
+    runPieces(pieces, [&](unsigned piece) {
+      auto [begin, end] = pieceRange(piece, pieces, cornerN.size());
+      for (size_t i = begin; i < end; ++i) {
+        glm::vec3 n = p.normals[p.corners[i].normal];
+        float length = glm::length(n);
+        cornerN[i] = length > 0.0f ? n / length : glm::vec3(0.0f);
+      }
+    });
   } else if (p.normalPerVertex && p.creaseAngle > 0.0f) {
     cornerN = smoothCornerNormals(p, faceN, &r.unsmoothedPoints, &r.smoothingSteps);
   }
@@ -314,23 +363,56 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
   Mesh mesh;
   mesh.hasColor = !p.colors.empty();
   mesh.hasColorAlpha = mesh.hasColor && p.colorAlpha;
-  mesh.vertices.reserve(p.corners.size());
-  mesh.indices.reserve(p.corners.size() * 3);
+
+  // Where each piece's vertices and indices start; a concave face (ear clipping, with one
+  // budget for the whole mesh) makes the emission sequential.
+  struct Piece {
+    size_t vertices = 0, indices = 0;
+    bool concave = false;
+    Bounds bounds;
+  };
+  std::vector<Piece> counted(pieces + 1);
+  runPieces(pieces, [&](unsigned i) {
+    Piece& c = counted[i + 1];
+    auto [begin, end] = pieceRange(i, pieces, faces);
+    for (size_t f = begin; f < end; ++f) {
+      if (faceN[f] == glm::vec3(0.0f)) continue;
+      const uint32_t count = p.faceStart[f + 1] - p.faceStart[f];
+      c.vertices += count, c.indices += 3 * (count - 2);
+      c.concave |= !p.convex && count > 3;
+    }
+  });
+  bool concave = false;
+  for (unsigned i = 1; i <= pieces; ++i) {
+    counted[i].vertices += counted[i - 1].vertices;
+    counted[i].indices += counted[i - 1].indices;
+    concave |= counted[i].concave;
+  }
+  if (!concave) {
+    reserveHuge(mesh.vertices, counted[pieces].vertices);
+    mesh.vertices.resize(counted[pieces].vertices);  // left unwritten: emitFans writes them all
+    reserveHuge(mesh.indices, counted[pieces].indices);
+    mesh.indices.resize(counted[pieces].indices);
+    runPieces(pieces, [&](unsigned i) {
+      auto [begin, end] = pieceRange(i, pieces, faces);
+      emitFans(p, faceN, cornerN, begin, end, counted[i].vertices, counted[i].indices, mesh,
+               &counted[i + 1].bounds);
+    });
+    for (unsigned i = 1; i <= pieces; ++i) mesh.bounds.add(counted[i].bounds);
+    return mesh;
+  }
+
+  reserveHuge(mesh.vertices, counted[pieces].vertices);
+  reserveHuge(mesh.indices, counted[pieces].indices);
   std::vector<uint32_t> local;
   uint64_t budget = kEarClipBudget;
-  for (size_t f = 0; f < p.faceCount(); ++f) {
+  for (size_t f = 0; f < faces; ++f) {
     if (faceN[f] == glm::vec3(0.0f)) continue;  // degenerate: covers no pixel
     uint32_t begin = p.faceStart[f], end = p.faceStart[f + 1];
     const uint32_t first = static_cast<uint32_t>(mesh.vertices.size());
     for (uint32_t i = begin; i < end; ++i) {
-      const Corner& c = p.corners[i];
-      mesh.bounds.add(p.points[c.coord]);  // here, not in a second pass over all the vertices
-      mesh.vertices.push_back(
-          Vertex{.position = p.points[c.coord],
-                 .normal = cornerN.empty() ? faceN[f] : cornerN[i],
-                 .faceNormal = faceN[f],
-                 .color = mesh.hasColor ? p.colors[c.color] : glm::vec4(1.0f),
-                 .texCoord = c.texCoord >= 0 ? p.texCoords[c.texCoord] : glm::vec2(0.0f)});
+      mesh.vertices.push_back(cornerVertex(p, faceN, cornerN, f, i, mesh.hasColor));
+      mesh.bounds.add(mesh.vertices.back().position);  // here, not in a second pass
     }
     if (end - begin == 3) {  // most faces: no fan or ear clipping to set up
       mesh.indices.insert(mesh.indices.end(), {first, first + 1, first + 2});
