@@ -6,9 +6,16 @@
 # smallest set containing a scene's features, else the full shader with its constants.
 #   cmake -DGLSLANG=... -DSPIRV_OPT=... (empty: none, an empty table) -DSRC=shaders -DOUT=...
 #         -DWORK=dir -P mesh_variants.cmake
-# The sets, smallest first (shared.h: LIT 1, TEXTURE 4, LIGHTS 64, FOG 128, ALPHA_MODE 256).
-set(FEATURE_SETS 1 5 65 69 453)
-set(FEATURE_COUNT 9)
+# The sets, smallest first (shared.h: LIT 1, TEXTURE 4, LIGHTS 64, FOG 128, ALPHA_MODE 256),
+# each also with VERTEX_COLOR (512), POSITION (1024) and both.
+set(FEATURE_SETS)
+foreach(base 1 5 65 69 453)
+  math(EXPR color "${base} | 512")
+  math(EXPR position "${base} | 1024")
+  math(EXPR both "${base} | 1536")
+  list(APPEND FEATURE_SETS ${base} ${color} ${position} ${both})
+endforeach()
+set(FEATURE_COUNT 11)
 
 set(body "")
 set(table "")
@@ -25,7 +32,8 @@ if(SPIRV_OPT)
     foreach(set ${FEATURE_SETS})
       # Constant 0: SHADING; 1 + i: FEATURE bit i (bindings.glsl).
       set(values "0:${shading}")
-      foreach(bit RANGE 0 8)
+      math(EXPR lastBit "${FEATURE_COUNT} - 1")
+      foreach(bit RANGE 0 ${lastBit})
         math(EXPR bitOn "(${set} >> ${bit}) & 1")
         math(EXPR id "${bit} + 1")
         if(bitOn EQUAL 1)

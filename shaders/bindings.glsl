@@ -13,6 +13,8 @@ layout(constant_id = 6) const bool HAS_NORMAL_TEXTURE = true;
 layout(constant_id = 7) const bool HAS_LIGHTS = true;
 layout(constant_id = 8) const bool HAS_FOG = true;
 layout(constant_id = 9) const bool HAS_ALPHA_MODE = true;
+layout(constant_id = 10) const bool HAS_VERTEX_COLOR = true;
+layout(constant_id = 11) const bool HAS_POSITION = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };

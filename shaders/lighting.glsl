@@ -45,16 +45,21 @@ struct Lit {
   vec3 rest;           // OE + SUM atten * spot * IL * specular
 };
 
-void addLight(inout Lit lit, GpuDraw draw, GpuLight light, vec3 P, vec3 N, vec3 V) {
+// V is only used (and only valid) when the draw has a specular colour: Material's default
+// specularColor is black, and then the highlight term is exactly zero, so its halfway vector
+// and power (most of a fragment's work with one light) are skipped.
+void addLight(inout Lit lit, GpuDraw draw, GpuLight light, vec3 P, vec3 N, vec3 V,
+              bool specular) {
   vec3 L = light.type == LIGHT_DIRECTIONAL ? -light.direction.xyz
                                            : normalize(light.location.xyz - P);
-  vec3 H = halfway(L, V);
   float Ii = light.color.a;
   float Oa = clamp(draw.emissive.a, 0.0, 1.0);
-  float shininess = clamp(draw.specular.a, 0.0, 1.0);
   vec3 IL = attenuation(light, P) * spotFactor(light, L) * light.color.rgb;
   lit.diffuseFactor += IL * (light.params.x * Oa + Ii * max(dot(N, L), 0.0));
-  lit.rest += IL * Ii * draw.specular.rgb * specularPower(dot(N, H), shininess);
+  if (specular) {
+    float shininess = clamp(draw.specular.a, 0.0, 1.0);
+    lit.rest += IL * Ii * draw.specular.rgb * specularPower(dot(N, halfway(L, V)), shininess);
+  }
 }
 
 // X3D 23.4.4: directional, intensity 1, colour 1 1 1, no ambient, along the view.
@@ -65,12 +70,13 @@ GpuLight headlightLight() {
 
 // P: world position, N: unit world normal, emissive: OE (the emissive texture applied).
 Lit lightSurface(GpuDraw draw, vec3 P, vec3 N, vec3 emissive) {
-  vec3 V = normalize(frame.eyeWorld.xyz - P);
+  bool specular = any(notEqual(draw.specular.rgb, vec3(0.0)));
+  vec3 V = specular ? normalize(frame.eyeWorld.xyz - P) : vec3(0.0);
   Lit lit = Lit(vec3(0.0), emissive);
   if (HAS_LIGHTS)
     for (uint i = 0; i < draw.lightCount; ++i)
-      addLight(lit, draw, lights[lightIndices[draw.firstLight + i]], P, N, V);
-  if (frame.headlight.w > 0.0) addLight(lit, draw, headlightLight(), P, N, V);
+      addLight(lit, draw, lights[lightIndices[draw.firstLight + i]], P, N, V, specular);
+  if (frame.headlight.w > 0.0) addLight(lit, draw, headlightLight(), P, N, V, specular);
   return lit;
 }
 

@@ -17,11 +17,14 @@ layout(location = 8) flat in uint inDrawIndex;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  // Inputs the scene does not need are not read, so the driver does not interpolate them.
+  vec3 P = HAS_POSITION ? inWorldPosition : vec3(0.0);
+  vec4 vertexColor = HAS_VERTEX_COLOR ? inColor : vec4(1.0);
   // Derivatives first, where every lane of the quad takes part (see mappedNormal()).
-  vec3 dPdx = dFdx(inWorldPosition), dPdy = dFdy(inWorldPosition);
+  vec3 dPdx = dFdx(P), dPdy = dFdy(P);
   vec2 dTdx = dFdx(inTexCoord), dTdy = dFdy(inTexCoord);
   GpuDraw draw = draws[inDrawIndex];
-  vec4 base = baseColor(draw, inColor, inTexCoord);
+  vec4 base = baseColor(draw, vertexColor, inTexCoord);
   // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
   if (HAS_ALPHA_MODE && (draw.flags & DRAW_ALPHA_MASK) != 0u) {
     if (base.a < draw.physical.z) discard;
@@ -42,14 +45,14 @@ void main() {
     // Lit per fragment in every shading mode (X_ITE has no per-vertex physical lighting); fog
     // is applied in linear colour before the encoding, as X_ITE does.
     vec3 linear = physicalColor(draw, base.rgb, emissiveColor(draw, inTexCoord),
-                                inWorldPosition, N, inTexCoord);
-    outColor = vec4(physicalOutput(applyFog(linear, inWorldPosition)), base.a);
+                                P, N, inTexCoord);
+    outColor = vec4(physicalOutput(applyFog(linear, P)), base.a);
     return;
   }
   if (HAS_PHYSICAL &&
       (draw.flags & (DRAW_POINTS_LINES | DRAW_LIT)) == (DRAW_POINTS_LINES | DRAW_LIT) &&
       draw.model == MODEL_PHYSICAL) {
-    outColor = vec4(physicalOutput(applyFog(color, inWorldPosition)), base.a);
+    outColor = vec4(physicalOutput(applyFog(color, P)), base.a);
     return;
   }
   if (lit && SHADING == SHADING_GOURAUD) {
@@ -59,8 +62,8 @@ void main() {
     color = gl_FrontFacing ? clamp(inFrontRest + emissive + inFrontFactor * base.rgb, 0.0, 1.0)
                            : clamp(inBackRest + emissive + inBackFactor * base.rgb, 0.0, 1.0);
   } else if (lit) {
-    color = litColor(lightSurface(draw, inWorldPosition, N, emissiveColor(draw, inTexCoord)),
+    color = litColor(lightSurface(draw, P, N, emissiveColor(draw, inTexCoord)),
                      base.rgb);
   }
-  outColor = vec4(applyFog(color, inWorldPosition), base.a);
+  outColor = vec4(applyFog(color, P), base.a);
 }

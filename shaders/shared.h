@@ -45,8 +45,14 @@ using uint = uint32_t;
 #define FEATURE_LIGHTS 64u           // light nodes (beyond the headlight)
 #define FEATURE_FOG 128u
 #define FEATURE_ALPHA_MODE 256u      // DRAW_ALPHA_OPAQUE or DRAW_ALPHA_MASK (MASK discards)
-#define FEATURE_COUNT 9
-#define FEATURES_ALL 511u
+// What the fragment shader reads of the vertices beyond the normal: each interpolated input
+// costs lavapipe per triangle and per pixel (a fifth of a 1M-triangle frame for these two).
+#define FEATURE_VERTEX_COLOR 512u    // DRAW_VERTEX_COLOR: inColor
+// inWorldPosition: the eye vector of a specular colour, point and spot lights, fog, normal
+// textures and PhysicalMaterial need the fragment's position.
+#define FEATURE_POSITION 1024u
+#define FEATURE_COUNT 11
+#define FEATURES_ALL 2047u
 
 // GpuDraw::model: which lighting equation (X3D 4 17.2.2).
 #define MODEL_PHONG 0u     // Material

@@ -33,17 +33,24 @@ TEST(ShaderFeatures, EachSceneNeedsOnlyWhatItHas) {
   EXPECT_EQ(featuresOf("<Shape><Box/></Shape>"), 0u);  // unlit white
   EXPECT_EQ(featuresOf(shape("<Material/>")), FEATURE_LIT);
   EXPECT_EQ(featuresOf(shape("<UnlitMaterial/>")), 0u);
-  EXPECT_EQ(featuresOf(shape("<PhysicalMaterial/>")), FEATURE_LIT | FEATURE_PHYSICAL);
+  EXPECT_EQ(featuresOf(shape("<PhysicalMaterial/>")),
+            FEATURE_LIT | FEATURE_PHYSICAL | FEATURE_POSITION);
   EXPECT_EQ(featuresOf(shape("<Material/>"), "<PointLight location='0 2 0'/>"),
-            FEATURE_LIT | FEATURE_LIGHTS);
+            FEATURE_LIT | FEATURE_LIGHTS | FEATURE_POSITION);
   EXPECT_EQ(featuresOf(shape("<Material/>"), "<Fog visibilityRange='10'/>"),
-            FEATURE_LIT | FEATURE_FOG);
+            FEATURE_LIT | FEATURE_FOG | FEATURE_POSITION);
+  // The eye vector only for a highlight: Material's default specularColor is black.
+  EXPECT_EQ(featuresOf(shape("<Material specularColor='0.5 0.5 0.5'/>")),
+            FEATURE_LIT | FEATURE_POSITION);
+  EXPECT_EQ(featuresOf("<Shape><IndexedFaceSet coordIndex='0 1 2'><Coordinate point='0 0 0 1 0 0 "
+                       "0 1 0'/><Color color='1 0 0 0 1 0 0 0 1'/></IndexedFaceSet></Shape>"),
+            FEATURE_VERTEX_COLOR);
   EXPECT_EQ(featuresOf(shape("<Material/>"), "<Fog visibilityRange='0'/>"), FEATURE_LIT);
   EXPECT_EQ(featuresOf("<Shape><Appearance alphaMode='MASK'><Material/></Appearance><Box/></Shape>"),
             FEATURE_LIT | FEATURE_ALPHA_MODE);
   // Features add up over the draws.
   EXPECT_EQ(featuresOf(shape("<Material/>") + shape("<PhysicalMaterial/>")),
-            FEATURE_LIT | FEATURE_PHYSICAL);
+            FEATURE_LIT | FEATURE_PHYSICAL | FEATURE_POSITION);
 }
 
 TEST(ShaderFeatures, SceneFilesNeedTheirTextures) {

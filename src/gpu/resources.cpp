@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstring>
 
+#include "huge_pages.h"
+#include "parallel.h"
+
 namespace gpu {
 namespace {
 
@@ -84,15 +87,37 @@ Buffer createDeviceBuffer(const Device& device, VkDeviceSize size, VkBufferUsage
                       VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, hostWrite);
 }
 
+namespace {
+
+// Uploads at least this big into mapped memory are written in a piece per core: packing a
+// 1M-triangle mesh's 3M vertices is 108 MB of output.
+constexpr VkDeviceSize kParallelUpload = VkDeviceSize(8) << 20;
+
+// Writes upload u into mapped memory (unified memory: coherent, seen by the next submission).
+void writeMapped(const BufferUpload& u, char* mapped) {
+  char* out = mapped + u.offset;
+  // Host memory behind the mapping (lavapipe's) faults in 512 times less often in 2 MiB pages;
+  // other mappings ignore the advice.
+  adviseHugePages(out, u.size);
+  const unsigned pieces = u.size >= kParallelUpload ? parallelPieces() : 1;
+  const VkDeviceSize blocks = u.size / kUploadAlignment;  // pieces start on these
+  runPieces(pieces, [&](unsigned i) {
+    const VkDeviceSize first = blocks * i / pieces * kUploadAlignment;
+    const VkDeviceSize end =
+        i + 1 == pieces ? u.size : blocks * (i + 1) / pieces * kUploadAlignment;
+    if (u.write) u.write(out + first, u.data, first, end - first);
+    else std::memcpy(out + first, static_cast<const char*>(u.data) + first, end - first);
+  });
+}
+
+}  // namespace
+
 void uploadBuffers(const Device& device, const std::vector<BufferUpload>& uploads) {
   VkDeviceSize staged = 0;
   for (const BufferUpload& u : uploads) {
     if (!u.size) continue;
-    char* mapped = static_cast<char*>(u.destination->mapped);
-    if (mapped && u.write)  // unified memory: coherent, seen by the next submission
-      u.write(mapped + u.offset, u.data, 0, u.size);
-    else if (mapped)
-      std::memcpy(mapped + u.offset, u.data, u.size);
+    if (char* mapped = static_cast<char*>(u.destination->mapped))
+      writeMapped(u, mapped);
     else
       staged += (u.size + kUploadAlignment - 1) / kUploadAlignment * kUploadAlignment;
   }

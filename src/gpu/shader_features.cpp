@@ -16,10 +16,19 @@ uint32_t shaderFeatures(const scene::DrawList& list) {
     if (d.normalTexture >= 0) features |= FEATURE_NORMAL_TEXTURE;
     if (!d.lights.empty()) features |= FEATURE_LIGHTS;
     if (d.alphaMode != scene::AlphaMode::Auto) features |= FEATURE_ALPHA_MODE;
+    if (d.mesh < list.meshes.size() && list.meshes[d.mesh].hasColor)
+      features |= FEATURE_VERTEX_COLOR;
+    // lightSurface() needs the eye vector only for a specular colour; lights beyond the
+    // headlight may be points or spots, which need the position too.
+    const bool lit = d.material && d.material->model != scene::MaterialModel::Unlit;
+    if (lit && (d.material->model == scene::MaterialModel::Physical ||
+                d.material->specularColor != glm::vec3(0.0f) || !d.lights.empty() ||
+                d.normalTexture >= 0))
+      features |= FEATURE_POSITION;
   }
   // As applyFog() reads it: a fog without range changes nothing.
   if (list.fog.type != scene::FogType::None && list.fog.visibilityRange > 0.0f)
-    features |= FEATURE_FOG;
+    features |= FEATURE_FOG | FEATURE_POSITION;
   return features;
 }
 
