@@ -5,6 +5,7 @@
 #include <random>
 #include <string>
 
+#include "x3d/bit_count.h"
 #include "x3d/fields.h"
 
 using namespace x3d;
@@ -162,34 +163,38 @@ TEST(Fields, FastFloatsAreTheNearestFloat) {
   }
 }
 
-// A list of over 1 MB is read in pieces on several threads: the same values, and the same
+// A list of over 4 MB is read in pieces on several threads: the same values, and the same
 // message for the first bad token, as one piece would give.
 TEST(Fields, BigListsReadInPiecesAsInOne) {
   std::string ints, floats;
-  for (int i = 0; i < 400000; ++i) ints += std::to_string(i * 7 - 1000) + (i % 10 ? " " : ",\n");
-  for (int i = 0; i < 399999; ++i) floats += std::to_string(i * 0.25) + (i % 3 == 2 ? ", " : " ");
-  ASSERT_GT(ints.size(), size_t(1) << 21);
+  const int count = 900000;  // a multiple of 3: whole points
+  for (int i = 0; i < count; ++i) {
+    ints += std::to_string(i * 7 - 1000) + (i % 10 ? " " : ",\n");
+    floats += std::to_string(i * 0.25) + (i % 3 == 2 ? ", " : " ");
+  }
+  ASSERT_GT(ints.size(), size_t(4) << 20);
+  ASSERT_GT(floats.size(), size_t(4) << 20);
   std::vector<int32_t> indices;
   ASSERT_EQ(parseField(ints, indices), "");
-  ASSERT_EQ(indices.size(), 400000u);
-  for (int i = 0; i < 400000; ++i) ASSERT_EQ(indices[i], i * 7 - 1000) << i;
+  ASSERT_EQ(indices.size(), size_t(count));
+  for (int i = 0; i < count; ++i) ASSERT_EQ(indices[i], i * 7 - 1000) << i;
   std::vector<glm::vec3> points;
   ASSERT_EQ(parseField(floats, points), "");
-  ASSERT_EQ(points.size(), 133333u);
-  EXPECT_EQ(points.back(), glm::vec3(399996 * 0.25f, 399997 * 0.25f, 399998 * 0.25f));
+  ASSERT_EQ(points.size(), size_t(count / 3));
+  EXPECT_EQ(points.back(), glm::vec3(count - 3, count - 2, count - 1) * 0.25f);
 
   // Bad tokens near the start and near the end: both counted, the first one quoted.
   std::string bad = "x1 " + ints + " y2";
   std::string message = parseField(bad, indices);
   EXPECT_NE(message.find("2 value(s)"), std::string::npos) << message;
   EXPECT_NE(message.find("'x1'"), std::string::npos) << message;
-  ASSERT_EQ(indices.size(), 400002u);
+  ASSERT_EQ(indices.size(), size_t(count) + 2);
   EXPECT_EQ(indices.front(), kBadInt32);
   EXPECT_EQ(indices.back(), kBadInt32);
   EXPECT_EQ(indices[1], -1000);
   message = parseField(floats + " 1 2 z3 4", points);
   EXPECT_NE(message.find("'z3'"), std::string::npos) << message;
-  EXPECT_EQ(points.size(), 133333u) << "unchanged on error";
+  EXPECT_EQ(points.size(), size_t(count / 3)) << "unchanged on error";
 }
 
 // Token counting reads 16 bytes at a time: every mix of separators and lengths around the
@@ -211,4 +216,9 @@ TEST(Fields, TokenCountsAcrossBlockEdges) {
     parseField(s, values);  // every token is kept (bad ones as kBadInt32)
     ASSERT_EQ(values.size(), expected) << "'" << s << "'";
   }
+}
+
+TEST(Fields, BitCountsOfEveryMask) {
+  for (unsigned mask = 0; mask < 65536; ++mask)
+    ASSERT_EQ(x3d::detail::countBits16(mask), static_cast<unsigned>(std::popcount(mask))) << mask;
 }

@@ -13,6 +13,7 @@
 
 #include "huge_pages.h"
 #include "parallel.h"
+#include "x3d/bit_count.h"
 
 namespace x3d {
 namespace {
@@ -87,7 +88,7 @@ size_t countTokens(std::string_view text) {
                        _mm_cmpeq_epi8(x, ret)));
       const unsigned bits = static_cast<unsigned>(_mm_movemask_epi8(sep));  // 1: separator
       const unsigned starts = ~bits & ((bits << 1) | previous) & 0xffffu;
-      count += static_cast<size_t>(__builtin_popcount(starts));
+      count += detail::countBits16(starts);
       previous = bits >> 15;
     }
     previousSeparator = previous ? 0x80 : 0;
@@ -253,8 +254,10 @@ std::string fixed(std::string_view text, float* out) {
 }
 
 // Texts at least this long (a big mesh's coordinates and indices) are read in pieces, in
-// parallel: a piece per core, each ending at a separator so that no token is cut.
-constexpr size_t kParallelText = size_t(1) << 20;
+// parallel: a piece per core, each ending at a separator so that no token is cut. Shorter ones
+// take a few milliseconds on this thread, while the device starts on the other core (a
+// 1.3 MB list of coelho's read in two pieces then took twice as long).
+constexpr size_t kParallelText = size_t(4) << 20;
 
 std::vector<std::string_view> piecesOf(std::string_view text) {
   const unsigned count = text.size() >= kParallelText ? parallelPieces() : 1;

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "x3d/bit_count.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -66,8 +68,8 @@ ValueScan scanValue(const char* value, const char* end, char quote) {
     const unsigned inside = closes ? (closes & -closes) - 1 : 0xffffu;
     const __m128i odd = _mm_or_si128(_mm_cmpeq_epi8(x, amp), _mm_cmpeq_epi8(x, ret));
     scan.plain &= (static_cast<unsigned>(_mm_movemask_epi8(odd)) & inside) == 0;
-    scan.newlines += static_cast<size_t>(__builtin_popcount(
-        static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(x, newline))) & inside));
+    scan.newlines +=
+        countBits16(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(x, newline))) & inside);
     if (closes) {
       scan.close = p + __builtin_ctz(closes);
       return scan;
