@@ -37,8 +37,8 @@ if(VKX3D_FUZZ)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp
     src/huge_pages.cpp src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp
-    src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/parser_protos.cpp src/x3d/parser_inline.cpp
-    src/scene/grouping.cpp
+    src/x3d/node_tables.cpp src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/parser_protos.cpp
+    src/x3d/parser_inline.cpp src/scene/grouping.cpp
     src/scene/geometry.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
     src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
@@ -107,6 +107,7 @@ add_library(vkx3d_core STATIC
   src/x3d/diagnostics.cpp
   src/x3d/fields.cpp
   src/x3d/long_attributes.cpp
+  src/x3d/node_tables.cpp
   src/x3d/node_types.cpp
   src/x3d/parser.cpp
   src/x3d/parser_protos.cpp

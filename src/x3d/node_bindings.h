@@ -1,0 +1,206 @@
+// The pieces the node type tables are made of (node_types.cpp, node_tables.cpp): a field bound
+// to a node's member, a slot for child nodes, and the field lists node families share. Not part
+// of the x3d interface.
+#pragma once
+#include <memory>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "x3d/fields.h"
+#include "x3d/node_types.h"
+#include "x3d/nodes_grouping.h"
+
+namespace x3d::node_tables {
+
+template <class T, class Variant>
+struct IsAlternative;
+template <class T, class... Ts>
+struct IsAlternative<T, std::variant<Ts...>> : std::bool_constant<(std::is_same_v<T, Ts> || ...)> {};
+template <class T>
+constexpr bool isFieldValue = IsAlternative<T, FieldValue>::value;
+
+// The X3D type a member's C++ type stands for unless the binding says otherwise (colours).
+template <class T>
+constexpr FieldType defaultFieldType() {
+  if constexpr (std::is_same_v<T, bool>) return FieldType::SFBool;
+  else if constexpr (std::is_same_v<T, float>) return FieldType::SFFloat;
+  else if constexpr (std::is_same_v<T, double>) return FieldType::SFTime;
+  else if constexpr (std::is_same_v<T, int32_t>) return FieldType::SFInt32;
+  else if constexpr (std::is_same_v<T, glm::vec2>) return FieldType::SFVec2f;
+  else if constexpr (std::is_same_v<T, glm::vec3>) return FieldType::SFVec3f;
+  else if constexpr (std::is_same_v<T, glm::vec4>) return FieldType::SFRotation;
+  else if constexpr (std::is_same_v<T, std::string>) return FieldType::SFString;
+  else if constexpr (std::is_same_v<T, std::vector<float>>) return FieldType::MFFloat;
+  else if constexpr (std::is_same_v<T, std::vector<int32_t>>) return FieldType::MFInt32;
+  else if constexpr (std::is_same_v<T, std::vector<glm::vec2>>) return FieldType::MFVec2f;
+  else if constexpr (std::is_same_v<T, std::vector<glm::vec3>>) return FieldType::MFVec3f;
+  else if constexpr (std::is_same_v<T, std::vector<glm::vec4>>) return FieldType::MFColorRGBA;
+  else return FieldType::MFString;
+}
+
+// A field bound to a member; the member's type picks the X3D field parser and, unless `type`
+// is given, the X3D type. Fields are inputOutput unless `access` says otherwise.
+template <class N, class T>
+FieldBinding field(std::string_view name, T N::*member, FieldType type = defaultFieldType<T>(),
+                   Access access = Access::InputOutput) {
+  FieldBinding b{.name = name, .type = type, .access = access};
+  if (access == Access::InitializeOnly || access == Access::InputOutput)
+    b.parse = [member](Node& node, std::string_view text) {
+      return parseField(text, static_cast<N&>(node).*member);
+    };
+  // A member of another C++ type (an enum, say) parses but is not routable.
+  if constexpr (isFieldValue<T>) {
+    b.get = [member](const Node& node) { return FieldValue(static_cast<const N&>(node).*member); };
+    b.set = [member](Node& node, const FieldValue& value) {
+      static_cast<N&>(node).*member = std::get<T>(value);
+    };
+  }
+  return b;
+}
+
+// Events in and out of sensors and interpolators: not settable from XML.
+template <class N, class T>
+FieldBinding inputOnly(std::string_view name, T N::*member, FieldType type = defaultFieldType<T>()) {
+  return field(name, member, type, Access::InputOnly);
+}
+template <class N, class T>
+FieldBinding outputOnly(std::string_view name, T N::*member, FieldType type = defaultFieldType<T>()) {
+  return field(name, member, type, Access::OutputOnly);
+}
+
+inline void setRgb(ColorNode& node, const std::vector<glm::vec3>& rgb) {
+  node.color.clear();
+  for (const glm::vec3& c : rgb) node.color.emplace_back(c, 1.0f);
+}
+
+// MFColor stored as RGBA with alpha 1 (Color), or MFColorRGBA as is.
+inline FieldBinding colorField(bool withAlpha) {
+  if (withAlpha) return field("color", &ColorNode::color);
+  FieldBinding b = field("color", &ColorNode::color, FieldType::MFColor);
+  b.parse = [](Node& node, std::string_view text) {
+    std::vector<glm::vec3> rgb;
+    std::string err = parseField(text, rgb);
+    if (err.empty()) setRgb(static_cast<ColorNode&>(node), rgb);
+    return err;
+  };
+  b.get = [](const Node& node) {
+    std::vector<glm::vec3> rgb;
+    for (const glm::vec4& c : static_cast<const ColorNode&>(node).color) rgb.emplace_back(c);
+    return FieldValue(std::move(rgb));
+  };
+  b.set = [](Node& node, const FieldValue& value) {
+    setRgb(static_cast<ColorNode&>(node), std::get<std::vector<glm::vec3>>(value));
+  };
+  return b;
+}
+
+// ArcClose2D closureType: an SFString that must be PIE or CHORD.
+inline FieldBinding closureTypeField() {
+  return {.name = "closureType", .parse = [](Node& node, std::string_view text) {
+            constexpr std::string_view kSpace = " \t\r\n";
+            size_t begin = text.find_first_not_of(kSpace);
+            size_t end = text.find_last_not_of(kSpace);
+            std::string_view value = begin == text.npos ? "" : text.substr(begin, end - begin + 1);
+            auto& closure = static_cast<ArcClose2D&>(node).closureType;
+            if (value == "PIE") closure = ArcClose2D::Closure::Pie;
+            else if (value == "CHORD") closure = ArcClose2D::Closure::Chord;
+            else return "expected PIE or CHORD, got '" + std::string(value) + "'";
+            return std::string{};
+          }};
+}
+
+template <class N, class C>
+SlotBinding singleNode(std::string_view name, std::shared_ptr<C> N::*member) {
+  return {name,
+          [member](Node& node, const NodePtr& child) {
+            auto typed = std::dynamic_pointer_cast<C>(child);
+            if (!typed) return false;
+            static_cast<N&>(node).*member = typed;
+            return true;
+          },
+          [member](const Node& node) {
+            const auto& child = static_cast<const N&>(node).*member;
+            return child ? std::vector<NodePtr>{child} : std::vector<NodePtr>{};
+          },
+          [member](Node& node) { (static_cast<N&>(node).*member).reset(); }};
+}
+
+inline SlotBinding childrenSlot() {
+  return {"children",
+          [](Node& node, const NodePtr& child) {
+            static_cast<GroupingNode&>(node).children.push_back(child);
+            return true;
+          },
+          [](const Node& node) { return static_cast<const GroupingNode&>(node).children; },
+          [](Node& node) { static_cast<GroupingNode&>(node).children.clear(); }};
+}
+
+template <class N>
+std::function<NodePtr()> creator() {
+  return [] { return std::make_shared<N>(); };
+}
+
+template <class T>
+std::vector<T> concat(std::vector<T> a, const std::vector<T>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+inline const std::vector<std::string_view> kBoundsFields = {"bboxCenter", "bboxSize"};
+// The binding events of Viewpoint, Background, Fog...: vkx3d binds the first of each and
+// nothing rebinds it, so ROUTEs to set_bind or from isBound/bindTime go nowhere.
+inline const std::vector<std::string_view> kBindableEvents = {"set_bind", "isBound", "bindTime"};
+
+// X3D 4 material textures name a TextureCoordinate mapping; vkx3d has one set of texture
+// coordinates per geometry, which every material texture uses (as X_ITE does for one set).
+inline const std::vector<std::string_view> kMaterialTextureMappings = {
+    "ambientTextureMapping",  "diffuseTextureMapping",   "emissiveTextureMapping",
+    "specularTextureMapping", "shininessTextureMapping", "baseTextureMapping",
+    "metallicRoughnessTextureMapping", "occlusionTextureMapping", "normalTextureMapping"};
+
+// Fields shared by the X3DComposedGeometryNode family.
+inline std::vector<FieldBinding> composedFields() {
+  return {field("solid", &ComposedGeometryNode::solid),
+          field("ccw", &ComposedGeometryNode::ccw),
+          field("colorPerVertex", &ComposedGeometryNode::colorPerVertex),
+          field("normalPerVertex", &ComposedGeometryNode::normalPerVertex)};
+}
+inline std::vector<SlotBinding> composedSlots() {
+  return {singleNode("coord", &ComposedGeometryNode::coord),
+          singleNode("normal", &ComposedGeometryNode::normal),
+          singleNode("color", &ComposedGeometryNode::color),
+          singleNode("texCoord", &ComposedGeometryNode::texCoord)};
+}
+
+inline std::vector<SlotBinding> pointOrLineSetSlots() {
+  return {singleNode("coord", &PointOrLineSetNode::coord),
+          singleNode("color", &PointOrLineSetNode::color)};
+}
+
+inline std::vector<FieldBinding> lightFields() {
+  return {field("ambientIntensity", &LightNode::ambientIntensity), field("color", &LightNode::color, FieldType::SFColor),
+          field("intensity", &LightNode::intensity), field("on", &LightNode::on),
+          field("global", &LightNode::global)};
+}
+
+inline std::vector<FieldBinding> positionalLightFields() {
+  return concat(lightFields(), {field("attenuation", &PositionalLight::attenuation),
+                                field("location", &PositionalLight::location),
+                                field("radius", &PositionalLight::radius)});
+}
+
+inline std::vector<FieldBinding> transformFields() {
+  return {field("center", &Transform::center), field("rotation", &Transform::rotation),
+          field("scale", &Transform::scale), field("scaleOrientation", &Transform::scaleOrientation),
+          field("translation", &Transform::translation)};
+}
+
+// The tables of node_tables.cpp, which node_types.cpp joins with its own.
+std::vector<NodeType> animationTypes();
+std::vector<NodeType> textTypes();
+std::vector<NodeType> groupingTypes();
+std::vector<NodeType> noPictureTypes();
+
+}  // namespace x3d::node_tables

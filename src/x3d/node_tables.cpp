@@ -1,0 +1,169 @@
+// Node type tables by family: time and interpolation, Text, grouping nodes and Inline, and the
+// nodes with nothing to draw (node_types.cpp has the rest and the lookup).
+#include "x3d/node_bindings.h"
+
+namespace x3d::node_tables {
+
+// --- Time and interpolation -------------------------------------------------------------------
+std::vector<FieldBinding> timeSensorFields() {
+  return {field("cycleInterval", &TimeSensor::cycleInterval), field("enabled", &TimeSensor::enabled),
+          field("loop", &TimeSensor::loop), field("startTime", &TimeSensor::startTime),
+          field("stopTime", &TimeSensor::stopTime), field("pauseTime", &TimeSensor::pauseTime),
+          field("resumeTime", &TimeSensor::resumeTime),
+          outputOnly("cycleTime", &TimeSensor::cycleTime),
+          outputOnly("elapsedTime", &TimeSensor::elapsedTime),
+          outputOnly("fraction_changed", &TimeSensor::fraction_changed),
+          outputOnly("isActive", &TimeSensor::isActive),
+          outputOnly("isPaused", &TimeSensor::isPaused), outputOnly("time", &TimeSensor::time)};
+}
+
+std::vector<FieldBinding> interpolatorFields() {
+  return {field("key", &InterpolatorNode::key),
+          inputOnly("set_fraction", &InterpolatorNode::set_fraction)};
+}
+// `one` is the X3D type of one value (value_changed), `many` that of keyValue.
+template <class I>
+std::vector<FieldBinding> keyedFields(FieldType one, FieldType many) {
+  return concat(interpolatorFields(), {field("keyValue", &I::keyValue, many),
+                                       outputOnly("value_changed", &I::value_changed, one)});
+}
+template <class I>
+std::vector<FieldBinding> arrayFields(FieldType many) {
+  return concat(interpolatorFields(), {field("keyValue", &I::keyValue, many),
+                                       outputOnly("value_changed", &I::value_changed, many)});
+}
+template <class I>
+std::vector<FieldBinding> splineFields(FieldType one, FieldType many) {
+  return concat(keyedFields<I>(one, many),
+                {field("closed", &I::closed), field("keyVelocity", &I::keyVelocity, many),
+                 field("normalizeVelocity", &I::normalizeVelocity)});
+}
+
+std::vector<NodeType> animationTypes() {
+  using F = FieldType;
+  return {
+      {"TimeSensor", "children", creator<TimeSensor>(), timeSensorFields(), {}, {"description"}},
+      {"ScalarInterpolator", "children", creator<ScalarInterpolator>(),
+       keyedFields<ScalarInterpolator>(F::SFFloat, F::MFFloat), {}, {}},
+      {"PositionInterpolator", "children", creator<PositionInterpolator>(),
+       keyedFields<PositionInterpolator>(F::SFVec3f, F::MFVec3f), {}, {}},
+      {"PositionInterpolator2D", "children", creator<PositionInterpolator2D>(),
+       keyedFields<PositionInterpolator2D>(F::SFVec2f, F::MFVec2f), {}, {}},
+      {"ColorInterpolator", "children", creator<ColorInterpolator>(),
+       keyedFields<ColorInterpolator>(F::SFColor, F::MFColor), {}, {}},
+      {"OrientationInterpolator", "children", creator<OrientationInterpolator>(),
+       keyedFields<OrientationInterpolator>(F::SFRotation, F::MFRotation), {}, {}},
+      {"CoordinateInterpolator", "children", creator<CoordinateInterpolator>(),
+       arrayFields<CoordinateInterpolator>(F::MFVec3f), {}, {}},
+      {"CoordinateInterpolator2D", "children", creator<CoordinateInterpolator2D>(),
+       arrayFields<CoordinateInterpolator2D>(F::MFVec2f), {}, {}},
+      {"NormalInterpolator", "children", creator<NormalInterpolator>(),
+       arrayFields<NormalInterpolator>(F::MFVec3f), {}, {}},
+      {"SplinePositionInterpolator", "children", creator<SplinePositionInterpolator>(),
+       splineFields<SplinePositionInterpolator>(F::SFVec3f, F::MFVec3f), {}, {}},
+      {"SplinePositionInterpolator2D", "children", creator<SplinePositionInterpolator2D>(),
+       splineFields<SplinePositionInterpolator2D>(F::SFVec2f, F::MFVec2f), {}, {}},
+      {"SplineScalarInterpolator", "children", creator<SplineScalarInterpolator>(),
+       splineFields<SplineScalarInterpolator>(F::SFFloat, F::MFFloat), {}, {}},
+  };
+}
+
+// --- Text -------------------------------------------------------------------------------------
+std::vector<NodeType> textTypes() {
+  return {
+      {"Text", "geometry", creator<Text>(),
+       {field("string", &Text::string), field("length", &Text::length),
+        field("maxExtent", &Text::maxExtent), field("solid", &GeometryNode::solid)},
+       {singleNode("fontStyle", &Text::fontStyle)},
+       // Outputs X3D computes for scripts; nothing in the picture.
+       {"lineBounds", "origin", "textBounds"}},
+      {"FontStyle", "fontStyle", creator<FontStyle>(),
+       {field("family", &FontStyle::family), field("justify", &FontStyle::justify),
+        field("style", &FontStyle::style), field("language", &FontStyle::language),
+        field("size", &FontStyle::size), field("spacing", &FontStyle::spacing),
+        field("horizontal", &FontStyle::horizontal), field("leftToRight", &FontStyle::leftToRight),
+        field("topToBottom", &FontStyle::topToBottom)},
+       {}, {}},
+  };
+}
+
+// --- Grouping nodes and Inline (nodes_grouping.h) ----------------------------------------------
+// A single-node slot that fills children, for CADFace's `shape`.
+SlotBinding shapeSlot() {
+  return {"shape",
+          [](Node& node, const NodePtr& child) {
+            static_cast<GroupingNode&>(node).children = {child};
+            return true;
+          },
+          [](const Node& node) { return static_cast<const GroupingNode&>(node).children; },
+          [](Node& node) { static_cast<GroupingNode&>(node).children.clear(); }};
+}
+// VRML's name for a group's children (Switch `choice`, LOD `level`), still met in old files.
+SlotBinding childrenSlotNamed(std::string_view name) {
+  SlotBinding s = childrenSlot();
+  s.name = name;
+  return s;
+}
+
+std::vector<NodeType> groupingTypes() {
+  const std::vector<std::string_view> kBounds = kBoundsFields;
+  auto with = [&](std::vector<std::string_view> more) {
+    more.insert(more.end(), kBounds.begin(), kBounds.end());
+    return more;
+  };
+  // Inline's children come from its file, never from XML children: the slot refuses them.
+  SlotBinding inlineChildren = childrenSlot();
+  inlineChildren.assign = [](Node&, const NodePtr&) { return false; };
+  return {
+      {"Collision", "children", creator<Collision>(), {},
+       {childrenSlot(), singleNode("proxy", &Collision::proxy)}, with({"enabled"})},
+      {"Anchor", "children", creator<Anchor>(), {}, {childrenSlot()},
+       with({"url", "description", "parameter", "autoRefresh", "autoRefreshTimeLimit", "load"})},
+      {"StaticGroup", "children", creator<StaticGroup>(), {}, {childrenSlot()}, kBounds},
+      {"Switch", "children", creator<Switch>(), {field("whichChoice", &Switch::whichChoice)},
+       {childrenSlot(), childrenSlotNamed("choice")}, kBounds},
+      {"LOD", "children", creator<LOD>(),
+       {field("center", &LOD::center, FieldType::SFVec3f, Access::InitializeOnly),
+        field("range", &LOD::range, FieldType::MFFloat, Access::InitializeOnly),
+        field("forceTransitions", &LOD::forceTransitions, FieldType::SFBool,
+              Access::InitializeOnly)},
+       {childrenSlot(), childrenSlotNamed("level")}, kBounds},
+      {"Billboard", "children", creator<Billboard>(),
+       {field("axisOfRotation", &Billboard::axisOfRotation)}, {childrenSlot()}, kBounds},
+      {"CADAssembly", "children", creator<CADAssembly>(), {}, {childrenSlot()}, with({"name"})},
+      {"CADLayer", "children", creator<CADLayer>(), {}, {childrenSlot()}, with({"name", "visible"})},
+      {"CADPart", "children", creator<CADPart>(), transformFields(), {childrenSlot()},
+       with({"name"})},
+      // Files often leave a Shape in CADFace at its default containerField, children.
+      {"CADFace", "children", creator<CADFace>(), {}, {shapeSlot(), childrenSlot()}, with({"name"})},
+      // url and load are inputOutput as X3D has them, so ROUTEs to them are valid; the file
+      // is read once while parsing, and an event changes nothing.
+      {"Inline", "children", creator<Inline>(),
+       {field("url", &Inline::url, FieldType::MFString), field("load", &Inline::load)},
+       {inlineChildren}, with({"description", "autoRefresh", "autoRefreshTimeLimit"})},
+  };
+}
+
+// Nodes with nothing to draw: accepted without a word (7 Metadata; 20, 21 and 22 pointing,
+// key and environmental sensors; 16 Sound). Event utilities (BooleanToggle, IntegerSequencer...)
+// are not here: they change what is drawn, so leaving them out earns the unknown-node warning.
+std::vector<NodeType> noPictureTypes() {
+  std::vector<NodeType> out;
+  auto add = [&](std::string_view name, std::string_view container) {
+    NodeType t{name, container, creator<Node>(), {}, {}, {}};
+    t.noPicture = true;
+    out.push_back(std::move(t));
+  };
+  for (std::string_view name : {"MetadataBoolean", "MetadataDouble", "MetadataFloat",
+                                "MetadataInteger", "MetadataSet", "MetadataString"})
+    add(name, "metadata");
+  for (std::string_view name :
+       {"TouchSensor", "ProximitySensor", "VisibilitySensor", "TransformSensor", "KeySensor",
+        "StringSensor", "PlaneSensor", "SphereSensor", "CylinderSensor", "Sound",
+        "SpatialSound"})
+    add(name, "children");
+  add("AudioClip", "source");
+  return out;
+}
+
+}  // namespace x3d::node_tables
