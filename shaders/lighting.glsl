@@ -70,7 +70,9 @@ GpuLight headlightLight() {
 
 // P: world position, N: unit world normal, emissive: OE (the emissive texture applied).
 Lit lightSurface(GpuDraw draw, vec3 P, vec3 N, vec3 emissive) {
-  bool specular = any(notEqual(draw.specular.rgb, vec3(0.0)));
+  // A pipeline without FEATURE_POSITION draws nothing with a specular colour (shader_features):
+  // the highlight's code is left out of it altogether.
+  bool specular = HAS_POSITION && any(notEqual(draw.specular.rgb, vec3(0.0)));
   vec3 V = specular ? normalize(frame.eyeWorld.xyz - P) : vec3(0.0);
   Lit lit = Lit(vec3(0.0), emissive);
   if (HAS_LIGHTS)
