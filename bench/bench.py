@@ -20,6 +20,7 @@ Standard library only.
 """
 import argparse
 import os
+import re
 import shutil
 import signal
 import statistics
@@ -28,14 +29,39 @@ import sys
 import tempfile
 import time
 
+# vkx3d --stats phases (README, Phase times), in the order they happen.
+PHASES = ["parse", "flatten", "device", "pipelines", "upload", "first-frame", "later-frames",
+          "readback", "png", "wall"]
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 REFS = os.path.normpath(os.path.join(ROOT, "..", "shared", "refs", "scenes"))
 
 
 class Run:
-    def __init__(self, wall, cpu, rss_mb):
+    def __init__(self, wall, cpu, rss_mb, phases=None):
         self.wall, self.cpu, self.rss_mb = wall, cpu, rss_mb
+        self.phases = phases or {}  # vkx3d --stats: phase -> milliseconds
+
+
+STATS_LINE = re.compile(r"^vkx3d: stats: (\S+) ([0-9.]+) ms (.*)$")
+
+
+def phase_times(stderr):
+    """vkx3d --stats lines -> {phase: ms}: a phase's `total` line where there is one (a batch),
+    else the sum of its per-scene lines."""
+    totals, sums = {}, {}
+    for line in stderr.splitlines():
+        m = STATS_LINE.match(line)
+        if not m:
+            continue
+        phase, ms, scope = m.group(1), float(m.group(2)), m.group(3)
+        if scope == "total":
+            totals[phase] = ms
+        else:
+            sums[phase] = sums.get(phase, 0.0) + ms
+    sums.update(totals)
+    return sums
 
 
 def run_one(argv, cwd, env, timeout):
@@ -60,13 +86,17 @@ def run_one(argv, cwd, env, timeout):
     proc.stderr.close()
     if proc.returncode != 0:
         raise RuntimeError("exit %d: %s\n%s" % (proc.returncode, " ".join(argv), err[-2000:]))
-    return Run(wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0)
+    return Run(wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0, phase_times(err))
 
 
 def run_all(commands, cwd, env, timeout):
     """Several processes one after another (view3dscene's batch): summed times, largest RSS."""
     runs = [run_one(c, cwd, env, timeout) for c in commands]
-    return Run(sum(r.wall for r in runs), sum(r.cpu for r in runs), max(r.rss_mb for r in runs))
+    phases = {}
+    for r in runs:
+        for k, v in r.phases.items():
+            phases[k] = phases.get(k, 0.0) + v
+    return Run(sum(r.wall for r in runs), sum(r.cpu for r in runs), max(r.rss_mb for r in runs), phases)
 
 
 class Bench:
@@ -124,8 +154,8 @@ class Bench:
 
     # Per program: a function of the run's output folder giving the list of commands.
     def vk(self, scene, w, h, *extra):
-        return lambda out: [[self.vkx3d, "--offscreen", "--quiet", "--msaa", "4", "--size", "%dx%d" % (w, h),
-                             *extra, scene, os.path.join(out, "out.png")]]
+        return lambda out: [[self.vkx3d, "--offscreen", "--quiet", "--stats", "--msaa", "4",
+                             "--size", "%dx%d" % (w, h), *extra, scene, os.path.join(out, "out.png")]]
 
     def v3d(self, scene, w, h):
         return lambda out: [[self.view3dscene, scene, "--geometry", "%dx%d" % (w, h), "--anti-alias", "4",
@@ -229,6 +259,7 @@ class Bench:
         wanted = self.args.cases.split(",") if self.args.cases else list(cases)
         print("| case | program | wall (s) | CPU (s) | peak RSS (MB) | per second | vkx3d / view3dscene | vkx3d / floor |")
         print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+        phase_rows = []  # (case, {phase: median ms}) of vkx3d's single pictures
         for key in wanted:
             desc, programs, unit, count = cases[key]
             programs = self.available(programs)
@@ -240,6 +271,12 @@ class Bench:
                 if runs:
                     med[name] = Run(statistics.median(r.wall for r in runs), statistics.median(r.cpu for r in runs),
                                     statistics.median(r.rss_mb for r in runs))
+            vk_runs = results.get("vkx3d") or []
+            if vk_runs and all("parse" in r.phases for r in vk_runs):
+                phases = {p: statistics.median(r.phases.get(p, 0.0) for r in vk_runs) for p in PHASES}
+                phases["parse+flatten"] = statistics.median(
+                    r.phases.get("parse", 0.0) + r.phases.get("flatten", 0.0) for r in vk_runs)
+                phase_rows.append((desc, phases))
 
             def ratio(other):
                 if "vkx3d" not in med or other not in med:
@@ -256,6 +293,15 @@ class Bench:
                     desc, name, m.wall, m.cpu, m.rss_mb, rate,
                     ratio("view3dscene") if first else "", ratio("floor") if first else ""))
             sys.stdout.flush()
+        if phase_rows:
+            # Each phase's median over the runs (so the column sums need not be the wall median);
+            # parse+flatten is the median of the per-run sums.
+            columns = ["parse", "flatten", "parse+flatten"] + [p for p in PHASES[2:] if p != "later-frames"]
+            print("\nvkx3d --stats, median ms per run (the device starts on a thread during parse and flatten):\n")
+            print("| case | " + " | ".join(columns) + " |")
+            print("| --- |" + " --- |" * len(columns))
+            for desc, phases in phase_rows:
+                print("| %s | %s |" % (desc, " | ".join("%.1f" % phases[c] for c in columns)))
 
     def scaling(self):
         runs = max(1, self.args.runs)

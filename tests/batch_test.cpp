@@ -216,21 +216,29 @@ TEST(Batch, StatsPrintEveryPhasePerSceneAndInTotal) {
   EXPECT_NE(single.output.find("vkx3d: stats: wall "), std::string::npos) << single.output;
 }
 
-// `make bench`'s driver, cheaply: one vkx3d run of one case, and its markdown table parses.
+// `make bench`'s driver, cheaply: one vkx3d run of one case, and its two markdown tables (the
+// times, vkx3d's --stats phases) parse.
 TEST(Bench, QuickRunPrintsATable) {
   REQUIRE_DEVICE(device);
   CommandResult r = runCommand(std::string(VKX3D_PYTHON) + " '" VKX3D_SOURCE_DIR "/bench/bench.py' --quick --vkx3d '" +
                                VKX3D_BINARY + "' 2>&1");
   ASSERT_EQ(r.exitCode, 0) << r.output;
+  // Tables of rows of cells; a line that is not a row ends a table (a blank line, a caption).
+  std::vector<std::vector<std::vector<std::string>>> tables(1);
   std::istringstream lines(r.output);
-  std::vector<std::vector<std::string>> rows;
   for (std::string l; std::getline(lines, l);) {
-    ASSERT_TRUE(l.size() > 2 && l.front() == '|' && l.back() == '|') << "not a table row: " << l;
+    if (l.size() < 2 || l.front() != '|' || l.back() != '|') {
+      if (!tables.back().empty()) tables.emplace_back();
+      continue;
+    }
     std::vector<std::string> cells;
     std::istringstream cellStream(l.substr(1, l.size() - 2));
     for (std::string c; std::getline(cellStream, c, '|');) cells.push_back(c);
-    rows.push_back(cells);
+    tables.back().push_back(cells);
   }
+  if (tables.back().empty()) tables.pop_back();
+  ASSERT_EQ(tables.size(), 2u) << r.output;
+  const auto& rows = tables[0];
   ASSERT_EQ(rows.size(), 3u) << r.output;  // header, rule, mineiro
   EXPECT_EQ(rows[0].size(), 8u);
   EXPECT_NE(rows[2][0].find("mineiro"), std::string::npos);
@@ -239,6 +247,20 @@ TEST(Bench, QuickRunPrintsATable) {
   EXPECT_GT(wall, 0.0);
   EXPECT_GT(cpu, 0.0);
   EXPECT_GT(rss, 10.0) << "peak RSS in MB";
+  // The phases: parse+flatten is the sum of its two columns (one run), and inside the wall time.
+  const auto& phases = tables[1];
+  ASSERT_EQ(phases.size(), 3u) << r.output;
+  ASSERT_EQ(phases[0].size(), phases[2].size());
+  auto column = [&](const std::string& name) {
+    for (size_t i = 0; i < phases[0].size(); ++i)
+      if (phases[0][i] == " " + name + " ") return std::stod(phases[2][i]);
+    ADD_FAILURE() << "no column " << name << " in " << r.output;
+    return 0.0;
+  };
+  EXPECT_NEAR(column("parse+flatten"), column("parse") + column("flatten"), 0.11);
+  EXPECT_GT(column("device"), 0.0);
+  EXPECT_GT(column("wall"), column("first-frame"));
+  EXPECT_LT(column("wall"), wall * 1000.0) << "main's time is inside the process's";
 }
 
 TEST(Batch, AListWithNoScenesRendersNothingAndSucceeds) {
