@@ -90,8 +90,8 @@ Buffer createDeviceBuffer(const Device& device, VkDeviceSize size, VkBufferUsage
 namespace {
 
 // Uploads at least this big into mapped memory are written in a piece per core: packing a
-// 1M-triangle mesh's 3M vertices is 108 MB of output.
-constexpr VkDeviceSize kParallelUpload = VkDeviceSize(8) << 20;
+// 1M-triangle mesh's 3M vertices is 108 MB of output, coelho's 7.5 MB (4 ms saved of 9).
+constexpr VkDeviceSize kParallelUpload = VkDeviceSize(2) << 20;
 
 // Writes upload u into mapped memory (unified memory: coherent, seen by the next submission).
 void writeMapped(const BufferUpload& u, char* mapped) {
