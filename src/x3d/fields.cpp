@@ -223,23 +223,38 @@ bool toNumber(std::string_view token, T& out) {
   }
 }
 
-// Parses every token of `text` as a number into `values`.
-template <class T>
-std::string numbers(std::string_view text, std::vector<T>& values) {
-  reserveHuge(values, values.size() + countTokens(text));
-  Tokens tokens{text};
+// Reads every token of `piece` as a float into out[0...]; the first bad token's message.
+std::string floatsInto(std::string_view piece, float* out) {
+  Tokens tokens{piece};
   while (tokens.skip()) {
-    T value{};
-    if constexpr (std::is_same_v<T, float>)
-      if (plainFloatAt(tokens, value)) {
-        values.push_back(value);
-        continue;
-      }
+    if (plainFloatAt(tokens, *out)) {
+      ++out;
+      continue;
+    }
     std::string_view token = tokens.rest();
-    if (!toNumber(token, value)) return "expected a finite number, got " + quoted(token);
-    values.push_back(value);
+    if (!toNumber(token, *out++)) return "expected a finite number, got " + quoted(token);
   }
   return {};
+}
+
+// Parses every token of `text` as a number into `values` (empty before).
+template <class T>
+std::string numbers(std::string_view text, std::vector<T>& values) {
+  const size_t count = countTokens(text);
+  reserveHuge(values, count);
+  if constexpr (std::is_same_v<T, float>) {
+    values.resize(count);
+    return floatsInto(text, values.data());
+  } else {
+    Tokens tokens{text};
+    while (tokens.skip()) {
+      T value{};
+      std::string_view token = tokens.rest();
+      if (!toNumber(token, value)) return "expected a finite number, got " + quoted(token);
+      values.push_back(value);
+    }
+    return {};
+  }
 }
 
 // Fixed-size values (SFVec3f etc.): exactly N numbers.
@@ -280,20 +295,6 @@ std::vector<size_t> pieceOffsets(const std::vector<std::string_view>& pieces) {
             [&](unsigned i) { offsets[i + 1] = countTokens(pieces[i]); });
   for (size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
   return offsets;
-}
-
-// Reads every token of `piece` as a float into out[0...]; the first bad token's message.
-std::string floatsInto(std::string_view piece, float* out) {
-  Tokens tokens{piece};
-  while (tokens.skip()) {
-    if (plainFloatAt(tokens, *out)) {
-      ++out;
-      continue;
-    }
-    std::string_view token = tokens.rest();
-    if (!toNumber(token, *out++)) return "expected a finite number, got " + quoted(token);
-  }
-  return {};
 }
 
 // MF vectors: a multiple of N numbers, read straight into the vectors' floats.
