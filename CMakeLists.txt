@@ -44,7 +44,7 @@ if(VKX3D_FUZZ)
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
     src/scene/animation.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
     src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
-    src/image/png.cpp src/image/png_encode.cpp src/image/icc.cpp src/image/mipmaps.cpp)
+    src/image/png.cpp src/image/png_encode.cpp src/image/deflate_runs.cpp src/image/icc.cpp src/image/mipmaps.cpp)
   target_include_directories(fuzz_scene PRIVATE src shaders ${STB_INCLUDE_DIR})
   target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
   target_compile_options(fuzz_scene PRIVATE -g -fsanitize=fuzzer,address,undefined
@@ -146,6 +146,7 @@ add_library(vkx3d_core STATIC
   src/gpu/script.cpp
   src/image/png.cpp
   src/image/png_encode.cpp
+  src/image/deflate_runs.cpp
   src/image/icc.cpp
   src/image/mipmaps.cpp
   src/image/compare.cpp

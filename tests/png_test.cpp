@@ -1,10 +1,14 @@
 // The PNG encoder (png_encode.h): what it writes decodes to the picture it was given, for every
-// filter, one strip or several, and sizes that do not split evenly.
+// filter, one strip or several, and sizes that do not split evenly. Its deflate coder
+// (deflate_runs.h) is checked against zlib's inflate, the strictest common decoder.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <random>
 
+#include <zlib.h>
+
+#include "image/deflate_runs.h"
 #include "image/png.h"
 #include "image/png_encode.h"
 #include "test_support.h"
@@ -32,7 +36,100 @@ std::optional<image::Image> roundTrip(const std::vector<uint8_t>& png) {
   return image::readPng(path.string());
 }
 
+// zlib's raw inflate of `stream`; empty unless it ends the stream exactly at its last byte.
+std::optional<std::vector<uint8_t>> inflateRaw(const std::vector<uint8_t>& stream, size_t expected) {
+  std::vector<uint8_t> out(expected + 1);
+  z_stream z{};
+  if (inflateInit2(&z, -15) != Z_OK) return std::nullopt;
+  z.next_in = const_cast<uint8_t*>(stream.data());
+  z.avail_in = uInt(stream.size());
+  z.next_out = out.data();
+  z.avail_out = uInt(out.size());
+  const int result = inflate(&z, Z_FINISH);
+  const bool whole = result == Z_STREAM_END && z.avail_in == 0;
+  out.resize(z.total_out);
+  inflateEnd(&z);
+  if (!whole) return std::nullopt;
+  return out;
+}
+
+// Data of the kinds the coder handles differently: runs of every length around its
+// minimum and maximum, literals, noise that only a stored block holds, and block edges.
+std::vector<uint8_t> mixed(size_t size, unsigned seed) {
+  std::mt19937 random(seed);
+  std::vector<uint8_t> data;
+  while (data.size() < size) {
+    switch (random() % 4) {
+      case 0: data.insert(data.end(), 1 + random() % 300, uint8_t(random() % 3)); break;  // a run
+      case 1: data.insert(data.end(), 3 + random() % 4, uint8_t(random())); break;  // near the minimum
+      case 2:
+        for (unsigned n = random() % 50; n > 0; --n) data.push_back(uint8_t(random() % 8));  // literals
+        break;
+      default:
+        for (unsigned n = random() % 2000; n > 0; --n) data.push_back(uint8_t(random()));  // noise
+    }
+  }
+  data.resize(size);
+  return data;
+}
+
 }  // namespace
+
+TEST(Deflate, ZlibInflatesEveryKindOfDataToItself) {
+  for (size_t size : {0, 1, 2, 4, 5, 9, 1000, 65535, 65536, 65540, 300000})
+    for (unsigned seed = 0; seed < 4; ++seed) {
+      std::vector<uint8_t> data = mixed(size, seed);
+      std::vector<uint8_t> stream;
+      image::deflateRuns(data.data(), data.size(), true, stream);
+      auto back = inflateRaw(stream, data.size());
+      ASSERT_TRUE(back) << size << " bytes, seed " << seed;
+      EXPECT_TRUE(*back == data) << size << " bytes, seed " << seed;
+    }
+}
+
+TEST(Deflate, ExtremesCodeToWhatTheyShould) {
+  const std::vector<uint8_t> zeros(200000, 0), one(1, 7);
+  std::vector<uint8_t> noise(200000);
+  std::mt19937 random(1);
+  for (uint8_t& b : noise) b = uint8_t(random());
+  // Byte counts in a Fibonacci series, shuffled: the optimal code would be 22 bits deep, past
+  // deflate's limit of 15.
+  std::vector<uint8_t> skewed;
+  for (uint32_t b = 0, count = 1, previous = 1; b < 22; ++b, count += previous, previous = count - previous)
+    skewed.insert(skewed.end(), count, uint8_t(b));
+  std::shuffle(skewed.begin(), skewed.end(), random);
+  const std::vector<uint8_t>* cases[] = {&zeros, &one, &noise, &skewed};
+  for (const std::vector<uint8_t>* data : cases) {
+    std::vector<uint8_t> stream;
+    image::deflateRuns(data->data(), data->size(), true, stream);
+    auto back = inflateRaw(stream, data->size());
+    ASSERT_TRUE(back) << data->size();
+    EXPECT_TRUE(*back == *data);
+    if (data == &zeros) {
+      EXPECT_LT(stream.size(), 1000u);  // 776 runs of 258
+    }
+    if (data == &skewed) {
+      EXPECT_LT(stream.size(), skewed.size() / 2);  // about 2 bits a byte
+    }
+    if (data == &noise) {
+      EXPECT_LE(stream.size(), noise.size() + 5 * 4);  // stored, 5 bytes a block
+    }
+  }
+}
+
+TEST(Deflate, PiecesConcatenateIntoOneStream) {
+  // As the PNG strips do: every piece but the last ends byte-aligned and not final; a run at
+  // the start of a piece copies nothing from the piece before.
+  std::vector<uint8_t> data = mixed(250000, 9);
+  for (size_t cut : {size_t(1), size_t(70000), size_t(249999)}) {
+    std::vector<uint8_t> stream;
+    image::deflateRuns(data.data(), cut, false, stream);
+    image::deflateRuns(data.data() + cut, data.size() - cut, true, stream);
+    auto back = inflateRaw(stream, data.size());
+    ASSERT_TRUE(back) << "cut at " << cut;
+    EXPECT_TRUE(*back == data) << "cut at " << cut;
+  }
+}
 
 TEST(Png, EveryFilterAndStripCountDecodesToThePicture) {
   for (auto [w, h] : {std::pair{1u, 1u}, {7u, 3u}, {613u, 409u}}) {
@@ -53,7 +150,7 @@ TEST(Png, StripsDoNotChangeTheStreamMuch) {
   image::Image flat{1920, 1080, std::vector<uint8_t>(size_t(1920) * 1080 * 3, 128)};
   auto one = image::encodePng(flat, {.threads = 1});
   auto four = image::encodePng(flat, {.threads = 4});
-  EXPECT_LT(one.size(), 40000u);  // of 6 MB: zlib level 1 codes a 258-byte match in about a byte
+  EXPECT_LT(one.size(), 40000u);  // of 6 MB: a run of 258 bytes codes in a few bits
   EXPECT_LT(four.size(), one.size() + 1000);
   auto back = roundTrip(four);
   ASSERT_TRUE(back);

@@ -1,6 +1,8 @@
 #include "image/png_encode.h"
 
-#include <zlib.h>
+#include "image/deflate_runs.h"
+
+#include <zlib.h>  // crc32 and adler32
 
 #include <algorithm>
 #include <cstring>
@@ -59,29 +61,16 @@ void filterRow(const Image& img, uint32_t y, int filter, uint8_t* out) {
   }
 }
 
-// Rows [begin, end) filtered and raw-deflated; the last strip finishes the stream, the others
-// end with a sync flush (byte-aligned, so the strips concatenate). Returns the adler32 of the
-// filtered bytes, for combining.
+// Rows [begin, end) filtered and deflated; the last strip finishes the stream, the others end
+// byte-aligned and not final, so the strips concatenate. Returns the adler32 of the filtered
+// bytes, for combining.
 uLong deflateStrip(const Image& img, uint32_t begin, uint32_t end, bool last,
                    const PngEncodeOptions& o, std::vector<uint8_t>& out) {
   const size_t rowBytes = size_t(img.width) * 3 + 1;
   std::vector<uint8_t> filtered(rowBytes * (end - begin));
   for (uint32_t y = begin; y < end; ++y) filterRow(img, y, o.filter, filtered.data() + (y - begin) * rowBytes);
   uLong adler = adler32(1L, filtered.data(), uInt(filtered.size()));
-
-  z_stream z{};
-  if (deflateInit2(&z, o.level, Z_DEFLATED, -15, 8, o.strategy) != Z_OK)
-    throw std::runtime_error("deflateInit2 failed");
-  out.resize(deflateBound(&z, uLong(filtered.size())) + 16);
-  z.next_in = filtered.data();
-  z.avail_in = uInt(filtered.size());
-  z.next_out = out.data();
-  z.avail_out = uInt(out.size());
-  int result = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
-  const bool ok = last ? result == Z_STREAM_END : result == Z_OK && z.avail_in == 0;
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  if (!ok) throw std::runtime_error("deflate failed");
+  deflateRuns(filtered.data(), filtered.size(), last, out);
   return adler;
 }
 
@@ -130,23 +119,23 @@ std::vector<uint8_t> encodePng(const Image& img, const PngEncodeOptions& o) {
 
   size_t compressed = 2 + 4;
   for (const auto& strip : strips) compressed += strip.size();
-  std::vector<uint8_t> idat;
-  idat.reserve(compressed);
-  idat.push_back(0x78);  // deflate, 32 KiB window
-  idat.push_back(0x01);  // fastest, no dictionary; (0x78 * 256 + 0x01) % 31 == 0
-  for (const auto& strip : strips) idat.insert(idat.end(), strip.begin(), strip.end());
-  put32(idat, uint32_t(adler));
-
-  std::vector<uint8_t> png;
-  png.reserve(idat.size() + 64);
   const uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  png.insert(png.end(), signature, signature + 8);
-  std::vector<uint8_t> header;
-  put32(header, img.width);
-  put32(header, img.height);
-  header.insert(header.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, adaptive filters, no interlace
-  putChunk(png, "IHDR", header.data(), header.size());
-  putChunk(png, "IDAT", idat.data(), idat.size());
+  std::vector<uint8_t> png(signature, signature + 8);
+  png.reserve(compressed + 64);
+  const uint8_t header[13] = {uint8_t(img.width >> 24),  uint8_t(img.width >> 16),  uint8_t(img.width >> 8),
+                              uint8_t(img.width),        uint8_t(img.height >> 24), uint8_t(img.height >> 16),
+                              uint8_t(img.height >> 8),  uint8_t(img.height),
+                              8, 2, 0, 0, 0};  // 8 bits, RGB, deflate, adaptive filters, no interlace
+  putChunk(png, "IHDR", header, sizeof header);
+  // The IDAT chunk is put together in place: the strips are its data's bulk.
+  put32(png, uint32_t(compressed));
+  const size_t typeAt = png.size();
+  png.insert(png.end(), {'I', 'D', 'A', 'T'});
+  png.push_back(0x78);  // deflate, 32 KiB window
+  png.push_back(0x01);  // fastest, no dictionary; (0x78 * 256 + 0x01) % 31 == 0
+  for (const auto& strip : strips) png.insert(png.end(), strip.begin(), strip.end());
+  put32(png, uint32_t(adler));
+  put32(png, uint32_t(crc32(0L, png.data() + typeAt, uInt(png.size() - typeAt))));
   putChunk(png, "IEND", nullptr, 0);
   return png;
 }

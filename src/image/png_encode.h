@@ -1,7 +1,8 @@
-// A PNG encoder for rendered pictures, faster than stb_image_write's: one cheap filter for
-// every row (Up) instead of trying all five per row, and the rows deflated in strips on
-// several threads (each strip ends on a byte boundary with a sync flush, so their streams
-// simply concatenate into one zlib stream, as pigz does).
+// A PNG encoder for rendered pictures, several times faster than stb_image_write's: one
+// cheap filter for every row (Up) instead of trying all five per row, deflate_runs.h's coder
+// instead of zlib's match search, and the rows coded in strips on several threads (each
+// strip ends on a byte boundary, as a sync flush does, so their streams simply concatenate
+// into one zlib stream, as pigz does).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -11,8 +12,6 @@
 namespace image {
 
 struct PngEncodeOptions {
-  int level = 1;       // zlib level
-  int strategy = 0;    // Z_DEFAULT_STRATEGY, or Z_RLE, Z_FILTERED...
   int filter = 2;      // PNG filter type for every row: 0 none, 1 Sub, 2 Up, 4 Paeth
   unsigned threads = 0;  // 0: as many as the picture's size warrants, at most the cores
 };
