@@ -13,6 +13,7 @@
 #include "gpu/offscreen.h"
 #include "gpu/shader_features.h"
 #include "gpu/window.h"
+#include "huge_pages.h"
 #include "options.h"
 #include "preview.h"
 #include "process_exit.h"
@@ -119,6 +120,7 @@ static int run(int argc, char** argv, bool& stats) {
 int main(int argc, char** argv) {
   const auto start = Clock::now();
   noteProcessStart();
+  keepFreedMemory();
   try {
     bool stats = false;
     int code = run(argc, argv, stats);
