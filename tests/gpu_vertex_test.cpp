@@ -81,3 +81,18 @@ TEST(GpuVertex, AnUploadWrittenInPiecesEqualsOneWrittenWhole) {
 }
 
 }  // namespace
+
+TEST(GpuVertex, ShortcutsForFacetedAndWhiteVerticesGiveTheFullEncoding) {
+  // gpuVertex skips the second encoding when the two normals are equal and the colour's
+  // when it is white; the bytes must be what the full encodings give.
+  for (glm::vec3 n : {glm::vec3(0, 0, -1), glm::normalize(glm::vec3(-0.3f, 0.2f, -0.9f)),
+                      glm::vec3(-0.0f, 0.0f, -0.0f)}) {
+    scene::Vertex v{.position = {1, 2, 3}, .normal = n, .faceNormal = n, .color = glm::vec4(1.0f)};
+    gpu::GpuVertex g = gpu::gpuVertex(v);
+    EXPECT_EQ(g.normal, gpu::packNormal(n));
+    EXPECT_EQ(g.faceNormal, gpu::packNormal(n));
+    const std::array<uint32_t, 2> white = gpu::packUnorm16x4(glm::vec4(1.0f));
+    EXPECT_EQ(g.color[0], white[0]);
+    EXPECT_EQ(g.color[1], white[1]);
+  }
+}

@@ -27,10 +27,14 @@ std::array<uint32_t, 2> packUnorm16x4(const glm::vec4& c) {
 }
 
 GpuVertex gpuVertex(const scene::Vertex& v) {
-  const std::array<uint32_t, 2> color = packUnorm16x4(v.color);
+  // Shortcuts for the common cases, same result: a faceted mesh's two normals are one, and a
+  // mesh without colours is white.
+  const std::array<uint32_t, 2> color =
+      v.color == glm::vec4(1.0f) ? std::array<uint32_t, 2>{~0u, ~0u} : packUnorm16x4(v.color);
+  const uint32_t normal = packNormal(v.normal);
   return {.position = v.position,
-          .normal = packNormal(v.normal),
-          .faceNormal = packNormal(v.faceNormal),
+          .normal = normal,
+          .faceNormal = v.faceNormal == v.normal ? normal : packNormal(v.faceNormal),
           .color = {color[0], color[1]},
           .texCoord = v.texCoord};
 }
