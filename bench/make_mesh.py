@@ -4,7 +4,8 @@
   make_mesh.py grid TRIANGLES OUT.x3d OUT.raw
       A wavy grid of about TRIANGLES triangles as one IndexedFaceSet (faceted: creaseAngle 0),
       and the same triangles as the floor's --obj-raw file (float32 xyz, 9 per triangle), so
-      both programs are given the same mesh.
+      both programs are given the same mesh; the scene's OrthoViewpoint frames it as the floor
+      does, so both also cover the same pixels.
   make_mesh.py uses COUNT USES.x3d ONE_MESH.x3d ONE_MESH.raw
       COUNT Transforms in a grid, each USE-ing one DEF'd Box; and one IndexedFaceSet holding
       the same triangles (12 per box, at the same places), plus its raw twin.
@@ -17,8 +18,20 @@ import sys
 
 HEADER = """<?xml version="1.0" encoding="UTF-8"?>
 <X3D profile="Interchange" version="3.3"><Scene>
-<Viewpoint position="0 0 10"/>
 """
+
+
+def floor_view(lo, hi):
+    """An OrthoViewpoint that frames the box [lo, hi] as the floor frames its --obj-raw mesh:
+    the box's half diagonal r fills 0.9 of the half height of the view, about the box's centre
+    (floor.cpp: model scale 0.9 / r, glm::ortho of height 2). Both programs then cover the same
+    pixels with the same triangles; vkx3d widens the square box to the picture's aspect, as the
+    floor's projection does."""
+    centre = [(a + b) / 2 for a, b in zip(lo, hi)]
+    r = max(math.dist(lo, hi) / 2, 1e-20)
+    s = r / 0.9
+    return ('<OrthoViewpoint position="%.6f %.6f %.6f" fieldOfView="%.6f %.6f %.6f %.6f"/>\n'
+            % (centre[0], centre[1], centre[2] + 3 * r, -s, -s, s, s))
 FOOTER = "</Scene></X3D>\n"
 
 
@@ -37,10 +50,20 @@ def grid_point(i, j, nx, ny):
     return x, y, z
 
 
+def grid_bounds(nx, ny):
+    # z = 0.3 sin(3x) cos(2y) is a product of a function of i and one of j: its extremes over
+    # the grid are among the products of their extremes.
+    sx = [math.sin(3 * grid_point(i, 0, nx, ny)[0]) for i in range(nx + 1)]
+    cy = [math.cos(2 * grid_point(0, j, nx, ny)[1]) for j in range(ny + 1)]
+    z = [0.3 * a * b for a in (min(sx), max(sx)) for b in (min(cy), max(cy))]
+    return (-6.0, -4.0, min(z)), (6.0, 4.0, max(z))
+
+
 def grid(triangles, x3d_path, raw_path):
     nx, ny = grid_size(triangles)
     with open(x3d_path, "w") as out:
         out.write(HEADER)
+        out.write(floor_view(*grid_bounds(nx, ny)))
         out.write('<Shape><Appearance><Material diffuseColor="0.8 0.6 0.3"/></Appearance>\n')
         out.write('<IndexedFaceSet coordIndex="')
         for j in range(ny):
@@ -98,8 +121,13 @@ def uses(count, uses_path, mesh_path, raw_path):
     for k in range(count):
         i, j = k % cols, k // cols
         places.append((-6.0 + step * (i + 0.5), -4.0 + step * (j + 0.5), 0.0))
+    h = size / 2
+    lo = (min(p[0] for p in places) - h, min(p[1] for p in places) - h, -h)
+    hi = (max(p[0] for p in places) + h, max(p[1] for p in places) + h, h)
+    view = floor_view(lo, hi)
     with open(uses_path, "w") as out:
         out.write(HEADER)
+        out.write(view)
         first = True
         for x, y, z in places:
             out.write(f'<Transform translation="{x:.5f} {y:.5f} {z:.5f}">')
@@ -114,6 +142,7 @@ def uses(count, uses_path, mesh_path, raw_path):
     triangles = [t for (x, y, z) in places for t in box_triangles(x, y, z, size / 2)]
     with open(mesh_path, "w") as out:
         out.write(HEADER)
+        out.write(view)
         out.write('<Shape><Appearance><Material diffuseColor="0.3 0.6 0.9"/></Appearance>\n')
         out.write('<IndexedFaceSet coordIndex="')
         out.write(" ".join(f"{3 * n} {3 * n + 1} {3 * n + 2} -1" for n in range(len(triangles))))
