@@ -20,7 +20,7 @@ constexpr size_t kParallelCorners = 300'000;
 // X3D 13.3.6 default texture coordinates: S runs from 0 to 1 along the longest side of the
 // bounding box of the points in use, T along the second longest, from 0 to its length over the
 // longest (so the texture keeps its aspect). Ties go to X, then Y, as in X_ITE.
-void boundingBoxTexCoords(Polygons& p) {
+void boundingBoxTexCoords(Polygons& p, bool cornersIndexPoints) {
   // A big mesh's corners and points in pieces, one per core.
   const unsigned pieces = p.corners.size() >= kParallelCorners ? parallelPieces() : 1;
   std::vector<Bounds> boxes(pieces);
@@ -30,7 +30,10 @@ void boundingBoxTexCoords(Polygons& p) {
   });
   Bounds box;
   for (const Bounds& b : boxes) box.add(b);
-  if (box.empty()) return;
+  if (box.empty()) {  // no corner: all zero, for any corner that indexes them
+    if (cornersIndexPoints) p.texCoords.assign(p.points.size(), glm::vec2(0.0f));
+    return;
+  }
   glm::vec3 size = box.max - box.min;
   int s, t;
   if (size.x >= size.y && size.x >= size.z) s = 0, t = size.y >= size.z ? 1 : 2;
@@ -45,6 +48,7 @@ void boundingBoxTexCoords(Polygons& p) {
       glm::vec3 d = p.points[i] - box.min;
       p.texCoords[i] = {d[s] * scale, d[t] * scale};
     }
+    if (cornersIndexPoints) return;
     std::tie(begin, end) = pieceRange(piece, pieces, p.corners.size());
     for (size_t k = begin; k < end; ++k) p.corners[k].texCoord = p.corners[k].coord;
   });
@@ -83,27 +87,29 @@ class ComposedBuilder {
     return {.coord = coord,
             .normal = node_.normalPerVertex ? coord : face,
             .color = node_.colorPerVertex ? coord : face,
-            .texCoord = hasTexCoord() ? coord : -1};
+            .texCoord = coord};  // TextureCoordinate or default ones: both indexed like the points
   }
 
   // The face may be reversed in place (ccw FALSE).
   void addFace(std::span<Corner> face) {
-    if (face.size() < 3) {
-      ++shortFaces_;
-      return;
-    }
-    auto outside = [](int32_t i, size_t size) { return i < 0 || i >= static_cast<int32_t>(size); };
-    for (const Corner& c : face) {
-      if (outside(c.coord, out_.points.size())) {
-        ++badCoordFaces_;
-        return;
-      }
-      badNormal_ |= !out_.normals.empty() && outside(c.normal, out_.normals.size());
-      badColor_ |= !out_.colors.empty() && outside(c.color, out_.colors.size());
-      badTexCoord_ |= hasTexCoord() && outside(c.texCoord, out_.texCoords.size());
-    }
+    if (!keep(face)) return;
     if (!node_.ccw) std::reverse(face.begin(), face.end());  // every front face CCW from here on
     out_.addFace(face);
+  }
+
+  // The same for a face whose corners were appended one by one (addCorner) from corner
+  // `first` on: kept in place, or taken back. A big IndexedFaceSet is built so, without a
+  // copy of each face.
+  void addCorner(const Corner& corner) { out_.corners.push_back(corner); }
+  size_t cornerCount() const { return out_.corners.size(); }
+  void endFace(size_t first) {
+    std::span<Corner> face(out_.corners.data() + first, out_.corners.size() - first);
+    if (!keep(face)) {
+      out_.corners.resize(first);
+      return;
+    }
+    if (!node_.ccw) std::reverse(face.begin(), face.end());
+    out_.faceStart.push_back(static_cast<uint32_t>(out_.corners.size()));
   }
 
   Polygons finish(float creaseAngle, bool convex = true) {
@@ -130,13 +136,35 @@ class ComposedBuilder {
     if (badTexCoord_)
       diag_.warning(node_.loc, name + ": the TextureCoordinate node has too few points for its "
                                       "indices; default texture coordinates are used instead");
-    if (!hasTexCoord() || badTexCoord_) boundingBoxTexCoords(out_);
+    // The corners index the default coordinates like the points already, unless a bad
+    // TextureCoordinate's indices are replaced.
+    if (!hasTexCoord() || badTexCoord_) boundingBoxTexCoords(out_, !hasTexCoord());
     out_.creaseAngle = creaseAngle;
     out_.convex = convex;
     return std::move(out_);
   }
 
  private:
+  // Whether a face is drawn: 3 corners or more, and all its points there. Counts the faces that
+  // are not, and notes the normal, colour and texture coordinate indices that miss.
+  bool keep(std::span<const Corner> face) {
+    if (face.size() < 3) {
+      ++shortFaces_;
+      return false;
+    }
+    auto outside = [](int32_t i, size_t size) { return i < 0 || i >= static_cast<int32_t>(size); };
+    for (const Corner& c : face) {
+      if (outside(c.coord, out_.points.size())) {
+        ++badCoordFaces_;
+        return false;
+      }
+      badNormal_ |= !out_.normals.empty() && outside(c.normal, out_.normals.size());
+      badColor_ |= !out_.colors.empty() && outside(c.color, out_.colors.size());
+      badTexCoord_ |= hasTexCoord() && outside(c.texCoord, out_.texCoords.size());
+    }
+    return true;
+  }
+
   const x3d::ComposedGeometryNode& node_;
   x3d::Diagnostics& diag_;
   Polygons out_;
@@ -267,22 +295,24 @@ Polygons indexedFaceSet(const x3d::IndexedFaceSet& node, x3d::Diagnostics& diag)
     return index.empty() ? face : (static_cast<size_t>(face) < index.size() ? index[face] : -1);
   };
   const auto& coordIndex = node.coordIndex;
-  b.reserve(coordIndex.size());
-  std::vector<Corner> face;
+  b.reserve(coordIndex.size());  // so addCorner never reallocates
   int32_t faceNumber = 0;
+  size_t first = b.cornerCount();  // where the face being read starts
   for (size_t i = 0; i <= coordIndex.size(); ++i) {
     if (i == coordIndex.size() || coordIndex[i] == -1) {
-      if (!face.empty()) b.addFace(face);
-      if (!face.empty() || i < coordIndex.size()) ++faceNumber;
-      face.clear();
+      const bool any = b.cornerCount() > first;
+      if (any) b.endFace(first);
+      if (any || i < coordIndex.size()) ++faceNumber;
+      first = b.cornerCount();
       continue;
     }
     int32_t coord = coordIndex[i];
-    face.push_back(
+    b.addCorner(
         {.coord = coord,
          .normal = pick(node.normalIndex, node.normalPerVertex, i, coord, faceNumber),
          .color = pick(node.colorIndex, node.colorPerVertex, i, coord, faceNumber),
-         .texCoord = b.hasTexCoord() ? pick(node.texCoordIndex, true, i, coord, faceNumber) : -1});
+         // Without a TextureCoordinate the default ones are indexed like the points.
+         .texCoord = b.hasTexCoord() ? pick(node.texCoordIndex, true, i, coord, faceNumber) : coord});
   }
   return b.finish(node.creaseAngle, node.convex);
 }
