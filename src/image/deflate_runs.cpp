@@ -310,10 +310,12 @@ void block(const uint8_t* data, size_t begin, size_t end, bool final, BitWriter&
 
 void deflateRuns(const uint8_t* data, size_t size, bool last, std::vector<uint8_t>& out) {
   const size_t blocks = (size + kBlockBytes - 1) / kBlockBytes;
-  // No block is longer than its stored form (5 bytes over the data); the end adds at most a
-  // partial byte and an empty stored block, and the bit writer 8 bytes of slack.
+  // A block takes at most 42 bits over its data: a dynamic one is kept only when shorter
+  // than 8 * length + 40 bits, and a stored one is 3 header bits, up to 7 of padding and 32 of
+  // lengths. The end adds an empty stored block and a partial byte, and the bit writer needs
+  // 8 bytes of slack.
   const size_t start = out.size();
-  out.resize(start + size + 5 * blocks + 24);
+  out.resize(start + size + 6 * blocks + 24);
   BitWriter bits(out.data() + start);
   std::vector<Run> runs;
   for (size_t begin = 0; begin < size; begin += kBlockBytes) {
