@@ -20,7 +20,8 @@ constexpr size_t kParallelCorners = 300'000;
 // X3D 13.3.6 default texture coordinates: S runs from 0 to 1 along the longest side of the
 // bounding box of the points in use, T along the second longest, from 0 to its length over the
 // longest (so the texture keeps its aspect). Ties go to X, then Y, as in X_ITE.
-void boundingBoxTexCoords(Polygons& p, bool cornersIndexPoints) {
+// One per point: the corners index them like the points.
+void boundingBoxTexCoords(Polygons& p) {
   // A big mesh's corners and points in pieces, one per core.
   const unsigned pieces = p.corners.size() >= kParallelCorners ? parallelPieces() : 1;
   std::vector<Bounds> boxes(pieces);
@@ -30,8 +31,8 @@ void boundingBoxTexCoords(Polygons& p, bool cornersIndexPoints) {
   });
   Bounds box;
   for (const Bounds& b : boxes) box.add(b);
-  if (box.empty()) {  // no corner: all zero, for any corner that indexes them
-    if (cornersIndexPoints) p.texCoords.assign(p.points.size(), glm::vec2(0.0f));
+  if (box.empty()) {  // no corner uses a point
+    p.texCoords.assign(p.points.size(), glm::vec2(0.0f));
     return;
   }
   glm::vec3 size = box.max - box.min;
@@ -48,9 +49,6 @@ void boundingBoxTexCoords(Polygons& p, bool cornersIndexPoints) {
       glm::vec3 d = p.points[i] - box.min;
       p.texCoords[i] = {d[s] * scale, d[t] * scale};
     }
-    if (cornersIndexPoints) return;
-    std::tie(begin, end) = pieceRange(piece, pieces, p.corners.size());
-    for (size_t k = begin; k < end; ++k) p.corners[k].texCoord = p.corners[k].coord;
   });
 }
 
@@ -90,16 +88,15 @@ class ComposedBuilder {
             .texCoord = coord};  // TextureCoordinate or default ones: both indexed like the points
   }
 
-  // The face may be reversed in place (ccw FALSE).
-  void addFace(std::span<Corner> face) {
-    if (!keep(face)) return;
-    if (!node_.ccw) std::reverse(face.begin(), face.end());  // every front face CCW from here on
-    out_.addFace(face);
+  void addFace(std::span<const Corner> face) {
+    const size_t first = cornerCount();
+    out_.corners.insert(out_.corners.end(), face.begin(), face.end());
+    endFace(first);
   }
 
-  // The same for a face whose corners were appended one by one (addCorner) from corner
-  // `first` on: kept in place, or taken back. A big IndexedFaceSet is built so, without a
-  // copy of each face.
+  // A face is its corners appended one by one (addCorner) from corner `first` on, then kept
+  // where they are (reversed for ccw FALSE: every front face CCW from here on) or taken back.
+  // A big IndexedFaceSet is built so, without a copy of each face.
   void addCorner(const Corner& corner) { out_.corners.push_back(corner); }
   size_t cornerCount() const { return out_.corners.size(); }
   void endFace(size_t first) {
@@ -136,9 +133,9 @@ class ComposedBuilder {
     if (badTexCoord_)
       diag_.warning(node_.loc, name + ": the TextureCoordinate node has too few points for its "
                                       "indices; default texture coordinates are used instead");
-    // The corners index the default coordinates like the points already, unless a bad
-    // TextureCoordinate's indices are replaced.
-    if (!hasTexCoord() || badTexCoord_) boundingBoxTexCoords(out_, !hasTexCoord());
+    if (badTexCoord_)  // its indices give way to the default coordinates' (the points')
+      for (Corner& c : out_.corners) c.texCoord = c.coord;
+    if (!hasTexCoord() || badTexCoord_) boundingBoxTexCoords(out_);
     out_.creaseAngle = creaseAngle;
     out_.convex = convex;
     return std::move(out_);
