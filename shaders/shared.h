@@ -98,7 +98,7 @@ struct GpuLight {
 };
 
 // A vertex as the GPU reads it: 36 bytes where scene::Vertex has 60 (a million-triangle mesh
-// is 3M vertices: 108 MB instead of 180, less to write and to fetch). Each normal is an
+// is 3M vertices: 108 MB instead of 180 to fetch). Each normal is an
 // octahedral encoding in two snorm16 (direction error ~1e-4), the colour RGBA unorm16:
 // 10-bit normals and 8-bit colours both gave the conformance scenes a measurable bias (strips_fans,
 // crease_angle, mineiro). Position and texture coordinates stay float (repeated textures

@@ -64,7 +64,7 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
   // One picture without probes needs no mesh on the host once it is on the device: freeing
   // the vertices there keeps a million-triangle scene from holding them twice.
   if (frames == 1 && o.probes.empty())
-    for (scene::Mesh& mesh : first.meshes) mesh.vertices = {}, mesh.indices = {};
+    for (scene::Mesh& mesh : first.meshes) mesh.releaseVertices();
   // The first frame draws `first` itself: a copy would double a big mesh's memory.
   scene::DrawList reflattenedList;
   const scene::DrawList* drawList = &first;

@@ -11,6 +11,14 @@ using namespace scene;
 
 namespace {
 
+// Every vertex of a mesh with all its attributes.
+std::vector<Vertex> allVertices(const Mesh& m) {
+  std::vector<Vertex> out;
+  for (size_t i = 0; i < m.vertexCount(); ++i) out.push_back(m.vertex(i));
+  return out;
+}
+
+
 constexpr float kPi = 3.14159265f;
 
 struct Built {
@@ -58,7 +66,7 @@ void expectNear(glm::vec3 a, glm::vec3 b, float eps = 1e-5f) {
 }
 
 void expectFlatFront(const Mesh& m) {
-  for (const Vertex& v : m.vertices) {
+  for (const Vertex& v : allVertices(m)) {
     EXPECT_EQ(v.position.z, 0.0f);
     EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
     EXPECT_EQ(v.faceNormal, glm::vec3(0, 0, 1));
@@ -116,7 +124,7 @@ TEST(Geometry2D, Arc2DRunsFromStartToEndAngle) {
   ASSERT_EQ(b.mesh.primitiveCount(), 12u);
   expectNear(corner(b.mesh, 0, 0), {2 * std::cos(0.5f), 2 * std::sin(0.5f), 0});
   expectNear(corner(b.mesh, 11, 1), {2 * std::cos(2.5f), 2 * std::sin(2.5f), 0});
-  for (const Vertex& v : b.mesh.vertices) EXPECT_NEAR(glm::length(v.position), 2.0f, 1e-5f);
+  for (const Vertex& v : allVertices(b.mesh)) EXPECT_NEAR(glm::length(v.position), 2.0f, 1e-5f);
 }
 
 TEST(Geometry2D, Arc2DDefaultsAndWrapping) {
@@ -127,7 +135,7 @@ TEST(Geometry2D, Arc2DDefaultsAndWrapping) {
   // From 3pi/2 counter-clockwise to pi/2 crosses angle 0: a half circle, on the +X side.
   Built half = build("<Arc2D startAngle='4.712389' endAngle='1.570796'/>");
   EXPECT_EQ(half.mesh.primitiveCount(), 19u);
-  for (const Vertex& v : half.mesh.vertices) EXPECT_GT(v.position.x, -1e-5f);
+  for (const Vertex& v : allVertices(half.mesh)) EXPECT_GT(v.position.x, -1e-5f);
   // A tiny sweep still gets X_ITE's minimum of 3 segments.
   EXPECT_EQ(build("<Arc2D startAngle='0' endAngle='0.01'/>").mesh.primitiveCount(), 3u);
 }
@@ -150,7 +158,7 @@ TEST(Geometry2D, ArcClose2DPieAndChord) {
   }
   expectFlatFront(pie.mesh);
   EXPECT_FALSE(pie.solid) << "ArcClose2D solid defaults to FALSE";
-  EXPECT_EQ(pie.mesh.vertices[0].texCoord, glm::vec2(0.5f));
+  EXPECT_EQ(pie.mesh.vertex(0).texCoord, glm::vec2(0.5f));
 }
 
 TEST(Geometry2D, ArcClose2DChordCutsOffTheCentreTriangle) {
@@ -178,7 +186,7 @@ TEST(Geometry2D, Disk2DFilledAndRing) {
   ASSERT_EQ(ring.mesh.primitiveCount(), 80u);
   for (size_t t = 0; t < 80; ++t) EXPECT_GT(signedArea(ring.mesh, t), 0.0f);
   EXPECT_NEAR(totalArea(ring.mesh), kPi * (4 - 1), kPi * 3 * 0.005f);
-  for (const Vertex& v : ring.mesh.vertices) {
+  for (const Vertex& v : allVertices(ring.mesh)) {
     float r = glm::length(v.position);
     EXPECT_TRUE(std::abs(r - 1) < 1e-5f || std::abs(r - 2) < 1e-5f) << r;
     // Texture coordinates: the outer circle touches the unit square, the hole shrinks with r.

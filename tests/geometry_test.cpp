@@ -18,7 +18,7 @@ struct Built {
 
 std::vector<Vertex> cornersOf(const Mesh& m) {
   std::vector<Vertex> out;
-  for (uint32_t i : m.indices) out.push_back(m.vertices[i]);
+  for (uint32_t i : m.indices) out.push_back(m.vertex(i));
   return out;
 }
 
@@ -630,7 +630,7 @@ TEST(Smoothing, AnApexOfMoreThan256NormalsWithinTheCreaseIsSmooth) {
   // says so; a low one (11 degrees) is within it.
   Smoothed tall = smooth(coneXml(1000, 1.5f, 5.0f)), low = smooth(coneXml(1000, 1.5f, 0.2f));
   EXPECT_EQ(tall.report.unsmoothedPoints, 1u);
-  EXPECT_EQ(tall.mesh.vertices[0].normal, tall.mesh.vertices[0].faceNormal);
+  EXPECT_EQ(tall.mesh.vertex(0).normal, tall.mesh.vertex(0).faceNormal);
   EXPECT_EQ(low.report.unsmoothedPoints, 0u);
   expectNear(low.mesh.vertices[0].normal, glm::vec3(0, 0, 1));
 }
@@ -969,18 +969,19 @@ TEST(Geometry, BigMeshesTriangulatedInPiecesAsInOne) {
   ASSERT_GT(whole.primitiveCount(), 200000u);
   // Quarters are below the size that is cut into pieces: each is triangulated on one thread.
   Mesh parts;
+  std::vector<Vertex> partVertices;
   for (int quarter = 0; quarter < 4; ++quarter) {
     Mesh part = triangulate(grid(75, 75 * quarter));
     ASSERT_LT(part.primitiveCount(), 100000u);
-    const uint32_t offset = static_cast<uint32_t>(parts.vertices.size());
-    parts.vertices.insert(parts.vertices.end(), part.vertices.begin(), part.vertices.end());
+    const uint32_t offset = static_cast<uint32_t>(partVertices.size());
+    for (size_t i = 0; i < part.vertexCount(); ++i) partVertices.push_back(part.vertex(i));
     for (uint32_t i : part.indices) parts.indices.push_back(i + offset);
     parts.bounds.add(part.bounds);
   }
-  ASSERT_EQ(whole.vertices.size(), parts.vertices.size());
+  ASSERT_EQ(whole.vertexCount(), partVertices.size());
   ASSERT_EQ(whole.indices, parts.indices);
-  for (size_t i = 0; i < whole.vertices.size(); ++i) {
-    const Vertex &a = whole.vertices[i], &b = parts.vertices[i];
+  for (size_t i = 0; i < whole.vertexCount(); ++i) {
+    const Vertex a = whole.vertex(i), &b = partVertices[i];
     ASSERT_EQ(a.position, b.position) << i;
     ASSERT_EQ(a.normal, b.normal) << i;
     ASSERT_EQ(a.faceNormal, b.faceNormal) << i;

@@ -58,26 +58,46 @@ TEST(GpuVertex, ColoursKeepSixteenBitsAndPositionsTheirFloats) {
 }
 
 TEST(GpuVertex, AnUploadWrittenInPiecesEqualsOneWrittenWhole) {
-  std::vector<scene::Vertex> in(1001);
-  for (size_t i = 0; i < in.size(); ++i)
-    in[i] = {.position = glm::vec3(float(i), 0.5f * i, -1.0f),
-             .normal = glm::normalize(glm::vec3(1.0f, float(i % 7) - 3.0f, 0.25f)),
-             .faceNormal = glm::vec3(0, 0, 1),
-             .color = glm::vec4(float(i % 256) / 255.0f),
-             .texCoord = glm::vec2(float(i) / 1000.0f)};
-  const size_t bytes = in.size() * sizeof(gpu::GpuVertex);
+  scene::Mesh in;
+  for (size_t i = 0; i < 1001; ++i)
+    in.addVertex({.position = glm::vec3(float(i), 0.5f * i, -1.0f),
+                  .normal = glm::normalize(glm::vec3(1.0f, float(i % 7) - 3.0f, 0.25f)),
+                  .faceNormal = glm::vec3(0, 0, 1),
+                  .color = glm::vec4(float(i % 256) / 255.0f),
+                  .texCoord = glm::vec2(float(i) / 1000.0f)});
+  const size_t bytes = in.vertexCount() * sizeof(gpu::GpuVertex);
   std::vector<char> whole(bytes), pieces(bytes);
-  gpu::writeGpuVertices(whole.data(), in.data(), 0, bytes);
+  gpu::writeGpuVertices(whole.data(), &in, 0, bytes);
   // As uploadBuffers cuts it: pieces starting at multiples of kUploadAlignment, the last shorter.
   for (size_t done = 0; done < bytes;) {
     size_t piece = std::min<size_t>(bytes - done, 3 * gpu::kUploadAlignment);
-    gpu::writeGpuVertices(pieces.data() + done, in.data(), done, piece);
+    gpu::writeGpuVertices(pieces.data() + done, &in, done, piece);
     done += piece;
   }
   EXPECT_EQ(std::memcmp(whole.data(), pieces.data(), bytes), 0);
   gpu::GpuVertex last;
   std::memcpy(&last, whole.data() + bytes - sizeof last, sizeof last);
-  EXPECT_EQ(last.position, in.back().position);
+  EXPECT_EQ(last.position, in.vertices.back().position);
+}
+
+// A mesh that stores only positions and normals (and maybe texture coordinates) is written by a
+// shorter loop: its bytes must be those of the full vertices it stands for.
+TEST(GpuVertex, AMeshWithoutFaceNormalsOrColoursIsWrittenAsItsFullVertices) {
+  for (bool withTexCoords : {false, true}) {
+    scene::Mesh mesh;
+    for (size_t i = 0; i < 300; ++i) {
+      mesh.vertices.push_back({.position = glm::vec3(float(i), 1.0f, -0.5f * i),
+                               .normal = glm::normalize(glm::vec3(float(i % 5) - 2.0f, -1.0f, 0.5f))});
+      if (withTexCoords) mesh.texCoords.push_back(glm::vec2(0.25f * i, -1.0f));
+    }
+    std::vector<gpu::GpuVertex> written(mesh.vertexCount());
+    gpu::writeGpuVertices(written.data(), &mesh, 0, written.size() * sizeof(gpu::GpuVertex));
+    for (size_t i = 0; i < mesh.vertexCount(); ++i) {
+      const gpu::GpuVertex expected = gpu::gpuVertex(mesh.vertex(i));
+      ASSERT_EQ(std::memcmp(&written[i], &expected, sizeof expected), 0) << i << " " << withTexCoords;
+    }
+    EXPECT_EQ(written[7].texCoord, withTexCoords ? glm::vec2(1.75f, -1.0f) : glm::vec2(0.0f));
+  }
 }
 
 }  // namespace

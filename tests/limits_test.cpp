@@ -122,7 +122,7 @@ TEST(Limits, SmoothingAFanOf200kTrianglesGivesThePlanesNormal) {
   // How fast is counted, not timed: Smoothing.WorkIsLinearInTheCornersAroundOnePoint.
   scene::DrawList list = scene::flatten(r.scene, {}, r.diagnostics);
   ASSERT_EQ(list.meshes.size(), 1u);
-  for (const scene::Vertex& v : list.meshes[0].vertices) {
+  for (const scene::PointNormal& v : list.meshes[0].vertices) {
     EXPECT_NEAR(v.normal.z, 1.0f, 1e-5f);
     if (std::abs(v.normal.z - 1.0f) > 1e-5f) break;
   }

@@ -19,6 +19,14 @@ using namespace scene;
 
 namespace {
 
+// Every vertex of a mesh with all its attributes.
+std::vector<Vertex> allVertices(const Mesh& m) {
+  std::vector<Vertex> out;
+  for (size_t i = 0; i < m.vertexCount(); ++i) out.push_back(m.vertex(i));
+  return out;
+}
+
+
 // --- UTF-8 --------------------------------------------------------------------------------------
 
 TEST(Utf8, DecodesOneToFourByteSequences) {
@@ -294,7 +302,7 @@ TEST(TextNode, IsAFlatTwoSidedMeshFacingPlusZ) {
   ASSERT_GT(mesh.primitiveCount(), 0u);
   EXPECT_EQ(mesh.bounds.min.z, 0.0f);
   EXPECT_EQ(mesh.bounds.max.z, 0.0f);
-  for (const Vertex& v : mesh.vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+  for (const Vertex& v : allVertices(mesh)) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
   // SERIF at size 1: "H" starts near x = 0 and caps are about 0.73 em tall.
   EXPECT_NEAR(mesh.bounds.min.x, 0.0f, 0.15f);
   EXPECT_NEAR(mesh.bounds.max.y, 0.73f, 0.05f);
@@ -318,7 +326,7 @@ TEST(TextNode, TextureCoordinatesStartAtTheFirstStringsOriginOneUnitPerSize) {
   if (!fontsInstalled()) SKIP_OR_FAIL("DejaVu fonts not installed");
   // BEGIN FIRST: the first string starts at (0, 0), so (s, t) = position / size.
   Flattened f = flattenXml("<Shape><Text string='\"HH\" \"H\"'><FontStyle size='2'/></Text></Shape>");
-  for (const Vertex& v : f.list.meshes.at(0).vertices) {
+  for (const Vertex& v : allVertices(f.list.meshes.at(0))) {
     EXPECT_NEAR(v.texCoord.x, v.position.x / 2, 1e-5);
     EXPECT_NEAR(v.texCoord.y, v.position.y / 2, 1e-5);
   }
@@ -326,7 +334,7 @@ TEST(TextNode, TextureCoordinatesStartAtTheFirstStringsOriginOneUnitPerSize) {
   // it, still one unit per size.
   Flattened m = flattenXml("<Shape><Text string='\"HH\" \"H\"'><FontStyle size='2' "
                            "justify='\"MIDDLE\" \"MIDDLE\"'/></Text></Shape>");
-  const Vertices& vs = m.list.meshes.at(0).vertices;
+  const std::vector<Vertex> vs = allVertices(m.list.meshes.at(0));
   const glm::vec2 origin = glm::vec2(vs[0].position) - vs[0].texCoord * 2.0f;
   EXPECT_LT(origin.x, -0.5f) << "the first line is centred on x = 0";
   for (const Vertex& v : vs) {

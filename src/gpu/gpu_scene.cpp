@@ -314,7 +314,7 @@ SceneData sceneData(const scene::DrawList& list) {
 void addMeshUploads(const GpuScene& s, const scene::Mesh& mesh, const MeshRange& r,
                     std::vector<BufferUpload>& uploads) {
   uploads.push_back({.destination = &s.vertices,
-                     .data = mesh.vertices.data(),
+                     .data = &mesh,
                      .size = mesh.vertices.size() * sizeof(GpuVertex),
                      .offset = r.firstVertex * sizeof(GpuVertex),
                      .write = writeGpuVertices});

@@ -1,4 +1,4 @@
-// scene::Vertex -> the GPU's compact vertex (shared.h GpuVertex), written while uploading.
+// A scene::Mesh's vertices -> the GPU's compact vertex (shared.h GpuVertex), written while uploading.
 #include "gpu/gpu_vertex.h"
 
 #include <algorithm>
@@ -40,9 +40,23 @@ GpuVertex gpuVertex(const scene::Vertex& v) {
 }
 
 void writeGpuVertices(void* out, const void* data, VkDeviceSize first, VkDeviceSize size) {
-  const auto* in = static_cast<const scene::Vertex*>(data) + first / sizeof(GpuVertex);
+  const auto& mesh = *static_cast<const scene::Mesh*>(data);
   auto* gpu = static_cast<GpuVertex*>(out);
-  for (size_t i = 0, n = size / sizeof(GpuVertex); i < n; ++i) gpu[i] = gpuVertex(in[i]);
+  const size_t begin = first / sizeof(GpuVertex), n = size / sizeof(GpuVertex);
+  // A mesh without colours or smooth normals (most big ones) skips those arrays.
+  if (mesh.faceNormals.empty() && mesh.colors.empty()) {
+    for (size_t i = 0; i < n; ++i) {
+      const scene::PointNormal& v = mesh.vertices[begin + i];
+      const uint32_t normal = packNormal(v.normal);
+      gpu[i] = {.position = v.position,
+                .normal = normal,
+                .faceNormal = normal,
+                .color = {~0u, ~0u},
+                .texCoord = mesh.texCoords.empty() ? glm::vec2(0.0f) : mesh.texCoords[begin + i]};
+    }
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) gpu[i] = gpuVertex(mesh.vertex(begin + i));
 }
 
 static_assert(kUploadAlignment % sizeof(GpuVertex) == 0);

@@ -14,12 +14,22 @@
 
 namespace scene {
 
+// A vertex with all its attributes, as Mesh::vertex() gives it.
 struct Vertex {
   glm::vec3 position;    // local space
   glm::vec3 normal;      // smooth normal by the X3D rules (creaseAngle, Normal node...)
   glm::vec3 faceNormal;  // the triangle's own normal, for flat shading (unused by lines, points)
   glm::vec4 color;       // Color/ColorRGBA, or white when the geometry has none
   glm::vec2 texCoord;    // TextureCoordinate or the geometry's default texture coordinates
+};
+
+// What a mesh stores of every vertex. The other attributes are stored only where they say
+// something (Mesh::faceNormals, colors, texCoords): a million faceted triangles' vertices take
+// 24 bytes each instead of 60, which is memory that is faulted in, written and read once more
+// for the upload.
+struct PointNormal {
+  glm::vec3 position;
+  glm::vec3 normal;
 };
 
 // std::allocator, except that resize() leaves new elements default-initialized (for Vertex and
@@ -44,7 +54,9 @@ struct DefaultInitAllocator : std::allocator<T> {
     ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 };
-using Vertices = std::vector<Vertex, DefaultInitAllocator<Vertex>>;
+using Vertices = std::vector<PointNormal, DefaultInitAllocator<PointNormal>>;
+template <class T>
+using Attributes = std::vector<T, DefaultInitAllocator<T>>;
 using Indices = std::vector<uint32_t, DefaultInitAllocator<uint32_t>>;
 
 enum class Topology : uint32_t { Triangles = 0, Lines = 1, Points = 2 };
@@ -69,6 +81,10 @@ struct Bounds {
 // already undone), line segments (2 each) or points (1 each).
 struct Mesh {
   Vertices vertices;
+  // One per vertex, or empty: each vertex's face normal is its normal (a faceted mesh).
+  Attributes<glm::vec3> faceNormals;
+  Attributes<glm::vec4> colors;     // one per vertex, or empty: white
+  Attributes<glm::vec2> texCoords;  // one per vertex, or empty: (0, 0)
   Indices indices;
   Topology topology = Topology::Triangles;
   bool hasColor = false;     // vertex colours come from a Color/ColorRGBA node
@@ -79,12 +95,34 @@ struct Mesh {
     return topology == Topology::Triangles ? 3 : topology == Topology::Lines ? 2 : 1;
   }
   size_t primitiveCount() const { return indices.size() / indicesPerPrimitive(); }
-  const Vertex& corner(size_t primitive, uint32_t k) const {
-    return vertices[indices[primitive * indicesPerPrimitive() + k]];
+  size_t vertexCount() const { return vertices.size(); }
+  Vertex vertex(size_t i) const {
+    return Vertex{.position = vertices[i].position,
+                  .normal = vertices[i].normal,
+                  .faceNormal = faceNormals.empty() ? vertices[i].normal : faceNormals[i],
+                  .color = colors.empty() ? glm::vec4(1.0f) : colors[i],
+                  .texCoord = texCoords.empty() ? glm::vec2(0.0f) : texCoords[i]};
+  }
+  uint32_t cornerIndex(size_t primitive, uint32_t k) const {
+    return indices[primitive * indicesPerPrimitive() + k];
+  }
+  Vertex corner(size_t primitive, uint32_t k) const { return vertex(cornerIndex(primitive, k)); }
+  // Appends a vertex with every attribute stored (for the small meshes built vertex by vertex).
+  uint32_t addVertex(const Vertex& v) {
+    vertices.push_back({v.position, v.normal});
+    faceNormals.push_back(v.faceNormal);
+    colors.push_back(v.color);
+    texCoords.push_back(v.texCoord);
+    return static_cast<uint32_t>(vertices.size() - 1);
+  }
+  // Frees the vertices and indices (once they are on the device); the rest stays.
+  void releaseVertices() {
+    vertices = {}, faceNormals = {}, colors = {}, texCoords = {};
+    indices = {};
   }
   void computeBounds() {
     bounds = {};
-    for (const Vertex& v : vertices) bounds.add(v.position);
+    for (const PointNormal& v : vertices) bounds.add(v.position);
   }
 };
 

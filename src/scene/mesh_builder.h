@@ -20,12 +20,11 @@ class MeshBuilder {
 
   uint32_t vertex(glm::vec3 position, glm::vec2 texCoord = glm::vec2(0.0f),
                   glm::vec4 color = glm::vec4(1.0f)) {
-    mesh_.vertices.push_back(Vertex{.position = position,
-                                    .normal = kFrontNormal,
-                                    .faceNormal = kFrontNormal,
-                                    .color = color,
-                                    .texCoord = texCoord});
-    return static_cast<uint32_t>(mesh_.vertices.size() - 1);
+    return mesh_.addVertex({.position = position,
+                            .normal = kFrontNormal,
+                            .faceNormal = kFrontNormal,
+                            .color = color,
+                            .texCoord = texCoord});
   }
   // Indices of one point, line segment or triangle (as many as the topology takes).
   void primitive(std::initializer_list<uint32_t> corners) {

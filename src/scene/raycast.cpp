@@ -28,10 +28,10 @@ std::optional<Hit> castRay(const DrawList& list, uint32_t width, uint32_t height
     if (mesh.topology != Topology::Triangles) continue;
     glm::mat3 normalFromLocal = glm::transpose(glm::inverse(glm::mat3(draw.worldFromLocal)));
     for (size_t i = 0; i < mesh.primitiveCount(); ++i) {
-      const std::array<Vertex, 3> v{mesh.corner(i, 0), mesh.corner(i, 1), mesh.corner(i, 2)};
-      glm::vec3 a = glm::vec3(draw.worldFromLocal * glm::vec4(v[0].position, 1));
-      glm::vec3 b = glm::vec3(draw.worldFromLocal * glm::vec4(v[1].position, 1));
-      glm::vec3 c = glm::vec3(draw.worldFromLocal * glm::vec4(v[2].position, 1));
+      auto worldCorner = [&](uint32_t k) {
+        return glm::vec3(draw.worldFromLocal * glm::vec4(mesh.vertices[mesh.cornerIndex(i, k)].position, 1));
+      };
+      glm::vec3 a = worldCorner(0), b = worldCorner(1), c = worldCorner(2);
       // Moller-Trumbore
       glm::vec3 e1 = b - a, e2 = c - a, p = glm::cross(dir, e2);
       float det = glm::dot(e1, p);
@@ -47,6 +47,7 @@ std::optional<Hit> castRay(const DrawList& list, uint32_t width, uint32_t height
       if (u < 0 || w < 0 || u + w > 1 || t <= 0 || t >= bestT) continue;
       bestT = t;
       glm::vec3 bary(1 - u - w, u, w);
+      const std::array<Vertex, 3> v{mesh.corner(i, 0), mesh.corner(i, 1), mesh.corner(i, 2)};
       glm::vec3 n = bary.x * v[0].normal + bary.y * v[1].normal + bary.z * v[2].normal;
       best = Hit{.draw = d,
                  .primitive = i,

@@ -105,11 +105,11 @@ Mesh textMesh(const x3d::Text& text, Fonts& fonts, const std::string& sceneFile,
       const glm::vec2 local = p * s + placed.offset;
       // 15.2.1: the texture's origin is the first string's origin, one font height is one
       // unit in S and T.
-      mesh.vertices.push_back({.position = glm::vec3(local, 0.0f),
-                               .normal = {0, 0, 1},
-                               .faceNormal = {0, 0, 1},
-                               .color = glm::vec4(1.0f),
-                               .texCoord = (local - layout.firstOrigin) / s});
+      mesh.addVertex({.position = glm::vec3(local, 0.0f),
+                      .normal = {0, 0, 1},
+                      .faceNormal = {0, 0, 1},
+                      .color = glm::vec4(1.0f),
+                      .texCoord = (local - layout.firstOrigin) / s});
     }
     for (uint32_t k : outline.indices) mesh.indices.push_back(first + k);
     if (mesh.indices.size() / 3 > maxTriangles) break;

@@ -292,19 +292,30 @@ glm::vec3 keptFaceNormal(const Polygons& p, size_t f) {
   return length <= 1e-12 * around * around ? glm::vec3(0.0f) : glm::vec3(n / length);
 }
 
-// The vertex of corner i of face f.
-Vertex cornerVertex(const Polygons& p, const FaceNormals& faceN,
-                    const std::vector<glm::vec3>& cornerN, size_t f, uint32_t i, bool hasColor) {
+// Writes corner i of face f as vertex v: the attributes the mesh stores (sized by
+// sizeAttributes).
+void writeCorner(const Polygons& p, const FaceNormals& faceN, const std::vector<glm::vec3>& cornerN,
+                 size_t f, uint32_t i, Mesh& mesh, size_t v) {
   const Corner& c = p.corners[i];
-  return Vertex{.position = p.points[c.coord],
-                .normal = cornerN.empty() ? faceN[f] : cornerN[i],
-                .faceNormal = faceN[f],
-                .color = hasColor ? p.colors[c.color] : glm::vec4(1.0f),
-                .texCoord = c.texCoord >= 0 ? p.texCoords[c.texCoord] : glm::vec2(0.0f)};
+  mesh.vertices[v] = {p.points[c.coord], cornerN.empty() ? faceN[f] : cornerN[i]};
+  if (!mesh.faceNormals.empty()) mesh.faceNormals[v] = faceN[f];
+  if (!mesh.colors.empty()) mesh.colors[v] = p.colors[c.color];
+  if (!mesh.texCoords.empty())
+    mesh.texCoords[v] = c.texCoord >= 0 ? p.texCoords[c.texCoord] : glm::vec2(0.0f);
 }
 
-// The vertices of faces [begin, end) from mesh.vertices[vertex] on, and their triangles (fans:
-// the faces are convex or triangles) from mesh.indices[index] on; their bounds into *bounds.
+// Room for `count` vertices, left unwritten (writeCorner writes them all): face normals only
+// where the normals are not the faces' own, colours and texture coordinates where there are any.
+void sizeAttributes(const Polygons& p, bool smooth, size_t count, Mesh& mesh) {
+  reserveHuge(mesh.vertices, count);
+  mesh.vertices.resize(count);
+  if (smooth) reserveHuge(mesh.faceNormals, count), mesh.faceNormals.resize(count);
+  if (!p.colors.empty()) reserveHuge(mesh.colors, count), mesh.colors.resize(count);
+  if (!p.texCoords.empty()) reserveHuge(mesh.texCoords, count), mesh.texCoords.resize(count);
+}
+
+// The vertices of faces [begin, end) from vertex `vertex` on, and their triangles (fans: the
+// faces are convex or triangles) from mesh.indices[index] on; their bounds into *bounds.
 void emitFans(const Polygons& p, const FaceNormals& faceN,
               const std::vector<glm::vec3>& cornerN, size_t begin, size_t end, size_t vertex,
               size_t index, Mesh& mesh, Bounds* bounds) {
@@ -312,7 +323,7 @@ void emitFans(const Polygons& p, const FaceNormals& faceN,
     if (faceN[f] == glm::vec3(0.0f)) continue;  // degenerate: covers no pixel
     const uint32_t first = static_cast<uint32_t>(vertex);
     for (uint32_t i = p.faceStart[f]; i < p.faceStart[f + 1]; ++i) {
-      mesh.vertices[vertex] = cornerVertex(p, faceN, cornerN, f, i, mesh.hasColor);
+      writeCorner(p, faceN, cornerN, f, i, mesh, vertex);
       bounds->add(mesh.vertices[vertex++].position);  // here, not in a second pass
     }
     for (uint32_t k = first + 1; k + 1 < vertex; ++k) {
@@ -388,9 +399,8 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
     counted[i].indices += counted[i - 1].indices;
     concave |= counted[i].concave;
   }
+  sizeAttributes(p, !cornerN.empty(), counted[pieces].vertices, mesh);
   if (!concave) {
-    reserveHuge(mesh.vertices, counted[pieces].vertices);
-    mesh.vertices.resize(counted[pieces].vertices);  // left unwritten: emitFans writes them all
     reserveHuge(mesh.indices, counted[pieces].indices);
     mesh.indices.resize(counted[pieces].indices);
     runPieces(pieces, [&](unsigned i) {
@@ -402,17 +412,17 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
     return mesh;
   }
 
-  reserveHuge(mesh.vertices, counted[pieces].vertices);
   reserveHuge(mesh.indices, counted[pieces].indices);
   std::vector<uint32_t> local;
   uint64_t budget = kEarClipBudget;
+  uint32_t vertex = 0;
   for (size_t f = 0; f < faces; ++f) {
     if (faceN[f] == glm::vec3(0.0f)) continue;  // degenerate: covers no pixel
     uint32_t begin = p.faceStart[f], end = p.faceStart[f + 1];
-    const uint32_t first = static_cast<uint32_t>(mesh.vertices.size());
+    const uint32_t first = vertex;
     for (uint32_t i = begin; i < end; ++i) {
-      mesh.vertices.push_back(cornerVertex(p, faceN, cornerN, f, i, mesh.hasColor));
-      mesh.bounds.add(mesh.vertices.back().position);  // here, not in a second pass
+      writeCorner(p, faceN, cornerN, f, i, mesh, vertex);
+      mesh.bounds.add(mesh.vertices[vertex++].position);  // here, not in a second pass
     }
     if (end - begin == 3) {  // most faces: no fan or ear clipping to set up
       mesh.indices.insert(mesh.indices.end(), {first, first + 1, first + 2});
