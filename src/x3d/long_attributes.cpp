@@ -12,8 +12,6 @@
 namespace x3d::detail {
 namespace {
 
-constexpr char kPlaceholder = '\x01';
-
 // A small cursor over the file: every search fails to nullptr, which stops the lifting.
 struct Cursor {
   const char* end;
@@ -139,7 +137,20 @@ LiftedXml liftLongAttributes(std::string& xml) {
   return out;
 }
 
-void restoreLongAttributes(tinyxml2::XMLDocument& doc, const LiftedXml& lifted) {
+namespace {
+
+// The index of the lifted value that attribute text `text` stands for, or -1 if it is a value.
+long placeholderIndex(const LiftedXml& lifted, const char* text) {
+  if (text[0] != kPlaceholder) return -1;
+  // An index beyond the values cannot be: a short value that starts like a placeholder stops
+  // the lifting.
+  const size_t index = std::strtoul(text + 1, nullptr, 10);
+  return index < lifted.values.size() ? long(index) : -1;
+}
+
+}  // namespace
+
+void restoreLongAttributes(tinyxml2::XMLDocument& doc, const LiftedXml& lifted, KeepLifted keep) {
   if (!lifted.lifted()) return;
   std::vector<tinyxml2::XMLElement*> pending;
   for (auto* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) pending.push_back(e);
@@ -147,16 +158,19 @@ void restoreLongAttributes(tinyxml2::XMLDocument& doc, const LiftedXml& lifted) 
     tinyxml2::XMLElement* e = pending.back();
     pending.pop_back();
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-      const char* text = a->Value();
-      if (text[0] != kPlaceholder) continue;
-      const size_t index = std::strtoul(text + 1, nullptr, 10);
-      if (index >= lifted.values.size()) continue;  // cannot be: such short values stop lifting
+      const long index = placeholderIndex(lifted, a->Value());
+      if (index < 0 || (keep && keep(*e, a->Name()))) continue;
       // NUL-terminated in the file (liftLongAttributes), as SetAttribute needs.
       const_cast<tinyxml2::XMLAttribute*>(a)->SetAttribute(lifted.values[index].data());
     }
     for (auto* child = e->FirstChildElement(); child; child = child->NextSiblingElement())
       pending.push_back(child);
   }
+}
+
+std::string_view attributeValue(const LiftedXml& lifted, const tinyxml2::XMLAttribute& a) {
+  const long index = placeholderIndex(lifted, a.Value());
+  return index < 0 ? std::string_view(a.Value()) : lifted.values[index];
 }
 
 }  // namespace x3d::detail

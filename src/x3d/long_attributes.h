@@ -2,8 +2,9 @@
 // tinyxml2, which reads each value twice, once to find its end and once to normalize it in
 // place, at a few hundred MB/s. liftLongAttributes() copies the file with each long value
 // replaced by a short placeholder that keeps its line breaks, so every line number tinyxml2
-// reports stays right; restoreLongAttributes() puts the values back into the parsed document.
-// The result is the document tinyxml2 would have made of the whole file.
+// reports stays right; restoreLongAttributes() puts the values back into the parsed document,
+// or leaves them in the file for attributeValue(). The result is the document tinyxml2 would
+// have made of the whole file.
 #pragma once
 #include <tinyxml2.h>
 
@@ -15,6 +16,8 @@ namespace x3d::detail {
 
 // Values at least this long are lifted.
 inline constexpr size_t kLongAttribute = 4096;
+// The first byte of each placeholder (never the first of a value that is kept as it is).
+inline constexpr char kPlaceholder = '\x01';
 
 struct LiftedXml {
   std::string text;  // the file with placeholders; empty when nothing was lifted
@@ -33,7 +36,17 @@ struct LiftedXml {
 // is lifted, `xml` is changed (the NULs) and only the result should be parsed.
 LiftedXml liftLongAttributes(std::string& xml);
 
-// Replaces each placeholder attribute of `doc` with its value.
-void restoreLongAttributes(tinyxml2::XMLDocument& doc, const LiftedXml& lifted);
+// Which lifted values stay in the file, read through attributeValue(), rather than being
+// copied back into the document (a 1M-triangle mesh's 36 MB of numbers: 20 ms).
+using KeepLifted = bool (*)(const tinyxml2::XMLElement& element, const char* attribute);
+
+// Replaces each placeholder attribute of `doc` with its value, except those `keep` keeps
+// (none when it is null). The file (`xml` of liftLongAttributes) must outlive the kept ones.
+void restoreLongAttributes(tinyxml2::XMLDocument& doc, const LiftedXml& lifted,
+                           KeepLifted keep = nullptr);
+
+// An attribute's value: the one in the file where tinyxml2 holds a kept placeholder for it.
+// NUL-terminated either way.
+std::string_view attributeValue(const LiftedXml& lifted, const tinyxml2::XMLAttribute& a);
 
 }  // namespace x3d::detail

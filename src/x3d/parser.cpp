@@ -44,7 +44,9 @@ std::string_view internTypeName(std::string_view name) {
 
 }  // namespace
 
-void Parser::parseDocument(const tinyxml2::XMLDocument& doc, Scene& scene) {
+void Parser::parseDocument(const XmlFile& file, Scene& scene) {
+  const tinyxml2::XMLDocument& doc = file.document;
+  registerFile(file);
   Namespace top{.file = scene.file, .top = true};
   ns_ = &top;
   std::error_code ec;
@@ -205,7 +207,7 @@ void Parser::parseFields(const XMLElement& e, const NodeType& type, Node& node) 
                   (binding->access == Access::OutputOnly ? "outputOnly" : "inputOnly") +
                   ": only events set it; ignored");
     } else if (binding != type.fields.end()) {
-      std::string err = binding->parse(node, a->Value());
+      std::string err = binding->parse(node, fieldText(e, *a));
       if (err.starts_with(kValueKept))
         warn(e, "field '" + std::string(name) + "' of <" + e.Name() +
                     ">: " + err.substr(kValueKept.size()));
@@ -218,6 +220,12 @@ void Parser::parseFields(const XMLElement& e, const NodeType& type, Node& node) 
       warn(e, "unknown field '" + std::string(name) + "' of <" + e.Name() + ">; ignored");
     }
   }
+}
+
+std::string_view Parser::fieldText(const XMLElement& e, const tinyxml2::XMLAttribute& a) const {
+  if (a.Value()[0] != kPlaceholder) return a.Value();
+  auto it = liftedOf_.find(e.GetDocument());
+  return it == liftedOf_.end() ? std::string_view(a.Value()) : attributeValue(*it->second, a);
 }
 
 bool Parser::assignValue(const XMLElement& where, const NodeType& type, Node& node,
@@ -360,12 +368,24 @@ NodePtr Parser::parseNode(const XMLElement& e) {
 
 // --- Reading files ------------------------------------------------------------------------------
 
-bool loadXml(tinyxml2::XMLDocument& doc, std::string& xml, const std::string& fileName,
-             Diagnostics& diagnostics, Severity severity) {
-  const LiftedXml lifted = liftLongAttributes(xml);
-  const std::string_view text = lifted.lifted() ? std::string_view(lifted.text) : xml;
+namespace {
+
+// The long values that Parser::parseFields reads (through fieldText) stay in the file: the
+// non-structural attributes of elements that are nodes. Any other element or attribute is
+// read from tinyxml2 and gets its value back.
+bool keepInFile(const XMLElement& e, const char* attribute) {
+  return !isStructuralAttribute(attribute) && findNodeType(e.Name()) != nullptr;
+}
+
+}  // namespace
+
+bool loadXml(XmlFile& file, const std::string& fileName, Diagnostics& diagnostics,
+             Severity severity) {
+  file.lifted = liftLongAttributes(file.text);
+  const std::string_view text = file.lifted.lifted() ? std::string_view(file.lifted.text) : file.text;
+  tinyxml2::XMLDocument& doc = file.document;
   if (doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS) {
-    restoreLongAttributes(doc, lifted);
+    restoreLongAttributes(doc, file.lifted, keepInFile);
     return true;
   }
   auto report = [&](int line, std::string message) {
@@ -445,20 +465,19 @@ namespace x3d {
 namespace {
 
 // `text` is used up (loadXml).
-ParseResult parseText(std::string& text, const std::string& fileName) {
+ParseResult parseText(std::string&& text, const std::string& fileName) {
   ParseResult result;
   result.scene.file = fileName;
-  tinyxml2::XMLDocument doc;
-  if (!detail::loadXml(doc, text, fileName, result.diagnostics, Severity::Error)) return result;
-  detail::Parser(result.diagnostics).parseDocument(doc, result.scene);
+  detail::XmlFile file{.text = std::move(text)};
+  if (!detail::loadXml(file, fileName, result.diagnostics, Severity::Error)) return result;
+  detail::Parser(result.diagnostics).parseDocument(file, result.scene);
   return result;
 }
 
 }  // namespace
 
 ParseResult parseString(std::string_view xml, const std::string& fileName) {
-  std::string text(xml);
-  return parseText(text, fileName);
+  return parseText(std::string(xml), fileName);
 }
 
 ParseResult parseFile(const std::string& path) {
@@ -466,7 +485,7 @@ ParseResult parseFile(const std::string& path) {
   ParseResult failed;
   failed.scene.file = path;
   if (!detail::readSceneFile(path, text, failed.diagnostics, Severity::Error)) return failed;
-  return parseText(text, path);
+  return parseText(std::move(text), path);
 }
 
 }  // namespace x3d

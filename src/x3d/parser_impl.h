@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "x3d/diagnostics.h"
+#include "x3d/long_attributes.h"
 #include "x3d/node_types.h"
 #include "x3d/nodes.h"
 #include "x3d/nodes_grouping.h"
@@ -99,11 +100,19 @@ struct InlinedFile {
   int height = 1;
 };
 
+// A file's XML document, with the long field values that stay in the file's text
+// (long_attributes.h): loadXml() makes it of `text`.
+struct XmlFile {
+  std::string text;
+  LiftedXml lifted;
+  tinyxml2::XMLDocument document;
+};
+
 class Parser {
  public:
   explicit Parser(Diagnostics& diagnostics) : diag_(diagnostics) {}
   // Parses the main document into `scene` (its file name is scene.file).
-  void parseDocument(const tinyxml2::XMLDocument& doc, Scene& scene);
+  void parseDocument(const XmlFile& file, Scene& scene);
 
  private:
   // parser.cpp
@@ -120,6 +129,8 @@ class Parser {
   void warnUnappliedUnits(const XMLElement& root);
   NodePtr resolveUse(const XMLElement& e, const char* use);
   void parseFields(const XMLElement& e, const NodeType& type, Node& node);
+  // A field's value, from its file where it was left there (keepInFile in parser.cpp).
+  std::string_view fieldText(const XMLElement& e, const tinyxml2::XMLAttribute& a) const;
   int parseChildren(const XMLElement& e, const NodeType& type, Node& node);
   int heightOf(const Node& node) const;
   NodePtr parseNode(const XMLElement& e);
@@ -171,7 +182,12 @@ class Parser {
   std::unordered_map<std::string, InlinedFile> inlined_;  // by canonical path
   std::unordered_map<std::string, ProtoMap> externFiles_;  // by canonical path
   std::unordered_map<const Node*, const InlinedFile*> inlineOf_;  // Inline node -> its file
-  std::vector<std::unique_ptr<tinyxml2::XMLDocument>> documents_;  // kept for prototype bodies
+  std::vector<std::unique_ptr<XmlFile>> documents_;  // included files, kept for prototype bodies
+  // The values left in each file that has any, by document.
+  std::unordered_map<const tinyxml2::XMLDocument*, const LiftedXml*> liftedOf_;
+  void registerFile(const XmlFile& file) {
+    if (file.lifted.lifted()) liftedOf_[&file.document] = &file.lifted;
+  }
   int protoNesting_ = 0;
   size_t protoNodes_ = 0;        // nodes made inside prototype bodies
   bool warnedProtoNodes_ = false;
@@ -183,11 +199,10 @@ class Parser {
   std::vector<Unsupported> unsupported_;  // one entry per node type per file
 };
 
-// Shared with parser.cpp's public functions: XML text -> document, errors as diagnostics of
-// `severity` naming `fileName`. The text is used up: long attribute values are cut out of it in
-// place (long_attributes.h).
-bool loadXml(tinyxml2::XMLDocument& doc, std::string& xml, const std::string& fileName,
-             Diagnostics& diagnostics, Severity severity);
+// Shared with parser.cpp's public functions: file.text -> file.document, errors as diagnostics
+// of `severity` naming `fileName`. The text is changed (long_attributes.h) and must stay.
+bool loadXml(XmlFile& file, const std::string& fileName, Diagnostics& diagnostics,
+             Severity severity);
 // Reads a scene file within the size limits; false (with a diagnostic) if it cannot.
 bool readSceneFile(const std::string& path, std::string& text, Diagnostics& diagnostics,
                    Severity severity);

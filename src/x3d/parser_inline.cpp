@@ -42,24 +42,24 @@ std::string Parser::chainTo(const std::string& path) const {
 
 const tinyxml2::XMLDocument* Parser::loadDocument(const XMLElement& from, const std::string& path,
                                                   const char* what) {
-  std::string text;
-  if (!readSceneFile(path, text, diag_, Severity::Warning)) {
+  auto file = std::make_unique<XmlFile>();
+  if (!readSceneFile(path, file->text, diag_, Severity::Warning)) {
     warn(from, std::string(what) + ": '" + path + "' could not be read");
     return nullptr;
   }
-  auto doc = std::make_unique<tinyxml2::XMLDocument>();
-  if (!loadXml(*doc, text, path, diag_, Severity::Warning)) {
+  if (!loadXml(*file, path, diag_, Severity::Warning)) {
     warn(from, std::string(what) + ": '" + path + "' is not well-formed XML");
     return nullptr;
   }
-  const XMLElement* root = doc->RootElement();
+  const XMLElement* root = file->document.RootElement();
   if (!root || std::string_view(root->Name()) != "X3D" || !root->FirstChildElement("Scene")) {
     diag_.warning({path, root ? root->GetLineNum() : 1},
                   "not an X3D scene (the root must be <X3D> with a <Scene>); not used");
     return nullptr;
   }
-  documents_.push_back(std::move(doc));
-  return documents_.back().get();
+  registerFile(*file);
+  documents_.push_back(std::move(file));
+  return &documents_.back()->document;
 }
 
 const InlinedFile* Parser::inlinedFile(const XMLElement& e, const std::string& path) {
