@@ -172,3 +172,47 @@ TEST(Flatten, WithoutAViewpointTheDefaultOneIsUsed) {
   expectNear(glm::vec3(list.camera.worldFromView * glm::vec4(0, 0, -1, 0)), {0, 0, -1});
   EXPECT_NEAR(list.camera.fieldOfView, x3d::kPi / 4, 1e-6f);
 }
+
+// Texture coordinates are made only for meshes that a textured draw uses; a geometry drawn
+// untextured first and textured later (DEF/USE) is built again with them, its warnings given once.
+TEST(Flatten, TextureCoordinatesAreMadeOnlyForTexturedDraws) {
+  const std::string geometry =
+      "<IndexedFaceSet DEF='g' coordIndex='0 1 2 -1 0 0 1'><Coordinate point='0 0 0 2 0 0 0 1 0'/>"
+      "</IndexedFaceSet>";
+  const std::string plain = "<Shape>" + geometry + "</Shape>";
+  const std::string textured =
+      "<Shape><Appearance><ImageTexture url='\"missing.png\"'/></Appearance>"
+      "<IndexedFaceSet USE='g'/></Shape>";
+  auto degenerateWarnings = [](const x3d::Diagnostics& d) {
+    int count = 0;
+    for (const auto& item : d.items) count += item.message.find("degenerate") != std::string::npos;
+    return count;
+  };
+  for (bool cached : {false, true}) {
+    FlattenCache cache;
+    auto r = x3d::parseString("<X3D><Scene>" + plain + "</Scene></X3D>");
+    DrawList untextured = flatten(r.scene, {.cache = cached ? &cache : nullptr}, r.diagnostics);
+    ASSERT_EQ(untextured.meshes.size(), 1u);
+    EXPECT_TRUE(untextured.meshes[0].texCoordsOmitted);
+    EXPECT_TRUE(untextured.meshes[0].texCoords.empty());
+    EXPECT_EQ(degenerateWarnings(r.diagnostics), 1);
+
+    // The untextured draw comes first: the mesh is built again for the textured one.
+    FlattenCache both;
+    auto s = x3d::parseString("<X3D><Scene>" + plain + textured + "</Scene></X3D>");
+    DrawList list = flatten(s.scene, {.cache = cached ? &both : nullptr}, s.diagnostics);
+    ASSERT_EQ(list.draws.size(), 2u);
+    ASSERT_EQ(list.meshes.size(), 1u) << "one mesh for both draws";
+    const Mesh& mesh = list.meshes[0];
+    EXPECT_FALSE(mesh.texCoordsOmitted);
+    ASSERT_EQ(mesh.texCoords.size(), mesh.vertexCount());
+    // X3D 13.3.6 defaults: S along X (the longest side, 2), T along Y over the same length.
+    EXPECT_EQ(mesh.vertex(1).texCoord, glm::vec2(1.0f, 0.0f));
+    EXPECT_EQ(mesh.vertex(2).texCoord, glm::vec2(0.0f, 0.5f));
+    EXPECT_EQ(degenerateWarnings(s.diagnostics), 1) << "the second build is quiet";
+    if (cached) {
+      ASSERT_EQ(both.meshes.size(), 1u);
+      EXPECT_FALSE(both.meshes.begin()->second.texCoordsOmitted) << "the cache keeps the full mesh";
+    }
+  }
+}

@@ -89,6 +89,8 @@ struct Mesh {
   Topology topology = Topology::Triangles;
   bool hasColor = false;     // vertex colours come from a Color/ColorRGBA node
   bool hasColorAlpha = false;  // ... a ColorRGBA whose alpha makes the shape transparent
+  // Built for untextured draws only: its geometry's texture coordinates were not made.
+  bool texCoordsOmitted = false;
   Bounds bounds;
 
   uint32_t indicesPerPrimitive() const {

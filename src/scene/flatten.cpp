@@ -266,7 +266,8 @@ class Flattener {
   [[gnu::noinline]] void addShape(const x3d::Shape& shape, const glm::mat4& worldFromLocal,
                 const std::vector<uint32_t>& scopedLights) {
     if (!shape.geometry) return;
-    Draw draw{.mesh = meshFor(*shape.geometry),
+    const bool textured = shape.appearance && samplesTextures(*shape.appearance);
+    Draw draw{.mesh = meshFor(*shape.geometry, textured),
               .worldFromLocal = worldFromLocal,
               .solid = shape.geometry->solid,
               .lights = scopedLights};
@@ -337,33 +338,52 @@ class Flattener {
     draw.alphaCutoff = appearance.alphaCutoff;
   }
 
-  uint32_t meshFor(const x3d::GeometryNode& geometry) {
+  // The mesh of `geometry`: built once per flatten, or taken from the cache. Only textured
+  // draws need texture coordinates; a mesh built without them for an untextured draw is built
+  // again with them when a textured draw of the same geometry comes (quietly: its warnings were
+  // given the first time).
+  uint32_t meshFor(const x3d::GeometryNode& geometry, bool textured) {
     auto [it, inserted] = meshOfGeometry_.try_emplace(&geometry, 0);
-    if (inserted) {
-      it->second = static_cast<uint32_t>(out_.meshes.size());
-      if (!cache_) {
-        out_.meshes.push_back(build(geometry));
-        return it->second;
+    if (!inserted) {
+      if (textured && out_.meshes[it->second].texCoordsOmitted) {
+        out_.meshes[it->second] = buildQuietly(geometry);
+        if (cache_) {
+          cache_->meshes.insert_or_assign(&geometry, out_.meshes[it->second]);
+          built_.insert(&geometry);
+        }
       }
-      auto cached = cache_->meshes.find(&geometry);
-      // `built_` spans both passes of one flatten(): a mesh built in the first is not stale.
-      if (cached == cache_->meshes.end() ||
-          (changed_ && !built_.count(&geometry) && touches(geometry, *changed_))) {
-        cached = cache_->meshes.insert_or_assign(&geometry, build(geometry)).first;
-        built_.insert(&geometry);
-      }
-      out_.meshes.push_back(cached->second);
-      meshGeometry.push_back(&geometry);
+      return it->second;
     }
+    it->second = static_cast<uint32_t>(out_.meshes.size());
+    if (!cache_) {
+      out_.meshes.push_back(build(geometry, textured, diag_));
+      return it->second;
+    }
+    auto cached = cache_->meshes.find(&geometry);
+    // `built_` spans both passes of one flatten(): a mesh built in the first is not stale.
+    if (cached == cache_->meshes.end() ||
+        (changed_ && !built_.count(&geometry) && touches(geometry, *changed_))) {
+      cached = cache_->meshes.insert_or_assign(&geometry, build(geometry, textured, diag_)).first;
+      built_.insert(&geometry);
+    } else if (textured && cached->second.texCoordsOmitted) {
+      cached = cache_->meshes.insert_or_assign(&geometry, buildQuietly(geometry)).first;
+      built_.insert(&geometry);
+    }
+    out_.meshes.push_back(cached->second);
+    meshGeometry.push_back(&geometry);
     return it->second;
   }
 
   // Text needs fonts (loaded once per flatten, glyphs shared by every Text); the rest is
   // geometry.cpp's.
-  Mesh build(const x3d::GeometryNode& geometry) {
+  Mesh build(const x3d::GeometryNode& geometry, bool textured, x3d::Diagnostics& diag) {
     if (auto* text = dynamic_cast<const x3d::Text*>(&geometry))
-      return textMesh(*text, fonts_, fileOf(*text), diag_, maxTriangles_);
-    return buildMesh(geometry, diag_);
+      return textMesh(*text, fonts_, fileOf(*text), diag, maxTriangles_);
+    return buildMesh(geometry, diag, {.texCoords = textured});
+  }
+  Mesh buildQuietly(const x3d::GeometryNode& geometry) {
+    x3d::Diagnostics again;
+    return build(geometry, true, again);
   }
 
   // One decoded texture per ImageTexture node, however many shapes use it; -1 if unreadable.

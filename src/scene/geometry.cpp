@@ -135,7 +135,7 @@ class ComposedBuilder {
                                       "indices; default texture coordinates are used instead");
     if (badTexCoord_)  // its indices give way to the default coordinates' (the points')
       for (Corner& c : out_.corners) c.texCoord = c.coord;
-    if (!hasTexCoord() || badTexCoord_) boundingBoxTexCoords(out_);
+    if (!hasTexCoord() || badTexCoord_) out_.texCoords.clear(), out_.defaultTexCoords = true;
     out_.creaseAngle = creaseAngle;
     out_.convex = convex;
     return std::move(out_);
@@ -314,9 +314,7 @@ Polygons indexedFaceSet(const x3d::IndexedFaceSet& node, x3d::Diagnostics& diag)
   return b.finish(node.creaseAngle, node.convex);
 }
 
-}  // namespace
-
-Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
+Polygons anyPolygons(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
   using namespace x3d;
   if (auto* n = dynamic_cast<const IndexedFaceSet*>(&geometry)) return indexedFaceSet(*n, diag);
   if (auto* n = dynamic_cast<const TriangleSet*>(&geometry)) return groupsOfPoints(*n, 3, diag);
@@ -344,11 +342,22 @@ Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
   return {};
 }
 
-Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
+}  // namespace
+
+Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag, MeshNeeds needs) {
+  Polygons p = anyPolygons(geometry, diag);
+  if (!needs.texCoords) p.texCoords.clear();
+  else if (p.defaultTexCoords) boundingBoxTexCoords(p);
+  p.defaultTexCoords = false;
+  return p;
+}
+
+Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag, MeshNeeds needs) {
   if (std::optional<Mesh> mesh = pointOrLineSetMesh(geometry, diag)) return std::move(*mesh);
   if (std::optional<Mesh> mesh = geometry2DMesh(geometry, diag)) return std::move(*mesh);
   TriangulateReport report;
-  Mesh mesh = triangulate(polygonsOf(geometry, diag), &report);
+  Mesh mesh = triangulate(polygonsOf(geometry, diag, needs), &report);
+  mesh.texCoordsOmitted = !needs.texCoords;
   const size_t degenerate = report.degenerateFaces;
   if (report.fannedFaces)
     diag.warning(geometry.loc, tag(geometry) + ": " + std::to_string(report.fannedFaces) +

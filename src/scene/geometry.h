@@ -37,6 +37,9 @@ struct Polygons {
   // Convex faces become a fan from their first corner (X3D's default, what X_ITE draws);
   // otherwise each face is ear-clipped, which concave faces need.
   bool convex = true;
+  // texCoords are to be the default ones (X3D 13.3.6), indexed like the points: polygonsOf()
+  // makes them when a texture needs them.
+  bool defaultTexCoords = false;
 
   size_t faceCount() const { return faceStart.size() - 1; }
   void addFace(std::span<const Corner> face);
@@ -70,12 +73,21 @@ Mesh triangulate(const Polygons& polygons, TriangulateReport* report = nullptr);
 std::vector<uint32_t> triangulatePolygon(const std::vector<glm::vec3>& points,
                                          uint64_t* budget = nullptr);
 
+// What the draws of a mesh read besides points and normals.
+struct MeshNeeds {
+  // Texture coordinates, given or default: only a textured draw reads them. A big untextured
+  // mesh (a scan, a CAD part) is spared making them, storing them and uploading them.
+  bool texCoords = true;
+};
+
 // The polygons of any supported geometry node; problems are reported with the node's line.
-Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diagnostics);
+Polygons polygonsOf(const x3d::GeometryNode& geometry, x3d::Diagnostics& diagnostics,
+                    MeshNeeds needs = {});
 
 // Any supported geometry node as a mesh: lines and points, the Geometry2D nodes, or the
-// triangulated polygons.
-Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diagnostics);
+// triangulated polygons (without texture coordinates if `needs` says so: Mesh::texCoordsOmitted).
+Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diagnostics,
+               MeshNeeds needs = {});
 
 // Geometry2D nodes (geometry2d.cpp) and PointSet, LineSet, IndexedLineSet (lines.cpp), built as
 // meshes directly: their topology is lines or points, or their normal is +Z whatever the

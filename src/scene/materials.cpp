@@ -66,6 +66,14 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
   return t;
 }
 
+bool samplesTextures(const x3d::Appearance& appearance) {
+  if (appearanceTextures(appearance).any()) return true;
+  if (!appearance.backMaterial) return false;
+  x3d::Appearance back = appearance;
+  back.material = appearance.backMaterial;
+  return appearanceTextures(back).any();
+}
+
 AlphaMode alphaMode(const x3d::Appearance& appearance, x3d::Diagnostics& diag) {
   const std::string& mode = appearance.alphaMode;
   if (mode == "AUTO") return AlphaMode::Auto;

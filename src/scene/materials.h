@@ -16,6 +16,7 @@ struct AppearanceTextures {
   const x3d::ImageTexture* emissive = nullptr;
   const x3d::ImageTexture* metallicRoughness = nullptr;
   const x3d::ImageTexture* normal = nullptr;
+  bool any() const { return surface || emissive || metallicRoughness || normal; }
 };
 
 // The material's parameters, or none (no material node: unlit, white or the vertex colours).
@@ -26,6 +27,9 @@ std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
 // X_ITE's rule: a material's own colour texture (Material.diffuseTexture,
 // PhysicalMaterial.baseTexture) is used in place of Appearance.texture when both are set.
 AppearanceTextures appearanceTextures(const x3d::Appearance& appearance);
+// Whether a shape of this appearance samples any texture (front or back material): its mesh
+// needs texture coordinates.
+bool samplesTextures(const x3d::Appearance& appearance);
 
 // Appearance.alphaMode; an unknown value is AUTO with a warning.
 AlphaMode alphaMode(const x3d::Appearance& appearance, x3d::Diagnostics& diag);
