@@ -123,8 +123,9 @@ struct Mesh {
     indices = {};
   }
   void computeBounds() {
-    bounds = {};
-    for (const PointNormal& v : vertices) bounds.add(v.position);
+    Bounds box;  // local, not reloaded from the member after each store
+    for (const PointNormal& v : vertices) box.add(v.position);
+    bounds = box;
   }
 };
 

@@ -27,7 +27,9 @@ void boundingBoxTexCoords(Polygons& p) {
   std::vector<Bounds> boxes(pieces);
   runPieces(pieces, [&](unsigned i) {
     auto [begin, end] = pieceRange(i, pieces, p.corners.size());
-    for (size_t k = begin; k < end; ++k) boxes[i].add(p.points[p.corners[k].coord]);
+    Bounds piece;  // local: boxes[i] through the vector would be stored and reloaded each time
+    for (size_t k = begin; k < end; ++k) piece.add(p.points[p.corners[k].coord]);
+    boxes[i] = piece;
   });
   Bounds box;
   for (const Bounds& b : boxes) box.add(b);

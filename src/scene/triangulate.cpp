@@ -319,12 +319,15 @@ void sizeAttributes(const Polygons& p, bool smooth, size_t count, Mesh& mesh) {
 void emitFans(const Polygons& p, const FaceNormals& faceN,
               const std::vector<glm::vec3>& cornerN, size_t begin, size_t end, size_t vertex,
               size_t index, Mesh& mesh, Bounds* bounds) {
+  // A local box: through the pointer, which might alias the mesh, each vertex's min and max
+  // waited on the last one's stores (a fifth of the loop's time).
+  Bounds box;
   for (size_t f = begin; f < end; ++f) {
     if (faceN[f] == glm::vec3(0.0f)) continue;  // degenerate: covers no pixel
     const uint32_t first = static_cast<uint32_t>(vertex);
     for (uint32_t i = p.faceStart[f]; i < p.faceStart[f + 1]; ++i) {
       writeCorner(p, faceN, cornerN, f, i, mesh, vertex);
-      bounds->add(mesh.vertices[vertex++].position);  // here, not in a second pass
+      box.add(mesh.vertices[vertex++].position);  // here, not in a second pass
     }
     for (uint32_t k = first + 1; k + 1 < vertex; ++k) {
       mesh.indices[index++] = first;
@@ -332,6 +335,7 @@ void emitFans(const Polygons& p, const FaceNormals& faceN,
       mesh.indices[index++] = k + 1;
     }
   }
+  bounds->add(box);
 }
 
 }  // namespace
@@ -416,13 +420,14 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
   std::vector<uint32_t> local;
   uint64_t budget = kEarClipBudget;
   uint32_t vertex = 0;
+  Bounds box;
   for (size_t f = 0; f < faces; ++f) {
     if (faceN[f] == glm::vec3(0.0f)) continue;  // degenerate: covers no pixel
     uint32_t begin = p.faceStart[f], end = p.faceStart[f + 1];
     const uint32_t first = vertex;
     for (uint32_t i = begin; i < end; ++i) {
       writeCorner(p, faceN, cornerN, f, i, mesh, vertex);
-      mesh.bounds.add(mesh.vertices[vertex++].position);  // here, not in a second pass
+      box.add(mesh.vertices[vertex++].position);  // here, not in a second pass (emitFans)
     }
     if (end - begin == 3) {  // most faces: no fan or ear clipping to set up
       mesh.indices.insert(mesh.indices.end(), {first, first + 1, first + 2});
@@ -431,6 +436,7 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
     faceTriangles(p, f, local, budget, r.fannedFaces);
     for (uint32_t k : local) mesh.indices.push_back(first + k);
   }
+  mesh.bounds = box;
   return mesh;
 }
 
