@@ -750,9 +750,9 @@ TEST(Extrusion, ClosedSpineSharesTheSeam) {
   EXPECT_TRUE(diagnostics.items.empty());
   EXPECT_EQ(p.faceCount(), 4u * 4u * 2u);
   // The last spine row and last cross-section column wrap to the first: 4 x 4 points in use.
-  for (const Corner& c : p.corners) {
-    EXPECT_LT(c.coord, 4 * 5) << "a corner on the seam row";
-    EXPECT_NE(c.coord % 5, 4) << "a corner on the seam column";
+  for (size_t i = 0; i < p.corners.size(); ++i) {
+    EXPECT_LT(p.corners.coord(i), 4 * 5) << "a corner on the seam row";
+    EXPECT_NE(p.corners.coord(i) % 5, 4) << "a corner on the seam column";
   }
 }
 
@@ -989,4 +989,35 @@ TEST(Geometry, BigMeshesTriangulatedInPiecesAsInOne) {
   }
   EXPECT_EQ(whole.bounds.min, parts.bounds.min);
   EXPECT_EQ(whole.bounds.max, parts.bounds.max);
+}
+
+// Polygons keep only the corner indices their node gives: the rest read as none (-1), and the
+// texture coordinates as the points' (how the default ones are indexed).
+TEST(Corners, IndicesNotKeptReadAsNoneOrAsThePoints) {
+  Corners all, pointsOnly;
+  pointsOnly.keepIndices(false, false, false);
+  for (Corners* c : {&all, &pointsOnly})
+    for (int32_t i = 0; i < 5; ++i)
+      c->push_back({.coord = i, .normal = 10 + i, .color = 20 + i, .texCoord = 30 + i});
+  EXPECT_EQ(all[3].normal, 13);
+  EXPECT_EQ(all[3].color, 23);
+  EXPECT_EQ(all[3].texCoord, 33);
+  EXPECT_EQ(pointsOnly[3].coord, 3);
+  EXPECT_EQ(pointsOnly[3].normal, -1);
+  EXPECT_EQ(pointsOnly[3].color, -1);
+  EXPECT_EQ(pointsOnly[3].texCoord, 3);
+  // A face reversed (ccw FALSE) keeps each corner's indices together.
+  all.reverse(1, 4);
+  EXPECT_EQ(all[1].coord, 3);
+  EXPECT_EQ(all[1].normal, 13);
+  EXPECT_EQ(all[1].color, 23);
+  EXPECT_EQ(all[1].texCoord, 33);
+  EXPECT_EQ(all[4].coord, 4) << "outside the range";
+  all.truncate(2);
+  ASSERT_EQ(all.size(), 2u);
+  all.push_back({.coord = 7, .normal = 8, .color = 9, .texCoord = 6});
+  EXPECT_EQ(all[2].color, 9) << "every list shortened alike";
+  all.texCoordsLikePoints();
+  EXPECT_EQ(all[2].texCoord, 7);
+  EXPECT_EQ(all[2].normal, 8);
 }

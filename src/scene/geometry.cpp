@@ -28,7 +28,7 @@ void boundingBoxTexCoords(Polygons& p) {
   runPieces(pieces, [&](unsigned i) {
     auto [begin, end] = pieceRange(i, pieces, p.corners.size());
     Bounds piece;  // local: boxes[i] through the vector would be stored and reloaded each time
-    for (size_t k = begin; k < end; ++k) piece.add(p.points[p.corners[k].coord]);
+    for (size_t k = begin; k < end; ++k) piece.add(p.points[p.corners.coord(k)]);
     boxes[i] = piece;
   });
   Bounds box;
@@ -71,13 +71,15 @@ class ComposedBuilder {
     }
     if (node.texCoord) out_.texCoords = node.texCoord->point;
     out_.normalPerVertex = node.normalPerVertex;
+    // Only the indices of what the node gives; the default texture coordinates go like the points.
+    out_.corners.keepIndices(node.normal != nullptr, node.color != nullptr, node.texCoord != nullptr);
   }
 
   bool hasTexCoord() const { return node_.texCoord != nullptr; }
 
   // Room for what an index list of `entries` can make, so a big mesh is not grown and copied.
   void reserve(size_t entries) {
-    reserveHuge(out_.corners, entries);
+    out_.corners.reserve(entries);
     reserveHuge(out_.faceStart, entries / 3 + 2);
   }
 
@@ -92,7 +94,7 @@ class ComposedBuilder {
 
   void addFace(std::span<const Corner> face) {
     const size_t first = cornerCount();
-    out_.corners.insert(out_.corners.end(), face.begin(), face.end());
+    out_.corners.append(face);
     endFace(first);
   }
 
@@ -102,12 +104,11 @@ class ComposedBuilder {
   void addCorner(const Corner& corner) { out_.corners.push_back(corner); }
   size_t cornerCount() const { return out_.corners.size(); }
   void endFace(size_t first) {
-    std::span<Corner> face(out_.corners.data() + first, out_.corners.size() - first);
-    if (!keep(face)) {
-      out_.corners.resize(first);
+    if (!keep(first, out_.corners.size())) {
+      out_.corners.truncate(first);
       return;
     }
-    if (!node_.ccw) std::reverse(face.begin(), face.end());
+    if (!node_.ccw) out_.corners.reverse(first, out_.corners.size());
     out_.faceStart.push_back(static_cast<uint32_t>(out_.corners.size()));
   }
 
@@ -136,7 +137,7 @@ class ComposedBuilder {
       diag_.warning(node_.loc, name + ": the TextureCoordinate node has too few points for its "
                                       "indices; default texture coordinates are used instead");
     if (badTexCoord_)  // its indices give way to the default coordinates' (the points')
-      for (Corner& c : out_.corners) c.texCoord = c.coord;
+      out_.corners.texCoordsLikePoints();
     if (!hasTexCoord() || badTexCoord_) out_.texCoords.clear(), out_.defaultTexCoords = true;
     out_.creaseAngle = creaseAngle;
     out_.convex = convex;
@@ -144,22 +145,24 @@ class ComposedBuilder {
   }
 
  private:
-  // Whether a face is drawn: 3 corners or more, and all its points there. Counts the faces that
-  // are not, and notes the normal, colour and texture coordinate indices that miss.
-  bool keep(std::span<const Corner> face) {
-    if (face.size() < 3) {
+  // Whether the face of corners [first, end) is drawn: 3 corners or more, and all its points
+  // there. Counts the faces that are not, and notes the normal, colour and texture coordinate
+  // indices that miss.
+  bool keep(size_t first, size_t end) {
+    if (end - first < 3) {
       ++shortFaces_;
       return false;
     }
     auto outside = [](int32_t i, size_t size) { return i < 0 || i >= static_cast<int32_t>(size); };
-    for (const Corner& c : face) {
-      if (outside(c.coord, out_.points.size())) {
+    const Corners& c = out_.corners;
+    for (size_t k = first; k < end; ++k) {
+      if (outside(c.coord(k), out_.points.size())) {
         ++badCoordFaces_;
         return false;
       }
-      badNormal_ |= !out_.normals.empty() && outside(c.normal, out_.normals.size());
-      badColor_ |= !out_.colors.empty() && outside(c.color, out_.colors.size());
-      badTexCoord_ |= hasTexCoord() && outside(c.texCoord, out_.texCoords.size());
+      badNormal_ |= !out_.normals.empty() && outside(c.normal(k), out_.normals.size());
+      badColor_ |= !out_.colors.empty() && outside(c.color(k), out_.colors.size());
+      badTexCoord_ |= hasTexCoord() && outside(c.texCoord(k), out_.texCoords.size());
     }
     return true;
   }

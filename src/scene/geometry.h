@@ -1,11 +1,13 @@
 // X3D geometry nodes -> meshes (triangles with the normals X3D prescribes, lines, points).
 #pragma once
+#include <algorithm>
 #include <glm/glm.hpp>
 #include <initializer_list>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "huge_pages.h"
 #include "scene/drawlist.h"
 #include "x3d/diagnostics.h"
 #include "x3d/nodes.h"
@@ -21,6 +23,62 @@ struct Corner {
   int32_t texCoord = -1;
 };
 
+// All faces' corners, one face after another, as separate index lists: each corner's point,
+// and its normal, colour and texture coordinate where the polygons index those (keepIndices).
+// A big IndexedFaceSet of points only then takes 4 bytes a corner instead of 16 (12 MB less for
+// a million triangles, memory the kernel would clear first).
+class Corners {
+ public:
+  // Which indices besides the points' are kept; set before the first corner. One not kept reads
+  // as -1, a texture coordinate's as the point's (the default coordinates are indexed so).
+  void keepIndices(bool normals, bool colors, bool texCoords) {
+    keepNormal_ = normals, keepColor_ = colors, keepTexCoord_ = texCoords;
+  }
+  size_t size() const { return coord_.size(); }
+  bool empty() const { return coord_.empty(); }
+  void reserve(size_t n) {
+    reserveHuge(coord_, n);
+    if (keepNormal_) reserveHuge(normal_, n);
+    if (keepColor_) reserveHuge(color_, n);
+    if (keepTexCoord_) reserveHuge(texCoord_, n);
+  }
+  void push_back(const Corner& c) {
+    coord_.push_back(c.coord);
+    if (keepNormal_) normal_.push_back(c.normal);
+    if (keepColor_) color_.push_back(c.color);
+    if (keepTexCoord_) texCoord_.push_back(c.texCoord);
+  }
+  void append(std::span<const Corner> face) {
+    for (const Corner& c : face) push_back(c);
+  }
+  void truncate(size_t n) {  // takes back the corners from n on
+    coord_.resize(n);
+    if (keepNormal_) normal_.resize(n);
+    if (keepColor_) color_.resize(n);
+    if (keepTexCoord_) texCoord_.resize(n);
+  }
+  void reverse(size_t first, size_t last) {
+    for (std::vector<int32_t>* v : {&coord_, &normal_, &color_, &texCoord_})
+      if (!v->empty()) std::reverse(v->begin() + first, v->begin() + last);
+  }
+  // From now on every texture coordinate index is the point's.
+  void texCoordsLikePoints() {
+    texCoord_ = {};
+    keepTexCoord_ = false;
+  }
+  int32_t coord(size_t i) const { return coord_[i]; }
+  int32_t normal(size_t i) const { return keepNormal_ ? normal_[i] : -1; }
+  int32_t color(size_t i) const { return keepColor_ ? color_[i] : -1; }
+  int32_t texCoord(size_t i) const { return keepTexCoord_ ? texCoord_[i] : coord_[i]; }
+  Corner operator[](size_t i) const {
+    return {.coord = coord(i), .normal = normal(i), .color = color(i), .texCoord = texCoord(i)};
+  }
+
+ private:
+  std::vector<int32_t> coord_, normal_, color_, texCoord_;
+  bool keepNormal_ = true, keepColor_ = true, keepTexCoord_ = true;
+};
+
 // Indexed polygons: what every geometry node reduces to before triangulation.
 struct Polygons {
   std::vector<glm::vec3> points;
@@ -28,7 +86,7 @@ struct Polygons {
   std::vector<glm::vec4> colors;   // given colours; empty: none
   std::vector<glm::vec2> texCoords;  // texture coordinates; empty: none (all zero)
   bool colorAlpha = false;         // colours come from ColorRGBA
-  std::vector<Corner> corners;     // all faces' corners, counter-clockwise, one face after another
+  Corners corners;                 // all faces' corners, counter-clockwise, one face after another
   std::vector<uint32_t> faceStart{0};  // face f is corners[faceStart[f] .. faceStart[f+1])
   // Generated vertex normals average the faces that share a point and lie within creaseAngle
   // of each other; 0 keeps every face flat. Unused when normalPerVertex is false.

@@ -15,7 +15,7 @@ namespace scene {
 using FaceNormals = std::vector<glm::vec3, DefaultInitAllocator<glm::vec3>>;
 
 void Polygons::addFace(std::span<const Corner> face) {
-  corners.insert(corners.end(), face.begin(), face.end());
+  corners.append(face);
   faceStart.push_back(static_cast<uint32_t>(corners.size()));
 }
 
@@ -61,7 +61,7 @@ glm::vec3 faceNormal(const Polygons& p, size_t face) {
   // cross product of the edges or of the diagonals, as X_ITE computes them.
   uint32_t begin = p.faceStart[face], count = p.faceStart[face + 1] - begin;
   if (count == 0) return glm::vec3(0.0f);
-  glm::dvec3 n = newell(count, [&](size_t i) { return p.points[p.corners[begin + i].coord]; });
+  glm::dvec3 n = newell(count, [&](size_t i) { return p.points[p.corners.coord(begin + i)]; });
   double length = glm::length(n);
   return length > 0.0 ? glm::vec3(n / length) : glm::vec3(0.0f);
 }
@@ -167,11 +167,11 @@ std::vector<glm::vec3> smoothCornerNormals(const Polygons& p, const FaceNormals&
     for (uint32_t i = p.faceStart[f]; i < p.faceStart[f + 1]; ++i) faceOf[i] = static_cast<uint32_t>(f);
   // The corners at each point (compressed rows: cornersAt[first[q] .. first[q+1])).
   std::vector<uint32_t> first(p.points.size() + 1, 0), cornersAt(p.corners.size());
-  for (const Corner& c : p.corners) ++first[c.coord + 1];
+  for (size_t i = 0; i < p.corners.size(); ++i) ++first[p.corners.coord(i) + 1];
   for (size_t q = 1; q < first.size(); ++q) first[q] += first[q - 1];
   {
     std::vector<uint32_t> fill(first.begin(), first.end() - 1);
-    for (uint32_t i = 0; i < p.corners.size(); ++i) cornersAt[fill[p.corners[i].coord]++] = i;
+    for (uint32_t i = 0; i < p.corners.size(); ++i) cornersAt[fill[p.corners.coord(i)]++] = i;
   }
   const float cosCrease = std::cos(p.creaseAngle);
   struct Group {
@@ -261,7 +261,7 @@ void faceTriangles(const Polygons& p, size_t f, std::vector<uint32_t>& out, uint
     return;
   }
   std::vector<glm::vec3> points(count);
-  for (uint32_t i = 0; i < count; ++i) points[i] = p.points[p.corners[begin + i].coord];
+  for (uint32_t i = 0; i < count; ++i) points[i] = p.points[p.corners.coord(begin + i)];
   out = triangulatePolygon(points, &budget);
   if (budget == 0) {  // ran out in this face (or before it): all of it as a fan
     ++fanned;
@@ -281,7 +281,7 @@ constexpr size_t kParallelFaces = 100'000;
 glm::vec3 keptFaceNormal(const Polygons& p, size_t f) {
   uint32_t begin = p.faceStart[f], count = p.faceStart[f + 1] - begin;
   if (count < 3) return glm::vec3(0.0f);
-  auto pointAt = [&](size_t i) { return p.points[p.corners[begin + i].coord]; };
+  auto pointAt = [&](size_t i) { return p.points[p.corners.coord(begin + i)]; };
   glm::dvec3 n = newell(count, pointAt);
   double length = glm::length(n);
   // The perimeter's square roots only when the test is close: the sum of the edges' L1
@@ -296,12 +296,13 @@ glm::vec3 keptFaceNormal(const Polygons& p, size_t f) {
 // sizeAttributes).
 void writeCorner(const Polygons& p, const FaceNormals& faceN, const std::vector<glm::vec3>& cornerN,
                  size_t f, uint32_t i, Mesh& mesh, size_t v) {
-  const Corner& c = p.corners[i];
-  mesh.vertices[v] = {p.points[c.coord], cornerN.empty() ? faceN[f] : cornerN[i]};
+  mesh.vertices[v] = {p.points[p.corners.coord(i)], cornerN.empty() ? faceN[f] : cornerN[i]};
   if (!mesh.faceNormals.empty()) mesh.faceNormals[v] = faceN[f];
-  if (!mesh.colors.empty()) mesh.colors[v] = p.colors[c.color];
-  if (!mesh.texCoords.empty())
-    mesh.texCoords[v] = c.texCoord >= 0 ? p.texCoords[c.texCoord] : glm::vec2(0.0f);
+  if (!mesh.colors.empty()) mesh.colors[v] = p.colors[p.corners.color(i)];
+  if (!mesh.texCoords.empty()) {
+    const int32_t t = p.corners.texCoord(i);
+    mesh.texCoords[v] = t >= 0 ? p.texCoords[t] : glm::vec2(0.0f);
+  }
 }
 
 // Room for `count` vertices, left unwritten (writeCorner writes them all): face normals only
@@ -366,7 +367,7 @@ Mesh triangulate(const Polygons& p, TriangulateReport* report) {
     runPieces(pieces, [&](unsigned piece) {
       auto [begin, end] = pieceRange(piece, pieces, cornerN.size());
       for (size_t i = begin; i < end; ++i) {
-        glm::vec3 n = p.normals[p.corners[i].normal];
+        glm::vec3 n = p.normals[p.corners.normal(i)];
         float length = glm::length(n);
         cornerN[i] = length > 0.0f ? n / length : glm::vec3(0.0f);
       }
