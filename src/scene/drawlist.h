@@ -32,10 +32,10 @@ struct PointNormal {
   glm::vec3 normal;
 };
 
-// std::allocator, except that resize() leaves new elements default-initialized (for Vertex and
-// indices: unwritten) instead of zeroing them. A big mesh's vertices and indices are written
-// once, by several threads, right after the resize (triangulate.cpp); zeroing them first would
-// write all of that memory twice, and fault it in on one thread.
+// std::allocator, except that resize() leaves new elements default-initialized (for vertex
+// attributes and indices: unwritten) instead of zeroing them. A big mesh's vertices and indices
+// are written once, by several threads, right after the resize (triangulate.cpp); zeroing them
+// first would write all of that memory twice, and fault it in on one thread.
 template <class T>
 struct DefaultInitAllocator : std::allocator<T> {
   template <class U>
