@@ -133,11 +133,11 @@ class ComposedBuilder {
                                       "indices; colours are ignored");
       out_.colors.clear();
     }
-    if (badTexCoord_)
+    if (badTexCoord_) {
       diag_.warning(node_.loc, name + ": the TextureCoordinate node has too few points for its "
                                       "indices; default texture coordinates are used instead");
-    if (badTexCoord_)  // its indices give way to the default coordinates' (the points')
-      out_.corners.texCoordsLikePoints();
+      out_.corners.texCoordsLikePoints();  // its indices give way to the defaults' (the points')
+    }
     if (!hasTexCoord() || badTexCoord_) out_.texCoords.clear(), out_.defaultTexCoords = true;
     out_.creaseAngle = creaseAngle;
     out_.convex = convex;
@@ -309,12 +309,13 @@ Polygons indexedFaceSet(const x3d::IndexedFaceSet& node, x3d::Diagnostics& diag)
       continue;
     }
     int32_t coord = coordIndex[i];
-    b.addCorner(
-        {.coord = coord,
-         .normal = pick(node.normalIndex, node.normalPerVertex, i, coord, faceNumber),
-         .color = pick(node.colorIndex, node.colorPerVertex, i, coord, faceNumber),
-         // Without a TextureCoordinate the default ones are indexed like the points.
-         .texCoord = b.hasTexCoord() ? pick(node.texCoordIndex, true, i, coord, faceNumber) : coord});
+    // Only the indices the corners keep (ComposedBuilder: those of the nodes given); without a
+    // TextureCoordinate the default ones are indexed like the points.
+    Corner c{.coord = coord, .texCoord = coord};
+    if (node.normal) c.normal = pick(node.normalIndex, node.normalPerVertex, i, coord, faceNumber);
+    if (node.color) c.color = pick(node.colorIndex, node.colorPerVertex, i, coord, faceNumber);
+    if (b.hasTexCoord()) c.texCoord = pick(node.texCoordIndex, true, i, coord, faceNumber);
+    b.addCorner(c);
   }
   return b.finish(node.creaseAngle, node.convex);
 }

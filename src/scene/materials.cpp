@@ -42,8 +42,12 @@ std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
 }
 
 AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
+  return appearanceTextures(appearance, appearance.material.get());
+}
+
+AppearanceTextures appearanceTextures(const x3d::Appearance& appearance,
+                                      const x3d::MaterialNode* node) {
   AppearanceTextures t{.surface = appearance.texture.get()};
-  const x3d::MaterialNode* node = appearance.material.get();
   auto own = [&](const std::shared_ptr<x3d::ImageTexture>& texture) {
     if (texture) {
       t.surface = texture.get();
@@ -67,11 +71,9 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
 }
 
 bool samplesTextures(const x3d::Appearance& appearance) {
-  if (appearanceTextures(appearance).any()) return true;
-  if (!appearance.backMaterial) return false;
-  x3d::Appearance back = appearance;
-  back.material = appearance.backMaterial;
-  return appearanceTextures(back).any();
+  return appearanceTextures(appearance).any() ||
+         (appearance.backMaterial &&
+          appearanceTextures(appearance, appearance.backMaterial.get()).any());
 }
 
 AlphaMode alphaMode(const x3d::Appearance& appearance, x3d::Diagnostics& diag) {

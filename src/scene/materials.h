@@ -27,6 +27,9 @@ std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
 // X_ITE's rule: a material's own colour texture (Material.diffuseTexture,
 // PhysicalMaterial.baseTexture) is used in place of Appearance.texture when both are set.
 AppearanceTextures appearanceTextures(const x3d::Appearance& appearance);
+// ... with `material` in place of the appearance's own (its backMaterial).
+AppearanceTextures appearanceTextures(const x3d::Appearance& appearance,
+                                      const x3d::MaterialNode* material);
 // Whether a shape of this appearance samples any texture (front or back material): its mesh
 // needs texture coordinates.
 bool samplesTextures(const x3d::Appearance& appearance);
