@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 namespace image {
@@ -90,27 +91,28 @@ std::vector<uint8_t> encodePng(const Image& img, const PngEncodeOptions& o) {
   auto run = [&](unsigned s) {
     adlers[s] = deflateStrip(img, first[s], first[s + 1], s + 1 == threads, o, strips[s]);
   };
-  if (threads == 1) {
-    run(0);
-  } else {
-    std::vector<std::thread> workers;
-    std::exception_ptr failure;
-    for (unsigned s = 1; s < threads; ++s)
-      workers.emplace_back([&, s] {
-        try {
-          run(s);
-        } catch (...) {
-          failure = std::current_exception();
-        }
-      });
+  // Each strip keeps its own failure, so no two threads write the same exception_ptr; the
+  // first strip's failure is rethrown. A strip whose thread cannot start runs here instead.
+  std::vector<std::exception_ptr> failures(threads);
+  auto guarded = [&](unsigned s) {
     try {
-      run(0);
+      run(s);
     } catch (...) {
-      failure = std::current_exception();
+      failures[s] = std::current_exception();
     }
-    for (std::thread& t : workers) t.join();
-    if (failure) std::rethrow_exception(failure);
+  };
+  std::vector<std::thread> workers;
+  for (unsigned s = 1; s < threads; ++s) {
+    try {
+      workers.emplace_back(guarded, s);
+    } catch (const std::system_error&) {
+      guarded(s);
+    }
   }
+  guarded(0);
+  for (std::thread& t : workers) t.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
   uLong adler = adlers[0];
   for (unsigned s = 1; s < threads; ++s) {
     size_t length = rowBytes * (first[s + 1] - first[s]);
