@@ -285,11 +285,25 @@ std::string levels(glm::ivec3 v) {
   return std::to_string(v.x) + " " + std::to_string(v.y) + " " + std::to_string(v.z);
 }
 
-std::string jsonVec(glm::vec3 v) {
-  char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "[%.6g, %.6g, %.6g]", v.x, v.y, v.z);
-  return buffer;
-}
+// JSON has no NaN or Infinity: a value that is not finite is written as null, and the result
+// names it in "not_finite" with what it was, so a script can tell a null from a missing value.
+struct JsonNumbers {
+  std::vector<std::pair<std::string, std::string>> notFinite;  // field path, "NaN"/"Infinity"
+
+  std::string number(const std::string& path, double v) {
+    if (!std::isfinite(v)) {
+      notFinite.emplace_back(path, std::isnan(v) ? "NaN" : v > 0 ? "Infinity" : "-Infinity");
+      return "null";
+    }
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return buffer;
+  }
+  std::string vec(const std::string& path, glm::vec3 v) {
+    return "[" + number(path + "[0]", v.x) + ", " + number(path + "[1]", v.y) + ", " +
+           number(path + "[2]", v.z) + "]";
+  }
+};
 
 std::string jsonLevels(glm::ivec3 v) {
   return "[" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + "]";
@@ -400,55 +414,74 @@ std::string formatJson(const std::vector<Result>& results) {
   out << "[";
   for (size_t i = 0; i < results.size(); ++i) {
     const Result& r = results[i];
+    JsonNumbers n;
     out << (i ? ",\n " : "\n ") << "{\"x\": " << r.x << ", \"y\": " << r.y
         << ", \"hit\": " << (r.hit ? "true" : "false") << ", \"rendered\": " << jsonLevels(r.rendered)
         << ", \"rendered_mode\": \"" << modeName(r.renderedMode) << "\"";
     if (r.hit) {
       out << ", \"def\": " << jsonString(r.origin.def) << ", \"node\": " << jsonString(r.origin.nodeType)
           << ", \"file\": " << jsonString(r.origin.loc.file) << ", \"line\": " << r.origin.loc.line
-          << ", \"position\": " << jsonVec(r.hit->position)
+          << ", \"position\": " << n.vec("position", r.hit->position)
           << ", \"back_face\": " << (r.hit->backFace ? "true" : "false")
           << ", \"textured\": " << (r.textured ? "true" : "false")
           << ", \"vertex_color\": " << (r.vertexColor ? "true" : "false")
-          << ", \"fog\": " << (r.fog ? "true" : "false") << ", \"diffuse_used\": " << jsonVec(r.diffuseColor);
+          << ", \"fog\": " << (r.fog ? "true" : "false")
+          << ", \"diffuse_used\": " << n.vec("diffuse_used", r.diffuseColor);
       if (r.textured)
-        out << ", \"texture\": {\"st\": [" << r.texCoord.x << ", " << r.texCoord.y
-            << "], \"texel\": " << jsonVec(glm::vec3(r.texel)) << ", \"alpha\": " << r.texel.a
+        out << ", \"texture\": {\"st\": [" << n.number("texture.st[0]", r.texCoord.x) << ", "
+            << n.number("texture.st[1]", r.texCoord.y)
+            << "], \"texel\": " << n.vec("texture.texel", glm::vec3(r.texel))
+            << ", \"alpha\": " << n.number("texture.alpha", r.texel.a)
             << ", \"modulates\": " << (r.textureModulates ? "true" : "false") << "}";
       if (r.material) {
         const scene::MaterialParams& m = *r.material;
         const char* model = m.model == scene::MaterialModel::Unlit      ? "unlit"
                             : m.model == scene::MaterialModel::Physical ? "physical"
                                                                         : "phong";
-        out << ", \"material\": {\"model\": \"" << model << "\", \"diffuse\": " << jsonVec(m.diffuseColor)
-            << ", \"specular\": " << jsonVec(m.specularColor) << ", \"emissive\": " << jsonVec(m.emissiveColor)
-            << ", \"shininess\": " << m.shininess << ", \"ambient_intensity\": " << m.ambientIntensity
-            << ", \"transparency\": " << m.transparency << ", \"metallic\": " << m.metallic
-            << ", \"roughness\": " << m.roughness << "}";
+        out << ", \"material\": {\"model\": \"" << model
+            << "\", \"diffuse\": " << n.vec("material.diffuse", m.diffuseColor)
+            << ", \"specular\": " << n.vec("material.specular", m.specularColor)
+            << ", \"emissive\": " << n.vec("material.emissive", m.emissiveColor)
+            << ", \"shininess\": " << n.number("material.shininess", m.shininess)
+            << ", \"ambient_intensity\": " << n.number("material.ambient_intensity", m.ambientIntensity)
+            << ", \"transparency\": " << n.number("material.transparency", m.transparency)
+            << ", \"metallic\": " << n.number("material.metallic", m.metallic)
+            << ", \"roughness\": " << n.number("material.roughness", m.roughness) << "}";
       } else {
         out << ", \"material\": null";
       }
-      out << ", \"emissive\": " << jsonVec(r.emissive) << ", \"modes\": {";
+      out << ", \"emissive\": " << n.vec("emissive", r.emissive) << ", \"modes\": {";
       for (size_t k = 0; k < r.modes.size(); ++k) {
         const ModeResult& m = r.modes[k];
+        const std::string at = std::string("modes.") + modeName(m.mode);
         out << (k ? ", " : "") << "\"" << modeName(m.mode) << "\": {\"normals\": [";
-        for (size_t n = 0; n < m.normals.size(); ++n) out << (n ? ", " : "") << jsonVec(m.normals[n]);
-        out << "], \"color\": " << jsonVec(m.color) << ", \"levels\": " << jsonLevels(toLevels(m.color))
-            << ", \"lights\": [";
+        for (size_t i = 0; i < m.normals.size(); ++i)
+          out << (i ? ", " : "") << n.vec(at + ".normals[" + std::to_string(i) + "]", m.normals[i]);
+        out << "], \"color\": " << n.vec(at + ".color", m.color)
+            << ", \"levels\": " << jsonLevels(toLevels(m.color)) << ", \"lights\": [";
         for (size_t l = 0; l < m.lights.size(); ++l) {
           const LightTerm& t = m.lights[l];
+          const std::string light = at + ".lights[" + std::to_string(l) + "].";
           out << (l ? ", " : "") << "{\"light\": " << jsonString(lightLabel(t))
-              << ", \"index\": " << t.index << ", \"location\": " << jsonVec(t.location)
-              << ", \"direction\": " << jsonVec(t.direction) << ", \"n_dot_l\": " << t.NdotL
-              << ", \"n_dot_h\": " << t.NdotH << ", \"attenuation\": " << t.attenuation
-              << ", \"spot\": " << t.spot << ", \"ambient\": " << jsonVec(t.ambient)
-              << ", \"diffuse\": " << jsonVec(t.diffuse) << ", \"specular\": " << jsonVec(t.specular) << "}";
+              << ", \"index\": " << t.index << ", \"location\": " << n.vec(light + "location", t.location)
+              << ", \"direction\": " << n.vec(light + "direction", t.direction)
+              << ", \"n_dot_l\": " << n.number(light + "n_dot_l", t.NdotL)
+              << ", \"n_dot_h\": " << n.number(light + "n_dot_h", t.NdotH)
+              << ", \"attenuation\": " << n.number(light + "attenuation", t.attenuation)
+              << ", \"spot\": " << n.number(light + "spot", t.spot)
+              << ", \"ambient\": " << n.vec(light + "ambient", t.ambient)
+              << ", \"diffuse\": " << n.vec(light + "diffuse", t.diffuse)
+              << ", \"specular\": " << n.vec(light + "specular", t.specular) << "}";
         }
         out << "]}";
       }
       out << "}";
     }
-    out << "}";
+    out << ", \"not_finite\": [";
+    for (size_t k = 0; k < n.notFinite.size(); ++k)
+      out << (k ? ", " : "") << "{\"field\": " << jsonString(n.notFinite[k].first)
+          << ", \"value\": \"" << n.notFinite[k].second << "\"}";
+    out << "]}";
   }
   out << "\n]\n";
   return out.str();

@@ -13,6 +13,9 @@ foreach(name fields long_attributes parser grouping inline prototypes geometry a
     VKX3D_BINARY="$<TARGET_FILE:vkx3d>")
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+# The probe's JSON is checked with a strict parser (nlohmann-json3-dev).
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(probe_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test vkx3d)
 add_dependencies(tools_test vkx3d)
 

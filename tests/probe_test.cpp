@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "image/sheet.h"
 #include "probe.h"
@@ -163,6 +167,44 @@ TEST(Probe, SaysWhatItHitsAndWhenItHitsNothing) {
   EXPECT_FALSE(corner.hit);
   EXPECT_NE(probe::formatText(corner, "inline.x3d").find("hits nothing"), std::string::npos);
   EXPECT_NE(probe::formatJson({corner}).find("\"hit\": false"), std::string::npos);
+}
+
+// JSON has no NaN or Infinity: such a value is null, and "not_finite" says which and what it
+// was. nlohmann::json::parse is strict, so a bare NaN token would throw here.
+TEST(Probe, JsonStaysJsonWhenAValueIsNotFinite) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  probe::Result r;
+  r.hit = scene::Hit{.draw = 0, .position = {nan, 0, 0}};
+  r.material = scene::MaterialParams{};
+  r.modes = {probe::ModeResult{.mode = gpu::Shading::Phong,
+                               .normals = {{0, 0, 1}},
+                               .lights = {probe::LightTerm{.NdotL = 1, .NdotH = nan, .attenuation = inf}}}};
+  const std::string text = probe::formatJson({r});
+  nlohmann::json json;
+  ASSERT_NO_THROW(json = nlohmann::json::parse(text)) << text;
+  ASSERT_TRUE(json.is_array());
+  const nlohmann::json& first = json.at(0);
+  EXPECT_TRUE(first.at("position").at(0).is_null());
+  EXPECT_EQ(first.at("position").at(1), 0.0);
+  const nlohmann::json& light = first.at("modes").at("phong").at("lights").at(0);
+  EXPECT_TRUE(light.at("n_dot_h").is_null());
+  EXPECT_TRUE(light.at("attenuation").is_null());
+  EXPECT_EQ(light.at("n_dot_l"), 1.0);
+  const nlohmann::json& notFinite = first.at("not_finite");
+  ASSERT_EQ(notFinite.size(), 3u) << text;
+  EXPECT_EQ(notFinite.at(0).at("field"), "position[0]");
+  EXPECT_EQ(notFinite.at(0).at("value"), "NaN");
+  EXPECT_EQ(notFinite.at(1).at("field"), "modes.phong.lights[0].n_dot_h");
+  EXPECT_EQ(notFinite.at(2).at("field"), "modes.phong.lights[0].attenuation");
+  EXPECT_EQ(notFinite.at(2).at("value"), "Infinity");
+
+  // A finite result names nothing, and parses the same way.
+  r.hit->position.x = 0.5f;
+  r.modes[0].lights[0].NdotH = 0.25f, r.modes[0].lights[0].attenuation = 1;
+  nlohmann::json clean = nlohmann::json::parse(probe::formatJson({r}));
+  EXPECT_TRUE(clean.at(0).at("not_finite").empty());
+  EXPECT_EQ(clean.at(0).at("modes").at("phong").at("lights").at(0).at("n_dot_h"), 0.25);
 }
 
 TEST(Sheet, PutsThePanelsSideBySideWithLabels) {
