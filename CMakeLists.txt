@@ -43,7 +43,7 @@ if(VKX3D_FUZZ)
     src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
     src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
     src/scene/animation.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
-    src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
+    src/scene/world.cpp src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
     src/image/png.cpp src/image/png_encode.cpp src/image/deflate_runs.cpp src/image/icc.cpp src/image/mipmaps.cpp)
   target_include_directories(fuzz_scene PRIVATE src shaders ${STB_INCLUDE_DIR})
   target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
@@ -132,6 +132,7 @@ add_library(vkx3d_core STATIC
   src/scene/outline.cpp
   src/scene/raycast.cpp
   src/scene/navigation.cpp
+  src/scene/world.cpp
   src/gpu/device.cpp
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp

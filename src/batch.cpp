@@ -17,11 +17,9 @@
 #include "frame_writer.h"
 #include "gpu/device.h"
 #include "gpu/offscreen.h"
-#include "scene/animation.h"
-#include "scene/flatten.h"
+#include "scene/world.h"
 #include "sequence.h"
 #include "stats.h"
-#include "x3d/parser.h"
 
 bool splitBatchLine(const std::string& line, std::vector<std::string>& words, std::string* error) {
   words.clear();
@@ -103,10 +101,7 @@ namespace {
 struct Prepared {
   int code = kExitOk;    // not kExitOk: skip it
   std::string messages;  // its diagnostics, printed in job order
-  x3d::ParseResult parsed;
-  scene::Animation animation;
-  scene::FlattenCache cache;
-  scene::DrawList drawList;
+  std::unique_ptr<scene::World> world;
   PhaseTimes times;
 };
 
@@ -119,24 +114,13 @@ std::unique_ptr<Prepared> prepare(const BatchJob& job) {
     return p;
   }
   try {
-    auto phase = Clock::now();
-    p->parsed = x3d::parseFile(o.scene);
-    p->times.parse = secondsSince(phase);
-    if (p->parsed.ok()) {
-      phase = Clock::now();
-      p->animation = scene::prepareAnimation(p->parsed.scene, p->parsed.diagnostics);
-      scene::animate(p->animation, o.time);
-      // As for one scene (main.cpp): only a sequence flattens again and needs the cache's copies.
-      p->drawList = scene::flatten(p->parsed.scene, {.headlight = o.headlight,
-                                                      .cache = o.frames > 1 ? &p->cache : nullptr,
-                                                      .maxTriangles = o.maxTriangles,
-                                                      .maxInstances = o.maxInstances},
-                                   p->parsed.diagnostics);
-      p->times.flatten = secondsSince(phase);
-    }
-    for (const x3d::Diagnostic& d : p->parsed.diagnostics.items)
+    // As for one scene (main.cpp): only a sequence flattens again and needs the cache's copies.
+    p->world = scene::World::loadFile(o.scene, worldSettings(o));
+    p->times.parse = p->world->parseSeconds();
+    p->times.flatten = p->world->flattenSeconds();
+    for (const x3d::Diagnostic& d : p->world->diagnostics().items)
       if (!o.quiet || d.severity == x3d::Severity::Error) p->messages += d.format() + "\n";
-    if (p->parsed.diagnostics.hasErrors()) p->code = kExitSceneError;
+    if (!p->world->ok()) p->code = kExitSceneError;
   } catch (const std::bad_alloc&) {
     p->code = kExitSceneError;
     p->messages += "vkx3d: error: " + o.scene + ": out of memory while reading the scene (see "
@@ -145,10 +129,7 @@ std::unique_ptr<Prepared> prepare(const BatchJob& job) {
     p->code = kExitInternal;
     p->messages += "vkx3d: error: " + o.scene + ": internal error: " + e.what() + "\n";
   }
-  if (p->code != kExitOk) {  // nothing of it is needed any more
-    p->parsed = {};
-    p->drawList = {};
-  }
+  if (p->code != kExitOk) p->world.reset();  // nothing of it is needed any more
   return p;
 }
 
@@ -287,8 +268,7 @@ int runBatch(const Options& o) {
       continue;
     }
     try {
-      codes[i] = renderFrames(so, *device, *context, p->parsed.scene, p->animation, p->cache,
-                              p->drawList, *writer, p->times, /*progress=*/false);
+      codes[i] = renderFrames(so, *device, *context, *p->world, *writer, p->times, /*progress=*/false);
     } catch (const gpu::Error& e) {
       printError(so.scene + ": " + e.what());
       codes[i] = kExitDeviceError;

@@ -17,11 +17,9 @@
 #include "options.h"
 #include "preview.h"
 #include "process_exit.h"
-#include "scene/animation.h"
-#include "scene/flatten.h"
+#include "scene/world.h"
 #include "sequence.h"
 #include "stats.h"
-#include "x3d/parser.h"
 
 namespace {
 
@@ -74,38 +72,19 @@ static int run(int argc, char** argv, bool& stats) {
     }
   } setFeatures{featuresPromise};
 
-  PhaseTimes times;
-  auto phase = Clock::now();
-  x3d::ParseResult parsedScene = x3d::parseFile(o.scene);
-  times.parse = secondsSince(phase);
-  if (!parsedScene.ok()) {
-    report(parsedScene.diagnostics, o.quiet);
-    return kExitSceneError;
-  }
   // The scene at --time (animation.h says how a time is evaluated without stepping from 0).
-  x3d::Scene& scene = parsedScene.scene;
-  phase = Clock::now();  // --stats counts animating to --time as flattening, as a batch does
-  scene::Animation animation = scene::prepareAnimation(scene, parsedScene.diagnostics);
-  scene::animate(animation, o.time);
-  // The cache keeps a copy of every mesh for the flattens of later frames; one offscreen
-  // frame has none, and a big mesh would cost twice its memory.
-  scene::FlattenCache cache;
-  const bool flattensAgain = !o.offscreen || o.frames > 1;
-  scene::DrawList drawList = scene::flatten(scene, {.headlight = o.headlight,
-                                                    .cache = flattensAgain ? &cache : nullptr,
-                                                    .maxTriangles = o.maxTriangles,
-                                                    .maxInstances = o.maxInstances},
-                                            parsedScene.diagnostics);
-  times.flatten = secondsSince(phase);
-  report(parsedScene.diagnostics, o.quiet);
-  if (parsedScene.diagnostics.hasErrors()) return kExitSceneError;  // a limit was exceeded
-  setFeatures(gpu::shaderFeatures(drawList));
+  // One offscreen picture flattens once and keeps no copy of its meshes.
+  std::unique_ptr<scene::World> world = scene::World::loadFile(o.scene, worldSettings(o));
+  PhaseTimes times{.parse = world->parseSeconds(), .flatten = world->flattenSeconds()};
+  report(world->diagnostics(), o.quiet);
+  if (!world->ok()) return kExitSceneError;  // unreadable, or a limit was exceeded
+  setFeatures(gpu::shaderFeatures(world->drawList()));
 
   try {
     if (o.offscreen)
-      return renderOffscreen(o, gpuStart.valid() ? gpuStart.get() : startOffscreen(o, features), scene,
-                             animation, cache, drawList, times);
-    return runPreview(o, scene, animation, cache, drawList);
+      return renderOffscreen(o, gpuStart.valid() ? gpuStart.get() : startOffscreen(o, features), *world,
+                             times);
+    return runPreview(o, *world);
   } catch (const gpu::Error& e) {
     return fail(kExitDeviceError, e.what());
   } catch (const std::bad_alloc&) {

@@ -359,3 +359,11 @@ ParsedOptions parseBatchLine(const Options& base, const std::vector<std::string>
   result.error = checkBatchScene(o);
   return result;
 }
+
+scene::WorldSettings worldSettings(const Options& o) {
+  return {.headlight = o.headlight,
+          .maxTriangles = o.maxTriangles,
+          .maxInstances = o.maxInstances,
+          .time = o.time,
+          .flattensAgain = !o.offscreen || o.frames > 1};
+}

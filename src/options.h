@@ -9,6 +9,7 @@
 #include "gpu/gpu_scene.h"
 #include "gpu/renderer.h"
 #include "gpu/script.h"
+#include "scene/world.h"
 
 // Exit codes (also in --help and README.md).
 enum ExitCode : int {
@@ -63,6 +64,9 @@ ParsedOptions parseOptions(int argc, const char* const* argv);
 // per scene (size, shading, msaa, headlight, texture filter, time, frames, fps, limits), applied
 // on top of `base` (the command line's). Anything else is an error naming the option.
 ParsedOptions parseBatchLine(const Options& base, const std::vector<std::string>& words);
+// What every flatten of the scene uses: the headlight override, the limits, the time of the
+// first picture, and whether later frames (a sequence, the window) flatten it again.
+scene::WorldSettings worldSettings(const Options& o);
 bool isFramePattern(const std::string& output);  // has %d, %4d or %04d
 bool isVideoOutput(const std::string& output);   // ends in .mp4 or .webm
 std::string helpText();

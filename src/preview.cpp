@@ -5,67 +5,48 @@
 
 #include "file_watch.h"
 #include "gpu/window.h"
-#include "x3d/parser.h"
 
 namespace {
 
-// One parse of the file and what the window needs of it. The first comes from main; a
-// reload makes a new one and keeps it only when it parsed without errors.
-struct Loaded {
-  x3d::ParseResult parsed;
-  scene::Animation animation;
-  scene::FlattenCache cache;
-  scene::DrawList drawList;
-};
-
-struct Current {
-  x3d::Scene* scene;
-  scene::Animation* animation;
-  scene::FlattenCache* cache;
-  scene::DrawList* drawList;
-};
+void report(const x3d::Diagnostics& diagnostics, bool quiet) {
+  for (const x3d::Diagnostic& d : diagnostics.items)
+    if (!quiet || d.severity == x3d::Severity::Error) std::cerr << d.format() << "\n";
+}
 
 }  // namespace
 
-int runPreview(const Options& o, x3d::Scene& scene, scene::Animation& animation,
-               scene::FlattenCache& cache, scene::DrawList& first) {
-  Current current{&scene, &animation, &cache, &first};
-  std::unique_ptr<Loaded> loaded;  // the last good reload, if any
+int runPreview(const Options& o, scene::World& first) {
+  scene::World* current = &first;
+  std::unique_ptr<scene::World> loaded;  // the last good reload, if any
   FileWatch watch(o.scene);
+  // A flatten after the first that fails (a limit exceeded) says so once; the window keeps
+  // showing the empty list it made until the next change.
+  auto shown = [&](const scene::WorldUpdate& update) -> const scene::DrawList* {
+    if (update.error) std::cerr << update.error->format() << "\n";
+    return update.changed ? &current->drawList() : nullptr;
+  };
 
   // Plays the animation in real time from --time: each frame animates the graph, and only a
   // frame where something changed flattens again (meshes from the cache).
-  std::optional<scene::Camera> viewer;  // where LOD and Billboard see from; none: the bound camera
   auto animate = [&](double seconds, std::vector<uint32_t>* rebuilt) -> const scene::DrawList* {
-    if (!current.animation->animates()) return nullptr;
-    scene::AnimateResult changes = scene::animate(*current.animation, o.time + seconds);
-    if (changes.changed.empty()) return nullptr;
-    x3d::Diagnostics again;  // reported once, when the scene was loaded
-    *current.drawList = scene::flatten(*current.scene,
-                                       {.headlight = o.headlight, .cache = current.cache,
-                                        .changed = &changes.changed, .viewer = viewer},
-                                       again);
-    *rebuilt = current.cache->rebuilt;
-    return current.drawList;
+    scene::WorldUpdate update = current->goTo(o.time + seconds);
+    *rebuilt = update.rebuilt;
+    return shown(update);
   };
+  // The reload keeps the first load's settings (--max-triangles and the rest); a file that
+  // no longer loads leaves the last good scene on screen.
   auto reload = [&]() -> const scene::DrawList* {
-    auto next = std::make_unique<Loaded>();
-    next->parsed = x3d::parseFile(o.scene);
-    if (next->parsed.ok()) {
-      next->animation = scene::prepareAnimation(next->parsed.scene, next->parsed.diagnostics);
-      scene::animate(next->animation, o.time);
-      next->drawList = scene::flatten(next->parsed.scene, {.headlight = o.headlight, .cache = &next->cache},
-                                      next->parsed.diagnostics);
-    }
-    for (const x3d::Diagnostic& d : next->parsed.diagnostics.items)
-      if (!o.quiet || d.severity == x3d::Severity::Error) std::cerr << d.format() << "\n";
-    if (!next->parsed.ok()) {
+    std::unique_ptr<scene::World> next = scene::World::loadFile(o.scene, current->settings());
+    report(next->diagnostics(), o.quiet);
+    if (!next->ok()) {
       std::cerr << "vkx3d: error: reloading " << o.scene << " failed; the last good scene stays\n";
       return nullptr;
     }
-    loaded = std::move(next);  // the previous Loaded goes: the window holds no pointer into it
-    current = {&loaded->parsed.scene, &loaded->animation, &loaded->cache, &loaded->drawList};
-    return current.drawList;
+    // LOD and Billboard keep following the navigated camera, as they did before the reload.
+    if (current->viewer()) next->viewFrom(current->viewer());
+    loaded = std::move(next);  // the previous World goes: the window holds no pointer into it
+    current = loaded.get();
+    return &current->drawList();
   };
 
   gpu::WindowSettings settings{.title = "vkx3d - " + o.scene,
@@ -84,15 +65,13 @@ int runPreview(const Options& o, x3d::Scene& scene, scene::Animation& animation,
   settings.animate = animate;
   settings.reflattenFor = [&](const std::optional<scene::Camera>& camera,
                               std::vector<uint32_t>* rebuilt) -> const scene::DrawList* {
-    viewer = camera;
-    x3d::Diagnostics again;  // reported once, when the scene was loaded
-    *current.drawList = scene::flatten(
-        *current.scene, {.headlight = o.headlight, .cache = current.cache, .viewer = viewer}, again);
-    *rebuilt = current.cache->rebuilt;
-    return current.drawList;
+    scene::WorldUpdate update = current->viewFrom(camera);
+    *rebuilt = update.rebuilt;
+    shown(update);
+    return &current->drawList();
   };
   // A reload may start or end an animation: the window asks, to sleep while the scene is still.
-  settings.animated = [&current] { return current.animation->animates(); };
+  settings.animated = [&current] { return current->animates(); };
   if (watch.active()) settings.fileChanged = [&watch] { return watch.changed(); };
-  return gpu::runWindow(first, settings);
+  return gpu::runWindow(first.drawList(), settings);
 }

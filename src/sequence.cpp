@@ -43,9 +43,7 @@ void printProbes(const Options& o, const scene::DrawList& drawList, const image:
 // changed; the camera and headlight go in the frame's push constants. The PNG (or the ffmpeg
 // pipe) of frame k is written by FrameWriter's thread while frame k+1 renders.
 int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenContext& context,
-                 x3d::Scene& scene, scene::Animation& animation, scene::FlattenCache& cache,
-                 scene::DrawList& first, FrameWriter& writer, PhaseTimes& times,
-                 bool progress) {
+                 scene::World& world, FrameWriter& writer, PhaseTimes& times, bool progress) {
   const uint32_t frames = std::max(o.frames, 1u);
   if (o.width > device.properties.limits.maxImageDimension2D ||
       o.height > device.properties.limits.maxImageDimension2D)
@@ -59,31 +57,29 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
   const auto start = Clock::now();
   auto phase = Clock::now();
   gpu::GpuScene gpuScene =
-      gpu::createGpuScene(device, context.pipelines(), first, {.textureFilter = o.textureFilter});
+      gpu::createGpuScene(device, context.pipelines(), world.drawList(), {.textureFilter = o.textureFilter});
   times.upload += secondsSince(phase);
   // One picture without probes needs no mesh on the host once it is on the device: freeing
   // the vertices there keeps a million-triangle scene from holding them twice.
   if (frames == 1 && o.probes.empty())
-    for (scene::Mesh& mesh : first.meshes) mesh.releaseVertices();
-  // The first frame draws `first` itself: a copy would double a big mesh's memory.
-  scene::DrawList reflattenedList;
-  const scene::DrawList* drawList = &first;
+    for (scene::Mesh& mesh : world.drawList().meshes) mesh.releaseVertices();
+  const scene::DrawList* drawList = &world.drawList();
   uint32_t rebuiltMeshes = 0, reflattened = 0;
   try {
     for (uint32_t k = 0; k < frames; ++k) {
       phase = Clock::now();
       double inRender = 0;  // this frame's renders, split into their phases below
       if (k > 0) {
-        scene::AnimateResult changes = scene::animate(animation, o.time + k / o.fps);
-        if (!changes.changed.empty()) {
-          // Warnings were reported for the first frame; later frames repeat them.
-          x3d::Diagnostics again;
-          reflattenedList = scene::flatten(scene, {.headlight = o.headlight, .cache = &cache,
-                                                   .changed = &changes.changed},
-                                           again);
-          drawList = &reflattenedList;
-          gpu::updateGpuScene(device, context.pipelines(), gpuScene, *drawList, cache.rebuilt);
-          rebuiltMeshes += static_cast<uint32_t>(cache.rebuilt.size());
+        scene::WorldUpdate update = world.goTo(o.time + k / o.fps);
+        if (update.error) {
+          gpu::destroyGpuScene(device, gpuScene);
+          if (progress) std::cerr << "\n";
+          std::cerr << update.error->format() << " (frame " << k << ")\n";
+          return kExitSceneError;
+        }
+        if (update.changed) {
+          gpu::updateGpuScene(device, context.pipelines(), gpuScene, *drawList, update.rebuilt);
+          rebuiltMeshes += static_cast<uint32_t>(update.rebuilt.size());
           ++reflattened;
         }
       }
@@ -154,9 +150,7 @@ OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> featu
   return gpu;
 }
 
-int renderOffscreen(const Options& o, OffscreenGpu gpu, x3d::Scene& scene,
-                    scene::Animation& animation, scene::FlattenCache& cache,
-                    scene::DrawList& first, PhaseTimes& times) {
+int renderOffscreen(const Options& o, OffscreenGpu gpu, scene::World& world, PhaseTimes& times) {
   std::string error;
   std::unique_ptr<FrameWriter> writer = FrameWriter::open(o.output, o.width * (o.shadingAll ? 3 : 1), o.height, o.fps, &error);
   if (!writer) return fail(kExitUsage, error);
@@ -164,7 +158,7 @@ int renderOffscreen(const Options& o, OffscreenGpu gpu, x3d::Scene& scene,
   times.device += gpu.deviceSeconds;
   times.pipelines += gpu.pipelineSeconds;
   const bool progress = o.frames > 1 && !o.quiet && isatty(STDERR_FILENO);
-  int code = renderFrames(o, *gpu.device, *gpu.context, scene, animation, cache, first, *writer, times, progress);
+  int code = renderFrames(o, *gpu.device, *gpu.context, world, *writer, times, progress);
   if (code != kExitOk) return code;
   const uint32_t validationMessages = gpu.device->validationMessages();
   // With the validation layer, which checks that everything is destroyed, the device is torn

@@ -7,9 +7,7 @@
 #include "gpu/offscreen.h"
 #include "options.h"
 #include "stats.h"
-#include "scene/animation.h"
-#include "scene/flatten.h"
-#include "x3d/nodes.h"
+#include "scene/world.h"
 
 #include <cstdint>
 #include <future>
@@ -31,18 +29,14 @@ struct OffscreenGpu {
 constexpr uint32_t kNoFeatures = UINT32_MAX;
 OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> features = {});
 
-// `first` is the DrawList of the first frame (at o.time), flattened with `cache`; for one
-// picture without probes its meshes' vertices and indices are freed once they are on the
-// device. Returns the exit code. With o.stats, prints the phase times (`times` holds parse
-// and flatten already).
-int renderOffscreen(const Options& o, OffscreenGpu gpu, x3d::Scene& scene,
-                    scene::Animation& animation, scene::FlattenCache& cache,
-                    scene::DrawList& first, PhaseTimes& times);
+// `world` holds the first frame (at o.time); for one picture without probes its meshes'
+// vertices and indices are freed once they are on the device. Returns the exit code. With
+// o.stats, prints the phase times (`times` holds parse and flatten already).
+int renderOffscreen(const Options& o, OffscreenGpu gpu, scene::World& world, PhaseTimes& times);
 
 // The frames of one scene on a device and context that outlive it (one picture, a sequence, or
 // one scene of a batch), each pushed to `writer`. Returns kExitOk, or an exit code with its
-// message printed; throws gpu::Error when Vulkan fails. Adds its phases to `times`.
+// message printed (a later frame past a limit is a scene error); throws gpu::Error when Vulkan
+// fails. Adds its phases to `times`.
 int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenContext& context,
-                 x3d::Scene& scene, scene::Animation& animation, scene::FlattenCache& cache,
-                 scene::DrawList& first, FrameWriter& writer, PhaseTimes& times,
-                 bool progress);
+                 scene::World& world, FrameWriter& writer, PhaseTimes& times, bool progress);

@@ -159,6 +159,34 @@ TEST(Cli, TimeRendersTheSceneAtThatTime) {
   EXPECT_NE(bad.output.find("--time must be a number of seconds"), std::string::npos) << bad.output;
 }
 
+// An LOD whose near level (a Sphere) comes into range as its Transform moves to the viewer:
+// far (a Box, 12 triangles) at t = 0, near from t = 0.87 on.
+const std::string kApproachingScene = R"(<X3D><Scene>
+<Transform DEF='Mover' translation='0 0 -20'><LOD range='5'>
+  <Shape><Appearance><Material/></Appearance><Sphere/></Shape>
+  <Shape><Appearance><Material/></Appearance><Box/></Shape>
+</LOD></Transform>
+<TimeSensor DEF='Clock' cycleInterval='1' loop='true'/>
+<PositionInterpolator DEF='Path' key='0 1' keyValue='0 0 -20 0 0 9'/>
+<ROUTE fromNode='Clock' fromField='fraction_changed' toNode='Path' toField='set_fraction'/>
+<ROUTE fromNode='Path' fromField='value_changed' toNode='Mover' toField='set_translation'/>
+</Scene></X3D>)";
+
+// Every frame of a sequence is flattened with the command line's limits, not only the first.
+TEST(Cli, ASequenceKeepsMaxTrianglesInLaterFrames) {
+  REQUIRE_DEVICE(device);
+  std::string path = writeFile("approaching.x3d", kApproachingScene);
+  const std::string pattern = (tempDir() / "near_%d.png").string();
+  CommandResult r = vkx3d("--offscreen --device llvmpipe -w 40 -h 30 --frames 3 --fps 2.5 --time 0.1 --max-triangles 100 " +
+                          path + " " + pattern);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("--max-triangles"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(frame 2)"), std::string::npos) << "t = 0.9 is the first near frame: " << r.output;
+  CommandResult unlimited = vkx3d("--offscreen --device llvmpipe -w 40 -h 30 --frames 3 --fps 2.5 --time 0.1 " + path +
+                                  " " + pattern);
+  EXPECT_EQ(unlimited.exitCode, 0) << unlimited.output;
+}
+
 TEST(Cli, SequenceWritesNumberedFramesThatDiffer) {
   REQUIRE_DEVICE(device);
   std::string path = writeFile("moving.x3d", kMovingScene);

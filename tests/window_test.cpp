@@ -123,6 +123,22 @@ TEST(Window, AFailedReloadKeepsTheLastGoodScene) {
   EXPECT_EQ(a->rgb, b->rgb);
 }
 
+// A reload loads the file with the command line's limits: a scene grown past --max-triangles
+// is refused and the last good one stays.
+TEST(Window, AReloadKeepsMaxTriangles) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  std::string scene = writeFile("limited.x3d", "<X3D><Scene><Shape><Box/></Shape></Scene></X3D>");
+  std::string command = "(sleep 1.5; echo '<X3D><Scene><Shape><Sphere/></Shape></Scene></X3D>' > " + scene +
+                        ") & xvfb-run -a " + std::string(VKX3D_BINARY) +
+                        " --validation --device llvmpipe --width 80 --height 60 --max-triangles 100 "
+                        "--frames 2 --script 'wait 3; reload' " + scene;
+  CommandResult w = run(command);
+  ASSERT_EQ(w.exitCode, 0) << w.output;
+  EXPECT_NE(w.output.find("--max-triangles"), std::string::npos) << w.output;
+  EXPECT_NE(w.output.find("the last good scene stays"), std::string::npos) << w.output;
+}
+
 TEST(Window, AFileSavedByRenamingIsReloadedKeepingTheCamera) {
   REQUIRE_DEVICE(device);
   REQUIRE_XVFB();

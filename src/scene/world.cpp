@@ -1,0 +1,110 @@
+#include "scene/world.h"
+
+#include <chrono>
+#include <numeric>
+
+#include "x3d/fields.h"
+#include "x3d/node_types.h"
+
+namespace scene {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+std::unique_ptr<World> World::loadFile(const std::string& path, const WorldSettings& settings) {
+  auto start = std::chrono::steady_clock::now();
+  x3d::ParseResult parsed = x3d::parseFile(path);
+  std::unique_ptr<World> world(new World);
+  world->load(std::move(parsed), settings, secondsSince(start));
+  return world;
+}
+
+std::unique_ptr<World> World::loadString(std::string_view xml, const std::string& fileName,
+                                         const WorldSettings& settings) {
+  auto start = std::chrono::steady_clock::now();
+  x3d::ParseResult parsed = x3d::parseString(xml, fileName);
+  std::unique_ptr<World> world(new World);
+  world->load(std::move(parsed), settings, secondsSince(start));
+  return world;
+}
+
+void World::load(x3d::ParseResult parsed, const WorldSettings& settings, double parseSeconds) {
+  settings_ = settings;
+  scene_ = std::move(parsed.scene);
+  diagnostics_ = std::move(parsed.diagnostics);
+  parseSeconds_ = parseSeconds;
+  if (!ok()) return;
+  auto start = std::chrono::steady_clock::now();
+  animation_ = prepareAnimation(scene_, diagnostics_);
+  animate(animation_, settings_.time);
+  drawList_ = flatten(scene_, flattenOptions(nullptr), diagnostics_);
+  flattenSeconds_ = secondsSince(start);
+}
+
+FlattenOptions World::flattenOptions(const std::unordered_set<const x3d::Node*>* changed) {
+  return {.headlight = settings_.headlight,
+          .cache = settings_.flattensAgain ? &cache_ : nullptr,
+          .changed = changed,
+          .viewer = viewer_,
+          .maxTriangles = settings_.maxTriangles,
+          .maxInstances = settings_.maxInstances};
+}
+
+WorldUpdate World::flattenAgain(const std::unordered_set<const x3d::Node*>* changed) {
+  x3d::Diagnostics again;  // its warnings repeat the first flatten's
+  drawList_ = flatten(scene_, flattenOptions(changed), again);
+  WorldUpdate update{.changed = true};
+  if (settings_.flattensAgain) {
+    update.rebuilt = cache_.rebuilt;
+  } else {  // no cache: every mesh is new
+    update.rebuilt.resize(drawList_.meshes.size());
+    std::iota(update.rebuilt.begin(), update.rebuilt.end(), 0u);
+  }
+  for (const x3d::Diagnostic& d : again.items)
+    if (d.severity == x3d::Severity::Error) {
+      update.error = d;
+      break;
+    }
+  return update;
+}
+
+WorldUpdate World::goTo(double t) {
+  if (!ok() || !animation_.animates()) return {};
+  AnimateResult changes = animate(animation_, t);
+  if (changes.changed.empty()) return {};
+  return flattenAgain(&changes.changed);
+}
+
+WorldUpdate World::viewFrom(const std::optional<Camera>& viewer) {
+  if (!ok()) return {};
+  viewer_ = viewer;
+  return flattenAgain(nullptr);
+}
+
+WorldUpdate World::setField(const std::string& defName, std::string_view field, std::string_view value) {
+  auto fail = [&](std::string message) {
+    return WorldUpdate{.error = x3d::Diagnostic{.loc = {scene_.file, 0},
+                                                .severity = x3d::Severity::Error,
+                                                .message = std::move(message)}};
+  };
+  if (!ok()) return fail("the scene did not load");
+  auto found = scene_.defs.find(defName);
+  if (found == scene_.defs.end()) return fail("no node is named '" + defName + "'");
+  x3d::Node& node = *found->second;
+  const x3d::NodeType* type = x3d::findNodeType(node.typeName);
+  const x3d::FieldBinding* binding = type ? x3d::findField(*type, field) : nullptr;
+  if (!binding || !binding->parse)
+    return fail(std::string(node.typeName) + " '" + defName + "' has no field '" + std::string(field) +
+                "' that can be set");
+  std::string error = binding->parse(node, value);
+  if (!error.empty() && !error.starts_with(x3d::kValueKept))
+    return fail(std::string(node.typeName) + " '" + defName + "' " + std::string(field) + ": " + error);
+  const std::unordered_set<const x3d::Node*> changed{&node};
+  return flattenAgain(&changed);
+}
+
+}  // namespace scene

@@ -1,0 +1,88 @@
+// One loaded scene: the parsed graph, its animation, the flatten cache and the current
+// DrawList, with the settings every flatten of it uses. The command line, a batch, a sequence
+// and the window all hold their scenes as Worlds, so a later frame, a moved viewer or a
+// reload flattens with the same limits and overrides as the first picture did.
+//
+// Diagnostics are data: load() keeps what parsing, the animation and the first flatten said;
+// a later flatten's warnings repeat those and are dropped, and its error (a limit exceeded) is
+// returned. Printing is the caller's job.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scene/animation.h"
+#include "scene/flatten.h"
+#include "x3d/diagnostics.h"
+#include "x3d/nodes.h"
+#include "x3d/parser.h"
+
+namespace scene {
+
+struct WorldSettings {
+  std::optional<bool> headlight;  // overrides NavigationInfo.headlight when set
+  uint64_t maxTriangles = 50'000'000, maxInstances = 2'000'000;  // FlattenOptions' limits
+  double time = 0.0;  // simulation time of the first flatten
+  // Keep a copy of every mesh for later flattens (frames, a moving viewer). One still picture
+  // flattens once, and a big mesh would cost twice its memory.
+  bool flattensAgain = true;
+};
+
+// What a flatten after the first did.
+struct WorldUpdate {
+  bool changed = false;           // the DrawList is new (nothing changed: it is as it was)
+  std::vector<uint32_t> rebuilt;  // meshes of the new DrawList whose contents differ
+  std::optional<x3d::Diagnostic> error;  // a limit exceeded: the DrawList is then empty
+};
+
+class World {
+ public:
+  // Parses, prepares the animation, animates to settings.time and flattens. Never throws on
+  // bad input (std::bad_alloc aside): ok() is false and diagnostics() says why.
+  static std::unique_ptr<World> loadFile(const std::string& path, const WorldSettings& settings);
+  static std::unique_ptr<World> loadString(std::string_view xml, const std::string& fileName,
+                                           const WorldSettings& settings);
+
+  bool ok() const { return !diagnostics_.hasErrors(); }
+  const x3d::Diagnostics& diagnostics() const { return diagnostics_; }
+  const WorldSettings& settings() const { return settings_; }
+  x3d::Scene& scene() { return scene_; }
+  const x3d::Scene& scene() const { return scene_; }
+  DrawList& drawList() { return drawList_; }
+  const DrawList& drawList() const { return drawList_; }
+  bool animates() const { return animation_.animates(); }
+  double parseSeconds() const { return parseSeconds_; }
+  double flattenSeconds() const { return flattenSeconds_; }  // animating to the time included
+
+  // The scene at simulation time t: the animation runs, and a DrawList is made again when a
+  // field changed (meshes from the cache: only those whose geometry changed are rebuilt).
+  WorldUpdate goTo(double t);
+  // Where LOD and Billboard see from (the window's moved camera; none: the bound Viewpoint):
+  // flattens again.
+  WorldUpdate viewFrom(const std::optional<Camera>& viewer);
+  const std::optional<Camera>& viewer() const { return viewer_; }
+  // Sets a field of the node named `defName` from its text in the file's encoding, as the
+  // file could have set it, and flattens again. An unknown name, a field that cannot be set or
+  // a bad value is an error, and the scene stays as it was.
+  WorldUpdate setField(const std::string& defName, std::string_view field, std::string_view value);
+
+ private:
+  World() = default;
+  void load(x3d::ParseResult parsed, const WorldSettings& settings, double parseSeconds);
+  FlattenOptions flattenOptions(const std::unordered_set<const x3d::Node*>* changed);
+  WorldUpdate flattenAgain(const std::unordered_set<const x3d::Node*>* changed);
+
+  WorldSettings settings_;
+  x3d::Scene scene_;
+  x3d::Diagnostics diagnostics_;
+  Animation animation_;  // holds pointers into scene_'s nodes (heap), so World is not copied
+  FlattenCache cache_;
+  DrawList drawList_;
+  std::optional<Camera> viewer_;
+  double parseSeconds_ = 0, flattenSeconds_ = 0;
+};
+
+}  // namespace scene
