@@ -36,7 +36,7 @@ if(VKX3D_FUZZ)
   find_package(Freetype REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp
-    src/huge_pages.cpp src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp
+    src/huge_pages.cpp src/base/url_resolver.cpp src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp
     src/x3d/node_tables.cpp src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/parser_protos.cpp
     src/x3d/parser_inline.cpp src/scene/grouping.cpp
     src/scene/geometry.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
@@ -104,6 +104,7 @@ add_custom_target(shaders DEPENDS ${SHADER_HEADERS})
 
 # Everything but main.cpp lives in one library so the tests link the same code.
 add_library(vkx3d_core STATIC
+  src/base/url_resolver.cpp
   src/x3d/diagnostics.cpp
   src/x3d/fields.cpp
   src/x3d/long_attributes.cpp

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <regex>
 #include <vector>
 
@@ -78,6 +79,9 @@ options:
   --headlight on|off       override the scene's NavigationInfo headlight
   --texture-filter trilinear|reference
                            trilinear (default), or what X_ITE's WebGL does (for comparisons)
+  --root DIR               read no file outside DIR that the scene names (Inline,
+                           ExternProtoDeclare, ImageTexture, FontStyle font files), after
+                           resolving .. and symlinks; each refused url is one warning
   --device NAME            use the Vulkan device whose name contains NAME
                            (default: a real GPU if present, else lavapipe)
   --validation             enable the Vulkan validation layer and report its messages
@@ -161,7 +165,7 @@ std::string applyArguments(Options& o, const std::vector<std::string>& args,
     const bool isOption = arg.size() > 1 && arg[0] == '-';  // "-" alone is stdout, a positional
     if (perScene && isOption && !settablePerScene(arg)) {
       static const std::regex known("--(help|version|offscreen|quiet|validation|verbose|probe|"
-                                    "probe-json|script|screenshot|device|stats|batch)");
+                                    "probe-json|script|screenshot|device|stats|batch|root)");
       if (std::regex_match(arg, known))
         return fail("option '" + arg + "' applies to the whole batch, not to one scene: give it "
                     "on the command line");
@@ -255,6 +259,12 @@ std::string applyArguments(Options& o, const std::vector<std::string>& args,
     } else if (arg == "--batch") {
       if (!takeValue() || value.empty()) return fail("--batch needs a LIST file (or - for stdin)");
       o.batchList = value;
+    } else if (arg == "--root") {
+      if (!takeValue() || value.empty()) return fail("--root needs a folder");
+      std::error_code ec;
+      if (!std::filesystem::is_directory(value, ec))
+        return fail("--root must be an existing folder, got '" + value + "'");
+      o.root = value;
     } else if (arg == "--device") {
       if (!takeValue() || value.empty()) return fail("--device needs a name");
       o.device = value;
@@ -365,5 +375,6 @@ scene::WorldSettings worldSettings(const Options& o) {
           .maxTriangles = o.maxTriangles,
           .maxInstances = o.maxInstances,
           .time = o.time,
-          .flattensAgain = !o.offscreen || o.frames > 1};
+          .flattensAgain = !o.offscreen || o.frames > 1,
+          .urls = o.root.empty() ? base::UrlResolver() : base::UrlResolver(o.root)};
 }

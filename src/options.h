@@ -31,6 +31,7 @@ struct Options {
   std::optional<bool> headlight;  // --headlight on|off overrides NavigationInfo
   gpu::TextureFilter textureFilter = gpu::TextureFilter::Trilinear;
   std::string device;             // substring of the Vulkan device name
+  std::string root;  // --root: the folder every file a scene names must lie in; empty: anywhere
   bool quiet = false;
   bool validation = false;
   bool verbose = false;  // also the validation layer's performance and loader notes

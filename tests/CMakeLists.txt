@@ -3,7 +3,7 @@ include(GoogleTest)
 # ../shared/refs beside the checkout holds the reference images (CI always has it).
 get_filename_component(REFS_DIR ${CMAKE_SOURCE_DIR}/../shared/refs ABSOLUTE)
 
-foreach(name fields long_attributes parser world grouping inline prototypes geometry appearance materials geometry2d text flatten lighting compare render conformance cli animation probe tools navigation window bad_input limits instancing batch png gpu_vertex shader_features)
+foreach(name fields long_attributes parser world url_root grouping inline prototypes geometry appearance materials geometry2d text flatten lighting compare render conformance cli animation probe tools navigation window bad_input limits instancing batch png gpu_vertex shader_features)
   add_executable(${name}_test ${name}_test.cpp test_support.cpp)
   target_link_libraries(${name}_test PRIVATE vkx3d_core GTest::gtest_main)
   target_compile_definitions(${name}_test PRIVATE

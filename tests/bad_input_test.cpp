@@ -39,7 +39,8 @@ struct Case {
   std::string input;    // a file in tests/bad, "gen:NAME" (generated), or "missing:NAME"
   int exitCode = 0;
   std::string message;  // a substring of stderr ("" checks nothing)
-  // Extra options; "OUT=path" replaces the output path, "ENV:NAME=value" sets a variable.
+  // Extra options; "OUT=path" replaces the output path, "ENV:NAME=value" sets a variable,
+  // and a leading {bad} stands for the tests/bad folder.
   std::vector<std::string> args;
   int line = 0;
 };
@@ -264,6 +265,7 @@ TEST_P(BadInput, ExitsWithItsCodeAndMessage) {
   for (const std::string& a : c.args) {
     if (a.rfind("OUT=", 0) == 0) out = a.substr(4);
     else if (a.rfind("ENV:", 0) == 0) env.push_back(a.substr(4));
+    else if (a.rfind("{bad}", 0) == 0) args.push_back(kBad.string() + a.substr(5));
     else args.push_back(a);
   }
   args.push_back(input.string());

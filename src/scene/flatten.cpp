@@ -81,7 +81,7 @@ class Flattener {
             const Camera& viewer, std::unordered_set<const x3d::Node*>& built)
       : out_(out), diag_(diag), cache_(options.cache), changed_(options.changed),
         maxTriangles_(options.maxTriangles), maxInstances_(options.maxInstances),
-        viewer_(viewer), built_(built) {}
+        urls_(options.urls), fonts_(options.urls), viewer_(viewer), built_(built) {}
 
   void run(const x3d::Scene& scene) {
     sceneFile_ = scene.file;
@@ -394,10 +394,10 @@ class Flattener {
       if (cache_) {
         auto cached = cache_->textures.find(&node);
         if (cached == cache_->textures.end())
-          cached = cache_->textures.emplace(&node, loadTexture(node, fileOf(node), diag_)).first;
+          cached = cache_->textures.emplace(&node, loadTexture(node, fileOf(node), urls_, diag_)).first;
         texture = cached->second;
       } else {
-        texture = loadTexture(node, fileOf(node), diag_);
+        texture = loadTexture(node, fileOf(node), urls_, diag_);
       }
       if (texture) {
         it->second = static_cast<int32_t>(out_.textures.size());
@@ -423,6 +423,7 @@ class Flattener {
   uint64_t maxTriangles_, maxInstances_;
   uint64_t triangles_ = 0, instances_ = 0;
   std::unordered_set<const x3d::Node*> warnedInfinite_;  // one warning per Transform
+  const base::UrlResolver& urls_;
   Fonts fonts_;
   const Camera& viewer_;
   std::unordered_set<const x3d::Node*>& built_;  // geometry whose mesh this flatten() built

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "base/url_resolver.h"
 #include "scene/drawlist.h"
 #include "x3d/diagnostics.h"
 #include "x3d/nodes.h"
@@ -37,6 +38,8 @@ struct FlattenOptions {
   // (lines and points too); instances are node visits, Shapes, groups and lights alike.
   uint64_t maxTriangles = 50'000'000;
   uint64_t maxInstances = 2'000'000;
+  // Where ImageTexture urls and FontStyle font files may be read from (--root).
+  base::UrlResolver urls;
 };
 
 DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,

@@ -103,7 +103,8 @@ struct Decomposer {
 
 }  // namespace
 
-Fonts::Fonts() : library_(std::make_unique<Library>()), budget_(kEarClipBudget) {}
+Fonts::Fonts(base::UrlResolver urls)
+    : library_(std::make_unique<Library>()), budget_(kEarClipBudget), urls_(std::move(urls)) {}
 Fonts::~Fonts() {
   faces_.clear();  // before the library
 }
@@ -156,10 +157,14 @@ const Fonts::Face* Fonts::faceFor(const x3d::FontStyle* style, const std::string
       continue;
     }
     if (isFontFileName(family)) {
-      std::filesystem::path path = family;
-      if (path.is_relative()) path = std::filesystem::path(sceneFile).parent_path() / path;
-      if (const Face* face = load(path.string())) return face;
-      warnOnce("FontStyle family '" + family + "': cannot read the font file " + path.string());
+      base::ResolvedUrl path = urls_.resolvePath(family, sceneFile);
+      if (!path.ok()) {
+        warnOnce("FontStyle family '" + family + "': the font file " + path.path + " is " +
+                 path.why(urls_.rootShown()));
+        continue;
+      }
+      if (const Face* face = load(path.path)) return face;
+      warnOnce("FontStyle family '" + family + "': cannot read the font file " + path.path);
       continue;
     }
     warnOnce("FontStyle family '" + family +

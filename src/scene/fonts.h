@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "base/url_resolver.h"
 #include "scene/outline.h"
 #include "x3d/diagnostics.h"
 #include "x3d/nodes.h"
@@ -30,7 +31,9 @@ struct Glyph {
 
 class Fonts {
  public:
-  Fonts();
+  // Font files that a FontStyle names are read through `urls` (--root); the generic
+  // families' DejaVu files are vkx3d's own and always read.
+  explicit Fonts(base::UrlResolver urls = {});
   ~Fonts();
   Fonts(const Fonts&) = delete;
   Fonts& operator=(const Fonts&) = delete;
@@ -56,6 +59,7 @@ class Fonts {
   std::map<std::pair<const Face*, uint32_t>, Glyph> glyphs_;
   std::unordered_map<std::string, bool> warned_;
   uint64_t budget_;  // ear clipping steps for all glyphs together
+  base::UrlResolver urls_;
 };
 
 }  // namespace scene

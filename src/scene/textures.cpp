@@ -9,29 +9,17 @@
 namespace scene {
 namespace {
 
-// Only local files: vkx3d never fetches from the network, and says so.
-std::optional<std::filesystem::path> localPath(const std::string& url,
-                                               const std::filesystem::path& sceneDir) {
-  std::string u = url;
-  if (u.rfind("http://", 0) == 0 || u.rfind("https://", 0) == 0 || u.rfind("data:", 0) == 0)
-    return std::nullopt;
-  if (u.rfind("file://", 0) == 0) u = u.substr(7);
-  else if (u.rfind("file:", 0) == 0) u = u.substr(5);
-  std::filesystem::path p(u);
-  return p.is_absolute() ? p : sceneDir / p;
-}
-
 }  // namespace
 
 std::optional<Texture> loadTexture(const x3d::ImageTexture& node, const std::string& sceneFile,
-                                   x3d::Diagnostics& diag) {
-  const std::filesystem::path dir = std::filesystem::path(sceneFile).parent_path();
+                                   const base::UrlResolver& urls, x3d::Diagnostics& diag) {
   std::string tried;
   for (const std::string& url : node.url) {
-    auto path = localPath(url, dir);
-    std::string why = "not a local file";
-    if (path) {
-      if (auto texels = image::readTexels(path->string(), &why)) {
+    // Only local files: vkx3d never fetches from the network, and says so.
+    base::ResolvedUrl path = urls.resolve(url, sceneFile);
+    std::string why = path.why(urls.rootShown());
+    if (path.ok()) {
+      if (auto texels = image::readTexels(path.path, &why)) {
         // X3D puts t = 0 at the bottom of the image; Vulkan's first row is v = 0.
         const size_t row = size_t(texels->width) * 4;
         for (uint32_t y = 0; y < texels->height / 2; ++y)

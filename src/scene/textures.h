@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "base/url_resolver.h"
 #include "scene/drawlist.h"
 #include "x3d/diagnostics.h"
 #include "x3d/nodes.h"
@@ -11,8 +12,9 @@
 namespace scene {
 
 // nullopt, with one warning at the node's line, when no url gives a readable PNG or JPEG.
+// The urls are resolved through `urls` (--root), relative to `sceneFile`.
 std::optional<Texture> loadTexture(const x3d::ImageTexture& node, const std::string& sceneFile,
-                                   x3d::Diagnostics& diagnostics);
+                                   const base::UrlResolver& urls, x3d::Diagnostics& diagnostics);
 
 // X3D 18.4.8 TextureTransform as a matrix on (s, t, 0, 1).
 glm::mat4 textureMatrix(const x3d::TextureTransform& t);

@@ -17,7 +17,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 std::unique_ptr<World> World::loadFile(const std::string& path, const WorldSettings& settings) {
   auto start = std::chrono::steady_clock::now();
-  x3d::ParseResult parsed = x3d::parseFile(path);
+  x3d::ParseResult parsed = x3d::parseFile(path, {.urls = settings.urls});
   std::unique_ptr<World> world(new World);
   world->load(std::move(parsed), settings, secondsSince(start));
   return world;
@@ -26,7 +26,7 @@ std::unique_ptr<World> World::loadFile(const std::string& path, const WorldSetti
 std::unique_ptr<World> World::loadString(std::string_view xml, const std::string& fileName,
                                          const WorldSettings& settings) {
   auto start = std::chrono::steady_clock::now();
-  x3d::ParseResult parsed = x3d::parseString(xml, fileName);
+  x3d::ParseResult parsed = x3d::parseString(xml, fileName, {.urls = settings.urls});
   std::unique_ptr<World> world(new World);
   world->load(std::move(parsed), settings, secondsSince(start));
   return world;
@@ -51,7 +51,8 @@ FlattenOptions World::flattenOptions(const std::unordered_set<const x3d::Node*>*
           .changed = changed,
           .viewer = viewer_,
           .maxTriangles = settings_.maxTriangles,
-          .maxInstances = settings_.maxInstances};
+          .maxInstances = settings_.maxInstances,
+          .urls = settings_.urls};
 }
 
 WorldUpdate World::flattenAgain(const std::unordered_set<const x3d::Node*>* changed) {

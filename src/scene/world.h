@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/url_resolver.h"
 #include "scene/animation.h"
 #include "scene/flatten.h"
 #include "x3d/diagnostics.h"
@@ -29,6 +30,8 @@ struct WorldSettings {
   // Keep a copy of every mesh for later flattens (frames, a moving viewer). One still picture
   // flattens once, and a big mesh would cost twice its memory.
   bool flattensAgain = true;
+  // Where the files the scene names (Inline, textures, fonts...) may be read from (--root).
+  base::UrlResolver urls;
 };
 
 // What a flatten after the first did.

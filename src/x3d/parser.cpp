@@ -465,27 +465,27 @@ namespace x3d {
 namespace {
 
 // `text` is used up (loadXml).
-ParseResult parseText(std::string&& text, const std::string& fileName) {
+ParseResult parseText(std::string&& text, const std::string& fileName, const ParseOptions& options) {
   ParseResult result;
   result.scene.file = fileName;
   detail::XmlFile file{.text = std::move(text)};
   if (!detail::loadXml(file, fileName, result.diagnostics, Severity::Error)) return result;
-  detail::Parser(result.diagnostics).parseDocument(file, result.scene);
+  detail::Parser(result.diagnostics, options.urls).parseDocument(file, result.scene);
   return result;
 }
 
 }  // namespace
 
-ParseResult parseString(std::string_view xml, const std::string& fileName) {
-  return parseText(std::string(xml), fileName);
+ParseResult parseString(std::string_view xml, const std::string& fileName, const ParseOptions& options) {
+  return parseText(std::string(xml), fileName, options);
 }
 
-ParseResult parseFile(const std::string& path) {
+ParseResult parseFile(const std::string& path, const ParseOptions& options) {
   std::string text;
   ParseResult failed;
   failed.scene.file = path;
   if (!detail::readSceneFile(path, text, failed.diagnostics, Severity::Error)) return failed;
-  return parseText(std::move(text), path);
+  return parseText(std::move(text), path, options);
 }
 
 }  // namespace x3d

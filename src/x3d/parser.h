@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 
+#include "base/url_resolver.h"
 #include "x3d/diagnostics.h"
 #include "x3d/nodes.h"
 
@@ -20,8 +21,14 @@ struct ParseResult {
   bool ok() const { return !diagnostics.hasErrors(); }
 };
 
-ParseResult parseFile(const std::string& path);
-// `fileName` is only used in messages.
-ParseResult parseString(std::string_view xml, const std::string& fileName = "<string>");
+struct ParseOptions {
+  // Where the files that Inline and ExternProtoDeclare name may be read from (--root).
+  base::UrlResolver urls;
+};
+
+ParseResult parseFile(const std::string& path, const ParseOptions& options = {});
+// `fileName` is only used in messages, and is what relative urls are relative to.
+ParseResult parseString(std::string_view xml, const std::string& fileName = "<string>",
+                        const ParseOptions& options = {});
 
 }  // namespace x3d

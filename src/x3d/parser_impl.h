@@ -15,6 +15,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "base/url_resolver.h"
 #include "x3d/diagnostics.h"
 #include "x3d/long_attributes.h"
 #include "x3d/node_types.h"
@@ -110,7 +111,7 @@ struct XmlFile {
 
 class Parser {
  public:
-  explicit Parser(Diagnostics& diagnostics) : diag_(diagnostics) {}
+  Parser(Diagnostics& diagnostics, const base::UrlResolver& urls) : diag_(diagnostics), urls_(urls) {}
   // Parses the main document into `scene` (its file name is scene.file).
   void parseDocument(const XmlFile& file, Scene& scene);
 
@@ -161,8 +162,8 @@ class Parser {
   const InlinedFile* inlinedFile(const XMLElement& e, const std::string& path);
   void importDef(const XMLElement& e);
   void exportDef(const XMLElement& e);
-  // The canonical path of `url` relative to the current file, or "" if it is not a local file.
-  std::string localPath(const std::string& url) const;
+  // `url` relative to the current file; its canonical path is the file's identity.
+  base::ResolvedUrl localPath(const std::string& url) const { return urls_.resolve(url, ns_->file); }
   // How messages name an inlined file: as the main file is named (relative to the working
   // folder when it was given so), while `canonical` stays its identity.
   std::string shownPath(const std::string& canonical) const;
@@ -172,6 +173,7 @@ class Parser {
                                             const char* what);
 
   Diagnostics& diag_;
+  const base::UrlResolver& urls_;
   Namespace* ns_ = nullptr;
   std::vector<Route> resolved_;   // every ROUTE of every namespace, in the order resolved
   std::vector<NodePtr> undrawn_;  // ProtoBody nodes after the first

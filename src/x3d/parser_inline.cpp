@@ -15,18 +15,6 @@
 
 namespace x3d::detail {
 
-std::string Parser::localPath(const std::string& url) const {
-  std::string_view u = url;
-  if (u.starts_with("file://")) u.remove_prefix(7);
-  else if (u.find("://") != std::string_view::npos) return "";  // http, https...: not read
-  if (u.empty()) return "";
-  std::filesystem::path path(u);
-  if (path.is_relative()) path = std::filesystem::path(ns_->file).parent_path() / path;
-  std::error_code ec;
-  std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
-  return ec ? path.lexically_normal().string() : canonical.string();
-}
-
 std::string Parser::shownPath(const std::string& canonical) const {
   if (!relativeNames_) return canonical;
   std::error_code ec;
@@ -85,11 +73,12 @@ void Parser::loadInline(const XMLElement& e, Inline& node) {
   if (!node.load) return;
   std::vector<std::string> tried;
   for (const std::string& url : node.url) {
-    std::string path = localPath(url);
-    if (path.empty()) {
-      tried.push_back(url + " (not a local file)");
+    base::ResolvedUrl resolved = localPath(url);
+    if (!resolved.ok()) {
+      tried.push_back(url + " (" + resolved.why(urls_.rootShown()) + ")");
       continue;
     }
+    const std::string& path = resolved.canonical;
     if (std::find(fileChain_.begin(), fileChain_.end(), path) != fileChain_.end()) {
       warn(e, "Inline cycle: " + chainTo(path) + "; not loaded");
       return;

@@ -65,9 +65,14 @@ void Parser::declareExternProto(const XMLElement& e) {
     size_t hash = url.find('#');
     std::string file = url.substr(0, hash);
     std::string protoName = hash == std::string::npos ? name : url.substr(hash + 1);
-    std::string path = localPath(file);
+    base::ResolvedUrl resolved = localPath(file);
+    if (resolved.kind == base::ResolvedUrl::Kind::Outside) {
+      warn(e, "ExternProtoDeclare '" + name + "': url '" + url + "' is " + resolved.why(urls_.rootShown()));
+      continue;
+    }
+    const std::string& path = resolved.canonical;
     std::error_code ec;
-    if (path.empty() || !std::filesystem::exists(path, ec)) continue;  // the next url, then
+    if (!resolved.ok() || !std::filesystem::exists(path, ec)) continue;  // the next url, then
     if (std::find(fileChain_.begin(), fileChain_.end(), path) != fileChain_.end()) {
       warn(e, "ExternProtoDeclare '" + name + "' would include a file being read: " +
                   chainTo(path) + "; url skipped");
