@@ -25,6 +25,22 @@ if(VKX3D_SANITIZE)
   endif()
 endif()
 
+# Sources of the layers without Vulkan (base, image, x3d, scene): the libraries below and the
+# fuzz target build them.
+set(VKX3D_BASE_SOURCES src/base/huge_pages.cpp src/base/url_resolver.cpp)
+set(VKX3D_IMAGE_SOURCES
+  src/image/png.cpp src/image/png_encode.cpp src/image/deflate_runs.cpp src/image/icc.cpp
+  src/image/mipmaps.cpp src/image/compare.cpp src/image/font.cpp src/image/sheet.cpp)
+set(VKX3D_SCENE_SOURCES
+  src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp src/x3d/node_tables.cpp
+  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/parser_protos.cpp src/x3d/parser_inline.cpp
+  src/scene/geometry.cpp src/scene/grouping.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
+  src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
+  src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
+  src/scene/animation.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
+  src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
+  src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp)
+
 # VKX3D_FUZZ: only the libFuzzer target over parse, animate and flatten (no Vulkan, no GPU);
 # needs clang (`make fuzz`, build dir build-fuzz).
 option(VKX3D_FUZZ "Build the libFuzzer target only (clang)" OFF)
@@ -35,16 +51,8 @@ if(VKX3D_FUZZ)
   pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
   find_package(Freetype REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
-  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp
-    src/huge_pages.cpp src/base/url_resolver.cpp src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp
-    src/x3d/node_tables.cpp src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/parser_protos.cpp
-    src/x3d/parser_inline.cpp src/scene/grouping.cpp
-    src/scene/geometry.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
-    src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
-    src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
-    src/scene/animation.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
-    src/scene/world.cpp src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
-    src/image/png.cpp src/image/png_encode.cpp src/image/deflate_runs.cpp src/image/icc.cpp src/image/mipmaps.cpp)
+  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${VKX3D_BASE_SOURCES} ${VKX3D_IMAGE_SOURCES}
+                 ${VKX3D_SCENE_SOURCES})
   target_include_directories(fuzz_scene PRIVATE src shaders ${STB_INCLUDE_DIR})
   target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
   target_compile_options(fuzz_scene PRIVATE -g -fsanitize=fuzzer,address,undefined
@@ -102,38 +110,14 @@ add_custom_command(
 list(APPEND SHADER_HEADERS ${MESH_VARIANTS})
 add_custom_target(shaders DEPENDS ${SHADER_HEADERS})
 
-# Everything but main.cpp lives in one library so the tests link the same code.
-add_library(vkx3d_core STATIC
-  src/base/url_resolver.cpp
-  src/x3d/diagnostics.cpp
-  src/x3d/fields.cpp
-  src/x3d/long_attributes.cpp
-  src/x3d/node_tables.cpp
-  src/x3d/node_types.cpp
-  src/x3d/parser.cpp
-  src/x3d/parser_protos.cpp
-  src/x3d/parser_inline.cpp
-  src/scene/geometry.cpp
-  src/scene/grouping.cpp
-  src/scene/primitives.cpp
-  src/scene/extrusion.cpp
-  src/scene/elevation_grid.cpp
-  src/scene/geometry2d.cpp
-  src/scene/lines.cpp
-  src/scene/triangulate.cpp
-  src/scene/flatten.cpp
-  src/scene/interpolators.cpp
-  src/scene/animation.cpp
-  src/scene/textures.cpp
-  src/scene/materials.cpp
-  src/scene/camera.cpp
-  src/scene/text.cpp
-  src/scene/text_layout.cpp
-  src/scene/fonts.cpp
-  src/scene/outline.cpp
-  src/scene/raycast.cpp
-  src/scene/navigation.cpp
-  src/scene/world.cpp
+# The layers, bottom up, each a library that links only the layers below it, so what a layer
+# may use is what it links: base (utilities) <- image <- x3d + scene (no Vulkan) <- gpu
+# (Vulkan) <- window (GLFW) <- app (the command line). `vkx3d diff` (vkx3d_diff) links image
+# only. The source lists are shared with the fuzz target above.
+add_library(vkx3d_base STATIC ${VKX3D_BASE_SOURCES})
+add_library(vkx3d_image STATIC ${VKX3D_IMAGE_SOURCES})
+add_library(vkx3d_scene STATIC ${VKX3D_SCENE_SOURCES})
+add_library(vkx3d_gpu STATIC
   src/gpu/device.cpp
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
@@ -142,43 +126,50 @@ add_library(vkx3d_core STATIC
   src/gpu/gpu_vertex.cpp
   src/gpu/renderer.cpp
   src/gpu/offscreen.cpp
+  src/gpu/script.cpp
+)
+add_library(vkx3d_window STATIC
   src/gpu/swapchain.cpp
   src/gpu/window.cpp
   src/gpu/window_input.cpp
-  src/gpu/script.cpp
-  src/image/png.cpp
-  src/image/png_encode.cpp
-  src/image/deflate_runs.cpp
-  src/image/icc.cpp
-  src/image/mipmaps.cpp
-  src/image/compare.cpp
-  src/image/font.cpp
-  src/image/sheet.cpp
-  src/options.cpp
-  src/frame_writer.cpp
-  src/huge_pages.cpp
-  src/process_exit.cpp
-  src/sequence.cpp
-  src/stats.cpp
-  src/batch.cpp
-  src/probe.cpp
-  src/diff_command.cpp
-  src/file_watch.cpp
-  src/preview.cpp
 )
-add_dependencies(vkx3d_core shaders)
+add_library(vkx3d_diff STATIC src/app/diff_command.cpp)
+add_library(vkx3d_app STATIC
+  src/app/options.cpp
+  src/app/frame_writer.cpp
+  src/app/process_exit.cpp
+  src/app/sequence.cpp
+  src/app/stats.cpp
+  src/app/batch.cpp
+  src/app/file_watch.cpp
+  src/app/preview.cpp
+)
+target_include_directories(vkx3d_base PUBLIC src)
+target_compile_definitions(vkx3d_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
+                           VKX3D_VERSION="${PROJECT_VERSION}")
+target_include_directories(vkx3d_image PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(vkx3d_image PUBLIC vkx3d_base PRIVATE PkgConfig::LCMS2 ZLIB::ZLIB)
+target_link_libraries(vkx3d_scene PUBLIC vkx3d_image tinyxml2::tinyxml2 Freetype::Freetype)
+add_dependencies(vkx3d_gpu shaders)
+target_include_directories(vkx3d_gpu PUBLIC shaders ${SHADER_HEADERS_DIR})
+target_link_libraries(vkx3d_gpu PUBLIC vkx3d_scene Vulkan::Vulkan)
+target_link_libraries(vkx3d_window PUBLIC vkx3d_gpu glfw)
+target_link_libraries(vkx3d_diff PUBLIC vkx3d_image)
+target_link_libraries(vkx3d_app PUBLIC vkx3d_window vkx3d_diff)
+# What the tests link: every layer.
+add_library(vkx3d_core INTERFACE)
+target_link_libraries(vkx3d_core INTERFACE vkx3d_app)
+target_include_directories(vkx3d_core INTERFACE ${STB_INCLUDE_DIR})
 if(VKX3D_SANITIZE)
   # Every program linking the core (vkx3d, each test) keeps the Vulkan drivers loaded at exit.
   target_sources(vkx3d_core INTERFACE ${CMAKE_SOURCE_DIR}/tests/sanitizer_keep.cpp)
 endif()
-target_include_directories(vkx3d_core PUBLIC src shaders ${SHADER_HEADERS_DIR} ${STB_INCLUDE_DIR})
-target_compile_definitions(vkx3d_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
-                           VKX3D_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vkx3d_core PUBLIC Vulkan::Vulkan tinyxml2::tinyxml2 glfw PkgConfig::LCMS2 ZLIB::ZLIB
-                      Freetype::Freetype)
 
 add_executable(vkx3d src/main.cpp)
-target_link_libraries(vkx3d PRIVATE vkx3d_core)
+target_link_libraries(vkx3d PRIVATE vkx3d_app)
+if(VKX3D_SANITIZE)
+  target_sources(vkx3d PRIVATE tests/sanitizer_keep.cpp)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

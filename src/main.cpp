@@ -7,19 +7,19 @@
 #include <system_error>
 #include <iostream>
 
-#include "batch.h"
-#include "diff_command.h"
+#include "app/batch.h"
+#include "app/diff_command.h"
 #include "gpu/device.h"
 #include "gpu/offscreen.h"
 #include "gpu/shader_features.h"
 #include "gpu/window.h"
-#include "huge_pages.h"
-#include "options.h"
-#include "preview.h"
-#include "process_exit.h"
+#include "base/huge_pages.h"
+#include "app/options.h"
+#include "app/preview.h"
+#include "app/process_exit.h"
 #include "scene/world.h"
-#include "sequence.h"
-#include "stats.h"
+#include "app/sequence.h"
+#include "app/stats.h"
 
 namespace {
 

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-CommandResult vkx3d(const std::string& args, const std::string& prefix = "") {
+CommandResult cli(const std::string& args, const std::string& prefix = "") {
   return runCommand(prefix + " " + std::string(VKX3D_BINARY) + " " + args + " 2>&1");
 }
 
@@ -50,12 +50,12 @@ TEST(Batch, PairsOnTheCommandLineMatchSingleRenders) {
   fs::path dir = tempDir();
   std::string a = writeFile(dir / "a.x3d", shapeScene("Box", "0.8 0.8 0.8"));
   std::string b = writeFile(dir / "b.x3d", shapeScene("Sphere", "1 0 0"));
-  CommandResult batch = vkx3d("--offscreen --validation " + kDevice + "--size 64x48 " + a + " " +
+  CommandResult batch = cli("--offscreen --validation " + kDevice + "--size 64x48 " + a + " " +
                               (dir / "a.png").string() + " " + b + " " + (dir / "b.png").string());
   ASSERT_EQ(batch.exitCode, 0) << batch.output;
   for (const char* name : {"a", "b"}) {
     fs::path single = dir / (std::string(name) + "-single.png");
-    CommandResult one = vkx3d("--offscreen --quiet " + kDevice + "--size 64x48 " +
+    CommandResult one = cli("--offscreen --quiet " + kDevice + "--size 64x48 " +
                               (dir / (std::string(name) + ".x3d")).string() + " " + single.string());
     ASSERT_EQ(one.exitCode, 0) << one.output;
     EXPECT_EQ(readBytes(dir / (std::string(name) + ".png")), readBytes(single))
@@ -77,7 +77,7 @@ TEST(Batch, ListPathsAreRelativeToTheListAndLinesSetOptions) {
                                "   \"b c.x3d\" out/bc.png -w 20 -h 10 --shading flat  # a comment\n"
                                "a.x3d " + (dir / "abs.png").string() + "\n");
   // Run from elsewhere: the paths must not depend on the working directory.
-  CommandResult r = vkx3d("--offscreen --quiet " + kDevice + "--batch " + list, "cd / &&");
+  CommandResult r = cli("--offscreen --quiet " + kDevice + "--batch " + list, "cd / &&");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   auto a = image::readPng((dir / "scenes" / "out" / "a.png").string());
   auto bc = image::readPng((dir / "scenes" / "out" / "bc.png").string());
@@ -94,7 +94,7 @@ TEST(Batch, StdinPathsAreRelativeToTheWorkingDirectory) {
   REQUIRE_DEVICE(device);
   fs::path dir = tempDir();
   writeFile(dir / "a.x3d", shapeScene("Box", "0.8 0.8 0.8"));
-  CommandResult r = vkx3d("--offscreen --quiet " + kDevice + "--size 16x16 --batch -",
+  CommandResult r = cli("--offscreen --quiet " + kDevice + "--size 16x16 --batch -",
                           "cd " + dir.string() + " && printf 'a.x3d a.png\\na.x3d b.png --size 8x8\\n' |");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   auto a = image::readPng((dir / "a.png").string());
@@ -110,7 +110,7 @@ TEST(Batch, ABadSceneIsReportedAndSkippedAndTheRestRender) {
   std::string good = writeFile(dir / "good.x3d", shapeScene("Box", "0.8 0.8 0.8"));
   std::string broken = writeFile(dir / "broken.x3d", kBroken);
   std::string list = writeFile(dir / "list.txt", "good.x3d 1.png\nbroken.x3d 2.png\nmissing.x3d 3.png\ngood.x3d 4.png\n");
-  CommandResult r = vkx3d("--offscreen " + kDevice + "--size 32x24 --batch " + list);
+  CommandResult r = cli("--offscreen " + kDevice + "--size 32x24 --batch " + list);
   EXPECT_EQ(r.exitCode, 2) << "a scene error: " << r.output;
   EXPECT_NE(r.output.find(broken + ":"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(": error: malformed XML"), std::string::npos) << r.output;
@@ -136,7 +136,7 @@ TEST(Batch, BadListLinesNameTheLineAndTheRestRender) {
                                "good.x3d 5.png --size 0x3\n"
                                "\"good.x3d 6.png\n"
                                "good.x3d 7.png --size 8x8\n");
-  CommandResult r = vkx3d("--offscreen " + kDevice + "--batch " + list);
+  CommandResult r = cli("--offscreen " + kDevice + "--batch " + list);
   EXPECT_EQ(r.exitCode, 1) << "the first failure is a usage error: " << r.output;
   EXPECT_NE(r.output.find(list + ":2: error: unknown option '--bogus'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(list + ":3: error: option '--device' applies to the whole batch"), std::string::npos)
@@ -150,23 +150,23 @@ TEST(Batch, BadListLinesNameTheLineAndTheRestRender) {
 }
 
 TEST(Batch, UsageErrors) {
-  CommandResult odd = vkx3d("--offscreen a.x3d a.png b.x3d");
+  CommandResult odd = cli("--offscreen a.x3d a.png b.x3d");
   EXPECT_EQ(odd.exitCode, 1);
   EXPECT_NE(odd.output.find("pairs of SCENE.x3d OUT.png, got 3 paths"), std::string::npos) << odd.output;
-  EXPECT_EQ(vkx3d("--batch list.txt").exitCode, 1) << "--batch needs --offscreen";
-  EXPECT_EQ(vkx3d("--offscreen --batch list.txt a.x3d a.png").exitCode, 1);
-  CommandResult missing = vkx3d("--offscreen --batch /nonexistent/list.txt");
+  EXPECT_EQ(cli("--batch list.txt").exitCode, 1) << "--batch needs --offscreen";
+  EXPECT_EQ(cli("--offscreen --batch list.txt a.x3d a.png").exitCode, 1);
+  CommandResult missing = cli("--offscreen --batch /nonexistent/list.txt");
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.output.find("cannot read the batch list '/nonexistent/list.txt'"), std::string::npos)
       << missing.output;
-  EXPECT_EQ(vkx3d("--offscreen a.x3d - b.x3d b.png").exitCode, 1) << "stdout cannot carry a batch";
+  EXPECT_EQ(cli("--offscreen a.x3d - b.x3d b.png").exitCode, 1) << "stdout cannot carry a batch";
 }
 
 TEST(Batch, AnUnwritableOutputExitsWith4AndTheRestRender) {
   REQUIRE_DEVICE(device);
   fs::path dir = tempDir();
   std::string good = writeFile(dir / "good.x3d", shapeScene("Box", "0.8 0.8 0.8"));
-  CommandResult r = vkx3d("--offscreen --quiet " + kDevice + "--size 8x8 " + good +
+  CommandResult r = cli("--offscreen --quiet " + kDevice + "--size 8x8 " + good +
                           " /nonexistent-dir/x.png " + good + " " + (dir / "ok.png").string());
   EXPECT_EQ(r.exitCode, 4) << r.output;
   EXPECT_NE(r.output.find("cannot write '/nonexistent-dir/x.png'"), std::string::npos) << r.output;
@@ -176,7 +176,7 @@ TEST(Batch, AnUnwritableOutputExitsWith4AndTheRestRender) {
 TEST(Batch, DeviceApplies) {
   fs::path dir = tempDir();
   std::string good = writeFile(dir / "good.x3d", shapeScene("Box", "0.8 0.8 0.8"));
-  CommandResult none = vkx3d("--offscreen --device no-such-gpu " + good + " " + (dir / "a.png").string() +
+  CommandResult none = cli("--offscreen --device no-such-gpu " + good + " " + (dir / "a.png").string() +
                              " " + good + " " + (dir / "b.png").string());
   EXPECT_EQ(none.exitCode, 3) << none.output;
   EXPECT_NE(none.output.find("no-such-gpu"), std::string::npos) << none.output;
@@ -188,7 +188,7 @@ TEST(Batch, StatsPrintEveryPhasePerSceneAndInTotal) {
   REQUIRE_DEVICE(device);
   fs::path dir = tempDir();
   std::string a = writeFile(dir / "a.x3d", shapeScene("Box", "0.8 0.8 0.8"));
-  CommandResult r = vkx3d("--offscreen --quiet --stats " + kDevice + "--size 16x16 " + a + " " +
+  CommandResult r = cli("--offscreen --quiet --stats " + kDevice + "--size 16x16 " + a + " " +
                           (dir / "1.png").string() + " " + a + " " + (dir / "2.png").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::regex line("vkx3d: stats: ([a-z-]+) ([0-9]+\\.[0-9]{3}) ms (.+)");
@@ -209,7 +209,7 @@ TEST(Batch, StatsPrintEveryPhasePerSceneAndInTotal) {
   EXPECT_GT(byScope["total"]["first-frame"], 0.0);
   EXPECT_GT(byScope["total"]["wall"], byScope["total"]["first-frame"]);
 
-  CommandResult single = vkx3d("--offscreen --quiet --stats " + kDevice + "--size 16x16 " + a + " " +
+  CommandResult single = cli("--offscreen --quiet --stats " + kDevice + "--size 16x16 " + a + " " +
                                (dir / "3.png").string());
   ASSERT_EQ(single.exitCode, 0) << single.output;
   EXPECT_NE(single.output.find("vkx3d: stats: device "), std::string::npos) << single.output;
@@ -266,7 +266,7 @@ TEST(Bench, QuickRunPrintsATable) {
 TEST(Batch, AListWithNoScenesRendersNothingAndSucceeds) {
   fs::path dir = tempDir();
   std::string list = writeFile(dir / "list.txt", "# only a comment\n\n   \n");
-  CommandResult r = vkx3d("--offscreen --device no-such-gpu --batch " + list);
+  CommandResult r = cli("--offscreen --device no-such-gpu --batch " + list);
   EXPECT_EQ(r.exitCode, 0) << "no scene needs no device: " << r.output;
   EXPECT_NE(r.output.find("no scenes"), std::string::npos) << r.output;
 }

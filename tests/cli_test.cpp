@@ -14,7 +14,7 @@ using namespace testing_support;
 namespace {
 
 // `prefix` goes before the binary (an `env` command, say).
-CommandResult vkx3d(const std::string& args, const std::string& prefix = "") {
+CommandResult cli(const std::string& args, const std::string& prefix = "") {
   return runCommand(prefix + " " + std::string(VKX3D_BINARY) + " " + args + " 2>&1");
 }
 
@@ -33,26 +33,26 @@ const std::string kScene =
 }  // namespace
 
 TEST(Cli, HelpListsTheExitCodes) {
-  CommandResult r = vkx3d("--help");
+  CommandResult r = cli("--help");
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_NE(r.output.find("--offscreen"), std::string::npos);
   EXPECT_NE(r.output.find("4  the output file could not be written"), std::string::npos);
 }
 
 TEST(Cli, UsageErrorsExitWith1) {
-  EXPECT_EQ(vkx3d("").exitCode, 1);
-  EXPECT_EQ(vkx3d("--offscreen only-one-argument.x3d").exitCode, 1);
-  CommandResult bad = vkx3d("--offscreen --shading toon a.x3d b.png");
+  EXPECT_EQ(cli("").exitCode, 1);
+  EXPECT_EQ(cli("--offscreen only-one-argument.x3d").exitCode, 1);
+  CommandResult bad = cli("--offscreen --shading toon a.x3d b.png");
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.output.find("--shading must be flat, gouraud, phong or all, got 'toon'"), std::string::npos)
       << bad.output;
-  EXPECT_EQ(vkx3d("--offscreen -w 0 a.x3d b.png").exitCode, 1);
-  EXPECT_EQ(vkx3d("--offscreen --msaa 3 a.x3d b.png").exitCode, 1);
-  EXPECT_EQ(vkx3d("--bogus").exitCode, 1);
+  EXPECT_EQ(cli("--offscreen -w 0 a.x3d b.png").exitCode, 1);
+  EXPECT_EQ(cli("--offscreen --msaa 3 a.x3d b.png").exitCode, 1);
+  EXPECT_EQ(cli("--bogus").exitCode, 1);
 }
 
 TEST(Cli, MissingFileExitsWith2AndSaysWhere) {
-  CommandResult r = vkx3d("--offscreen /nonexistent/scene.x3d out.png");
+  CommandResult r = cli("--offscreen /nonexistent/scene.x3d out.png");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("/nonexistent/scene.x3d:0: error: cannot open file"), std::string::npos)
       << r.output;
@@ -60,7 +60,7 @@ TEST(Cli, MissingFileExitsWith2AndSaysWhere) {
 
 TEST(Cli, BrokenXmlExitsWith2AndSaysWhere) {
   std::string path = writeFile("broken.x3d", "<X3D>\n<Scene>\n<Shape>\n  <Box/>\n</Scene>\n</X3D>\n");
-  CommandResult r = vkx3d("--offscreen " + path + " " + (tempDir() / "broken.png").string());
+  CommandResult r = cli("--offscreen " + path + " " + (tempDir() / "broken.png").string());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find(path + ":"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(": error: malformed XML"), std::string::npos) << r.output;
@@ -72,14 +72,14 @@ TEST(Cli, RendersAPngWithWarningsAllowed) {
   std::string path = writeFile("warn.x3d", "<X3D><Scene>\n<Unknown/>\n" + kScene.substr(12));
   auto out = tempDir() / "warn.png";
   std::filesystem::remove(out);
-  CommandResult r = vkx3d("--offscreen --device llvmpipe --validation -w 40 -h 30 " + path + " " + out.string());
+  CommandResult r = cli("--offscreen --device llvmpipe --validation -w 40 -h 30 " + path + " " + out.string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find(path + ":2: warning: unknown node <Unknown>"), std::string::npos) << r.output;
   auto img = image::readPng(out.string());
   ASSERT_TRUE(img);
   EXPECT_EQ(img->width, 40u);
   EXPECT_EQ(img->height, 30u);
-  CommandResult quiet = vkx3d("--offscreen --quiet --device llvmpipe -w 40 -h 30 " + path + " " + out.string());
+  CommandResult quiet = cli("--offscreen --quiet --device llvmpipe -w 40 -h 30 " + path + " " + out.string());
   EXPECT_EQ(quiet.exitCode, 0);
   EXPECT_EQ(quiet.output, "") << "--quiet prints no warnings";
 }
@@ -87,14 +87,14 @@ TEST(Cli, RendersAPngWithWarningsAllowed) {
 TEST(Cli, UnwritableOutputExitsWith4) {
   REQUIRE_DEVICE(device);
   std::string path = writeFile("ok.x3d", kScene);
-  CommandResult r = vkx3d("--offscreen --device llvmpipe -w 8 -h 8 " + path + " /nonexistent-dir/out.png");
+  CommandResult r = cli("--offscreen --device llvmpipe -w 8 -h 8 " + path + " /nonexistent-dir/out.png");
   EXPECT_EQ(r.exitCode, 4) << r.output;
   EXPECT_NE(r.output.find("cannot write '/nonexistent-dir/out.png'"), std::string::npos) << r.output;
 }
 
 TEST(Cli, UnknownDeviceExitsWith3) {
   std::string path = writeFile("ok.x3d", kScene);
-  CommandResult r = vkx3d("--offscreen --device no-such-gpu " + path + " " + (tempDir() / "x.png").string());
+  CommandResult r = cli("--offscreen --device no-such-gpu " + path + " " + (tempDir() / "x.png").string());
   EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("no-such-gpu"), std::string::npos) << r.output;
 }
@@ -102,7 +102,7 @@ TEST(Cli, UnknownDeviceExitsWith3) {
 TEST(Cli, OffscreenNeverNeedsADisplay) {
   REQUIRE_DEVICE(device);
   std::string path = writeFile("ok.x3d", kScene);
-  CommandResult r = vkx3d("--offscreen --device llvmpipe -w 8 -h 8 " + path + " " +
+  CommandResult r = cli("--offscreen --device llvmpipe -w 8 -h 8 " + path + " " +
                     (tempDir() / "nodisplay.png").string(),
                 "env -u DISPLAY -u WAYLAND_DISPLAY");
   EXPECT_EQ(r.exitCode, 0) << r.output;
@@ -110,7 +110,7 @@ TEST(Cli, OffscreenNeverNeedsADisplay) {
 
 TEST(Cli, WindowWithoutADisplayExitsWith3) {
   std::string path = writeFile("ok.x3d", kScene);
-  CommandResult r = vkx3d("--frames 1 " + path, "env -u DISPLAY -u WAYLAND_DISPLAY");
+  CommandResult r = cli("--frames 1 " + path, "env -u DISPLAY -u WAYLAND_DISPLAY");
   EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("--offscreen"), std::string::npos) << "says what to do instead";
 }
@@ -120,7 +120,7 @@ TEST(Cli, WindowShowsTheSceneUnderXvfb) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
     SKIP_OR_FAIL("xvfb-run not installed (Debian: xvfb)");
   std::string path = writeFile("window.x3d", kScene);
-  CommandResult r = vkx3d("--frames 3 --validation --device llvmpipe -w 64 -h 48 " + path, "xvfb-run -a");
+  CommandResult r = cli("--frames 3 --validation --device llvmpipe -w 64 -h 48 " + path, "xvfb-run -a");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.find("vulkan"), std::string::npos) << "no validation messages: " << r.output;
 }
@@ -148,13 +148,13 @@ TEST(Cli, TimeRendersTheSceneAtThatTime) {
   std::string path = writeFile("moving.x3d", kMovingScene);
   auto at0 = tempDir() / "t0.png", at05 = tempDir() / "t05.png", at2 = tempDir() / "t2.png";
   const std::string common = "--offscreen --quiet --device llvmpipe -w 40 -h 30 ";
-  EXPECT_EQ(vkx3d(common + path + " " + at0.string()).exitCode, 0);
-  EXPECT_EQ(vkx3d(common + "--time 0.5 " + path + " " + at05.string()).exitCode, 0);
-  EXPECT_EQ(vkx3d(common + "--time=2 " + path + " " + at2.string()).exitCode, 0);
+  EXPECT_EQ(cli(common + path + " " + at0.string()).exitCode, 0);
+  EXPECT_EQ(cli(common + "--time 0.5 " + path + " " + at05.string()).exitCode, 0);
+  EXPECT_EQ(cli(common + "--time=2 " + path + " " + at2.string()).exitCode, 0);
   ASSERT_FALSE(pixelsOf(at0).empty());
   EXPECT_NE(pixelsOf(at0), pixelsOf(at05)) << "the box moved";
   EXPECT_EQ(pixelsOf(at0), pixelsOf(at2)) << "one whole cycle later it is back";
-  CommandResult bad = vkx3d("--offscreen --time soon " + path + " x.png");
+  CommandResult bad = cli("--offscreen --time soon " + path + " x.png");
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.output.find("--time must be a number of seconds"), std::string::npos) << bad.output;
 }
@@ -177,12 +177,12 @@ TEST(Cli, ASequenceKeepsMaxTrianglesInLaterFrames) {
   REQUIRE_DEVICE(device);
   std::string path = writeFile("approaching.x3d", kApproachingScene);
   const std::string pattern = (tempDir() / "near_%d.png").string();
-  CommandResult r = vkx3d("--offscreen --device llvmpipe -w 40 -h 30 --frames 3 --fps 2.5 --time 0.1 --max-triangles 100 " +
+  CommandResult r = cli("--offscreen --device llvmpipe -w 40 -h 30 --frames 3 --fps 2.5 --time 0.1 --max-triangles 100 " +
                           path + " " + pattern);
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("--max-triangles"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(frame 2)"), std::string::npos) << "t = 0.9 is the first near frame: " << r.output;
-  CommandResult unlimited = vkx3d("--offscreen --device llvmpipe -w 40 -h 30 --frames 3 --fps 2.5 --time 0.1 " + path +
+  CommandResult unlimited = cli("--offscreen --device llvmpipe -w 40 -h 30 --frames 3 --fps 2.5 --time 0.1 " + path +
                                   " " + pattern);
   EXPECT_EQ(unlimited.exitCode, 0) << unlimited.output;
 }
@@ -191,7 +191,7 @@ TEST(Cli, SequenceWritesNumberedFramesThatDiffer) {
   REQUIRE_DEVICE(device);
   std::string path = writeFile("moving.x3d", kMovingScene);
   for (int k = 0; k < 4; ++k) std::filesystem::remove(tempDir() / ("f_0" + std::to_string(k) + ".png"));
-  CommandResult r = vkx3d("--offscreen --validation --device llvmpipe -w 40 -h 30 --frames 3 --fps 4 "
+  CommandResult r = cli("--offscreen --validation --device llvmpipe -w 40 -h 30 --frames 3 --fps 4 "
                           "--time 0.25 " + path + " " + (tempDir() / "f_%02d.png").string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output, "") << "no progress when stderr is not a terminal";
@@ -206,13 +206,13 @@ TEST(Cli, SequenceWritesNumberedFramesThatDiffer) {
   EXPECT_NE(frames[1], frames[2]);
   // Frame 2 is at 0.25 + 2/4 = 0.75 s: the same picture as a single render at that time.
   auto single = tempDir() / "single.png";
-  EXPECT_EQ(vkx3d("--offscreen --quiet --device llvmpipe -w 40 -h 30 --time 0.75 " + path + " " +
+  EXPECT_EQ(cli("--offscreen --quiet --device llvmpipe -w 40 -h 30 --time 0.75 " + path + " " +
                   single.string()).exitCode, 0);
   EXPECT_EQ(pixelsOf(single), frames[2]);
 }
 
 TEST(Cli, SequenceNeedsAPatternOrAVideo) {
-  CommandResult r = vkx3d("--offscreen --frames 3 a.x3d out.png");
+  CommandResult r = cli("--offscreen --frames 3 a.x3d out.png");
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("needs an output pattern with %d"), std::string::npos) << r.output;
 }
@@ -221,7 +221,7 @@ TEST(Cli, VideoWithoutFfmpegIsAClearError) {
   std::string path = writeFile("moving.x3d", kMovingScene);
   auto video = tempDir() / "out.mp4";
   // An empty PATH hides ffmpeg whether or not it is installed.
-  CommandResult r = vkx3d("--offscreen --frames 3 " + path + " " + video.string(),
+  CommandResult r = cli("--offscreen --frames 3 " + path + " " + video.string(),
                           "env PATH=/nonexistent");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("needs ffmpeg, which is not on PATH"), std::string::npos) << r.output;
@@ -233,7 +233,7 @@ TEST(Cli, WindowPlaysTheAnimationUnderXvfb) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
     SKIP_OR_FAIL("xvfb-run not installed (Debian: xvfb)");
   std::string path = writeFile("moving.x3d", kMovingScene);
-  CommandResult r = vkx3d("--frames 10 --time 0.5 --validation --device llvmpipe -w 64 -h 48 " + path,
+  CommandResult r = cli("--frames 10 --time 0.5 --validation --device llvmpipe -w 64 -h 48 " + path,
                           "xvfb-run -a");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.find("vulkan"), std::string::npos) << "no validation messages: " << r.output;
@@ -250,7 +250,7 @@ TEST(Cli, VideoFramesArePipedToFfmpeg) {
   std::string path = writeFile("moving.x3d", kMovingScene);
   auto video = tempDir() / "out.webm";
   std::filesystem::remove(video);
-  CommandResult r = vkx3d("--offscreen --device llvmpipe -w 40 -h 30 --frames 3 " + path + " " +
+  CommandResult r = cli("--offscreen --device llvmpipe -w 40 -h 30 --frames 3 " + path + " " +
                               video.string(),
                           "env PATH=" + bin.string() + ":/usr/bin:/bin");
   EXPECT_EQ(r.exitCode, 0) << r.output;

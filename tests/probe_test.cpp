@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/sheet.h"
-#include "probe.h"
+#include "scene/probe.h"
 #include "scene/flatten.h"
 #include "test_support.h"
 #include "x3d/parser.h"

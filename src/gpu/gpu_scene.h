@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "base/render_modes.h"
 #include "gpu/device.h"
 #include "gpu/pipelines.h"
 #include "gpu/resources.h"
@@ -45,14 +46,7 @@ struct MeshRange {
   uint32_t firstVertex, vertexCount, firstIndex, indexCount;
 };
 
-enum class TextureFilter {
-  Trilinear,  // box-filtered mipmaps, bilinear within a level, linear between levels
-  // What the reference images' WebGL (ANGLE on SwiftShader) does with X_ITE's default
-  // LINEAR_MIPMAP_LINEAR: mipmaps that copy one texel of each 2x2 block, and the nearest
-  // texel within a level when minifying. It aliases; it exists so that conformance tests
-  // and users comparing with X_ITE images can compare everything else (--texture-filter).
-  Reference,
-};
+using vkx3d::TextureFilter;  // base/render_modes.h
 
 struct GpuSceneOptions {
   TextureFilter textureFilter = TextureFilter::Trilinear;

@@ -8,13 +8,14 @@
 #include <map>
 #include <tuple>
 
+#include "base/render_modes.h"
 #include "gpu/device.h"
 #include "scene/drawlist.h"
 #include "shared.h"
 
 namespace gpu {
 
-enum class Shading { Flat = 0, Gouraud = 1, Phong = 2 };
+using vkx3d::Shading;  // base/render_modes.h
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // no sRGB: X3D colours as is
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
-#include "huge_pages.h"
-#include "parallel.h"
+#include "base/huge_pages.h"
+#include "base/parallel.h"
 
 namespace gpu {
 namespace {

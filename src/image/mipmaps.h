@@ -10,7 +10,7 @@ enum class MipFilter {
   // Each texel a copy of one of the 2x2 above it: the one a nearest-filtered 2:1 blit samples,
   // the block's bottom-right as the image shows (rows are stored bottom-up, so the block's
   // first row, second column). What the reference images' WebGL generates (see
-  // gpu::TextureFilter::Reference). It aliases: never the default.
+  // vkx3d::TextureFilter::Reference). It aliases: never the default.
   Nearest,
 };
 

@@ -6,8 +6,8 @@
 #include <numeric>
 #include <string>
 
-#include "huge_pages.h"
-#include "parallel.h"
+#include "base/huge_pages.h"
+#include "base/parallel.h"
 
 namespace scene {
 namespace {

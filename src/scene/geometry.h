@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "huge_pages.h"
+#include "base/huge_pages.h"
 #include "scene/drawlist.h"
 #include "x3d/diagnostics.h"
 #include "x3d/nodes.h"

@@ -5,8 +5,8 @@
 #include <cstring>
 #include <unordered_map>
 
-#include "huge_pages.h"
-#include "parallel.h"
+#include "base/huge_pages.h"
+#include "base/parallel.h"
 #include "scene/geometry.h"
 
 namespace scene {

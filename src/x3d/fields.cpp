@@ -11,8 +11,8 @@
 #include <emmintrin.h>
 #endif
 
-#include "huge_pages.h"
-#include "parallel.h"
+#include "base/huge_pages.h"
+#include "base/parallel.h"
 #include "x3d/bit_count.h"
 
 namespace x3d {

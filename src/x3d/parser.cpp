@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "huge_pages.h"
+#include "base/huge_pages.h"
 #include "x3d/fields.h"
 #include "x3d/long_attributes.h"
 #include "x3d/node_types.h"

@@ -6,9 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "gpu/gpu_scene.h"
-#include "gpu/renderer.h"
-#include "gpu/script.h"
+#include "base/render_modes.h"
+#include "gpu/script.h"  // window commands: no Vulkan
 #include "scene/world.h"
 
 // Exit codes (also in --help and README.md).
@@ -26,10 +25,10 @@ struct Options {
   std::string output;  // PNG path, with --offscreen
   bool offscreen = false;
   uint32_t width = 800, height = 600;
-  gpu::Shading shading = gpu::Shading::Phong;
+  vkx3d::Shading shading = vkx3d::Shading::Phong;
   uint32_t msaa = 4;
   std::optional<bool> headlight;  // --headlight on|off overrides NavigationInfo
-  gpu::TextureFilter textureFilter = gpu::TextureFilter::Trilinear;
+  vkx3d::TextureFilter textureFilter = vkx3d::TextureFilter::Trilinear;
   std::string device;             // substring of the Vulkan device name
   std::string root;  // --root: the folder every file a scene names must lie in; empty: anywhere
   bool quiet = false;

@@ -1,17 +1,17 @@
-#include "sequence.h"
+#include "app/sequence.h"
 
-#include "process_exit.h"
+#include "app/process_exit.h"
 
 #include <unistd.h>
 
 #include <cstring>
 #include <iostream>
 
-#include "frame_writer.h"
+#include "app/frame_writer.h"
 #include "gpu/device.h"
 #include "gpu/offscreen.h"
 #include "image/sheet.h"
-#include "probe.h"
+#include "scene/probe.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "file_watch.h"
+#include "app/file_watch.h"
 
 #include <filesystem>
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "options.h"
+#include "app/options.h"
 
 struct BatchJob {
   Options options;    // the scene, its output and its options

@@ -1,4 +1,4 @@
-#include "frame_writer.h"
+#include "app/frame_writer.h"
 
 #include <signal.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <regex>
 
 #include "image/png.h"
-#include "options.h"
+#include "app/options.h"
 
 namespace {
 

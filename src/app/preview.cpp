@@ -1,9 +1,9 @@
-#include "preview.h"
+#include "app/preview.h"
 
 #include <iostream>
 #include <memory>
 
-#include "file_watch.h"
+#include "app/file_watch.h"
 #include "gpu/window.h"
 
 namespace {

@@ -1,11 +1,11 @@
-#include "process_exit.h"
+#include "app/process_exit.h"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
-#include "stats.h"
+#include "app/stats.h"
 
 namespace {
 std::chrono::steady_clock::time_point processStart = std::chrono::steady_clock::now();

@@ -1,4 +1,4 @@
-#include "probe.h"
+#include "scene/probe.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +12,8 @@ namespace probe {
 
 namespace {
 
-const char* modeName(gpu::Shading s) {
-  return s == gpu::Shading::Flat ? "flat" : s == gpu::Shading::Gouraud ? "gouraud" : "phong";
+const char* modeName(vkx3d::Shading s) {
+  return s == vkx3d::Shading::Flat ? "flat" : s == vkx3d::Shading::Gouraud ? "gouraud" : "phong";
 }
 
 const char* lightName(scene::LightType t) {
@@ -95,7 +95,7 @@ glm::vec4 sampleBilinear(const scene::Texture& tex, glm::vec2 st) {
 
 }  // namespace
 
-const ModeResult& Result::mode(gpu::Shading s) const {
+const ModeResult& Result::mode(vkx3d::Shading s) const {
   for (const ModeResult& m : modes)
     if (m.mode == s) return m;
   return modes.front();
@@ -137,9 +137,9 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
   metallic = std::clamp(metallic, 0.0f, 1.0f);
   roughness = std::clamp(roughness, 0.0f, 1.0f);
   const scene::Hit& hit = *r.hit;
-  for (gpu::Shading s : {gpu::Shading::Flat, gpu::Shading::Gouraud, gpu::Shading::Phong}) {
+  for (vkx3d::Shading s : {vkx3d::Shading::Flat, vkx3d::Shading::Gouraud, vkx3d::Shading::Phong}) {
     ModeResult mode{.mode = s};
-    glm::vec3 N = side * (s == gpu::Shading::Flat ? hit.faceNormal : hit.normal);
+    glm::vec3 N = side * (s == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal);
     mode.normals.push_back(N);
     if (!physical) {
       mode.color = fogged(list.fog, base, hit.position, eye);
@@ -169,7 +169,7 @@ glm::ivec3 toLevels(glm::vec3 c) {
   return glm::ivec3(glm::round(glm::clamp(c, 0.0f, 1.0f) * 255.0f));
 }
 
-Result probe(const scene::DrawList& list, const image::Image& picture, gpu::Shading rendered,
+Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Shading rendered,
              uint32_t x, uint32_t y) {
   Result r{.x = x, .y = y, .renderedMode = rendered};
   if (x < picture.width && y < picture.height) {
@@ -217,12 +217,12 @@ Result probe(const scene::DrawList& list, const image::Image& picture, gpu::Shad
     return r;
   }
 
-  for (gpu::Shading s : {gpu::Shading::Flat, gpu::Shading::Gouraud, gpu::Shading::Phong}) {
+  for (vkx3d::Shading s : {vkx3d::Shading::Flat, vkx3d::Shading::Gouraud, vkx3d::Shading::Phong}) {
     ModeResult m{.mode = s};
     if (!r.lit) {
       m.color = fragmentOD;  // unlit: the vertex colours or white, with the texture
-      m.normals.push_back(side * (s == gpu::Shading::Flat ? hit.faceNormal : hit.normal));
-    } else if (s == gpu::Shading::Gouraud) {
+      m.normals.push_back(side * (s == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal));
+    } else if (s == vkx3d::Shading::Gouraud) {
       glm::mat3 normalFromLocal = glm::transpose(glm::inverse(glm::mat3(draw.worldFromLocal)));
       glm::vec3 color(0.0f);
       for (int k = 0; k < 3; ++k) {
@@ -259,7 +259,7 @@ Result probe(const scene::DrawList& list, const image::Image& picture, gpu::Shad
       }
       m.color = color;
     } else {
-      glm::vec3 N = side * (s == gpu::Shading::Flat ? hit.faceNormal : hit.normal);
+      glm::vec3 N = side * (s == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal);
       m.normals.push_back(N);
       m.lights = terms(*draw.material, fragmentOD, hit.position, N, eye, lights);
       m.color = sumOf(*draw.material, m.lights);
@@ -340,9 +340,9 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
   out << (o.def.empty() ? "a Shape" : "Shape DEF '" + o.def + "'") << " (" << o.nodeType << ") at "
       << (o.loc.file.empty() ? sceneFile : o.loc.file) << ":" << o.loc.line << "\n";
   out << "  position  " << vec(r.hit->position) << (r.hit->backFace ? "  (back face)" : "") << "\n";
-  out << "  normal    flat " << vec(r.mode(gpu::Shading::Flat).normals[0]) << "  phong "
-      << vec(r.mode(gpu::Shading::Phong).normals[0]) << "\n";
-  const ModeResult& g = r.mode(gpu::Shading::Gouraud);
+  out << "  normal    flat " << vec(r.mode(vkx3d::Shading::Flat).normals[0]) << "  phong "
+      << vec(r.mode(vkx3d::Shading::Phong).normals[0]) << "\n";
+  const ModeResult& g = r.mode(vkx3d::Shading::Gouraud);
   if (g.normals.size() == 3)
     out << "            gouraud at the vertices " << vec(g.normals[0]) << " " << vec(g.normals[1])
         << " " << vec(g.normals[2]) << "\n";
@@ -385,7 +385,7 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
     out << "  emissive  " << vec(r.emissive) << "\n";
   } else if (r.lit && r.material->model == scene::MaterialModel::Phong) {
     out << "  lights (" << modeName(r.renderedMode)
-        << (r.renderedMode == gpu::Shading::Gouraud
+        << (r.renderedMode == vkx3d::Shading::Gouraud
                 ? ", interpolated from the vertices; N.L, N.H and factors at the nearest"
                 : "")
         << "; terms include atten x spot x colour):\n";

@@ -1,4 +1,4 @@
-#include "batch.h"
+#include "app/batch.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -14,12 +14,12 @@
 #include <sstream>
 #include <thread>
 
-#include "frame_writer.h"
+#include "app/frame_writer.h"
 #include "gpu/device.h"
 #include "gpu/offscreen.h"
 #include "scene/world.h"
-#include "sequence.h"
-#include "stats.h"
+#include "app/sequence.h"
+#include "app/stats.h"
 
 bool splitBatchLine(const std::string& line, std::vector<std::string>& words, std::string* error) {
   words.clear();

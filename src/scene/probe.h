@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "gpu/pipelines.h"
+#include "base/render_modes.h"
 #include "image/image.h"
 #include "scene/drawlist.h"
 #include "scene/raycast.h"
@@ -31,7 +31,7 @@ struct LightTerm {
 // at the triangle's three vertices, interpolated; the terms are the interpolated per-vertex
 // terms, and the colour is the interpolation of the per-vertex colours clamped to [0, 1].
 struct ModeResult {
-  gpu::Shading mode;
+  vkx3d::Shading mode;
   std::vector<glm::vec3> normals;  // 1 (flat, Phong) or 3 (Gouraud: at the vertices)
   std::vector<LightTerm> lights;
   glm::vec3 color{0};              // after fog
@@ -54,13 +54,13 @@ struct Result {
   bool linesOrPoints = false;     // the scene has lines or points, which the probe ignores
   glm::vec3 emissive{0};
   std::vector<ModeResult> modes;  // flat, Gouraud, Phong
-  gpu::Shading renderedMode = gpu::Shading::Phong;
+  vkx3d::Shading renderedMode = vkx3d::Shading::Phong;
   glm::ivec3 rendered{0};         // levels read back from the image
 
-  const ModeResult& mode(gpu::Shading s) const;
+  const ModeResult& mode(vkx3d::Shading s) const;
 };
 
-Result probe(const scene::DrawList& drawList, const image::Image& picture, gpu::Shading rendered,
+Result probe(const scene::DrawList& drawList, const image::Image& picture, vkx3d::Shading rendered,
              uint32_t x, uint32_t y);
 
 // 8-bit levels of a colour, as a UNORM target stores it.

@@ -1,4 +1,4 @@
-#include "stats.h"
+#include "app/stats.h"
 
 #include <cstdio>
 

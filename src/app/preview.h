@@ -2,7 +2,7 @@
 // (R, or the file changing on disk) that loads the file again with the same settings. gpu/
 // sees DrawLists only.
 #pragma once
-#include "options.h"
+#include "app/options.h"
 #include "scene/world.h"
 
 // `world` is the scene at o.time, as main loaded it; returns the exit code.

@@ -1,4 +1,4 @@
-#include "options.h"
+#include "app/options.h"
 
 #include "image/png.h"
 
@@ -225,9 +225,9 @@ std::string applyArguments(Options& o, const std::vector<std::string>& args,
         return fail("--fps must be a number above 0 (at most 10000), got '" + value + "'");
     } else if (arg == "--shading") {
       if (!takeValue()) return fail("--shading needs a value");
-      if (value == "flat") o.shading = gpu::Shading::Flat;
-      else if (value == "gouraud") o.shading = gpu::Shading::Gouraud;
-      else if (value == "phong") o.shading = gpu::Shading::Phong;
+      if (value == "flat") o.shading = vkx3d::Shading::Flat;
+      else if (value == "gouraud") o.shading = vkx3d::Shading::Gouraud;
+      else if (value == "phong") o.shading = vkx3d::Shading::Phong;
       else if (value == "all") o.shadingAll = true;
       else return fail("--shading must be flat, gouraud, phong or all, got '" + value + "'");
     } else if (arg == "--msaa") {
@@ -242,8 +242,8 @@ std::string applyArguments(Options& o, const std::vector<std::string>& args,
       o.headlight = value == "on";
     } else if (arg == "--texture-filter") {
       if (!takeValue()) return fail("--texture-filter needs a value");
-      if (value == "trilinear") o.textureFilter = gpu::TextureFilter::Trilinear;
-      else if (value == "reference") o.textureFilter = gpu::TextureFilter::Reference;
+      if (value == "trilinear") o.textureFilter = vkx3d::TextureFilter::Trilinear;
+      else if (value == "reference") o.textureFilter = vkx3d::TextureFilter::Reference;
       else return fail("--texture-filter must be trilinear or reference, got '" + value + "'");
     } else if (arg == "--script") {
       if (!takeValue()) return fail("--script needs commands");

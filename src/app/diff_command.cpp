@@ -1,4 +1,4 @@
-#include "diff_command.h"
+#include "app/diff_command.h"
 
 #include <charconv>
 #include <cmath>

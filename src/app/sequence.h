@@ -2,11 +2,11 @@
 // process: one device, one OffscreenContext (pipelines, target, readback), one GpuScene
 // updated in place from frame to frame.
 #pragma once
-#include "frame_writer.h"
+#include "app/frame_writer.h"
 #include "gpu/device.h"
 #include "gpu/offscreen.h"
-#include "options.h"
-#include "stats.h"
+#include "app/options.h"
+#include "app/stats.h"
 #include "scene/world.h"
 
 #include <cstdint>
