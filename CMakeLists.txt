@@ -7,6 +7,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Every layer also goes into libvkx3d.so: position-independent code, and only the public API
+# (VKX3D_API in include/vkx3d/vkx3d.h) exported from it.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 # -Wno-restrict: GCC 12 reports a false overlap in std::string's operator+ (GCC bug 105651).
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -53,7 +58,7 @@ if(VKX3D_FUZZ)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${VKX3D_BASE_SOURCES} ${VKX3D_IMAGE_SOURCES}
                  ${VKX3D_SCENE_SOURCES})
-  target_include_directories(fuzz_scene PRIVATE src shaders ${STB_INCLUDE_DIR})
+  target_include_directories(fuzz_scene PRIVATE src include shaders ${STB_INCLUDE_DIR})
   target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
   target_compile_options(fuzz_scene PRIVATE -g -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=all)
@@ -62,6 +67,7 @@ if(VKX3D_FUZZ)
   return()
 endif()
 
+include(GNUInstallDirs)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(tinyxml2 REQUIRED)
 find_package(glfw3 REQUIRED)
@@ -138,13 +144,14 @@ add_library(vkx3d_app STATIC
   src/app/options.cpp
   src/app/frame_writer.cpp
   src/app/process_exit.cpp
+  src/app/process_memory.cpp
   src/app/sequence.cpp
   src/app/stats.cpp
   src/app/batch.cpp
   src/app/file_watch.cpp
   src/app/preview.cpp
 )
-target_include_directories(vkx3d_base PUBLIC src)
+target_include_directories(vkx3d_base PUBLIC src include)
 target_compile_definitions(vkx3d_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
                            VKX3D_VERSION="${PROJECT_VERSION}")
 target_include_directories(vkx3d_image PRIVATE ${STB_INCLUDE_DIR})
@@ -165,8 +172,38 @@ if(VKX3D_SANITIZE)
   target_sources(vkx3d_core INTERFACE ${CMAKE_SOURCE_DIR}/tests/sanitizer_keep.cpp)
 endif()
 
+# libvkx3d: the shared library of the public API (include/vkx3d/), over every layer but the
+# window and the command line; it does not link GLFW. `cmake --install` puts it, its headers,
+# a CMake package (find_package(vkx3d): vkx3d::vkx3d) and vkx3d.pc under the prefix, with
+# the vkx3d binary.
+add_library(libvkx3d SHARED src/api/vkx3d.cpp)
+set_target_properties(libvkx3d PROPERTIES OUTPUT_NAME vkx3d EXPORT_NAME vkx3d
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(libvkx3d PRIVATE vkx3d_gpu)
+target_include_directories(libvkx3d PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(libvkx3d INTERFACE cxx_std_20)
+# Only the API leaves the library: the static layers' symbols (tinyxml2's users, glm...) stay
+# inside, so a program linking it sees nothing but vkx3d::.
+target_link_options(libvkx3d PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+
+include(CMakePackageConfigHelpers)
+install(TARGETS libvkx3d EXPORT vkx3dTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/vkx3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT vkx3dTargets NAMESPACE vkx3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkx3d)
+configure_package_config_file(cmake/vkx3dConfig.cmake.in ${CMAKE_BINARY_DIR}/vkx3dConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkx3d)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/vkx3dConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/vkx3dConfig.cmake ${CMAKE_BINARY_DIR}/vkx3dConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkx3d)
+file(RELATIVE_PATH PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+configure_file(cmake/vkx3d.pc.in ${CMAKE_BINARY_DIR}/vkx3d.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/vkx3d.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
 add_executable(vkx3d src/main.cpp)
 target_link_libraries(vkx3d PRIVATE vkx3d_app)
+install(TARGETS vkx3d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(VKX3D_SANITIZE)
   target_sources(vkx3d PRIVATE tests/sanitizer_keep.cpp)
 endif()

@@ -9,17 +9,17 @@
 
 #include "app/batch.h"
 #include "app/diff_command.h"
+#include "app/options.h"
+#include "app/preview.h"
+#include "app/process_exit.h"
+#include "app/process_memory.h"
+#include "app/sequence.h"
+#include "app/stats.h"
 #include "gpu/device.h"
 #include "gpu/offscreen.h"
 #include "gpu/shader_features.h"
 #include "gpu/window.h"
-#include "base/huge_pages.h"
-#include "app/options.h"
-#include "app/preview.h"
-#include "app/process_exit.h"
 #include "scene/world.h"
-#include "app/sequence.h"
-#include "app/stats.h"
 
 namespace {
 

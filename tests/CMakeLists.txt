@@ -40,3 +40,21 @@ target_compile_definitions(batch_test PRIVATE VKX3D_PYTHON="${Python3_EXECUTABLE
 add_dependencies(window_test vkx3d)
 add_dependencies(bad_input_test vkx3d)
 add_dependencies(batch_test vkx3d)
+
+# The installed library as a user meets it (tests/install_example.sh): not in the sanitizer
+# build, whose instrumented library an uninstrumented example cannot load.
+if(NOT VKX3D_SANITIZE)
+  add_test(NAME install_example
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_example.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(install_example PROPERTIES TIMEOUT 300)
+endif()
+
+# The public API, linked as its users link it: libvkx3d and include/vkx3d only.
+add_executable(api_test api_test.cpp)
+if(VKX3D_SANITIZE)
+  target_sources(api_test PRIVATE sanitizer_keep.cpp)
+endif()
+target_link_libraries(api_test PRIVATE libvkx3d GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(api_test PRIVATE VKX3D_BINARY="$<TARGET_FILE:vkx3d>")
+add_dependencies(api_test vkx3d)
+gtest_discover_tests(api_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

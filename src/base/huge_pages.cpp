@@ -5,9 +5,6 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 void adviseHugePages([[maybe_unused]] const void* data, [[maybe_unused]] size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -18,12 +15,5 @@ void adviseHugePages([[maybe_unused]] const void* data, [[maybe_unused]] size_t 
   // Advice only: a kernel without THP (EINVAL) or memory that is not madvisable changes
   // nothing but speed.
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#endif
-}
-
-void keepFreedMemory() {
-#if defined(__GLIBC__)
-  mallopt(M_MMAP_MAX, 0);               // big blocks from the heap too, so they are reused
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);  // and the heap's top is not handed back
 #endif
 }

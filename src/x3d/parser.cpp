@@ -468,7 +468,8 @@ namespace {
 ParseResult parseText(std::string&& text, const std::string& fileName, const ParseOptions& options) {
   ParseResult result;
   result.scene.file = fileName;
-  detail::XmlFile file{.text = std::move(text)};
+  detail::XmlFile file;  // (not {.text = ...}: GCC 12 then warns of lifted.text as maybe uninitialized)
+  file.text = std::move(text);
   if (!detail::loadXml(file, fileName, result.diagnostics, Severity::Error)) return result;
   detail::Parser(result.diagnostics, options.urls).parseDocument(file, result.scene);
   return result;
