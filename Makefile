@@ -1,4 +1,4 @@
-# make demo : install missing Debian packages, configure, build, render scenes/mineiro.x3d
+# make demo : install missing Debian packages, configure, build, render scenes/lighting_showcase.x3d
 # make test : the same set-up, then every test (ctest)
 # make report : the conformance cases side by side with their references, in build/report/index.html
 # make test-asan : every test again, built with AddressSanitizer + UBSan (in build-asan)
@@ -52,8 +52,8 @@ build: configure
 demo: configure
 	cmake --build $(BUILD) -j $(JOBS) --target vkx3d
 	@mkdir -p out
-	./$(BUILD)/vkx3d --offscreen scenes/mineiro.x3d out/mineiro.png
-	@echo "wrote out/mineiro.png"
+	./$(BUILD)/vkx3d --offscreen scenes/lighting_showcase.x3d out/lighting_showcase.png
+	@echo "wrote out/lighting_showcase.png"
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

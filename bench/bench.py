@@ -169,9 +169,9 @@ class Bench:
     def cases(self):
         """name -> (description, {program: commands(out)}, unit, count): count items per run
         (frames, scenes) for the per-second column."""
-        mineiro = os.path.join(ROOT, "scenes", "mineiro.x3d")
+        mineiro = os.path.join(REFS, "mineiro", "mineiro.x3d")
         coelho = os.path.join(REFS, "coelho", "coelho.x3d")
-        onda = os.path.join(ROOT, "scenes", "onda.x3d")
+        onda = os.path.join(REFS, "onda", "onda.x3d")
         c = {}
         c["mineiro"] = ("mineiro 600x400", {"vkx3d": self.vk(mineiro, 600, 400),
                                            "view3dscene": self.v3d(mineiro, 600, 400),

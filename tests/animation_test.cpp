@@ -364,11 +364,17 @@ TEST(Routes, OnlyMeshesWhoseCoordinatesChangeAreRebuilt) {
 }
 
 TEST(Routes, BundledScenesAnimateWithoutWarnings) {
+  REQUIRE_SCENE("onda.x3d");
   int animated = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(VKX3D_SOURCE_DIR "/scenes")) {
-    if (entry.path().extension() != ".x3d") continue;
-    SCOPED_TRACE(entry.path().string());
-    auto r = x3d::parseFile(entry.path().string());
+  std::vector<std::filesystem::path> scenes;
+  for (const auto& entry : std::filesystem::directory_iterator(VKX3D_SOURCE_DIR "/scenes"))
+    scenes.push_back(entry.path());
+  for (const char* course : {"onda.x3d", "piramide.x3d", "avatar_animado.x3d"})
+    scenes.push_back(testing_support::sceneFile(course));
+  for (const std::filesystem::path& path : scenes) {
+    if (path.extension() != ".x3d") continue;
+    SCOPED_TRACE(path.string());
+    auto r = x3d::parseFile(path.string());
     x3d::Diagnostics d;  // the parser's warnings about course scenes are another test's
     Animation a = prepareAnimation(r.scene, d);
     EXPECT_TRUE(d.items.empty()) << all(d);
@@ -378,7 +384,8 @@ TEST(Routes, BundledScenesAnimateWithoutWarnings) {
     animate(a, 1.0);
     EXPECT_FALSE(animate(a, 1.25).changed.empty());
   }
-  EXPECT_GE(animated, 5) << "onda, piramide, avatar_animado, interpolators, animated_view";
+  EXPECT_GE(animated, 6) << "onda, piramide, avatar_animado (the course's), interpolators, "
+                           "animated_view, lighting_showcase";
 }
 
 TEST(Frames, AGpuSceneUpdatedInPlaceDrawsWhatAFreshOneDraws) {

@@ -24,7 +24,7 @@ constexpr int kTolerance = 2;
 constexpr uint32_t kWidth = 300, kHeight = 200, kStep = 5;
 
 scene::DrawList drawListOfFile(const std::string& name) {
-  auto parsed = x3d::parseFile(std::string(VKX3D_SOURCE_DIR) + "/scenes/" + name);
+  auto parsed = x3d::parseFile(sceneFile(name));
   EXPECT_TRUE(parsed.ok()) << name;
   return scene::flatten(parsed.scene, {}, parsed.diagnostics);
 }
@@ -59,6 +59,7 @@ class ProbeAgrees : public ::testing::TestWithParam<Params> {};
 TEST_P(ProbeAgrees, WithTheRenderedPixel) {
   REQUIRE_DEVICE(device);
   const Params& p = GetParam();
+  REQUIRE_SCENE(p.scene);
   scene::DrawList list = drawListOfFile(p.scene);
   // One sample: the pixel is the colour at its centre, which is where the probe's ray goes.
   image::Image img = render(*device, list, kWidth, kHeight, p.shading, 1);

@@ -22,7 +22,7 @@ std::string shape(const std::string& appearance) {
 }
 
 scene::DrawList drawListOfFile(const std::string& name) {
-  x3d::ParseResult parsed = x3d::parseFile(std::string(VKX3D_SOURCE_DIR) + "/scenes/" + name);
+  x3d::ParseResult parsed = x3d::parseFile(testing_support::sceneFile(name));
   EXPECT_TRUE(parsed.ok()) << name;
   return scene::flatten(parsed.scene, {}, parsed.diagnostics);
 }
@@ -65,7 +65,8 @@ TEST(ShaderFeatures, SceneFilesNeedTheirTextures) {
 // for its features alone give exactly the picture of the pipelines with all of them.
 TEST(ShaderFeatures, SpecializedPipelinesDrawWhatTheFullOnesDraw) {
   REQUIRE_DEVICE(device);
-  for (const char* name : {"mineiro.x3d", "fog.x3d", "physical_material.x3d", "textures.x3d",
+  REQUIRE_SCENE("mineiro.x3d");
+  for (const char* name : {"mineiro.x3d", "lighting_showcase.x3d", "fog.x3d", "physical_material.x3d", "textures.x3d",
                            "alpha_mode.x3d", "point_spot.x3d", "normal_texture.x3d",
                            "material_textures.x3d", "unlit_material.x3d", "point_line_sets.x3d",
                            "transparency.x3d", "vertex_colors.x3d"}) {

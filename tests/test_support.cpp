@@ -104,6 +104,13 @@ CommandResult runCommand(const std::string& command) {
   return r;
 }
 
+std::string sceneFile(const std::string& name) {
+  const std::filesystem::path own = std::filesystem::path(VKX3D_SOURCE_DIR) / "scenes" / name;
+  if (std::filesystem::exists(own)) return own.string();
+  const std::string stem = std::filesystem::path(name).stem().string();
+  return (std::filesystem::path(VKX3D_REFS_DIR) / "scenes" / stem / name).string();
+}
+
 std::filesystem::path testTempDir(const std::string& suite) {
   auto dir = std::filesystem::temp_directory_path() / suite /
              ::testing::UnitTest::GetInstance()->current_test_info()->name();

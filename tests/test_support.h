@@ -80,6 +80,14 @@ struct CommandResult {
 };
 CommandResult runCommand(const std::string& command);
 
+// A scene by file name: vkx3d's own under scenes/, else a course scene of
+// ../shared/refs/scenes/STEM/NAME (the course's scenes are read from there, not copied).
+std::string sceneFile(const std::string& name);
+// SKIP_OR_FAIL when a scene of sceneFile() is missing (../shared is not beside the checkout).
+#define REQUIRE_SCENE(name)                                                        \
+  if (!std::filesystem::exists(::testing_support::sceneFile(name)))               \
+  SKIP_OR_FAIL("scene not found: " + ::testing_support::sceneFile(name))
+
 // An empty-or-existing folder of the current test's own under the temporary directory,
 // /tmp/SUITE/TESTNAME: ctest runs tests in parallel processes.
 std::filesystem::path testTempDir(const std::string& suite);

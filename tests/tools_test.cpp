@@ -32,7 +32,7 @@ image::Image flat(uint32_t w, uint32_t h, uint8_t level) {
   return {w, h, std::vector<uint8_t>(size_t(w) * h * 3, level)};
 }
 
-const std::string kScene = std::string(VKX3D_SOURCE_DIR) + "/scenes/mineiro.x3d";
+const std::string kScene = std::string(VKX3D_SOURCE_DIR) + "/scenes/lighting_showcase.x3d";
 
 }  // namespace
 
@@ -140,8 +140,10 @@ TEST(Tools, ShadingAllWritesThreeLabelledPanels) {
 }
 
 TEST(Tools, ProbePrintsTextAndJson) {
+  REQUIRE_SCENE("mineiro.x3d");  // the course's scene: a TriangleSet under the headlight
   auto dir = tempDir();
-  std::string base = "--offscreen --quiet --size 300x200 --probe 150,100 --probe 0,0 " + q(kScene) + " " +
+  const std::string mineiro = sceneFile("mineiro.x3d");
+  std::string base = "--offscreen --quiet --size 300x200 --probe 150,100 --probe 0,0 " + q(mineiro) + " " +
                      q(dir / "p.png");
   CommandResult text = run(base);
   ASSERT_EQ(text.exitCode, 0) << text.output;
@@ -222,7 +224,7 @@ TEST(Report, NamesEveryCaseAndEveryImageItLinksExists) {
 
 TEST(Conventions, SequencesFollowTheSameRules) {
   auto dir = tempDir();
-  const std::string onda = q(std::string(VKX3D_SOURCE_DIR) + "/scenes/onda.x3d");
+  const std::string onda = q(std::string(VKX3D_SOURCE_DIR) + "/scenes/lighting_showcase.x3d");
   CommandResult jpgs = run("--offscreen --quiet --frames 2 --size 60x40 --shading all " + onda + " " +
                            q(dir / "f_%02d.jpg"));
   ASSERT_EQ(jpgs.exitCode, 0) << jpgs.output;
