@@ -1,5 +1,6 @@
 #include "image/png_encode.h"
 
+#include "base/parallel.h"
 #include "image/deflate_runs.h"
 
 #include <zlib.h>  // crc32 and adler32
@@ -7,7 +8,6 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
-#include <system_error>
 #include <thread>
 
 namespace image {
@@ -91,28 +91,9 @@ std::vector<uint8_t> encodePng(const Image& img, const PngEncodeOptions& o) {
   auto run = [&](unsigned s) {
     adlers[s] = deflateStrip(img, first[s], first[s + 1], s + 1 == threads, o, strips[s]);
   };
-  // Each strip keeps its own failure, so no two threads write the same exception_ptr; the
-  // first strip's failure is rethrown. A strip whose thread cannot start runs here instead.
-  std::vector<std::exception_ptr> failures(threads);
-  auto guarded = [&](unsigned s) {
-    try {
-      run(s);
-    } catch (...) {
-      failures[s] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> workers;
-  for (unsigned s = 1; s < threads; ++s) {
-    try {
-      workers.emplace_back(guarded, s);
-    } catch (const std::system_error&) {
-      guarded(s);
-    }
-  }
-  guarded(0);
-  for (std::thread& t : workers) t.join();
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
+  // A strip per thread; each keeps its own failure (base/parallel.h), so no two threads
+  // write the same exception_ptr.
+  runPieces(threads, run);
   uLong adler = adlers[0];
   for (unsigned s = 1; s < threads; ++s) {
     size_t length = rowBytes * (first[s + 1] - first[s]);
