@@ -33,7 +33,7 @@ void collect(x3d::Node* node, std::unordered_set<const x3d::Node*>& seen,
              std::vector<x3d::Node*>& out) {
   if (!node || !seen.insert(node).second) return;
   out.push_back(node);
-  const x3d::NodeType* type = x3d::findNodeType(node->typeName);
+  const x3d::NodeType* type = node->type;
   if (!type) return;
   for (const x3d::SlotBinding& slot : type->slots)
     if (slot.nodes)
@@ -91,7 +91,7 @@ struct Cascade {
   }
 
   void sendField(x3d::Node* node, std::string_view name) {
-    const x3d::NodeType* type = x3d::findNodeType(node->typeName);
+    const x3d::NodeType* type = node->type;
     if (const x3d::FieldBinding* f = type ? x3d::findField(*type, name) : nullptr)
       send(node, f, f->get(*node));
   }
@@ -142,7 +142,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
   Animation a;
   std::vector<x3d::Node*> nodes = allNodes(scene);
   for (x3d::Node* node : nodes) {
-    if (node->typeName == "TimeSensor") {
+    if (node->kind == x3d::NodeKind::TimeSensor) {
       auto* sensor = static_cast<x3d::TimeSensor*>(node);
       a.sensors.push_back(sensor);
       if (!(sensor->cycleInterval > 0.0))
@@ -166,7 +166,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
         }
         node = it->second.get();
       }
-      const x3d::NodeType* type = x3d::findNodeType(node->typeName);
+      const x3d::NodeType* type = node->type;
       // An unsupported node (warned about once by the parser) or one with no picture (a
       // TouchSensor): the ROUTE goes nowhere, silently.
       if (!type || type->noPicture) return false;

@@ -45,7 +45,7 @@ Polygons elevationGridPolygons(const x3d::ElevationGrid& node, x3d::Diagnostics&
   if (node.color) {
     if (node.color->color.size() >= perColor) {
       out.colors = node.color->color;
-      out.colorAlpha = node.color->typeName == "ColorRGBA";
+      out.colorAlpha = node.color->kind == x3d::NodeKind::ColorRGBA;
     } else {
       diag.warning(node.loc, name + ": the Color node has " +
                                  std::to_string(node.color->color.size()) + " colours for " +

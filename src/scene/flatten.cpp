@@ -97,19 +97,21 @@ class Flattener {
     LightInstance light{.color = node.color,
                         .intensity = node.intensity,
                         .ambientIntensity = node.ambientIntensity};
-    if (auto* d = dynamic_cast<const x3d::DirectionalLight*>(&node)) {
+    if (node.kind == x3d::NodeKind::DirectionalLight) {
       light.type = LightType::Directional;
-      light.direction = worldDirection(worldFromLocal, d->direction);
-    } else if (auto* p = dynamic_cast<const x3d::PositionalLight*>(&node)) {
+      light.direction = worldDirection(worldFromLocal, static_cast<const x3d::DirectionalLight&>(node).direction);
+    } else {  // PointLight, SpotLight
+      const auto& p = static_cast<const x3d::PositionalLight&>(node);
       light.type = LightType::Point;
-      light.location = glm::vec3(worldFromLocal * glm::vec4(p->location, 1.0f));
-      light.attenuation = p->attenuation;
-      light.radius = p->radius;
-      if (auto* s = dynamic_cast<const x3d::SpotLight*>(&node)) {
+      light.location = glm::vec3(worldFromLocal * glm::vec4(p.location, 1.0f));
+      light.attenuation = p.attenuation;
+      light.radius = p.radius;
+      if (node.kind == x3d::NodeKind::SpotLight) {
+        const auto& s = static_cast<const x3d::SpotLight&>(node);
         light.type = LightType::Spot;
-        light.direction = worldDirection(worldFromLocal, s->direction);
-        light.beamWidth = s->beamWidth;
-        light.cutOffAngle = s->cutOffAngle;
+        light.direction = worldDirection(worldFromLocal, s.direction);
+        light.beamWidth = s.beamWidth;
+        light.cutOffAngle = s.cutOffAngle;
       }
     }
     light.lightFromWorldScale = lightFromWorldScale(worldFromLocal);
@@ -123,14 +125,14 @@ class Flattener {
   void visitChildren(const std::vector<x3d::NodePtr>& children, const glm::mat4& worldFromLocal,
                      std::vector<uint32_t> scopedLights) {
     for (const x3d::NodePtr& child : children) {
-      auto* light = dynamic_cast<const x3d::LightNode*>(child.get());
-      if (!light || !light->on) continue;
-      uint32_t index = addLight(*light, worldFromLocal);
-      (light->global ? globalLights : scopedLights).push_back(index);
+      if (!x3d::isLight(child->kind)) continue;
+      const auto& light = static_cast<const x3d::LightNode&>(*child);
+      if (!light.on) continue;
+      uint32_t index = addLight(light, worldFromLocal);
+      (light.global ? globalLights : scopedLights).push_back(index);
     }
     for (const x3d::NodePtr& child : children)
-      if (!dynamic_cast<const x3d::LightNode*>(child.get()))
-        visit(*child, worldFromLocal, scopedLights);
+      if (!x3d::isLight(child->kind)) visit(*child, worldFromLocal, scopedLights);
   }
 
   // visit() and visitChildren() recurse once per level of the graph (up to the parser's depth
@@ -140,32 +142,52 @@ class Flattener {
              const std::vector<uint32_t>& scopedLights) {
     // USE fan-out multiplies instances (30 levels of two USEs: 2^30 from 4 KB of XML).
     if (++instances_ > maxInstances_) throwTooManyInstances();
-    if (auto* t = dynamic_cast<const x3d::Transform*>(&node)) {
-      glm::mat4 m = worldFromLocal * transformMatrix(*t);
-      if (!isFinite(m)) return warnInfiniteTransform(*t);
-      visitChildren(t->children, m, scopedLights);
-    } else if (auto* sw = dynamic_cast<const x3d::Switch*>(&node)) {
-      if (int k = switchChild(*sw); k >= 0) visitChildren({sw->children[k]}, worldFromLocal, scopedLights);
-    } else if (auto* lod = dynamic_cast<const x3d::LOD*>(&node)) {
-      out_.viewDependent = true;
-      if (int k = lodLevel(*lod, worldFromLocal, viewer_.position()); k >= 0)
-        visitChildren({lod->children[k]}, worldFromLocal, scopedLights);
-    } else if (auto* bb = dynamic_cast<const x3d::Billboard*>(&node)) {
-      out_.viewDependent = true;
-      visitChildren(bb->children, worldFromLocal * billboardRotation(*bb, worldFromLocal, viewer_),
-                    scopedLights);
-    } else if (auto* g = dynamic_cast<const x3d::GroupingNode*>(&node)) {
-      visitChildren(g->children, worldFromLocal, scopedLights);
-    } else if (auto* shape = dynamic_cast<const x3d::Shape*>(&node)) {
-      addShape(*shape, worldFromLocal, scopedLights);
-    } else if (auto* v = dynamic_cast<const x3d::Viewpoint*>(&node)) {
-      addViewpoint(*v, worldFromLocal);
-    } else if (auto* n = dynamic_cast<const x3d::NavigationInfo*>(&node)) {
-      if (!navigationInfo) navigationInfo = n;
-    } else if (auto* b = dynamic_cast<const x3d::Background*>(&node)) {
-      if (!backgroundBound_) bindBackground(*b, worldFromLocal);
-    } else if (auto* f = dynamic_cast<const x3d::Fog*>(&node)) {
-      if (!fogBound_) bindFog(*f, worldFromLocal);
+    using K = x3d::NodeKind;
+    switch (node.kind) {
+      case K::Transform:
+      case K::CADPart: {
+        const auto& t = static_cast<const x3d::Transform&>(node);
+        glm::mat4 m = worldFromLocal * transformMatrix(t);
+        if (!isFinite(m)) return warnInfiniteTransform(t);
+        return visitChildren(t.children, m, scopedLights);
+      }
+      case K::Switch: {
+        const auto& sw = static_cast<const x3d::Switch&>(node);
+        if (int k = switchChild(sw); k >= 0) visitChildren({sw.children[k]}, worldFromLocal, scopedLights);
+        return;
+      }
+      case K::LOD: {
+        const auto& lod = static_cast<const x3d::LOD&>(node);
+        out_.viewDependent = true;
+        if (int k = lodLevel(lod, worldFromLocal, viewer_.position()); k >= 0)
+          visitChildren({lod.children[k]}, worldFromLocal, scopedLights);
+        return;
+      }
+      case K::Billboard: {
+        const auto& bb = static_cast<const x3d::Billboard&>(node);
+        out_.viewDependent = true;
+        return visitChildren(bb.children, worldFromLocal * billboardRotation(bb, worldFromLocal, viewer_),
+                             scopedLights);
+      }
+      case K::Group: case K::StaticGroup: case K::Collision: case K::Anchor: case K::Inline:
+      case K::CADAssembly: case K::CADFace: case K::CADLayer:
+        return visitChildren(static_cast<const x3d::GroupingNode&>(node).children, worldFromLocal, scopedLights);
+      case K::Shape:
+        return addShape(static_cast<const x3d::Shape&>(node), worldFromLocal, scopedLights);
+      case K::Viewpoint:
+      case K::OrthoViewpoint:
+        return addViewpoint(static_cast<const x3d::Viewpoint&>(node), worldFromLocal);
+      case K::NavigationInfo:
+        if (!navigationInfo) navigationInfo = static_cast<const x3d::NavigationInfo*>(&node);
+        return;
+      case K::Background:
+        if (!backgroundBound_) bindBackground(static_cast<const x3d::Background&>(node), worldFromLocal);
+        return;
+      case K::Fog:
+        if (!fogBound_) bindFog(static_cast<const x3d::Fog&>(node), worldFromLocal);
+        return;
+      default:  // nothing to draw, or drawn only inside a Shape
+        return;
     }
   }
 
@@ -246,9 +268,9 @@ class Flattener {
     Camera& camera = out_.viewpoints.emplace_back();
     camera.worldFromView = worldFromView;
     camera.fieldOfView = v.fieldOfView;
-    if (auto* ortho = dynamic_cast<const x3d::OrthoViewpoint*>(&v)) {
+    if (v.kind == x3d::NodeKind::OrthoViewpoint) {
       camera.orthographic = true;
-      const std::vector<float>& box = ortho->orthoFieldOfView;
+      const std::vector<float>& box = static_cast<const x3d::OrthoViewpoint&>(v).orthoFieldOfView;
       if (box.size() == 4 && box[2] > box[0] && box[3] > box[1])
         camera.orthoBox = {box[0], box[1], box[2], box[3]};
       else
@@ -377,8 +399,8 @@ class Flattener {
   // Text needs fonts (loaded once per flatten, glyphs shared by every Text); the rest is
   // geometry.cpp's.
   Mesh build(const x3d::GeometryNode& geometry, bool textured, x3d::Diagnostics& diag) {
-    if (auto* text = dynamic_cast<const x3d::Text*>(&geometry))
-      return textMesh(*text, fonts_, fileOf(*text), diag, maxTriangles_);
+    if (geometry.kind == x3d::NodeKind::Text)
+      return textMesh(static_cast<const x3d::Text&>(geometry), fonts_, fileOf(geometry), diag, maxTriangles_);
     return buildMesh(geometry, diag, {.texCoords = textured});
   }
   Mesh buildQuietly(const x3d::GeometryNode& geometry) {

@@ -67,7 +67,7 @@ class ComposedBuilder {
     if (node.normal) out_.normals = node.normal->vector;
     if (node.color) {
       out_.colors = node.color->color;
-      out_.colorAlpha = node.color->typeName == "ColorRGBA";
+      out_.colorAlpha = node.color->kind == x3d::NodeKind::ColorRGBA;
     }
     if (node.texCoord) out_.texCoords = node.texCoord->point;
     out_.normalPerVertex = node.normalPerVertex;
@@ -322,30 +322,44 @@ Polygons indexedFaceSet(const x3d::IndexedFaceSet& node, x3d::Diagnostics& diag)
 
 Polygons anyPolygons(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag) {
   using namespace x3d;
-  if (auto* n = dynamic_cast<const IndexedFaceSet*>(&geometry)) return indexedFaceSet(*n, diag);
-  if (auto* n = dynamic_cast<const TriangleSet*>(&geometry)) return groupsOfPoints(*n, 3, diag);
-  if (auto* n = dynamic_cast<const QuadSet*>(&geometry)) return groupsOfPoints(*n, 4, diag);
-  if (auto* n = dynamic_cast<const IndexedTriangleSet*>(&geometry))
-    return groupsOfIndices(*n, n->index, 3, diag);
-  if (auto* n = dynamic_cast<const IndexedQuadSet*>(&geometry))
-    return groupsOfIndices(*n, n->index, 4, diag);
-  if (auto* n = dynamic_cast<const TriangleStripSet*>(&geometry))
-    return countedRuns(*n, n->stripCount, "stripCount", diag, addStrip);
-  if (auto* n = dynamic_cast<const TriangleFanSet*>(&geometry))
-    return countedRuns(*n, n->fanCount, "fanCount", diag, addFan);
-  if (auto* n = dynamic_cast<const IndexedTriangleStripSet*>(&geometry))
-    return indexedRuns(*n, n->index, diag, addStrip);
-  if (auto* n = dynamic_cast<const IndexedTriangleFanSet*>(&geometry))
-    return indexedRuns(*n, n->index, diag, addFan);
-  if (auto* n = dynamic_cast<const Box*>(&geometry)) return boxPolygons(*n);
-  if (auto* n = dynamic_cast<const Sphere*>(&geometry)) return spherePolygons(*n);
-  if (auto* n = dynamic_cast<const Cone*>(&geometry)) return conePolygons(*n);
-  if (auto* n = dynamic_cast<const Cylinder*>(&geometry)) return cylinderPolygons(*n);
-  if (auto* n = dynamic_cast<const Extrusion*>(&geometry)) return extrusionPolygons(*n, diag);
-  if (auto* n = dynamic_cast<const ElevationGrid*>(&geometry))
-    return elevationGridPolygons(*n, diag);
-  diag.warning(geometry.loc, tag(geometry) + " is not drawn yet");
-  return {};
+  switch (geometry.kind) {
+    case NodeKind::IndexedFaceSet: return indexedFaceSet(as<IndexedFaceSet>(geometry), diag);
+    case NodeKind::TriangleSet: return groupsOfPoints(as<TriangleSet>(geometry), 3, diag);
+    case NodeKind::QuadSet: return groupsOfPoints(as<QuadSet>(geometry), 4, diag);
+    case NodeKind::IndexedTriangleSet: {
+      const auto& n = as<IndexedTriangleSet>(geometry);
+      return groupsOfIndices(n, n.index, 3, diag);
+    }
+    case NodeKind::IndexedQuadSet: {
+      const auto& n = as<IndexedQuadSet>(geometry);
+      return groupsOfIndices(n, n.index, 4, diag);
+    }
+    case NodeKind::TriangleStripSet: {
+      const auto& n = as<TriangleStripSet>(geometry);
+      return countedRuns(n, n.stripCount, "stripCount", diag, addStrip);
+    }
+    case NodeKind::TriangleFanSet: {
+      const auto& n = as<TriangleFanSet>(geometry);
+      return countedRuns(n, n.fanCount, "fanCount", diag, addFan);
+    }
+    case NodeKind::IndexedTriangleStripSet: {
+      const auto& n = as<IndexedTriangleStripSet>(geometry);
+      return indexedRuns(n, n.index, diag, addStrip);
+    }
+    case NodeKind::IndexedTriangleFanSet: {
+      const auto& n = as<IndexedTriangleFanSet>(geometry);
+      return indexedRuns(n, n.index, diag, addFan);
+    }
+    case NodeKind::Box: return boxPolygons(as<Box>(geometry));
+    case NodeKind::Sphere: return spherePolygons(as<Sphere>(geometry));
+    case NodeKind::Cone: return conePolygons(as<Cone>(geometry));
+    case NodeKind::Cylinder: return cylinderPolygons(as<Cylinder>(geometry));
+    case NodeKind::Extrusion: return extrusionPolygons(as<Extrusion>(geometry), diag);
+    case NodeKind::ElevationGrid: return elevationGridPolygons(as<ElevationGrid>(geometry), diag);
+    default:
+      diag.warning(geometry.loc, tag(geometry) + " is not drawn yet");
+      return {};
+  }
 }
 
 }  // namespace
@@ -376,7 +390,7 @@ Mesh buildMesh(const x3d::GeometryNode& geometry, x3d::Diagnostics& diag, MeshNe
                                    "faceted normals (smoothing there would be too slow)");
   // Only faces the scene wrote itself are worth a warning: a flat Box (size 2 2 0) is a common
   // way to make a plane, and its zero-area sides say nothing wrong about the scene.
-  if (degenerate && dynamic_cast<const x3d::ComposedGeometryNode*>(&geometry))
+  if (degenerate && x3d::isComposedGeometry(geometry.kind))
     diag.warning(geometry.loc, tag(geometry) + ": " + std::to_string(degenerate) +
                                    " degenerate face(s) (zero area) dropped");
   return mesh;

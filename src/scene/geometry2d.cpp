@@ -206,16 +206,19 @@ Mesh triangleSet2D(const x3d::TriangleSet2D& node, Problems& problems) {
 }
 
 std::optional<Mesh> dispatch(const x3d::GeometryNode& g, Problems& problems) {
-  if (auto* n = dynamic_cast<const x3d::Polypoint2D*>(&g)) return polypoint2D(*n);
-  if (auto* n = dynamic_cast<const x3d::Polyline2D*>(&g)) return polyline2D(*n, problems);
-  if (auto* n = dynamic_cast<const x3d::Circle2D*>(&g))
-    return circleLoop(checkedRadius(n->radius, "radius", problems));
-  if (auto* n = dynamic_cast<const x3d::Arc2D*>(&g)) return arc2D(*n, problems);
-  if (auto* n = dynamic_cast<const x3d::ArcClose2D*>(&g)) return arcClose2D(*n, problems);
-  if (auto* n = dynamic_cast<const x3d::Disk2D*>(&g)) return disk2D(*n, problems);
-  if (auto* n = dynamic_cast<const x3d::Rectangle2D*>(&g)) return rectangle2D(*n, problems);
-  if (auto* n = dynamic_cast<const x3d::TriangleSet2D*>(&g)) return triangleSet2D(*n, problems);
-  return std::nullopt;
+  using x3d::as;
+  using K = x3d::NodeKind;
+  switch (g.kind) {
+    case K::Polypoint2D: return polypoint2D(as<x3d::Polypoint2D>(g));
+    case K::Polyline2D: return polyline2D(as<x3d::Polyline2D>(g), problems);
+    case K::Circle2D: return circleLoop(checkedRadius(as<x3d::Circle2D>(g).radius, "radius", problems));
+    case K::Arc2D: return arc2D(as<x3d::Arc2D>(g), problems);
+    case K::ArcClose2D: return arcClose2D(as<x3d::ArcClose2D>(g), problems);
+    case K::Disk2D: return disk2D(as<x3d::Disk2D>(g), problems);
+    case K::Rectangle2D: return rectangle2D(as<x3d::Rectangle2D>(g), problems);
+    case K::TriangleSet2D: return triangleSet2D(as<x3d::TriangleSet2D>(g), problems);
+    default: return std::nullopt;
+  }
 }
 
 }  // namespace

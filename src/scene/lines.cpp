@@ -40,7 +40,7 @@ Mesh setMesh(const x3d::PointOrLineSetNode& node, const std::vector<Polyline>& p
 
   MeshBuilder b(topology);
   b.mesh().hasColor = colors != nullptr;
-  b.mesh().hasColorAlpha = colors && node.color->typeName == "ColorRGBA";
+  b.mesh().hasColorAlpha = colors && node.color->kind == x3d::NodeKind::ColorRGBA;
   for (const Polyline& line : polylines) {
     for (size_t i = 0; i < line.size(); ++i) {
       const SetVertex& v = line[i];
@@ -131,23 +131,25 @@ Mesh indexedLineSet(const x3d::IndexedLineSet& node, Problems& problems) {
 std::optional<Mesh> dispatch(const x3d::PointOrLineSetNode& set, Problems& problems) {
   if (!set.coord) {
     problems.add("no Coordinate; nothing drawn");
-    return Mesh{.topology = dynamic_cast<const x3d::PointSet*>(&set) ? Topology::Points
-                                                                        : Topology::Lines};
+    return Mesh{.topology = set.kind == x3d::NodeKind::PointSet ? Topology::Points : Topology::Lines};
   }
-  if (auto* n = dynamic_cast<const x3d::PointSet*>(&set)) return pointSet(*n, problems);
-  if (auto* n = dynamic_cast<const x3d::LineSet*>(&set)) return lineSet(*n, problems);
-  if (auto* n = dynamic_cast<const x3d::IndexedLineSet*>(&set)) return indexedLineSet(*n, problems);
-  return std::nullopt;
+  switch (set.kind) {
+    case x3d::NodeKind::PointSet: return pointSet(x3d::as<x3d::PointSet>(set), problems);
+    case x3d::NodeKind::LineSet: return lineSet(x3d::as<x3d::LineSet>(set), problems);
+    case x3d::NodeKind::IndexedLineSet: return indexedLineSet(x3d::as<x3d::IndexedLineSet>(set), problems);
+    default: return std::nullopt;
+  }
 }
 
 }  // namespace
 
 std::optional<Mesh> pointOrLineSetMesh(const x3d::GeometryNode& geometry,
                                        x3d::Diagnostics& diagnostics) {
-  auto* set = dynamic_cast<const x3d::PointOrLineSetNode*>(&geometry);
-  if (!set) return std::nullopt;
+  using K = x3d::NodeKind;
+  if (geometry.kind != K::PointSet && geometry.kind != K::LineSet && geometry.kind != K::IndexedLineSet)
+    return std::nullopt;
   Problems problems(geometry);
-  std::optional<Mesh> mesh = dispatch(*set, problems);
+  std::optional<Mesh> mesh = dispatch(x3d::as<x3d::PointOrLineSetNode>(geometry), problems);
   problems.report(diagnostics);
   return mesh;
 }

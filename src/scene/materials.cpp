@@ -9,7 +9,8 @@ std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
   const x3d::MaterialNode* node = appearance.material.get();
   if (!node) return std::nullopt;
   MaterialParams p{.transparency = std::clamp(node->transparency, 0.0f, 1.0f)};
-  if (auto* m = dynamic_cast<const x3d::Material*>(node)) {
+  if (node->kind == x3d::NodeKind::Material) {
+    const auto* m = &x3d::as<x3d::Material>(*node);
     p.model = MaterialModel::Phong;
     p.diffuseColor = m->diffuseColor;
     p.specularColor = m->specularColor;
@@ -26,10 +27,11 @@ std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
       diag.warning(m->loc, std::string("<Material> ") + ignored +
                                " is not drawn (vkx3d draws diffuseTexture, emissiveTexture and "
                                "normalTexture)");
-  } else if (auto* u = dynamic_cast<const x3d::UnlitMaterial*>(node)) {
+  } else if (node->kind == x3d::NodeKind::UnlitMaterial) {
     p.model = MaterialModel::Unlit;
-    p.emissiveColor = u->emissiveColor;
-  } else if (auto* ph = dynamic_cast<const x3d::PhysicalMaterial*>(node)) {
+    p.emissiveColor = x3d::as<x3d::UnlitMaterial>(*node).emissiveColor;
+  } else if (node->kind == x3d::NodeKind::PhysicalMaterial) {
+    const auto* ph = &x3d::as<x3d::PhysicalMaterial>(*node);
     p.model = MaterialModel::Physical;
     p.diffuseColor = ph->baseColor;
     p.emissiveColor = ph->emissiveColor;
@@ -54,14 +56,17 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance,
       t.surfaceFromMaterial = true;
     }
   };
-  if (auto* m = dynamic_cast<const x3d::Material*>(node)) {
+  const x3d::NodeKind kind = node ? node->kind : x3d::NodeKind::Other;
+  if (kind == x3d::NodeKind::Material) {
+    const auto* m = &x3d::as<x3d::Material>(*node);
     own(m->diffuseTexture);
     t.emissive = m->emissiveTexture.get();
     t.normal = m->normalTexture.get();
-  } else if (auto* u = dynamic_cast<const x3d::UnlitMaterial*>(node)) {
+  } else if (kind == x3d::NodeKind::UnlitMaterial) {
     // X_ITE: the emissiveTexture is UnlitMaterial's own colour texture, like diffuseTexture.
-    own(u->emissiveTexture);
-  } else if (auto* ph = dynamic_cast<const x3d::PhysicalMaterial*>(node)) {
+    own(x3d::as<x3d::UnlitMaterial>(*node).emissiveTexture);
+  } else if (kind == x3d::NodeKind::PhysicalMaterial) {
+    const auto* ph = &x3d::as<x3d::PhysicalMaterial>(*node);
     own(ph->baseTexture);
     t.emissive = ph->emissiveTexture.get();
     t.metallicRoughness = ph->metallicRoughnessTexture.get();

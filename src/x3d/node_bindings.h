@@ -115,6 +115,9 @@ template <class N, class C>
 SlotBinding singleNode(std::string_view name, std::shared_ptr<C> N::*member) {
   return {name,
           [member](Node& node, const NodePtr& child) {
+            // The one cast left on purpose: whether the child's struct fits the slot's member
+            // type is a question of the C++ hierarchy (a MaterialNode slot takes Material,
+            // UnlitMaterial and PhysicalMaterial), which a dynamic cast answers exactly.
             auto typed = std::dynamic_pointer_cast<C>(child);
             if (!typed) return false;
             static_cast<N&>(node).*member = typed;
@@ -137,9 +140,89 @@ inline SlotBinding childrenSlot() {
           [](Node& node) { static_cast<GroupingNode&>(node).children.clear(); }};
 }
 
+// The kind of each node struct (nodes.h), for creator<N>().
 template <class N>
-std::function<NodePtr()> creator() {
-  return [] { return std::make_shared<N>(); };
+constexpr NodeKind kindOf() {
+  if constexpr (false) return NodeKind::Other;
+  else if constexpr (std::is_same_v<N, Group>) return NodeKind::Group;
+  else if constexpr (std::is_same_v<N, StaticGroup>) return NodeKind::StaticGroup;
+  else if constexpr (std::is_same_v<N, Transform>) return NodeKind::Transform;
+  else if constexpr (std::is_same_v<N, Switch>) return NodeKind::Switch;
+  else if constexpr (std::is_same_v<N, LOD>) return NodeKind::LOD;
+  else if constexpr (std::is_same_v<N, Billboard>) return NodeKind::Billboard;
+  else if constexpr (std::is_same_v<N, Collision>) return NodeKind::Collision;
+  else if constexpr (std::is_same_v<N, Anchor>) return NodeKind::Anchor;
+  else if constexpr (std::is_same_v<N, Inline>) return NodeKind::Inline;
+  else if constexpr (std::is_same_v<N, CADAssembly>) return NodeKind::CADAssembly;
+  else if constexpr (std::is_same_v<N, CADFace>) return NodeKind::CADFace;
+  else if constexpr (std::is_same_v<N, CADLayer>) return NodeKind::CADLayer;
+  else if constexpr (std::is_same_v<N, CADPart>) return NodeKind::CADPart;
+  else if constexpr (std::is_same_v<N, Shape>) return NodeKind::Shape;
+  else if constexpr (std::is_same_v<N, Appearance>) return NodeKind::Appearance;
+  else if constexpr (std::is_same_v<N, Material>) return NodeKind::Material;
+  else if constexpr (std::is_same_v<N, UnlitMaterial>) return NodeKind::UnlitMaterial;
+  else if constexpr (std::is_same_v<N, PhysicalMaterial>) return NodeKind::PhysicalMaterial;
+  else if constexpr (std::is_same_v<N, ImageTexture>) return NodeKind::ImageTexture;
+  else if constexpr (std::is_same_v<N, TextureTransform>) return NodeKind::TextureTransform;
+  else if constexpr (std::is_same_v<N, FontStyle>) return NodeKind::FontStyle;
+  else if constexpr (std::is_same_v<N, Box>) return NodeKind::Box;
+  else if constexpr (std::is_same_v<N, Sphere>) return NodeKind::Sphere;
+  else if constexpr (std::is_same_v<N, Cone>) return NodeKind::Cone;
+  else if constexpr (std::is_same_v<N, Cylinder>) return NodeKind::Cylinder;
+  else if constexpr (std::is_same_v<N, Extrusion>) return NodeKind::Extrusion;
+  else if constexpr (std::is_same_v<N, ElevationGrid>) return NodeKind::ElevationGrid;
+  else if constexpr (std::is_same_v<N, Text>) return NodeKind::Text;
+  else if constexpr (std::is_same_v<N, IndexedFaceSet>) return NodeKind::IndexedFaceSet;
+  else if constexpr (std::is_same_v<N, TriangleSet>) return NodeKind::TriangleSet;
+  else if constexpr (std::is_same_v<N, QuadSet>) return NodeKind::QuadSet;
+  else if constexpr (std::is_same_v<N, IndexedTriangleSet>) return NodeKind::IndexedTriangleSet;
+  else if constexpr (std::is_same_v<N, IndexedQuadSet>) return NodeKind::IndexedQuadSet;
+  else if constexpr (std::is_same_v<N, TriangleStripSet>) return NodeKind::TriangleStripSet;
+  else if constexpr (std::is_same_v<N, TriangleFanSet>) return NodeKind::TriangleFanSet;
+  else if constexpr (std::is_same_v<N, IndexedTriangleStripSet>) return NodeKind::IndexedTriangleStripSet;
+  else if constexpr (std::is_same_v<N, IndexedTriangleFanSet>) return NodeKind::IndexedTriangleFanSet;
+  else if constexpr (std::is_same_v<N, IndexedLineSet>) return NodeKind::IndexedLineSet;
+  else if constexpr (std::is_same_v<N, LineSet>) return NodeKind::LineSet;
+  else if constexpr (std::is_same_v<N, PointSet>) return NodeKind::PointSet;
+  else if constexpr (std::is_same_v<N, Arc2D>) return NodeKind::Arc2D;
+  else if constexpr (std::is_same_v<N, ArcClose2D>) return NodeKind::ArcClose2D;
+  else if constexpr (std::is_same_v<N, Circle2D>) return NodeKind::Circle2D;
+  else if constexpr (std::is_same_v<N, Disk2D>) return NodeKind::Disk2D;
+  else if constexpr (std::is_same_v<N, Polyline2D>) return NodeKind::Polyline2D;
+  else if constexpr (std::is_same_v<N, Polypoint2D>) return NodeKind::Polypoint2D;
+  else if constexpr (std::is_same_v<N, Rectangle2D>) return NodeKind::Rectangle2D;
+  else if constexpr (std::is_same_v<N, TriangleSet2D>) return NodeKind::TriangleSet2D;
+  else if constexpr (std::is_same_v<N, Color>) return NodeKind::Color;
+  else if constexpr (std::is_same_v<N, ColorRGBA>) return NodeKind::ColorRGBA;
+  else if constexpr (std::is_same_v<N, Coordinate>) return NodeKind::Coordinate;
+  else if constexpr (std::is_same_v<N, Normal>) return NodeKind::Normal;
+  else if constexpr (std::is_same_v<N, TextureCoordinate>) return NodeKind::TextureCoordinate;
+  else if constexpr (std::is_same_v<N, DirectionalLight>) return NodeKind::DirectionalLight;
+  else if constexpr (std::is_same_v<N, PointLight>) return NodeKind::PointLight;
+  else if constexpr (std::is_same_v<N, SpotLight>) return NodeKind::SpotLight;
+  else if constexpr (std::is_same_v<N, Viewpoint>) return NodeKind::Viewpoint;
+  else if constexpr (std::is_same_v<N, OrthoViewpoint>) return NodeKind::OrthoViewpoint;
+  else if constexpr (std::is_same_v<N, NavigationInfo>) return NodeKind::NavigationInfo;
+  else if constexpr (std::is_same_v<N, Background>) return NodeKind::Background;
+  else if constexpr (std::is_same_v<N, Fog>) return NodeKind::Fog;
+  else if constexpr (std::is_same_v<N, TimeSensor>) return NodeKind::TimeSensor;
+  else if constexpr (std::is_same_v<N, ScalarInterpolator>) return NodeKind::ScalarInterpolator;
+  else if constexpr (std::is_same_v<N, PositionInterpolator>) return NodeKind::PositionInterpolator;
+  else if constexpr (std::is_same_v<N, PositionInterpolator2D>) return NodeKind::PositionInterpolator2D;
+  else if constexpr (std::is_same_v<N, ColorInterpolator>) return NodeKind::ColorInterpolator;
+  else if constexpr (std::is_same_v<N, OrientationInterpolator>) return NodeKind::OrientationInterpolator;
+  else if constexpr (std::is_same_v<N, CoordinateInterpolator>) return NodeKind::CoordinateInterpolator;
+  else if constexpr (std::is_same_v<N, CoordinateInterpolator2D>) return NodeKind::CoordinateInterpolator2D;
+  else if constexpr (std::is_same_v<N, NormalInterpolator>) return NodeKind::NormalInterpolator;
+  else if constexpr (std::is_same_v<N, SplinePositionInterpolator>) return NodeKind::SplinePositionInterpolator;
+  else if constexpr (std::is_same_v<N, SplinePositionInterpolator2D>) return NodeKind::SplinePositionInterpolator2D;
+  else if constexpr (std::is_same_v<N, SplineScalarInterpolator>) return NodeKind::SplineScalarInterpolator;
+  else return NodeKind::Other;  // Node itself: the nodes with no picture
+}
+
+template <class N>
+NodeFactory creator() {
+  return {kindOf<N>(), [] { return std::make_shared<N>(); }};
 }
 
 template <class T>

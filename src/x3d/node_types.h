@@ -53,10 +53,16 @@ struct SlotBinding {
   std::function<void(Node&)> clear;
 };
 
+// Makes a node of one struct, and knows that struct's kind.
+struct NodeFactory {
+  NodeKind kind = NodeKind::Other;
+  std::function<NodePtr()> make;
+};
+
 struct NodeType {
   std::string_view name;
   std::string_view containerField;  // the slot of the parent this node goes into by default
-  std::function<NodePtr()> create;
+  NodeFactory factory;
   std::vector<FieldBinding> fields;
   std::vector<SlotBinding> slots;
   // Fields that are valid X3D but change nothing in a still image (description, bbox...).
@@ -64,6 +70,16 @@ struct NodeType {
   // A node with no picture (a sensor, Metadata, Sound...): accepted silently with any fields
   // and children, never drawn, and ROUTEs to or from it are dropped without a warning.
   bool noPicture = false;
+
+  NodeKind kind() const { return factory.kind; }
+  // A new node of this type, pointing at it.
+  NodePtr create() const {
+    NodePtr node = factory.make();
+    node->typeName = name;
+    node->type = this;
+    node->kind = factory.kind;
+    return node;
+  }
 };
 
 const NodeType* findNodeType(std::string_view name);

@@ -3,6 +3,7 @@
 // (the parser refuses a USE of an ancestor).
 #pragma once
 #include <glm/glm.hpp>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -14,13 +15,60 @@ namespace x3d {
 
 constexpr float kPi = 3.14159265358979f;
 
+// What a node is: one kind per node struct, so code that treats node types differently
+// (flatten, geometry, materials, lines) switches on it instead of trying casts in an order
+// that matters. X3D types that share a struct share its kind (a CADPart is a Transform).
+// The families below say which kinds share a base struct.
+enum class NodeKind : uint8_t {
+  Other,  // a node with no picture (a sensor, Metadata...) or a stand-in for an unsupported one
+  // grouping (GroupingNode; CADPart is a Transform)
+  Group, StaticGroup, Transform, Switch, LOD, Billboard, Collision, Anchor, Inline, CADAssembly, CADFace, CADLayer, CADPart,
+  // shapes and their appearance
+  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, TextureTransform, FontStyle,
+  // geometry: primitives and the rest
+  Box, Sphere, Cone, Cylinder, Extrusion, ElevationGrid, Text,
+  // geometry: the composed sets (ComposedGeometryNode)
+  IndexedFaceSet, TriangleSet, QuadSet, IndexedTriangleSet, IndexedQuadSet, TriangleStripSet, TriangleFanSet, IndexedTriangleStripSet, IndexedTriangleFanSet,
+  // lines and points
+  IndexedLineSet, LineSet, PointSet,
+  // geometry 2D
+  Arc2D, ArcClose2D, Circle2D, Disk2D, Polyline2D, Polypoint2D, Rectangle2D, TriangleSet2D,
+  // geometry properties
+  Color, ColorRGBA, Coordinate, Normal, TextureCoordinate,
+  // lights (LightNode; Point and Spot are PositionalLight)
+  DirectionalLight, PointLight, SpotLight,
+  // bindable nodes
+  Viewpoint, OrthoViewpoint, NavigationInfo, Background, Fog,
+  // time and interpolation
+  TimeSensor, ScalarInterpolator, PositionInterpolator, PositionInterpolator2D, ColorInterpolator, OrientationInterpolator, CoordinateInterpolator, CoordinateInterpolator2D, NormalInterpolator, SplinePositionInterpolator, SplinePositionInterpolator2D, SplineScalarInterpolator,
+};
+
+constexpr bool isGrouping(NodeKind k) { return k >= NodeKind::Group && k <= NodeKind::CADPart; }
+constexpr bool isTransform(NodeKind k) { return k == NodeKind::Transform || k == NodeKind::CADPart; }
+constexpr bool isLight(NodeKind k) { return k >= NodeKind::DirectionalLight && k <= NodeKind::SpotLight; }
+constexpr bool isComposedGeometry(NodeKind k) {
+  return k >= NodeKind::IndexedFaceSet && k <= NodeKind::IndexedTriangleFanSet;
+}
+constexpr bool isViewpoint(NodeKind k) { return k == NodeKind::Viewpoint || k == NodeKind::OrthoViewpoint; }
+
+struct NodeType;  // node_types.h: the table entry of a node type
+
 struct Node {
   virtual ~Node() = default;
   std::string_view typeName;  // the element name, e.g. "Transform"
+  const NodeType* type = nullptr;  // its table entry; none for a stand-in
+  NodeKind kind = NodeKind::Other;  // its type's kind, here so that a switch needs no lookup
   std::string defName;        // DEF name, empty if none
   FileLoc loc;                // where the node was defined
 };
 using NodePtr = std::shared_ptr<Node>;
+
+// The node as the struct its kind names, once a switch on the kind (or a family test above)
+// has said which: static_cast, with the reason written where it is used.
+template <class N>
+const N& as(const Node& node) {
+  return static_cast<const N&>(node);
+}
 
 // --- Grouping ---------------------------------------------------------------------------------
 struct GroupingNode : Node {

@@ -30,8 +30,7 @@ bool isStructuralAttribute(std::string_view name) {
 // Nodes kept out of every slot without a word: those with no picture (Metadata, sensors...)
 // and the stand-ins for unsupported nodes (already warned about once per type).
 bool isQuiet(const Node& node) {
-  const NodeType* type = findNodeType(node.typeName);
-  return !type || type->noPicture;
+  return !node.type || node.type->noPicture;
 }
 
 // Type names of unsupported nodes outlive the parse (a stand-in's typeName points here).
@@ -341,7 +340,6 @@ NodePtr Parser::parseNode(const XMLElement& e) {
     return nullptr;
   }
   NodePtr node = type->create();
-  node->typeName = type->name;
   node->loc = at(e.GetLineNum());
   if (protoNesting_ > 0) ++protoNodes_;
   registerDef(e, node);
@@ -357,7 +355,8 @@ NodePtr Parser::parseNode(const XMLElement& e) {
   int height = parseChildren(e, *type, *node);
   applyIs(e, *type, node);
   ancestors_.erase(node.get());
-  if (auto* inlined = dynamic_cast<Inline*>(node.get())) {
+  if (node->kind == NodeKind::Inline) {
+    auto* inlined = static_cast<Inline*>(node.get());
     loadInline(e, *inlined);
     if (auto it = inlineOf_.find(inlined); it != inlineOf_.end())
       height = std::max(height, it->second->height + 1);

@@ -113,7 +113,9 @@ void Parser::importDef(const XMLElement& e) {
   if (!inlineDef || !imported) return warn(e, "<IMPORT> needs inlineDEF and importedDEF; ignored");
   const char* as = e.Attribute("AS") ? e.Attribute("AS") : imported;
   auto it = ns_->defs.find(inlineDef);
-  auto* node = it == ns_->defs.end() ? nullptr : dynamic_cast<Inline*>(it->second.get());
+  auto* node = it == ns_->defs.end() || it->second->kind != NodeKind::Inline
+                   ? nullptr
+                   : static_cast<Inline*>(it->second.get());
   if (!node) return warn(e, "IMPORT: '" + std::string(inlineDef) + "' names no earlier Inline; ignored");
   auto file = inlineOf_.find(node);
   if (file == inlineOf_.end()) {

@@ -156,7 +156,7 @@ NodePtr Parser::parseProtoInstance(const XMLElement& e) {
     } else {
       value.isNodes = true;
       for (const XMLElement* c = v->FirstChildElement(); c; c = c->NextSiblingElement())
-        if (NodePtr node = parseNode(*c); node && findNodeType(node->typeName))
+        if (NodePtr node = parseNode(*c); node && node->type)
           value.nodes.push_back(std::move(node));
     }
     context.values[field] = std::move(value);
@@ -210,7 +210,7 @@ NodePtr Parser::instantiate(const XMLElement& e, const ProtoDecl& decl, ProtoCon
     if (f.holdsNodes()) {  // its children, or none: NULL, which IS hands on too
       value.isNodes = true;
       for (const XMLElement* c = f.element->FirstChildElement(); c; c = c->NextSiblingElement())
-        if (NodePtr node = parseNode(*c); node && findNodeType(node->typeName))
+        if (NodePtr node = parseNode(*c); node && node->type)
           value.nodes.push_back(std::move(node));
     } else if (const char* text = f.element->Attribute("value")) {
       value.text = text;
@@ -223,7 +223,7 @@ NodePtr Parser::instantiate(const XMLElement& e, const ProtoDecl& decl, ProtoCon
   for (const XMLElement* c = decl.body->FirstChildElement(); c; c = c->NextSiblingElement()) {
     if (statement(*c)) continue;
     NodePtr node = parseNode(*c);
-    if (!node || !findNodeType(node->typeName)) continue;
+    if (!node || !node->type) continue;
     if (!first) first = std::move(node);
     else undrawn_.push_back(std::move(node));
   }
