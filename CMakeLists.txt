@@ -46,6 +46,14 @@ set(VKX3D_SCENE_SOURCES
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp)
 
+# VKX3D_TSAN: ThreadSanitizer over everything (`make test-tsan`, build dir build-tsan); the
+# tests without a device run (tests/CMakeLists.txt says why).
+option(VKX3D_TSAN "Build with -fsanitize=thread" OFF)
+if(VKX3D_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
 # VKX3D_FUZZ: only the libFuzzer target over parse, animate and flatten (no Vulkan, no GPU);
 # needs clang (`make fuzz`, build dir build-fuzz).
 option(VKX3D_FUZZ "Build the libFuzzer target only (clang)" OFF)

@@ -2,6 +2,7 @@
 # make test : the same set-up, then every test (ctest)
 # make report : the conformance cases side by side with their references, in build/report/index.html
 # make test-asan : every test again, built with AddressSanitizer + UBSan (in build-asan)
+# make test-tsan : the tests without a device again, built with ThreadSanitizer (in build-tsan)
 # make fuzz : the libFuzzer target over parse/animate/flatten for FUZZ_SECONDS (needs clang)
 # make bench : vkx3d, view3dscene and the floor side by side on the issue-8 cases (not in CI)
 # make bench-scaling : vkx3d's end-to-end time against triangle count and resolution
@@ -13,6 +14,7 @@ PACKAGES := cmake ninja-build g++ make pkg-config \
             liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra nlohmann-json3-dev
 
 ASAN_BUILD   ?= build-asan
+TSAN_BUILD   ?= build-tsan
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 120
 # LeakSanitizer: suppressions for third-party libraries only (Mesa, the Vulkan loader, LLVM).
@@ -24,7 +26,7 @@ SAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_r
 FLOOR_SRC := $(CURDIR)/../shared/tools/floor
 BENCH_ARGS ?=
 
-.PHONY: all deps deps-fuzz configure build demo test report test-asan fuzz clean bench bench-scaling floor
+.PHONY: all deps deps-fuzz configure build demo test report test-asan test-tsan fuzz clean bench bench-scaling floor
 
 all: build
 
@@ -69,6 +71,13 @@ test-asan: deps
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	$(SAN_ENV) ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
+# halt_on_error: a data race fails the test that found it. second_deadlock_stack: both stacks
+# of a lock-order report.
+test-tsan: deps
+	cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVKX3D_TSAN=ON
+	cmake --build $(TSAN_BUILD) -j $(JOBS)
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS)
+
 # clang is only needed here, so `make test` does not install it.
 deps-fuzz:
 	@$(MAKE) --no-print-directory deps PACKAGES="clang libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
@@ -99,4 +108,4 @@ bench-scaling: floor
 	python3 bench/bench.py --scaling --vkx3d $(BUILD)/vkx3d --floor $(BUILD)/floor/floor $(BENCH_ARGS)
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) out
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) $(FUZZ_BUILD) out

@@ -3,7 +3,18 @@ include(GoogleTest)
 # ../shared/refs beside the checkout holds the reference images (CI always has it).
 get_filename_component(REFS_DIR ${CMAKE_SOURCE_DIR}/../shared/refs ABSOLUTE)
 
-foreach(name fields long_attributes parser world url_root grouping inline prototypes geometry appearance materials geometry2d text flatten lighting compare render conformance cli animation probe tools navigation window bad_input limits instancing batch png gpu_vertex shader_features)
+# Tests that need no device (and run no vkx3d binary): the ThreadSanitizer build runs only
+# these, over the threaded parts below the GPU (PNG strips, the frame writer, parallel
+# parsing and triangulation); lavapipe is not instrumented, so its threads would only add
+# noise. Every other build runs them all.
+set(CPU_TESTS fields long_attributes parser world url_root grouping inline prototypes geometry
+    geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer)
+set(DEVICE_TESTS appearance materials render conformance cli animation probe tools window
+    bad_input instancing batch shader_features)
+if(VKX3D_TSAN)
+  set(DEVICE_TESTS)
+endif()
+foreach(name ${CPU_TESTS} ${DEVICE_TESTS})
   add_executable(${name}_test ${name}_test.cpp test_support.cpp)
   target_link_libraries(${name}_test PRIVATE vkx3d_core GTest::gtest_main)
   target_compile_definitions(${name}_test PRIVATE
@@ -13,6 +24,9 @@ foreach(name fields long_attributes parser world url_root grouping inline protot
     VKX3D_BINARY="$<TARGET_FILE:vkx3d>")
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+if(VKX3D_TSAN)
+  return()  # the rest runs the binary or the device
+endif()
 # The probe's JSON is checked with a strict parser (nlohmann-json3-dev).
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(probe_test PRIVATE nlohmann_json::nlohmann_json)
