@@ -51,7 +51,223 @@ bool isVideoOutput(const std::string& output) {
   return endsWith(".mp4") || endsWith(".webm");
 }
 
+namespace {
+
+// One entry per option: its names, the word for its value (none: a flag), its help text, and
+// whether a batch LIST line may set it (what changes one picture, not the process). The
+// table drives parsing, --help and the batch lines' check.
+struct OptionSpec {
+  std::vector<std::string_view> names;
+  std::string_view value;  // "N", "WxH"... ; empty: a flag
+  std::string_view help;   // lines after the first are continuation lines
+  bool perScene = false;
+  // Applies `value` (the flag's own name for a flag) to `o`: an error message, or "".
+  std::string (*apply)(Options& o, const std::string& option, const std::string& value);
+};
+
+std::string needsOneOf(const std::string& option, const char* choices, const std::string& value) {
+  return option + " must be " + choices + ", got '" + value + "'";
+}
+
+const std::vector<OptionSpec>& optionTable() {
+  using O = Options;
+  using S = const std::string&;
+  static const std::vector<OptionSpec> table = {
+      {{"--offscreen"}, "", "render to OUT.png; never touches X11 or GLFW", false,
+       [](O& o, S, S) { return o.offscreen = true, std::string(); }},
+      {{"-w", "--width"}, "N", "image width in pixels (default 800)", true,
+       [](O& o, S option, S v) {
+         return parseSize(v, o.width) ? "" : option + " must be a whole number from 1 to 16384, got '" + v + "'";
+       }},
+      {{"-h", "--height"}, "N", "image height in pixels (default 600)", true,
+       [](O& o, S option, S v) {
+         return parseSize(v, o.height) ? "" : option + " must be a whole number from 1 to 16384, got '" + v + "'";
+       }},
+      {{"--size"}, "WxH", "width and height at once", true,
+       [](O& o, S, S v) {
+         // WxH, as x3d-image's --size and view3dscene's --geometry.
+         size_t x = v.find_first_of("xX");
+         if (x == std::string::npos || !parseSize(v.substr(0, x), o.width) || !parseSize(v.substr(x + 1), o.height))
+           return "--size must be WxH with each from 1 to 16384, got '" + v + "'";
+         return std::string();
+       }},
+      {{"--shading"}, "MODE",
+       "flat | gouraud | phong (default phong); offscreen also all:\n"
+       "the three side by side, labelled, in one image 3W wide",
+       true,
+       [](O& o, S option, S v) {
+         if (v == "flat") o.shading = vkx3d::Shading::Flat;
+         else if (v == "gouraud") o.shading = vkx3d::Shading::Gouraud;
+         else if (v == "phong") o.shading = vkx3d::Shading::Phong;
+         else if (v == "all") o.shadingAll = true;
+         else return needsOneOf(option, "flat, gouraud, phong or all", v);
+         return std::string();
+       }},
+      {{"--msaa"}, "N",
+       "1 | 2 | 4 | 8 samples per pixel (default 4; lowered, with one\n"
+       "warning, to what the device offers)",
+       true,
+       [](O& o, S option, S v) {
+         if (v != "1" && v != "2" && v != "4" && v != "8") return needsOneOf(option, "1, 2, 4 or 8", v);
+         return o.msaa = uint32_t(std::stoul(v)), std::string();
+       }},
+      {{"--probe"}, "X,Y",
+       "offscreen: explain pixel (X,Y) (repeatable): the surface, its\n"
+       "normals, material, each light's terms, the equation's colour\n"
+       "and the rendered one, in the first frame (with --shading all,\n"
+       "in the Phong panel); on stdout, or stderr when OUT is -",
+       false,
+       [](O& o, S, S v) {
+         size_t comma = v.find(',');
+         uint32_t px = 0, py = 0;
+         auto whole = [](const std::string& t, uint32_t& out) {
+           auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+           return ec == std::errc() && p == t.data() + t.size() && !t.empty();
+         };
+         if (comma == std::string::npos || !whole(v.substr(0, comma), px) || !whole(v.substr(comma + 1), py))
+           return "--probe must be X,Y in pixels, got '" + v + "'";
+         return o.probes.emplace_back(px, py), std::string();
+       }},
+      {{"--probe-json"}, "", "print the probes as JSON", false,
+       [](O& o, S, S) { return o.probeJson = true, std::string(); }},
+      {{"--headlight"}, "on|off", "override the scene's NavigationInfo headlight", true,
+       [](O& o, S option, S v) {
+         if (v != "on" && v != "off") return needsOneOf(option, "on or off", v);
+         return o.headlight = v == "on", std::string();
+       }},
+      {{"--texture-filter"}, "trilinear|reference",
+       "trilinear (default), or what X_ITE's WebGL does (for comparisons)", true,
+       [](O& o, S option, S v) {
+         if (v == "trilinear") o.textureFilter = vkx3d::TextureFilter::Trilinear;
+         else if (v == "reference") o.textureFilter = vkx3d::TextureFilter::Reference;
+         else return needsOneOf(option, "trilinear or reference", v);
+         return std::string();
+       }},
+      {{"--root"}, "DIR",
+       "read no file outside DIR that the scene names (Inline,\n"
+       "ExternProtoDeclare, ImageTexture, FontStyle font files), after\n"
+       "resolving .. and symlinks; each refused url is one warning",
+       false,
+       [](O& o, S, S v) {
+         std::error_code ec;
+         if (!std::filesystem::is_directory(v, ec)) return "--root must be an existing folder, got '" + v + "'";
+         return o.root = v, std::string();
+       }},
+      {{"--device"}, "NAME",
+       "use the Vulkan device whose name contains NAME\n"
+       "(default: a real GPU if present, else lavapipe)",
+       false, [](O& o, S, S v) { return o.device = v, std::string(); }},
+      {{"--validation"}, "", "enable the Vulkan validation layer and report its messages", false,
+       [](O& o, S, S) { return o.validation = true, std::string(); }},
+      {{"--time"}, "T",
+       "the scene at simulation time T seconds (default 0; the scene\n"
+       "starts at 0); with --frames, the time of the first frame; the\n"
+       "window plays the animation from T",
+       true,
+       [](O& o, S, S v) {
+         return parseSeconds(v, o.time) ? "" : "--time must be a number of seconds, got '" + v + "'";
+       }},
+      {{"--frames"}, "N",
+       "offscreen: render N frames, 1/F s apart, to OUT: a pattern\n"
+       "with %d or %04d (frame numbers from 0), or a .mp4/.webm video\n"
+       "(needs ffmpeg on PATH); window: close after N frames",
+       true,
+       [](O& o, S, S v) { return parseSize(v, o.frames) ? "" : "--frames must be from 1 to 16384, got '" + v + "'"; }},
+      {{"--screenshot"}, "OUT.png", "window: at exit, write the last picture shown to OUT.png", false,
+       [](O& o, S, S v) { return o.screenshot = v, std::string(); }},
+      {{"--script"}, "\"CMD; CMD\"",
+       "window: scripted input, one command before each frame:\n"
+       "rotate YAW PITCH (degrees), pan DX DY (pixels), zoom STEPS,\n"
+       "key 1|2|3|h|m|space|r|s|home|pageup|pagedown|f1|q,\n"
+       "resize W H, reload, wait SECONDS, cpu (print the CPU time used)",
+       false,
+       [](O& o, S, S v) {
+         std::string why;
+         auto script = gpu::parseScript(v, &why);
+         if (!script) return why;
+         return o.script = std::move(*script), std::string();
+       }},
+      {{"--fps"}, "F", "frames per second of a sequence (default 30)", true,
+       [](O& o, S, S v) {
+         if (!parseSeconds(v, o.fps) || !(o.fps > 0 && o.fps <= 10000))
+           return "--fps must be a number above 0 (at most 10000), got '" + v + "'";
+         return std::string();
+       }},
+      {{"--batch"}, "LIST",
+       "offscreen: render every line of LIST (- = stdin), each\n"
+       "\"SCENE OUT [options]\": blank lines and # comments skipped,\n"
+       "\"...\" quotes a path with blanks, relative paths relative to\n"
+       "LIST's folder (stdin: the working directory); a line may set\n"
+       "the options marked *",
+       false, [](O& o, S, S v) { return o.batchList = v, std::string(); }},
+      {{"--stats"}, "",
+       "print the phase times to stderr, one line each:\n"
+       "\"vkx3d: stats: PHASE MS ms SCENE|total\" (README)",
+       false, [](O& o, S, S) { return o.stats = true, std::string(); }},
+      {{"--quiet"}, "", "print errors only: no warnings, no progress", false,
+       [](O& o, S, S) { return o.quiet = true, std::string(); }},
+      {{"--verbose"}, "", "also print the validation layer's performance and loader notes", false,
+       [](O& o, S, S) { return o.verbose = true, std::string(); }},
+      {{"--max-triangles"}, "N",
+       "stop with an error past N triangles, lines and points counting\n"
+       "every USE (default 50000000), in every frame and reload",
+       true,
+       [](O& o, S option, S v) {
+         return parseLimit(v, o.maxTriangles) ? "" : option + " must be a whole number above 0, got '" + v + "'";
+       }},
+      {{"--max-instances"}, "N",
+       "stop with an error past N node instances (default 2000000):\n"
+       "runaway USE fan-out fails fast instead of eating memory",
+       true,
+       [](O& o, S option, S v) {
+         return parseLimit(v, o.maxInstances) ? "" : option + " must be a whole number above 0, got '" + v + "'";
+       }},
+      {{"--help"}, "", "show this help", false, [](O& o, S, S) { return o.help = true, std::string(); }},
+      {{"--version"}, "", "show the version", false, [](O& o, S, S) { return o.version = true, std::string(); }},
+  };
+  return table;
+}
+
+const OptionSpec* findOption(const std::string& name) {
+  for (const OptionSpec& spec : optionTable())
+    for (std::string_view n : spec.names)
+      if (n == name) return &spec;
+  return nullptr;
+}
+
+// The value a missing one asks for: "--size needs WxH", "--device needs a name"...
+std::string needsValue(const std::string& option, std::string_view value) {
+  if (value == "WxH" || value == "X,Y") return option + " needs " + std::string(value);
+  if (value == "NAME") return option + " needs a name";
+  if (value == "DIR") return option + " needs a folder";
+  if (value == "OUT.png") return option + " needs a PNG path";
+  if (value == "LIST") return option + " needs a LIST file (or - for stdin)";
+  if (option == "--script") return option + " needs commands";
+  return option + " needs a value";
+}
+
+}  // namespace
+
 std::string helpText() {
+  std::string options;
+  for (const OptionSpec& spec : optionTable()) {
+    std::string left;
+    for (std::string_view n : spec.names) left += (left.empty() ? "" : ", ") + std::string(n);
+    if (!spec.value.empty()) left += " " + std::string(spec.value);
+    left = (spec.perScene ? "* " : "  ") + left;
+    std::string_view help = spec.help;
+    const size_t firstEnd = help.find('\n');
+    std::string line = "  " + left;
+    // The help text in a column from 27 on; a long name starts it on the next line.
+    if (line.size() >= 27) options += line + "\n" + std::string(27, ' ');
+    else options += line + std::string(27 - line.size(), ' ');
+    options += std::string(help.substr(0, firstEnd)) + "\n";
+    for (size_t at = firstEnd; at != std::string_view::npos;) {
+      const size_t next = help.find('\n', at + 1);
+      options += std::string(27, ' ') + std::string(help.substr(at + 1, next - at - 1)) + "\n";
+      at = next;
+    }
+  }
   return R"(usage: vkx3d [options] SCENE.x3d                  open a preview window
        vkx3d --offscreen [options] SCENE.x3d OUT.png  render to a PNG (no display needed)
                                                   (.jpg/.jpeg: a JPEG; -: a PNG on stdout)
@@ -62,58 +278,8 @@ std::string helpText() {
        vkx3d diff A.png B.png [--out DIFF.png] [--threshold T] [--max-mae M]
                   [--max-share S] [--max-bias B]  compare two images (vkx3d diff --help)
 
-options:
-  --offscreen              render to OUT.png; never touches X11 or GLFW
-  -w, --width N            image width in pixels (default 800)
-  -h, --height N           image height in pixels (default 600)
-  --size WxH               width and height at once
-  --shading MODE           flat | gouraud | phong (default phong); offscreen also all:
-                           the three side by side, labelled, in one image 3W wide
-  --msaa N                 1 | 2 | 4 | 8 samples per pixel (default 4; lowered, with one
-                           warning, to what the device offers)
-  --probe X,Y              offscreen: explain pixel (X,Y) (repeatable): the surface, its
-                           normals, material, each light's terms, the equation's colour
-                           and the rendered one, in the first frame (with --shading all,
-                           in the Phong panel); on stdout, or stderr when OUT is -
-  --probe-json             print the probes as JSON
-  --headlight on|off       override the scene's NavigationInfo headlight
-  --texture-filter trilinear|reference
-                           trilinear (default), or what X_ITE's WebGL does (for comparisons)
-  --root DIR               read no file outside DIR that the scene names (Inline,
-                           ExternProtoDeclare, ImageTexture, FontStyle font files), after
-                           resolving .. and symlinks; each refused url is one warning
-  --device NAME            use the Vulkan device whose name contains NAME
-                           (default: a real GPU if present, else lavapipe)
-  --validation             enable the Vulkan validation layer and report its messages
-  --time T                 the scene at simulation time T seconds (default 0; the scene
-                           starts at 0); with --frames, the time of the first frame; the
-                           window plays the animation from T
-  --frames N               offscreen: render N frames, 1/F s apart, to OUT: a pattern
-                           with %d or %04d (frame numbers from 0), or a .mp4/.webm video
-                           (needs ffmpeg on PATH); window: close after N frames
-  --screenshot OUT.png     window: at exit, write the last picture shown to OUT.png
-  --script "CMD; CMD"      window: scripted input, one command before each frame:
-                           rotate YAW PITCH (degrees), pan DX DY (pixels), zoom STEPS,
-                           key 1|2|3|h|m|space|r|s|home|pageup|pagedown|f1|q,
-                           resize W H, reload, wait SECONDS, cpu (print the CPU time used)
-  --fps F                  frames per second of a sequence (default 30)
-  --batch LIST             offscreen: render every line of LIST (- = stdin), each
-                           "SCENE OUT [options]": blank lines and # comments skipped,
-                           "..." quotes a path with blanks, relative paths relative to
-                           LIST's folder (stdin: the working directory); a line may set
-                           -w -h --size --shading --msaa --headlight --texture-filter
-                           --time --frames --fps --max-triangles --max-instances
-  --stats                  print the phase times to stderr, one line each:
-                           "vkx3d: stats: PHASE MS ms SCENE|total" (README)
-  --quiet                  print errors only: no warnings, no progress
-  --verbose                also print the validation layer's performance and loader notes
-  --max-triangles N        stop with an error past N triangles, lines and points counting
-                           every USE (default 50000000)
-  --max-instances N        stop with an error past N node instances (default 2000000):
-                           runaway USE fan-out fails fast instead of eating memory
-  --help                   show this help
-  --version                show the version
-
+options (* a batch LIST line may set it, too; --name=value works as well as --name value):
+)" + options + R"(
 window keys: drag to rotate, wheel to zoom, right/middle drag to pan, Home, PageUp/Down
   (Viewpoints), 1/2/3 flat/Gouraud/Phong, H headlight, M MSAA, Space pause, R reload (also
   when the file changes), S screenshot, F1 or ? the key list, Esc or Q quit
@@ -133,146 +299,39 @@ exit codes:
 
 namespace {
 
-// What a batch LIST line may set: what changes one picture, not the process.
-bool settablePerScene(const std::string& option) {
-  static const char* const kPerScene[] = {
-      "-w", "--width", "-h", "--height", "--size", "--shading", "--msaa", "--headlight",
-      "--texture-filter", "--time", "--frames", "--fps", "--max-triangles", "--max-instances"};
-  for (const char* name : kPerScene)
-    if (option == name) return true;
-  return false;
-}
-
 // Applies `args` (options and positionals, in order) to `o`; an error message, or "".
 std::string applyArguments(Options& o, const std::vector<std::string>& args,
                            std::vector<std::string>& positional, bool perScene) {
-  auto fail = [](std::string message) { return message; };
   const int argc = int(args.size());
   for (int i = 0; i < argc; ++i) {
     std::string arg = args[i];
     std::string value;
     // --name=value and --name value both work.
-    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
+    const bool inline_ = arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos;
+    if (inline_) {
       value = arg.substr(arg.find('=') + 1);
       arg = arg.substr(0, arg.find('='));
     }
-    auto takeValue = [&]() -> bool {
-      if (!value.empty()) return true;
-      if (i + 1 >= argc) return false;
-      value = args[++i];
-      return true;
-    };
     const bool isOption = arg.size() > 1 && arg[0] == '-';  // "-" alone is stdout, a positional
-    if (perScene && isOption && !settablePerScene(arg)) {
-      static const std::regex known("--(help|version|offscreen|quiet|validation|verbose|probe|"
-                                    "probe-json|script|screenshot|device|stats|batch|root)");
-      if (std::regex_match(arg, known))
-        return fail("option '" + arg + "' applies to the whole batch, not to one scene: give it "
-                    "on the command line");
-      return fail("unknown option '" + arg + "'");
-    }
-    if (arg == "--help") {
-      o.help = true;
-    } else if (arg == "--version") {
-      o.version = true;
-    } else if (arg == "--offscreen") {
-      o.offscreen = true;
-    } else if (arg == "--quiet") {
-      o.quiet = true;
-    } else if (arg == "--validation") {
-      o.validation = true;
-    } else if (arg == "--verbose") {
-      o.verbose = true;
-    } else if (arg == "--max-triangles" || arg == "--max-instances") {
-      if (!takeValue()) return fail(arg + " needs a value");
-      if (!parseLimit(value, arg == "--max-triangles" ? o.maxTriangles : o.maxInstances))
-        return fail(arg + " must be a whole number above 0, got '" + value + "'");
-    } else if (arg == "-w" || arg == "--width" || arg == "-h" || arg == "--height") {
-      bool width = arg == "-w" || arg == "--width";
-      if (!takeValue()) return fail(arg + " needs a value");
-      if (!parseSize(value, width ? o.width : o.height))
-        return fail(arg + " must be a whole number from 1 to 16384, got '" + value + "'");
-    } else if (arg == "--size") {
-      // WxH, as x3d-image's --size and view3dscene's --geometry.
-      if (!takeValue()) return fail("--size needs WxH");
-      size_t x = value.find_first_of("xX");
-      if (x == std::string::npos || !parseSize(value.substr(0, x), o.width) ||
-          !parseSize(value.substr(x + 1), o.height))
-        return fail("--size must be WxH with each from 1 to 16384, got '" + value + "'");
-    } else if (arg == "--probe") {
-      if (!takeValue()) return fail("--probe needs X,Y");
-      size_t comma = value.find(',');
-      uint32_t px = 0, py = 0;
-      auto whole = [](const std::string& t, uint32_t& out) {
-        auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
-        return ec == std::errc() && p == t.data() + t.size() && !t.empty();
-      };
-      if (comma == std::string::npos || !whole(value.substr(0, comma), px) ||
-          !whole(value.substr(comma + 1), py))
-        return fail("--probe must be X,Y in pixels, got '" + value + "'");
-      o.probes.emplace_back(px, py);
-    } else if (arg == "--probe-json") {
-      o.probeJson = true;
-    } else if (arg == "--frames") {
-      if (!takeValue()) return fail("--frames needs a value");
-      if (!parseSize(value, o.frames)) return fail("--frames must be from 1 to 16384, got '" + value + "'");
-    } else if (arg == "--time") {
-      if (!takeValue()) return fail("--time needs a value");
-      if (!parseSeconds(value, o.time)) return fail("--time must be a number of seconds, got '" + value + "'");
-    } else if (arg == "--fps") {
-      if (!takeValue()) return fail("--fps needs a value");
-      if (!parseSeconds(value, o.fps) || !(o.fps > 0 && o.fps <= 10000))
-        return fail("--fps must be a number above 0 (at most 10000), got '" + value + "'");
-    } else if (arg == "--shading") {
-      if (!takeValue()) return fail("--shading needs a value");
-      if (value == "flat") o.shading = vkx3d::Shading::Flat;
-      else if (value == "gouraud") o.shading = vkx3d::Shading::Gouraud;
-      else if (value == "phong") o.shading = vkx3d::Shading::Phong;
-      else if (value == "all") o.shadingAll = true;
-      else return fail("--shading must be flat, gouraud, phong or all, got '" + value + "'");
-    } else if (arg == "--msaa") {
-      if (!takeValue()) return fail("--msaa needs a value");
-      if (value != "1" && value != "2" && value != "4" && value != "8")
-        return fail("--msaa must be 1, 2, 4 or 8, got '" + value + "'");
-      o.msaa = uint32_t(std::stoul(value));
-    } else if (arg == "--headlight") {
-      if (!takeValue()) return fail("--headlight needs a value");
-      if (value != "on" && value != "off")
-        return fail("--headlight must be on or off, got '" + value + "'");
-      o.headlight = value == "on";
-    } else if (arg == "--texture-filter") {
-      if (!takeValue()) return fail("--texture-filter needs a value");
-      if (value == "trilinear") o.textureFilter = vkx3d::TextureFilter::Trilinear;
-      else if (value == "reference") o.textureFilter = vkx3d::TextureFilter::Reference;
-      else return fail("--texture-filter must be trilinear or reference, got '" + value + "'");
-    } else if (arg == "--script") {
-      if (!takeValue()) return fail("--script needs commands");
-      std::string why;
-      auto script = gpu::parseScript(value, &why);
-      if (!script) return fail(why);
-      o.script = std::move(*script);
-    } else if (arg == "--screenshot") {
-      if (!takeValue() || value.empty()) return fail("--screenshot needs a PNG path");
-      o.screenshot = value;
-    } else if (arg == "--stats") {
-      o.stats = true;
-    } else if (arg == "--batch") {
-      if (!takeValue() || value.empty()) return fail("--batch needs a LIST file (or - for stdin)");
-      o.batchList = value;
-    } else if (arg == "--root") {
-      if (!takeValue() || value.empty()) return fail("--root needs a folder");
-      std::error_code ec;
-      if (!std::filesystem::is_directory(value, ec))
-        return fail("--root must be an existing folder, got '" + value + "'");
-      o.root = value;
-    } else if (arg == "--device") {
-      if (!takeValue() || value.empty()) return fail("--device needs a name");
-      o.device = value;
-    } else if (isOption) {
-      return fail("unknown option '" + arg + "'");
-    } else {
+    if (!isOption) {
       positional.push_back(arg);
+      continue;
     }
+    const OptionSpec* spec = findOption(arg);
+    if (!spec) return "unknown option '" + arg + "'";
+    if (perScene && !spec->perScene)
+      return "option '" + arg + "' applies to the whole batch, not to one scene: give it on the command line";
+    if (!spec->value.empty()) {
+      if (value.empty()) {
+        if (i + 1 >= argc) return needsValue(arg, spec->value);
+        value = args[++i];
+      }
+      // A name, a folder or a path cannot be empty; an empty number says what it got.
+      const bool named = spec->value == "NAME" || spec->value == "DIR" || spec->value == "OUT.png" ||
+                         spec->value == "LIST";
+      if (named && value.empty()) return needsValue(arg, spec->value);
+    }
+    if (std::string error = spec->apply(o, arg, value); !error.empty()) return error;
   }
   return "";
 }
