@@ -12,6 +12,10 @@ endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+# -fPIC lets every default-visibility function be interposed at load time, so GCC would not
+# inline the standard library's templates across calls as it does in the -fPIE binary; no
+# symbol of vkx3d is ever interposed, so the code can be the executable's.
+add_compile_options(-fno-semantic-interposition)
 # -Wno-restrict: GCC 12 reports a false overlap in std::string's operator+ (GCC bug 105651).
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
