@@ -65,6 +65,16 @@ struct OptionSpec {
   std::string (*apply)(Options& o, const std::string& option, const std::string& value);
 };
 
+// The appliers that several options share: a size in pixels, a limit, one field each.
+template <uint32_t Options::*Field>
+std::string applySize(Options& o, const std::string& option, const std::string& v) {
+  return parseSize(v, o.*Field) ? "" : option + " must be a whole number from 1 to 16384, got '" + v + "'";
+}
+template <uint64_t Options::*Field>
+std::string applyLimit(Options& o, const std::string& option, const std::string& v) {
+  return parseLimit(v, o.*Field) ? "" : option + " must be a whole number above 0, got '" + v + "'";
+}
+
 std::string needsOneOf(const std::string& option, const char* choices, const std::string& value) {
   return option + " must be " + choices + ", got '" + value + "'";
 }
@@ -75,14 +85,8 @@ const std::vector<OptionSpec>& optionTable() {
   static const std::vector<OptionSpec> table = {
       {{"--offscreen"}, "", "render to OUT.png; never touches X11 or GLFW", false,
        [](O& o, S, S) { return o.offscreen = true, std::string(); }},
-      {{"-w", "--width"}, "N", "image width in pixels (default 800)", true,
-       [](O& o, S option, S v) {
-         return parseSize(v, o.width) ? "" : option + " must be a whole number from 1 to 16384, got '" + v + "'";
-       }},
-      {{"-h", "--height"}, "N", "image height in pixels (default 600)", true,
-       [](O& o, S option, S v) {
-         return parseSize(v, o.height) ? "" : option + " must be a whole number from 1 to 16384, got '" + v + "'";
-       }},
+      {{"-w", "--width"}, "N", "image width in pixels (default 800)", true, applySize<&Options::width>},
+      {{"-h", "--height"}, "N", "image height in pixels (default 600)", true, applySize<&Options::height>},
       {{"--size"}, "WxH", "width and height at once", true,
        [](O& o, S, S v) {
          // WxH, as x3d-image's --size and view3dscene's --geometry.
@@ -211,17 +215,11 @@ const std::vector<OptionSpec>& optionTable() {
       {{"--max-triangles"}, "N",
        "stop with an error past N triangles, lines and points counting\n"
        "every USE (default 50000000), in every frame and reload",
-       true,
-       [](O& o, S option, S v) {
-         return parseLimit(v, o.maxTriangles) ? "" : option + " must be a whole number above 0, got '" + v + "'";
-       }},
+       true, applyLimit<&Options::maxTriangles>},
       {{"--max-instances"}, "N",
        "stop with an error past N node instances (default 2000000):\n"
        "runaway USE fan-out fails fast instead of eating memory",
-       true,
-       [](O& o, S option, S v) {
-         return parseLimit(v, o.maxInstances) ? "" : option + " must be a whole number above 0, got '" + v + "'";
-       }},
+       true, applyLimit<&Options::maxInstances>},
       {{"--help"}, "", "show this help", false, [](O& o, S, S) { return o.help = true, std::string(); }},
       {{"--version"}, "", "show the version", false, [](O& o, S, S) { return o.version = true, std::string(); }},
   };
