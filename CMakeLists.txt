@@ -203,6 +203,9 @@ include(CMakePackageConfigHelpers)
 install(TARGETS libvkx3d EXPORT vkx3dTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/vkx3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT vkx3dTargets NAMESPACE vkx3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkx3d)
+# The build tree is a CMake package too (find_package(vkx3d) with vkx3d_DIR=build): the Python
+# package's build links the library `make` has built instead of compiling it again.
+export(EXPORT vkx3dTargets NAMESPACE vkx3d:: FILE ${CMAKE_BINARY_DIR}/vkx3dTargets.cmake)
 configure_package_config_file(cmake/vkx3dConfig.cmake.in ${CMAKE_BINARY_DIR}/vkx3dConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkx3d)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/vkx3dConfigVersion.cmake

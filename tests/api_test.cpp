@@ -2,7 +2,9 @@
 // library and its public header. Its pictures are the command line's, byte for byte.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -74,16 +76,16 @@ TEST(Api, RendersTheCommandLinesPixels) {
   vkx3d::Image image = renderer()->render(*world, {.width = 160, .height = 120, .shading = vkx3d::Shading::Gouraud});
   ASSERT_EQ(image.width, 160u);
   ASSERT_EQ(image.height, 120u);
-  EXPECT_EQ(image.rgba, expected->rgba);
-  EXPECT_EQ(image.rgba[3], 255);
+  EXPECT_EQ(image.channels, 3u);
+  EXPECT_EQ(image.pixels, expected->pixels);
 
   // The same World taken to that time from 0 draws the same picture.
   auto stepped = vkx3d::World::loadFile(scene.string());
   vkx3d::Image atZero = renderer()->render(*stepped, {.width = 160, .height = 120, .shading = vkx3d::Shading::Gouraud});
-  EXPECT_NE(atZero.rgba, image.rgba) << "the box has turned by t = 1.2";
+  EXPECT_NE(atZero.pixels, image.pixels) << "the box has turned by t = 1.2";
   EXPECT_FALSE(stepped->goTo(1.2));
-  EXPECT_EQ(renderer()->render(*stepped, {.width = 160, .height = 120, .shading = vkx3d::Shading::Gouraud}).rgba,
-            image.rgba);
+  EXPECT_EQ(renderer()->render(*stepped, {.width = 160, .height = 120, .shading = vkx3d::Shading::Gouraud}).pixels,
+            image.pixels);
   EXPECT_EQ(renderer()->validationMessages(), 0u);
 }
 
@@ -96,13 +98,13 @@ TEST(Api, SetFieldShowsInTheNextRender) {
   vkx3d::Image before = renderer()->render(*world, {.width = 64, .height = 48});
   EXPECT_FALSE(world->setField("Paint", "diffuseColor", "0 0.2 1"));
   vkx3d::Image after = renderer()->render(*world, {.width = 64, .height = 48});
-  const size_t centre = (24 * 64 + 32) * 4;
-  EXPECT_GT(before.rgba[centre], before.rgba[centre + 2]) << "orange";
-  EXPECT_LT(after.rgba[centre], after.rgba[centre + 2]) << "blue";
+  const size_t centre = (24 * 64 + 32) * 3;
+  EXPECT_GT(before.pixels[centre], before.pixels[centre + 2]) << "orange";
+  EXPECT_LT(after.pixels[centre], after.pixels[centre + 2]) << "blue";
   std::optional<vkx3d::Diagnostic> bad = world->setField("Paint", "diffuseColor", "blue");
   ASSERT_TRUE(bad);
   EXPECT_EQ(bad->severity, vkx3d::Diagnostic::Severity::Error);
-  EXPECT_EQ(renderer()->render(*world, {.width = 64, .height = 48}).rgba, after.rgba);
+  EXPECT_EQ(renderer()->render(*world, {.width = 64, .height = 48}).pixels, after.pixels);
 }
 
 TEST(Api, ABrokenSceneIsDiagnosticsNotAnException) {
@@ -125,6 +127,102 @@ TEST(Api, ProbeAndCompare) {
   EXPECT_EQ(probe.at(0).at("node"), "Box");
   vkx3d::Difference same = vkx3d::compare(image, image);
   EXPECT_EQ(same.meanAbsoluteError, 0.0);
-  vkx3d::Image black{64, 48, std::vector<uint8_t>(64 * 48 * 4, 0)};
+  vkx3d::Image black{64, 48, 3, std::vector<uint8_t>(64 * 48 * 3, 0)};
   EXPECT_GT(vkx3d::compare(image, black).meanAbsoluteError, 1.0);
+}
+
+// A quad facing the viewer at a known distance: the depth image against its closed form.
+const char* kQuadAt(double distance, bool ortho) {
+  static std::string text;
+  text = std::string("<X3D><Scene>") +
+         (ortho ? "<OrthoViewpoint DEF='Front' position='0 0 0' fieldOfView='-2 -2 2 2'/>"
+                : "<Viewpoint DEF='Front' position='0 0 0' fieldOfView='0.8'/>") +
+         "<Viewpoint description='Far away' position='0 0 50'/>" +
+         "<Background skyColor='0.2 0.3 0.4'/>" +
+         "<Transform translation='0 0 -" + std::to_string(distance) + "'><Shape><Appearance><Material/></Appearance>"
+         "<IndexedFaceSet coordIndex='0 1 2 3 -1'><Coordinate point='-1 -1 0 1 -1 0 1 1 0 -1 1 0'/></IndexedFaceSet>"
+         "</Shape></Transform></Scene></X3D>";
+  return text.c_str();
+}
+
+TEST(Api, DepthIsTheViewDistanceAndInfinityElsewhere) {
+  REQUIRE_RENDERER();
+  for (bool ortho : {false, true})
+    for (uint32_t msaa : {1u, 4u}) {
+      SCOPED_TRACE(std::string(ortho ? "ortho" : "perspective") + " msaa " + std::to_string(msaa));
+      auto world = vkx3d::World::loadString(kQuadAt(7.25, ortho), "quad.x3d");
+      ASSERT_TRUE(world->ok());
+      vkx3d::DepthImage depth;
+      vkx3d::Image image = renderer()->render(*world, {.width = 80, .height = 60, .msaa = msaa}, &depth);
+      ASSERT_EQ(depth.width, 80u);
+      ASSERT_EQ(depth.height, 60u);
+      ASSERT_EQ(depth.distance.size(), 80u * 60u);
+      // The quad is flat and faces the viewer: every covered pixel is 7.25 away along -z. The
+      // depth buffer is float32: reversed perspective depth keeps ~1e-6 relative; orthographic
+      // depth is linear over [zNear, zFar = 1e5], so one step near the viewer is 1e5 * 2^-24.
+      const double tolerance = ortho ? 2 * 1e5 * std::ldexp(1.0, -24) : 1e-4;
+      EXPECT_NEAR(depth.distance[30 * 80 + 40], 7.25, tolerance);
+      EXPECT_EQ(depth.distance[0], std::numeric_limits<float>::infinity()) << "the corner is sky";
+      size_t covered = 0;
+      for (float d : depth.distance)
+        if (std::isfinite(d)) {
+          ++covered;
+          EXPECT_NEAR(d, 7.25, tolerance);
+        }
+      EXPECT_GT(covered, 100u);
+      EXPECT_LT(covered, 80u * 60u);
+      // Asking for depth does not change the picture.
+      EXPECT_EQ(renderer()->render(*world, {.width = 80, .height = 60, .msaa = msaa}).pixels, image.pixels);
+    }
+  EXPECT_EQ(renderer()->validationMessages(), 0u);
+}
+
+TEST(Api, AlphaIsZeroWhereNothingIsDrawn) {
+  REQUIRE_RENDERER();
+  auto world = vkx3d::World::loadString(kQuadAt(5, false), "quad.x3d");
+  vkx3d::Image rgb = renderer()->render(*world, {.width = 80, .height = 60});
+  vkx3d::Image rgba = renderer()->render(*world, {.width = 80, .height = 60, .alpha = true});
+  ASSERT_EQ(rgba.channels, 4u);
+  ASSERT_EQ(rgba.pixels.size(), 80u * 60u * 4u);
+  for (size_t i = 0; i < 80u * 60u; ++i)
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(rgba.pixels[i * 4 + c], rgb.pixels[i * 3 + c]) << "pixel " << i;
+  EXPECT_EQ(rgba.pixels[3], 0) << "the sky's corner";
+  EXPECT_EQ(rgba.pixels[(30 * 80 + 40) * 4 + 3], 255) << "the quad";
+}
+
+TEST(Api, HeadlightCanBeOverriddenPerRender) {
+  REQUIRE_RENDERER();
+  auto world = vkx3d::World::loadString(kQuadAt(5, false), "quad.x3d");
+  vkx3d::Image lit = renderer()->render(*world, {.width = 80, .height = 60});
+  vkx3d::Image dark = renderer()->render(*world, {.width = 80, .height = 60, .headlight = false});
+  const size_t centre = (30 * 80 + 40) * 3;
+  EXPECT_GT(lit.pixels[centre], 100);
+  EXPECT_EQ(dark.pixels[centre], 0) << "no light but the headlight";
+}
+
+TEST(Api, GetFieldAndViewpoints) {
+  auto world = vkx3d::World::loadString(kTurning, "turning.x3d");
+  vkx3d::Diagnostic error;
+  std::optional<vkx3d::FieldValue> colour = world->getField("Paint", "diffuseColor", &error);
+  ASSERT_TRUE(colour) << error.format();
+  EXPECT_EQ(colour->type, "SFColor");
+  EXPECT_FALSE(colour->multiple);
+  EXPECT_EQ(colour->components, 3u);
+  ASSERT_EQ(colour->numbers.size(), 3u);
+  EXPECT_FLOAT_EQ(colour->numbers[0], 0.9f);
+  EXPECT_FALSE(world->setField("Paint", "diffuseColor", "0 0.5 1"));
+  EXPECT_FLOAT_EQ(world->getField("Paint", "diffuseColor")->numbers[1], 0.5f);
+  std::optional<vkx3d::FieldValue> keys = world->getField("Turn", "keyValue");
+  ASSERT_TRUE(keys);
+  EXPECT_EQ(keys->type, "MFRotation");
+  EXPECT_TRUE(keys->multiple);
+  EXPECT_EQ(keys->numbers.size(), 8u);
+  EXPECT_FALSE(world->getField("Nobody", "x", &error));
+  EXPECT_NE(error.message.find("no node is named 'Nobody'"), std::string::npos) << error.message;
+  EXPECT_FALSE(world->getField("Paint", "colour", &error));
+  EXPECT_NE(error.message.find("no field 'colour'"), std::string::npos) << error.message;
+
+  auto quad = vkx3d::World::loadString(kQuadAt(5, false), "quad.x3d");
+  EXPECT_EQ(quad->viewpoints(), (std::vector<std::string>{"Front", "Far away"}));
+  EXPECT_EQ(world->viewpoints(), std::vector<std::string>{""});
 }

@@ -3,7 +3,7 @@
 //   auto world = vkx3d::World::loadFile("scene.x3d", {.time = 1.5});
 //   for (const vkx3d::Diagnostic& d : world->diagnostics()) std::cout << d.format() << "\n";
 //   vkx3d::Renderer renderer;                       // the device (lavapipe without a GPU)
-//   vkx3d::Image image = renderer.render(*world, {.width = 400, .height = 300});
+//   vkx3d::Image image = renderer.render(*world, {.width = 400, .height = 300});  // RGB
 //   vkx3d::writePng("out.png", image);
 //
 // The library never prints, never exits the process and never tunes malloc: what it has to say
@@ -42,10 +42,30 @@ struct Diagnostic {
   VKX3D_API std::string format() const;  // "file:line: warning: message"
 };
 
-// 8-bit RGBA, rows top to bottom (alpha is 255 everywhere: the background is opaque).
+// 8-bit RGB or RGBA (channels 3 or 4), rows top to bottom, channels interleaved.
 struct Image {
   uint32_t width = 0, height = 0;
-  std::vector<uint8_t> rgba;
+  uint32_t channels = 3;
+  std::vector<uint8_t> pixels;  // width * height * channels bytes
+};
+
+// Per pixel, the distance from the viewer along the view direction (view-space depth) to the
+// nearest opaque surface, in scene units; +infinity where none was drawn. Rows top to bottom.
+// With MSAA it is the depth at each pixel's first sample. Blended (transparent) surfaces
+// write no depth and are not in it. It comes from the float32 depth buffer: about 1e-6 of the
+// distance in perspective; an OrthoViewpoint's depth is linear out to 1e5, so within ~0.01.
+struct DepthImage {
+  uint32_t width = 0, height = 0;
+  std::vector<float> distance;
+};
+
+// A field's value as a ROUTE from it would carry it.
+struct FieldValue {
+  std::string type;                  // its X3D type: "SFVec3f", "MFString"...
+  uint32_t components = 1;           // numbers per value: 3 for SFVec3f and MFVec3f, 4 for SFRotation
+  bool multiple = false;             // an MF field: numbers hold one value after another
+  std::vector<double> numbers;       // every number of it (SFBool: 0 or 1); empty for strings
+  std::vector<std::string> strings;  // SFString (one) and MFString
 };
 
 struct LoadOptions {
@@ -77,6 +97,13 @@ class VKX3D_API World {
   // and no change, when there is no such node or field or the value is bad.
   std::optional<Diagnostic> setField(const std::string& def, const std::string& field,
                                      const std::string& value);
+  // The field's value now; nullopt, with the reason in *error when given, when there is no
+  // such node or field or it cannot be read (a node-valued field).
+  std::optional<FieldValue> getField(const std::string& def, const std::string& field,
+                                     Diagnostic* error = nullptr) const;
+  // The Viewpoints in file order: each one's DEF name, else its description, else "".
+  std::vector<std::string> viewpoints() const;
+  double time() const;  // the simulation time last gone to
 
   struct Impl;
   const Impl& impl() const { return *impl_; }
@@ -91,6 +118,11 @@ struct RenderOptions {
   Shading shading = Shading::Phong;
   uint32_t msaa = 4;  // 1, 2, 4 or 8; lowered to what the device offers (see notes())
   TextureFilter textureFilter = TextureFilter::Trilinear;
+  std::optional<bool> headlight;  // overrides the World's (NavigationInfo, LoadOptions) when set
+  // RGBA instead of RGB: alpha is 0 where no surface was drawn (the Background's colour stays
+  // in R, G and B, which are the same as without alpha), the coverage at edges, and
+  // transparent surfaces blended over.
+  bool alpha = false;
 };
 
 // A Vulkan device with its pipelines and render target, reused from render to render.
@@ -107,7 +139,8 @@ class VKX3D_API Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   std::string deviceName() const;
-  Image render(const World& world, const RenderOptions& options = {});  // throws Error
+  // Throws Error. With `depth`, the depth of the same frame is written there too.
+  Image render(const World& world, const RenderOptions& options = {}, DepthImage* depth = nullptr);
   uint32_t validationMessages() const;
   const std::vector<std::string>& notes() const;  // what the device changed (MSAA lowered)
 
@@ -120,7 +153,7 @@ class VKX3D_API Renderer {
 VKX3D_API bool writePng(const std::string& path, const Image& image);
 VKX3D_API std::optional<Image> readPng(const std::string& path);
 
-// `vkx3d diff`: levels of 255 over R, G and B; images of one size.
+// `vkx3d diff`: levels of 255 over R, G and B (alpha is not compared); images of one size.
 struct Difference {
   double meanAbsoluteError = 0;
   double shareOver = 0;  // fraction of pixels with a channel off by more than the threshold
@@ -131,7 +164,7 @@ struct Difference {
 VKX3D_API Difference compare(const Image& a, const Image& b, int threshold = 16);
 
 // `--probe-json`: why pixel (x, y) of `image`, rendered from `world` in `shading`, has its
-// colour, as a JSON array of one object.
+// colour, as a JSON array of one object. Throws std::invalid_argument for a pixel outside.
 VKX3D_API std::string probeJson(const World& world, const Image& image, uint32_t x, uint32_t y,
                                 Shading shading);
 

@@ -15,6 +15,15 @@ void recordReadback(VkCommandBuffer cmd, const RenderTarget& target, const Buffe
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
+void recordDepthReadback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& readback) {
+  VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1},
+                           .imageExtent = {target.extent.width, target.extent.height, 1}};
+  vkCmdCopyImageToBuffer(cmd, target.depthToCopy().image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         readback.buffer, 1, &region);
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+}
+
 // RGBA to RGB, and the target's bottom-up rows to the image's top-down ones.
 image::Image imageFromReadback(const Buffer& readback, VkExtent2D extent) {
   image::Image out{extent.width, extent.height,
@@ -35,18 +44,23 @@ OffscreenContext::OffscreenContext(const Device& device) : device_(device), pipe
 
 OffscreenContext::~OffscreenContext() {
   destroyBuffer(device_, readback_);
+  destroyBuffer(device_, depthReadback_);
   destroyRenderTarget(device_, target_);
 }
 
 void OffscreenContext::prepareTarget(const RenderSettings& s) {
   if (target_.extent.width == s.width && target_.extent.height == s.height &&
-      target_.samples == s.samples && target_.resolved.image)
+      target_.samples == s.samples && target_.keepsDepth == s.keepDepth && target_.resolved.image)
     return;
   destroyBuffer(device_, readback_);
+  destroyBuffer(device_, depthReadback_);
   destroyRenderTarget(device_, target_);
-  target_ = createRenderTarget(device_, {s.width, s.height}, s.samples);
+  target_ = createRenderTarget(device_, {s.width, s.height}, s.samples, s.keepDepth);
   readback_ = createHostBuffer(device_, VkDeviceSize(s.width) * s.height * 4,
                                VK_BUFFER_USAGE_TRANSFER_DST_BIT, /*cached=*/true);
+  if (s.keepDepth)
+    depthReadback_ = createHostBuffer(device_, VkDeviceSize(s.width) * s.height * sizeof(float),
+                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT, /*cached=*/true);
 }
 
 image::Image OffscreenContext::render(const scene::DrawList& drawList,
@@ -67,6 +81,14 @@ image::Image OffscreenContext::render(const scene::DrawList& drawList,
 
 image::Image OffscreenContext::render(const GpuScene& scene, const FrameParams& frame,
                                       const RenderSettings& settings) {
+  image::Image out;
+  renderRaw(scene, frame, settings, [&](const Readback&) { out = imageFromReadback(readback_, target_.extent); });
+  return out;
+}
+
+void OffscreenContext::renderRaw(const GpuScene& scene, const FrameParams& frame,
+                                 const RenderSettings& settings,
+                                 const std::function<void(const Readback&)>& read) {
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point from, Clock::time_point to) {
     return std::chrono::duration<double>(to - from).count();
@@ -77,13 +99,15 @@ image::Image OffscreenContext::render(const GpuScene& scene, const FrameParams& 
   device_.submitAndWait([&](VkCommandBuffer cmd) {
     record(cmd, target_, pipelines_, scene, frame);
     recordReadback(cmd, target_, readback_);
+    if (target_.keepsDepth) recordDepthReadback(cmd, target_, depthReadback_);
   });
   const auto drawn = Clock::now();
-  image::Image out = imageFromReadback(readback_, target_.extent);
+  read({.extent = target_.extent,
+        .rgba = static_cast<const uint8_t*>(readback_.mapped),
+        .depth = target_.keepsDepth ? static_cast<const float*>(depthReadback_.mapped) : nullptr});
   lastTimes_.pipelines = pipelines_.creationSeconds() - pipelinesBefore;
   lastTimes_.frame = seconds(start, drawn) - lastTimes_.pipelines;
   lastTimes_.readback = seconds(drawn, Clock::now());
-  return out;
 }
 
 image::Image readTarget(const Device& device, const RenderTarget& target) {

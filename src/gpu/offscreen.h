@@ -2,6 +2,8 @@
 // OffscreenContext keeps the pipelines, the target and the readback buffer between renders, so
 // many scenes or frames cost one device start-up.
 #pragma once
+#include <functional>
+
 #include "gpu/device.h"
 #include "gpu/gpu_scene.h"
 #include "gpu/pipelines.h"
@@ -16,6 +18,16 @@ struct RenderSettings {
   Shading shading = Shading::Phong;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;  // must be supported (see Device)
   TextureFilter textureFilter = TextureFilter::Trilinear;
+  bool keepDepth = false;  // read the depth buffer back too (renderRaw)
+};
+
+// What a render read back, in the target's bottom-up rows: RGBA8, and with keepDepth the
+// depth buffer's values (reversed: 1 at the near plane, 0 where nothing was drawn). Valid
+// only during the call it is passed to.
+struct Readback {
+  VkExtent2D extent{};
+  const uint8_t* rgba = nullptr;
+  const float* depth = nullptr;  // null without keepDepth
 };
 
 class OffscreenContext {
@@ -29,6 +41,10 @@ class OffscreenContext {
   image::Image render(const scene::DrawList& drawList, const RenderSettings& settings);
   // Renders a frame of a scene already on the device.
   image::Image render(const GpuScene& scene, const FrameParams& frame, const RenderSettings& settings);
+  // The same frame, handed to `read` as mapped, so a caller converts it once into its own
+  // layout (libvkx3d's images) instead of through an image::Image.
+  void renderRaw(const GpuScene& scene, const FrameParams& frame, const RenderSettings& settings,
+                 const std::function<void(const Readback&)>& read);
 
   Pipelines& pipelines() { return pipelines_; }
 
@@ -47,6 +63,7 @@ class OffscreenContext {
   Pipelines pipelines_;
   RenderTarget target_;
   Buffer readback_;
+  Buffer depthReadback_;  // with keepDepth
   RenderTimes lastTimes_;
 };
 

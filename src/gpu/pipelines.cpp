@@ -277,8 +277,11 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
       .srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
       .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
       .alphaBlendOp = VK_BLEND_OP_ADD,
+      // The background leaves alpha as cleared: 1 - transparency, or 0 when the caller asked
+      // for a transparent background (FrameParams), so alpha says where a surface is drawn.
       .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+                        VK_COLOR_COMPONENT_B_BIT |
+                        (background ? VkColorComponentFlags(0) : VkColorComponentFlags(VK_COLOR_COMPONENT_A_BIT))};
   VkPipelineColorBlendStateCreateInfo blend{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
       .attachmentCount = 1,

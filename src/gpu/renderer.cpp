@@ -11,16 +11,24 @@
 namespace gpu {
 
 RenderTarget createRenderTarget(const Device& device, VkExtent2D extent,
-                                VkSampleCountFlagBits samples) {
-  RenderTarget t{.extent = extent, .samples = samples};
+                                VkSampleCountFlagBits samples, bool keepDepth) {
+  RenderTarget t{.extent = extent, .samples = samples, .keepsDepth = keepDepth};
+  const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
   try {
-    if (samples != VK_SAMPLE_COUNT_1_BIT)
+    if (msaa)
       t.multisampled = createImage(device, extent, kColorFormat,
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
                                        VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
                                    samples);
     t.depth = createImage(device, extent, kDepthFormat,
-                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples);
+                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                              (keepDepth && !msaa ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0),
+                          samples);
+    if (keepDepth && msaa)
+      t.depthResolved = createImage(device, extent, kDepthFormat,
+                                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                                        VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                    VK_SAMPLE_COUNT_1_BIT);
     t.resolved = createImage(device, extent, kColorFormat,
                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                              VK_SAMPLE_COUNT_1_BIT);
@@ -35,6 +43,7 @@ void destroyRenderTarget(const Device& device, RenderTarget& t) {
   destroyImage(device, t.multisampled);
   destroyImage(device, t.depth);
   destroyImage(device, t.resolved);
+  destroyImage(device, t.depthResolved);
 }
 
 namespace {
@@ -112,11 +121,15 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
                    colorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
                                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-  imageBarrier(cmd, target.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStage,
-               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStage,
-               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  for (const Image* img : {&target.depth, msaa && target.keepsDepth ? &target.depthResolved : nullptr})
+    if (img)
+      imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                   depthStage | VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStage | colorStage,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 
   const scene::Background& bg = scene.background;
   glm::vec3 clear = bg.skyColor.empty() ? glm::vec3(0.0f) : bg.skyColor[0];  // X3D default: black
@@ -129,13 +142,22 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
       .resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
       .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
       .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
-      .clearValue = {.color = {{clear.r, clear.g, clear.b, 1.0f - bg.transparency}}}};
-  VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-                                  .imageView = target.depth.view,
-                                  .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                  .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-                                  .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                                  .clearValue = {.depthStencil = {0.0f, 0}}};
+      .clearValue = {.color = {{clear.r, clear.g, clear.b,
+                                params.transparentBackground ? 0.0f : 1.0f - bg.transparency}}}};
+  // A kept depth buffer: sample 0 of each pixel (a depth that some surface really has there,
+  // where an average would invent one between a surface and the far plane).
+  const bool resolveDepth = msaa && target.keepsDepth;
+  VkRenderingAttachmentInfo depth{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = target.depth.view,
+      .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+      .resolveMode = resolveDepth ? VK_RESOLVE_MODE_SAMPLE_ZERO_BIT : VK_RESOLVE_MODE_NONE,
+      .resolveImageView = resolveDepth ? target.depthResolved.view : VK_NULL_HANDLE,
+      .resolveImageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+      .storeOp = target.keepsDepth && !msaa ? VK_ATTACHMENT_STORE_OP_STORE
+                                            : VK_ATTACHMENT_STORE_OP_DONT_CARE,
+      .clearValue = {.depthStencil = {0.0f, 0}}};
   VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                             .renderArea = {{0, 0}, target.extent},
                             .layerCount = 1,
@@ -197,6 +219,13 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                colorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                VK_ACCESS_2_TRANSFER_READ_BIT);
+  if (target.keepsDepth)
+    imageBarrier(cmd, target.depthToCopy().image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 // A depth resolve runs in the colour output stage.
+                 depthStage | colorStage,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
 }  // namespace gpu

@@ -19,10 +19,15 @@ struct RenderTarget {
   Image multisampled;  // only when samples > 1
   Image depth;
   Image resolved;      // the picture; left in TRANSFER_SRC_OPTIMAL after record()
+  // With keepsDepth, the depth buffer is kept too (sample 0 of each pixel when multisampled,
+  // in depthResolved) and left in TRANSFER_SRC_OPTIMAL: depthToCopy() is the image to read.
+  bool keepsDepth = false;
+  Image depthResolved;  // only when keepsDepth and samples > 1
+  const Image& depthToCopy() const { return samples == VK_SAMPLE_COUNT_1_BIT ? depth : depthResolved; }
 };
 
 RenderTarget createRenderTarget(const Device& device, VkExtent2D extent,
-                                VkSampleCountFlagBits samples);
+                                VkSampleCountFlagBits samples, bool keepDepth = false);
 void destroyRenderTarget(const Device& device, RenderTarget& target);
 
 // What may change from frame to frame without touching the GpuScene.
@@ -30,6 +35,8 @@ struct FrameParams {
   scene::Camera camera;
   bool headlight = true;
   Shading shading = Shading::Phong;
+  // Clear alpha to 0 instead of 1 - Background.transparency (the colours stay the same).
+  bool transparentBackground = false;
 };
 
 // Records clearing and drawing `target`. Pipelines are made on first use (hence not const).

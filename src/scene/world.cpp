@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <numeric>
+#include <unordered_set>
 
 #include "x3d/fields.h"
 #include "x3d/node_types.h"
@@ -86,18 +87,21 @@ WorldUpdate World::viewFrom(const std::optional<Camera>& viewer) {
   return flattenAgain(nullptr);
 }
 
+namespace {
+
+x3d::Diagnostic errorAbout(const x3d::Scene& scene, std::string message) {
+  return {.loc = {scene.file, 0}, .severity = x3d::Severity::Error, .message = std::move(message)};
+}
+
+}  // namespace
+
 WorldUpdate World::setField(const std::string& defName, std::string_view field, std::string_view value) {
-  auto fail = [&](std::string message) {
-    return WorldUpdate{.error = x3d::Diagnostic{.loc = {scene_.file, 0},
-                                                .severity = x3d::Severity::Error,
-                                                .message = std::move(message)}};
-  };
+  auto fail = [&](std::string message) { return WorldUpdate{.error = errorAbout(scene_, std::move(message))}; };
   if (!ok()) return fail("the scene did not load");
   auto found = scene_.defs.find(defName);
   if (found == scene_.defs.end()) return fail("no node is named '" + defName + "'");
   x3d::Node& node = *found->second;
-  const x3d::NodeType* type = x3d::findNodeType(node.typeName);
-  const x3d::FieldBinding* binding = type ? x3d::findField(*type, field) : nullptr;
+  const x3d::FieldBinding* binding = node.type ? x3d::findField(*node.type, field) : nullptr;
   if (!binding || !binding->parse)
     return fail(std::string(node.typeName) + " '" + defName + "' has no field '" + std::string(field) +
                 "' that can be set");
@@ -106,6 +110,43 @@ WorldUpdate World::setField(const std::string& defName, std::string_view field, 
     return fail(std::string(node.typeName) + " '" + defName + "' " + std::string(field) + ": " + error);
   const std::unordered_set<const x3d::Node*> changed{&node};
   return flattenAgain(&changed);
+}
+
+World::FieldRead World::getField(const std::string& defName, std::string_view field) const {
+  auto fail = [&](std::string message) { return FieldRead{.error = errorAbout(scene_, std::move(message))}; };
+  if (!ok()) return fail("the scene did not load");
+  auto found = scene_.defs.find(defName);
+  if (found == scene_.defs.end()) return fail("no node is named '" + defName + "'");
+  const x3d::Node& node = *found->second;
+  const x3d::FieldBinding* binding = node.type ? x3d::findField(*node.type, field) : nullptr;
+  if (!binding || !binding->get)
+    return fail(std::string(node.typeName) + " '" + defName + "' has no field '" + std::string(field) +
+                "' that can be read");
+  return {.type = binding->type, .value = binding->get(node)};
+}
+
+std::vector<const x3d::Node*> World::viewpoints() const {
+  std::vector<const x3d::Node*> found;
+  std::unordered_set<const x3d::Node*> seen;
+  // Every slot of every node, so Viewpoints inside Switch, LOD, Inline or a prototype's body
+  // are found as well; a stack, not recursion, for deeply nested files.
+  std::vector<const x3d::Node*> stack;
+  for (auto root = scene_.roots.rbegin(); root != scene_.roots.rend(); ++root)
+    if (*root) stack.push_back(root->get());
+  while (!stack.empty()) {
+    const x3d::Node& node = *stack.back();
+    stack.pop_back();
+    if (!seen.insert(&node).second) continue;
+    if (x3d::isViewpoint(node.kind)) found.push_back(&node);
+    if (!node.type) continue;
+    std::vector<const x3d::Node*> children;
+    for (const x3d::SlotBinding& slot : node.type->slots)
+      if (slot.nodes)
+        for (const x3d::NodePtr& child : slot.nodes(node))
+          if (child) children.push_back(child.get());
+    stack.insert(stack.end(), children.rbegin(), children.rend());  // the first on top
+  }
+  return found;
 }
 
 }  // namespace scene

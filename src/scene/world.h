@@ -71,6 +71,17 @@ class World {
   // file could have set it, and flattens again. An unknown name, a field that cannot be set or
   // a bad value is an error, and the scene stays as it was.
   WorldUpdate setField(const std::string& defName, std::string_view field, std::string_view value);
+  // The value a ROUTE from that field would carry now, with the field's X3D type; an error
+  // for an unknown name or a field that cannot be read (a node field, a non-routable one).
+  struct FieldRead {
+    x3d::FieldType type = x3d::FieldType::SFString;
+    x3d::FieldValue value;
+    std::optional<x3d::Diagnostic> error;
+  };
+  FieldRead getField(const std::string& defName, std::string_view field) const;
+  // The Viewpoints and OrthoViewpoints of the scene graph, in the order of the file (each
+  // once, however often it is USEd).
+  std::vector<const x3d::Node*> viewpoints() const;
 
  private:
   World() = default;

@@ -341,6 +341,7 @@ struct Viewpoint : Node {
   glm::vec3 position{0, 0, 10};
   glm::vec4 orientation{0, 0, 1, 0};
   float fieldOfView = kPi / 4;
+  std::string description;  // what a user picks it by (libvkx3d's World::viewpoints)
 };
 // OrthoViewpoint (23.4.5): an orthographic view of the box minX minY maxX maxY (fieldOfView)
 // in view space; Viewpoint's fieldOfView is not used.
