@@ -1,5 +1,6 @@
 # make demo : install missing Debian packages, configure, build, render scenes/lighting_showcase.x3d
-# make test : the same set-up, then every test (ctest)
+# make test : the same set-up, then every test (ctest), then the Python package's (test-python)
+# make test-python : the Python package built by pip in a fresh venv over this build, and its pytest suite
 # make report : the conformance cases side by side with their references, in build/report/index.html
 # make test-asan : every test again, built with AddressSanitizer + UBSan (in build-asan)
 # make test-tsan : the tests without a device again, built with ThreadSanitizer (in build-tsan)
@@ -11,7 +12,8 @@ JOBS     ?= $(shell nproc)
 PACKAGES := cmake ninja-build g++ make pkg-config \
             mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers glslang-tools spirv-tools \
             libglm-dev libglfw3-dev libtinyxml2-dev libstb-dev libgtest-dev zlib1g-dev xvfb xauth \
-            liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra nlohmann-json3-dev
+            liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra nlohmann-json3-dev \
+            python3-dev python3-venv
 
 ASAN_BUILD   ?= build-asan
 TSAN_BUILD   ?= build-tsan
@@ -26,7 +28,7 @@ SAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_r
 FLOOR_SRC := $(CURDIR)/../shared/tools/floor
 BENCH_ARGS ?=
 
-.PHONY: all deps deps-fuzz configure build demo test report test-asan test-tsan fuzz clean bench bench-scaling floor
+.PHONY: all deps deps-fuzz configure build demo test test-python report test-asan test-tsan fuzz clean bench bench-scaling floor
 
 all: build
 
@@ -59,6 +61,22 @@ demo: configure
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	@$(MAKE) --no-print-directory test-python
+
+# Debian's Python (the one python3-dev has headers for). numpy, pytest and the build's
+# scikit-build-core and nanobind come from PyPI. The package links this build's libvkx3d
+# (vkx3d_DIR), so pip compiles the binding only; python/CMakeLists.txt builds the library
+# itself when pip is run without it.
+PYTHON  ?= /usr/bin/python3
+PY_VENV := $(BUILD)/python-venv
+test-python: build
+	rm -rf $(PY_VENV)
+	$(PYTHON) -m venv $(PY_VENV)
+	$(PY_VENV)/bin/pip install -q --disable-pip-version-check numpy pytest
+	$(PY_VENV)/bin/pip install -q --disable-pip-version-check . \
+	  --config-settings=cmake.define.vkx3d_DIR=$(CURDIR)/$(BUILD) \
+	  --config-settings=build-dir=$(CURDIR)/$(BUILD)/python-build
+	cd tests/python && VKX3D_BINARY=$(CURDIR)/$(BUILD)/vkx3d $(CURDIR)/$(PY_VENV)/bin/python -m pytest -q -p no:cacheprovider
 
 # Runs the conformance test with VKX3D_REPORT_DIR set, then tests/make_report.py (the CMake
 # target `report`); failing cases are in the report, not a failed make.
