@@ -32,7 +32,8 @@ gpu::Device* testDevice(std::string* why) {
     const char* name = std::getenv("VKX3D_TEST_DEVICE");
     try {
       device = std::make_unique<gpu::Device>(
-          gpu::DeviceOptions{.nameFilter = name ? name : "llvmpipe", .validation = true});
+          gpu::DeviceOptions{.nameFilter = name ? name : "llvmpipe", .validation = true,
+                             .onMessage = gpu::printToStderr});
     } catch (const gpu::Error& e) {
       failure = e.what();
     }

@@ -28,6 +28,9 @@ from ._vkx3d import DeviceError
 
 __version__: str = _vkx3d.version()
 
+DeviceError.__doc__ = ("No usable Vulkan device, or Vulkan failed (never a bad scene); the message "
+                       "says what to install when there is no driver at all.")
+
 __all__ = [
     "render", "load", "loads", "diff", "read_png", "write_png", "Scene", "Renderer", "Diagnostic",
     "SceneError", "SceneWarning", "DeviceError", "SHADINGS", "TEXTURE_FILTERS",

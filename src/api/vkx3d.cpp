@@ -3,6 +3,7 @@
 // command line does with the same pieces (app/sequence.cpp) gives the same pixels.
 #include "vkx3d/vkx3d.h"
 
+#include <algorithm>
 #include <cstring>
 #include <exception>
 #include <glm/glm.hpp>
@@ -218,7 +219,7 @@ Renderer::Renderer() : Renderer(Options{}) {}
 Renderer::Renderer(const Options& options) : impl_(std::make_unique<Impl>()) {
   try {
     impl_->device = std::make_unique<gpu::Device>(gpu::DeviceOptions{
-        .nameFilter = options.device, .validation = options.validation, .printValidation = false});
+        .nameFilter = options.device, .validation = options.validation});  // counted, not printed
     impl_->context = std::make_unique<gpu::OffscreenContext>(*impl_->device);
   } catch (const gpu::Error& e) {
     throw Error(e.what());
@@ -239,9 +240,9 @@ Image Renderer::render(const World& world, const RenderOptions& options, DepthIm
     throw Error("image size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
                 " is outside 1.." + std::to_string(limit));
   const VkSampleCountFlagBits samples = device.supportedSamples(options.msaa);
-  if (uint32_t(samples) < options.msaa)
-    impl_->notes.push_back(device.name() + " offers no " + std::to_string(options.msaa) + "x MSAA; used " +
-                           std::to_string(uint32_t(samples)) + "x");
+  if (std::string note = gpu::samplesNote(device, options.msaa);
+      !note.empty() && std::find(impl_->notes.begin(), impl_->notes.end(), note) == impl_->notes.end())
+    impl_->notes.push_back(std::move(note));  // once per level asked for
   try {
     gpu::GpuScene gpuScene = gpu::createGpuScene(device, impl_->context->pipelines(), drawList,
                                                  {.textureFilter = options.textureFilter});

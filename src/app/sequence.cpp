@@ -49,10 +49,12 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
       o.height > device.properties.limits.maxImageDimension2D)
     return fail(kExitDeviceError, "image size exceeds the device's limit of " +
                                       std::to_string(device.properties.limits.maxImageDimension2D));
+  if (std::string note = gpu::samplesNote(device, o.msaa); !note.empty() && !o.quiet)
+    std::cerr << "vkx3d: warning: " << note << "\n";
   gpu::RenderSettings settings{.width = o.width,
                                .height = o.height,
                                .shading = o.shading,
-                               .samples = gpu::chooseSamples(device, o.msaa, o.quiet),
+                               .samples = device.supportedSamples(o.msaa),
                                .textureFilter = o.textureFilter};
   const auto start = Clock::now();
   auto phase = Clock::now();
@@ -128,7 +130,10 @@ OffscreenGpu startOffscreen(const Options& o, std::shared_future<uint32_t> featu
   OffscreenGpu gpu;
   auto phase = Clock::now();
   gpu.device = std::make_unique<gpu::Device>(
-      gpu::DeviceOptions{.nameFilter = o.device, .validation = o.validation, .verbose = o.verbose});
+      gpu::DeviceOptions{.nameFilter = o.device,
+                         .validation = o.validation,
+                         .onMessage = gpu::printToStderr,
+                         .verbose = o.verbose});
   gpu.deviceSeconds = secondsSince(phase);
   phase = Clock::now();
   gpu.context = std::make_unique<gpu::OffscreenContext>(*gpu.device);

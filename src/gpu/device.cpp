@@ -114,7 +114,7 @@ VkInstance createInstance(const DeviceOptions& options, const VkDebugUtilsMessen
 }  // namespace
 
 Device::Device(const DeviceOptions& options)
-    : printValidation_(options.printValidation), alsoCount_(options.alsoCount),
+    : onMessage_(options.onMessage), alsoCount_(options.alsoCount),
       verbose_(options.verbose) {
   try {
     init(options);
@@ -225,13 +225,13 @@ void Device::release() {
   }
 }
 
-VkSampleCountFlagBits chooseSamples(const Device& device, uint32_t wanted, bool quiet) {
-  VkSampleCountFlagBits samples = device.supportedSamples(wanted);
-  if (samples != wanted && !quiet)
-    std::fprintf(stderr, "vkx3d: warning: %s offers no %ux MSAA; using %ux\n",
-                 device.name().c_str(), wanted, unsigned(samples));
-  return samples;
+std::string samplesNote(const Device& device, uint32_t wanted) {
+  const uint32_t samples = device.supportedSamples(wanted);
+  if (samples == wanted) return "";
+  return device.name() + " offers no " + std::to_string(wanted) + "x MSAA; using " + std::to_string(samples) + "x";
 }
+
+void printToStderr(const std::string& message) { std::fprintf(stderr, "%s\n", message.c_str()); }
 
 VkSampleCountFlagBits Device::supportedSamples(uint32_t wanted) const {
   VkSampleCountFlags both = properties.limits.framebufferColorSampleCounts &
@@ -288,10 +288,10 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Device::onValidationMessage(
     self->validationMessages_++;
     if (self->alsoCount_) (*self->alsoCount_)++;
   }
-  if (self->printValidation_ && (validation || self->verbose_))
-    std::fprintf(stderr, "vulkan %s%s: %s\n", validation ? "" : "note, ",
-                 severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning",
-                 data->pMessage);
+  if (self->onMessage_ && (validation || self->verbose_))
+    self->onMessage_(std::string("vulkan ") + (validation ? "" : "note, ") +
+                     (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning") +
+                     ": " + data->pMessage);
   return VK_FALSE;
 }
 

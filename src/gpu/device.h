@@ -14,7 +14,11 @@ namespace gpu {
 struct DeviceOptions {
   std::string nameFilter;        // substring of the device name; empty: prefer a real GPU
   bool validation = false;       // enable VK_LAYER_KHRONOS_validation and count its messages
-  bool printValidation = true;   // print each validation message to stderr
+  // Each validation message (and with `verbose` each performance or loader note) as one line,
+  // "vulkan error: ...", "vulkan note, warning: ...". gpu/ prints nothing itself: the command
+  // line passes a printer (printToStderr), the library none (it counts only). May be called
+  // from the driver's threads.
+  std::function<void(const std::string&)> onMessage;
   // Also counts messages here: it outlives the Device, so what vkDestroyDevice reports (leaked
   // objects) is counted too.
   std::atomic<uint32_t>* alsoCount = nullptr;
@@ -65,7 +69,7 @@ class Device {
 
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   std::atomic<uint32_t> validationMessages_{0};
-  bool printValidation_ = true;
+  std::function<void(const std::string&)> onMessage_;
   std::atomic<uint32_t>* alsoCount_ = nullptr;
   bool verbose_ = false;
 };
@@ -82,7 +86,11 @@ void Device::submitAndWait(F&& record) const {
   endOneTimeAndWait(cmd);
 }
 
-// supportedSamples(wanted), with a warning on stderr (unless quiet) when it is fewer.
-VkSampleCountFlagBits chooseSamples(const Device& device, uint32_t wanted, bool quiet);
+// What supportedSamples(wanted) changed, for the caller to report ("" when it is `wanted`):
+// "NAME offers no 8x MSAA; using 4x".
+std::string samplesNote(const Device& device, uint32_t wanted);
+
+// A DeviceOptions::onMessage that writes each message to stderr.
+void printToStderr(const std::string& message);
 
 }  // namespace gpu

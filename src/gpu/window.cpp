@@ -143,6 +143,7 @@ void Window::init(const scene::DrawList& drawList, std::atomic<uint32_t>* messag
   device_ = std::make_unique<Device>(DeviceOptions{
       .nameFilter = settings.deviceName,
       .validation = settings.validation,
+      .onMessage = printToStderr,
       .alsoCount = messages,
       .instanceExtensions = {extensions, extensions + extensionCount},
       .swapchain = true,
@@ -157,8 +158,10 @@ void Window::init(const scene::DrawList& drawList, std::atomic<uint32_t>* messag
     throw Error(device.name() + ": its graphics queue cannot present to this window (a separate "
                                 "present queue is not supported)");
 
-  maxSamples_ = chooseSamples(device, settings.msaa == 1 ? 4 : settings.msaa, true);
-  samples_ = chooseSamples(device, settings.msaa, settings.quiet);
+  maxSamples_ = device.supportedSamples(settings.msaa == 1 ? 4 : settings.msaa);
+  samples_ = device.supportedSamples(settings.msaa);
+  if (std::string note = samplesNote(device, settings.msaa); !note.empty() && !settings.quiet)
+    std::cerr << "vkx3d: warning: " << note << "\n";
   pipelines_ = std::make_unique<Pipelines>(device);
   frame_ = {.camera = drawList.camera, .headlight = drawList.headlight, .shading = settings.shading};
   setScene(drawList, false);

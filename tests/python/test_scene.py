@@ -1,5 +1,6 @@
 """vkx3d.Scene: get and set, time, probe, viewpoints, diagnostics, errors, diff."""
 import json
+import pathlib
 import os
 import subprocess
 import sys
@@ -194,3 +195,18 @@ def test_diff_gives_the_command_lines_numbers(renderer, cli, tmp_path):
         vkx3d.diff(a, a[:10])
     with pytest.raises(ValueError, match="uint8"):
         vkx3d.diff(a.astype(np.float32), a)
+
+
+def test_every_public_name_is_documented_and_typed():
+    import inspect
+    for name in vkx3d.__all__:
+        thing = getattr(vkx3d, name)
+        if callable(thing) and not isinstance(thing, type) or inspect.isclass(thing):
+            assert inspect.getdoc(thing), f"vkx3d.{name} has no docstring"
+        if inspect.isfunction(thing):
+            hints = inspect.signature(thing)
+            assert hints.return_annotation is not inspect.Signature.empty, f"vkx3d.{name} has no return type"
+    for method in ("render", "get", "set", "at", "probe"):
+        assert inspect.getdoc(getattr(vkx3d.Scene, method)), f"Scene.{method}"
+    stubs = pathlib.Path(vkx3d.__file__).with_name("_vkx3d.pyi")
+    assert stubs.is_file() and pathlib.Path(vkx3d.__file__).with_name("py.typed").is_file()
