@@ -42,7 +42,8 @@ set(VKX3D_IMAGE_SOURCES
   src/image/mipmaps.cpp src/image/compare.cpp src/image/font.cpp src/image/sheet.cpp)
 set(VKX3D_SCENE_SOURCES
   src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp src/x3d/node_tables.cpp
-  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/parser_protos.cpp src/x3d/parser_inline.cpp
+  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/scene_builder.cpp
+  src/x3d/scene_builder_protos.cpp src/x3d/scene_builder_inline.cpp
   src/scene/geometry.cpp src/scene/grouping.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
   src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
   src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
@@ -168,7 +169,8 @@ target_compile_definitions(vkx3d_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FOR
                            VKX3D_VERSION="${PROJECT_VERSION}")
 target_include_directories(vkx3d_image PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(vkx3d_image PUBLIC vkx3d_base PRIVATE PkgConfig::LCMS2 ZLIB::ZLIB)
-target_link_libraries(vkx3d_scene PUBLIC vkx3d_image tinyxml2::tinyxml2 Freetype::Freetype)
+target_link_libraries(vkx3d_scene PUBLIC vkx3d_image tinyxml2::tinyxml2 Freetype::Freetype
+                      PRIVATE ZLIB::ZLIB)
 add_dependencies(vkx3d_gpu shaders)
 target_include_directories(vkx3d_gpu PUBLIC shaders ${SHADER_HEADERS_DIR})
 target_link_libraries(vkx3d_gpu PUBLIC vkx3d_scene Vulkan::Vulkan)

@@ -22,6 +22,8 @@
 #include <thread>
 #include <vector>
 
+#include <zlib.h>
+
 extern char** environ;
 
 namespace {
@@ -80,11 +82,55 @@ const char* kTail = "</Scene></X3D>\n";
 
 // Writes the large input `wanted` into `dir` (ctest runs each case in its own process, so
 // each makes only its own).
+// `parts` gzip-compressed (RFC 1952), each part repeated `times[i]` times, streamed so that a
+// bomb of a GiB of spaces is never in memory.
+std::string gzipped(const std::vector<std::pair<std::string, size_t>>& parts) {
+  z_stream z{};
+  EXPECT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY), Z_OK);
+  std::string out;
+  char chunk[1 << 16];
+  auto pump = [&](const std::string& data, int flush) {
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+    z.avail_in = uInt(data.size());
+    do {
+      z.next_out = reinterpret_cast<Bytef*>(chunk);
+      z.avail_out = sizeof chunk;
+      deflate(&z, flush);
+      out.append(chunk, sizeof chunk - z.avail_out);
+    } while (z.avail_out == 0);
+  };
+  for (const auto& [text, times] : parts)
+    for (size_t i = 0; i < times; ++i) pump(text, Z_NO_FLUSH);
+  pump("", Z_FINISH);
+  deflateEnd(&z);
+  return out;
+}
+
 void generate(const fs::path& dir, const std::string& wanted) {
   auto write = [&](const std::string& name, const std::string& text) {
     if (name == wanted) std::ofstream(dir / name) << text;
   };
   auto want = [&](std::string_view prefix) { return wanted.starts_with(prefix); };
+  if (want("gzip_")) {  // gzip is found by its bytes, whatever the name; inflated within limits
+    const std::string scene = std::string(kHead) + "<Shape><Box/></Shape>\n" + kTail;
+    const std::string packed = gzipped({{scene, 1}});
+    write("gzip_scene.x3d", packed);
+    write("gzip_truncated.x3dz", packed.substr(0, packed.size() / 2));
+    std::string corrupt = packed;
+    corrupt[corrupt.size() / 2] ^= 0x55;
+    write("gzip_corrupt.x3d.gz", corrupt);
+    write("gzip_classic.x3dvz", gzipped({{"#X3D V3.3 utf8\nShape { geometry Box {} }\n", 1}}));
+    // Two members, the scene split between them, as `cat a.gz b.gz` makes.
+    write("gzip_two_members.x3d", gzipped({{scene.substr(0, 20), 1}}) + gzipped({{scene.substr(20), 1}}));
+    // 1 GiB and 1 MiB of spaces inside the scene, past the 1 GiB a file may be: one member of
+    // 1 MiB compressed once and repeated (concatenated members are one gzip file), ~1 MB.
+    if (wanted == "gzip_bomb.x3d") {
+      std::string bomb = gzipped({{kHead, 1}});
+      const std::string mebibyte = gzipped({{std::string(size_t(1) << 20, ' '), 1}});
+      for (int i = 0; i < 1025; ++i) bomb += mebibyte;
+      write("gzip_bomb.x3d", bomb + gzipped({{kTail, 1}}));
+    }
+  }
   if (want("use_chain_20k")) {  // 20k groups, each USEing the previous one: XML 3 deep, graph 20k.
     std::string s = kHead;
     s += "<Group DEF='g0'><Shape><Box/></Shape></Group>\n";

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "x3d/front_end.h"
 #include "x3d/node_types.h"
 #include "x3d/parser.h"
 
@@ -244,4 +245,26 @@ TEST(Parser, UnitStatementsThatChangeValuesWarn) {
   EXPECT_TRUE(hasMessage(r.diagnostics, 3, Severity::Warning,
                          "UNIT length (conversionFactor 1000) is not applied"))
       << all(r.diagnostics);
+}
+
+TEST(FrontEnd, TheEncodingIsFoundFromTheBytes) {
+  using x3d::detail::Encoding;
+  using x3d::detail::encodingOf;
+  EXPECT_EQ(encodingOf("<?xml version='1.0'?><X3D/>"), Encoding::Xml);
+  EXPECT_EQ(encodingOf("\xEF\xBB\xBF\n  <X3D/>"), Encoding::Xml) << "a byte order mark and blanks first";
+  EXPECT_EQ(encodingOf("#X3D V4.0 utf8\n"), Encoding::ClassicVrml);
+  EXPECT_EQ(encodingOf("#VRML V2.0 utf8\n"), Encoding::Vrml97);
+  EXPECT_EQ(encodingOf("#VRML V1.0 ascii\n"), Encoding::Vrml1);
+  EXPECT_EQ(encodingOf(" {\"X3D\": {}}"), Encoding::Json);
+  EXPECT_EQ(encodingOf("\x1f\x8b\x08"), Encoding::Gzip);
+  EXPECT_EQ(encodingOf("hello"), Encoding::Unknown);
+  EXPECT_EQ(encodingOf(""), Encoding::Unknown);
+}
+
+TEST(FrontEnd, AStringIsReadByItsBytesToo) {
+  x3d::ParseResult classic = x3d::parseString("#X3D V3.3 utf8\nShape { geometry Box {} }", "c.x3dv");
+  ASSERT_FALSE(classic.ok());
+  EXPECT_EQ(classic.diagnostics.items[0].format(),
+            "c.x3dv:1: error: this file is in X3D's ClassicVRML encoding ('#X3D V3.3 utf8'); vkx3d reads "
+            "the XML encoding only");
 }

@@ -17,6 +17,10 @@ void Diagnostics::error(const FileLoc& loc, std::string message) {
   items.push_back({loc, Severity::Error, std::move(message)});
 }
 
+void Diagnostics::add(const FileLoc& loc, Severity severity, std::string message) {
+  items.push_back({loc, severity, std::move(message)});
+}
+
 bool Diagnostics::hasErrors() const { return count(Severity::Error) > 0; }
 
 size_t Diagnostics::count(Severity severity) const {

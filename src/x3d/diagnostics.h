@@ -25,6 +25,7 @@ struct Diagnostics {
 
   void warning(const FileLoc& loc, std::string message);
   void error(const FileLoc& loc, std::string message);
+  void add(const FileLoc& loc, Severity severity, std::string message);
   bool hasErrors() const;
   size_t count(Severity severity) const;
 };

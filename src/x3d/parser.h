@@ -1,5 +1,7 @@
-// X3D XML encoding -> node graph. Never throws on bad input: problems become diagnostics with
-// file:line, unknown nodes and fields are skipped with a warning, and the rest is kept.
+// A scene file -> node graph: the entry point over the front ends (front_end.h, which the
+// file's bytes pick) and the SceneBuilder (scene_builder.h). Never throws on bad input:
+// problems become diagnostics with file:line, unknown nodes and fields are skipped with a
+// warning, and the rest is kept.
 #pragma once
 #include <string>
 #include <string_view>
@@ -28,7 +30,7 @@ struct ParseOptions {
 
 ParseResult parseFile(const std::string& path, const ParseOptions& options = {});
 // `fileName` is only used in messages, and is what relative urls are relative to.
-ParseResult parseString(std::string_view xml, const std::string& fileName = "<string>",
+ParseResult parseString(std::string_view text, const std::string& fileName = "<string>",
                         const ParseOptions& options = {});
 
 }  // namespace x3d

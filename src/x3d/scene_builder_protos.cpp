@@ -14,18 +14,17 @@
 #include <filesystem>
 
 #include "x3d/fields.h"
-#include "x3d/parser_impl.h"
+#include "x3d/scene_builder.h"
 
 namespace x3d::detail {
 
-std::vector<ProtoField> Parser::interfaceFields(const XMLElement& parent) {
+std::vector<ProtoField> SceneBuilder::interfaceFields(const syntax::Element& parent) {
   std::vector<ProtoField> fields;
-  for (const XMLElement* f = parent.FirstChildElement("field"); f;
-       f = f->NextSiblingElement("field")) {
+  for (const syntax::Element* f : parent.each("field")) {
     ProtoField field{.element = f};
-    if (const char* name = f->Attribute("name")) field.name = name;
-    if (const char* type = f->Attribute("type")) field.type = type;
-    if (const char* access = f->Attribute("accessType")) field.access = access;
+    if (const char* name = f->attribute("name")) field.name = name;
+    if (const char* type = f->attribute("type")) field.type = type;
+    if (const char* access = f->attribute("accessType")) field.access = access;
     if (field.name.empty()) {
       warn(*f, "<field> without a name; ignored");
       continue;
@@ -35,15 +34,15 @@ std::vector<ProtoField> Parser::interfaceFields(const XMLElement& parent) {
   return fields;
 }
 
-void Parser::declareProto(const XMLElement& e) {
+void SceneBuilder::declareProto(const syntax::Element& e) {
   auto decl = std::make_shared<ProtoDecl>();
-  if (const char* name = e.Attribute("name")) decl->name = name;
+  if (const char* name = e.attribute("name")) decl->name = name;
   if (decl->name.empty()) return warn(e, "<ProtoDeclare> without a name; ignored");
   decl->file = ns_->file;
   decl->scope = ns_->protos;
-  if (const XMLElement* iface = e.FirstChildElement("ProtoInterface"))
+  if (const syntax::Element* iface = e.firstChild("ProtoInterface"))
     decl->fields = interfaceFields(*iface);
-  decl->body = e.FirstChildElement("ProtoBody");
+  decl->body = e.firstChild("ProtoBody");
   if (!decl->body) return warn(e, "<ProtoDeclare> '" + decl->name + "' has no <ProtoBody>; ignored");
   if (ns_->protos.count(decl->name))
     warn(e, "prototype '" + decl->name + "' declared again; later instances use this one");
@@ -51,16 +50,16 @@ void Parser::declareProto(const XMLElement& e) {
 }
 
 // The prototypes a file declares at its top level, by name (for ExternProtoDeclare urls).
-const ProtoMap* Parser::externProtos(const std::string& path) {
+const ProtoMap* SceneBuilder::externProtos(const std::string& path) {
   if (auto it = externFiles_.find(path); it != externFiles_.end()) return &it->second;
   return nullptr;
 }
 
-void Parser::declareExternProto(const XMLElement& e) {
-  std::string name = e.Attribute("name") ? e.Attribute("name") : "";
+void SceneBuilder::declareExternProto(const syntax::Element& e) {
+  std::string name = e.attribute("name") ? e.attribute("name") : "";
   if (name.empty()) return warn(e, "<ExternProtoDeclare> without a name; ignored");
   std::vector<std::string> urls;
-  if (const char* url = e.Attribute("url")) parseField(url, urls);
+  if (const char* url = e.attribute("url")) parseField(url, urls);
   for (const std::string& url : urls) {
     size_t hash = url.find('#');
     std::string file = url.substr(0, hash);
@@ -81,16 +80,15 @@ void Parser::declareExternProto(const XMLElement& e) {
     if (!externProtos(path)) {
       // Read the file's own declarations (and its ExternProtoDeclares) in a namespace of its own.
       ProtoMap& protos = externFiles_[path];
-      const tinyxml2::XMLDocument* doc = loadDocument(e, path, "ExternProtoDeclare");
-      const XMLElement* root = doc ? doc->RootElement() : nullptr;
-      const XMLElement* scene = root ? root->FirstChildElement("Scene") : nullptr;
+      const syntax::Element* root = loadDocument(e, path, "ExternProtoDeclare");
+      const syntax::Element* scene = root ? root->firstChild("Scene") : nullptr;
       if (scene) {
         Namespace theirs{.file = shownPath(path)};
         Namespace* outer = ns_;
         ns_ = &theirs;
         fileChain_.push_back(path);
-        for (const XMLElement* c = scene->FirstChildElement(); c; c = c->NextSiblingElement()) {
-          std::string_view n = c->Name();
+        for (const syntax::Element* c : scene->each()) {
+          std::string_view n = c->name;
           if (n == "ProtoDeclare") declareProto(*c);
           else if (n == "ExternProtoDeclare") declareExternProto(*c);
         }
@@ -114,8 +112,8 @@ void Parser::declareExternProto(const XMLElement& e) {
   ns_->protos[name] = std::move(unresolved);
 }
 
-NodePtr Parser::parseProtoInstance(const XMLElement& e) {
-  std::string name = e.Attribute("name") ? e.Attribute("name") : "";
+NodePtr SceneBuilder::parseProtoInstance(const syntax::Element& e) {
+  std::string name = e.attribute("name") ? e.attribute("name") : "";
   auto it = ns_->protos.find(name);
   if (it == ns_->protos.end()) {
     warn(e, "<ProtoInstance> of '" + name +
@@ -142,20 +140,19 @@ NodePtr Parser::parseProtoInstance(const XMLElement& e) {
     return nullptr;
   }
   ProtoContext context{.decl = &decl};
-  for (const XMLElement* v = e.FirstChildElement("fieldValue"); v;
-       v = v->NextSiblingElement("fieldValue")) {
-    std::string field = v->Attribute("name") ? v->Attribute("name") : "";
+  for (const syntax::Element* v : e.each("fieldValue")) {
+    std::string field = v->attribute("name") ? v->attribute("name") : "";
     const ProtoField* declared = decl.field(field);
     if (!declared) {
       warn(*v, "prototype '" + name + "' has no field '" + field + "'; fieldValue ignored");
       continue;
     }
     ProtoValue value;
-    if (const char* text = v->Attribute("value"); text || !declared->holdsNodes()) {
+    if (const char* text = v->attribute("value"); text || !declared->holdsNodes()) {
       value.text = text ? text : "";
     } else {
       value.isNodes = true;
-      for (const XMLElement* c = v->FirstChildElement(); c; c = c->NextSiblingElement())
+      for (const syntax::Element* c : v->each())
         if (NodePtr node = parseNode(*c); node && node->type)
           value.nodes.push_back(std::move(node));
     }
@@ -163,11 +160,10 @@ NodePtr Parser::parseProtoInstance(const XMLElement& e) {
   }
   // Inside a body, the instance's own IS hands the outer instance's values on.
   std::vector<std::pair<std::string, std::string>> forwarded;  // (this field, outer field)
-  for (const XMLElement* is = e.FirstChildElement("IS"); is; is = is->NextSiblingElement("IS")) {
-    for (const XMLElement* c = is->FirstChildElement("connect"); c;
-         c = c->NextSiblingElement("connect")) {
-      const char* nodeField = c->Attribute("nodeField");
-      const char* protoField = c->Attribute("protoField");
+  for (const syntax::Element* is : e.each("IS")) {
+    for (const syntax::Element* c : is->each("connect")) {
+      const char* nodeField = c->attribute("nodeField");
+      const char* protoField = c->attribute("protoField");
       if (!nodeField || !protoField || !ns_->proto) {
         warn(*c, ns_->proto ? "<connect> needs nodeField and protoField; ignored"
                             : "<IS> outside a ProtoBody; ignored");
@@ -187,7 +183,7 @@ NodePtr Parser::parseProtoInstance(const XMLElement& e) {
       if (auto from = iface.connections.find(mine); from != iface.connections.end())
         to.insert(to.end(), from->second.begin(), from->second.end());
     }
-  if (const char* def = e.Attribute("DEF")) {
+  if (const char* def = e.attribute("DEF")) {
     // The DEF names the first node for USE; ROUTEs to it go through the interface.
     if (ns_->defs.count(def)) warn(e, "DEF '" + std::string(def) + "' redefined; later USEs see this one");
     ns_->defs[def] = first;
@@ -196,7 +192,7 @@ NodePtr Parser::parseProtoInstance(const XMLElement& e) {
   return first;
 }
 
-NodePtr Parser::instantiate(const XMLElement& e, const ProtoDecl& decl, ProtoContext& context) {
+NodePtr SceneBuilder::instantiate(const syntax::Element& e, const ProtoDecl& decl, ProtoContext& context) {
   context.held = std::make_shared<Interface>(Interface{.decl = &decl});
   context.interface = context.held.get();
   Namespace body{.file = decl.file, .protos = decl.scope, .proto = &context};
@@ -209,10 +205,10 @@ NodePtr Parser::instantiate(const XMLElement& e, const ProtoDecl& decl, ProtoCon
     ProtoValue value;
     if (f.holdsNodes()) {  // its children, or none: NULL, which IS hands on too
       value.isNodes = true;
-      for (const XMLElement* c = f.element->FirstChildElement(); c; c = c->NextSiblingElement())
+      for (const syntax::Element* c : f.element->each())
         if (NodePtr node = parseNode(*c); node && node->type)
           value.nodes.push_back(std::move(node));
-    } else if (const char* text = f.element->Attribute("value")) {
+    } else if (const char* text = f.element->attribute("value")) {
       value.text = text;
     } else {
       continue;  // no value given anywhere: the body field keeps its own default
@@ -220,7 +216,7 @@ NodePtr Parser::instantiate(const XMLElement& e, const ProtoDecl& decl, ProtoCon
     context.values[f.name] = std::move(value);
   }
   NodePtr first;
-  for (const XMLElement* c = decl.body->FirstChildElement(); c; c = c->NextSiblingElement()) {
+  for (const syntax::Element* c : decl.body->each()) {
     if (statement(*c)) continue;
     NodePtr node = parseNode(*c);
     if (!node || !node->type) continue;
@@ -236,20 +232,19 @@ NodePtr Parser::instantiate(const XMLElement& e, const ProtoDecl& decl, ProtoCon
 
 // IS (19776-1, 4.4.3): each <connect> sets the body node's field from the instance's value
 // for the interface field, and records the pair for ROUTEs to the instance.
-void Parser::applyIs(const XMLElement& e, const NodeType& type, const NodePtr& node) {
+void SceneBuilder::applyIs(const syntax::Element& e, const NodeType& type, const NodePtr& node) {
   // Exporters write one <IS> per connection as often as one for all.
-  for (const XMLElement* is = e.FirstChildElement("IS"); is; is = is->NextSiblingElement("IS"))
+  for (const syntax::Element* is : e.each("IS"))
     if (!ns_->proto) return warn(*is, "<IS> outside a ProtoBody; ignored");
-  for (const XMLElement* is = e.FirstChildElement("IS"); is; is = is->NextSiblingElement("IS"))
+  for (const syntax::Element* is : e.each("IS"))
     applyConnects(*is, type, node);
 }
 
-void Parser::applyConnects(const XMLElement& is, const NodeType& type, const NodePtr& node) {
+void SceneBuilder::applyConnects(const syntax::Element& is, const NodeType& type, const NodePtr& node) {
   const ProtoDecl& decl = *ns_->proto->decl;
-  for (const XMLElement* c = is.FirstChildElement("connect"); c;
-       c = c->NextSiblingElement("connect")) {
-    const char* nodeField = c->Attribute("nodeField");
-    const char* protoField = c->Attribute("protoField");
+  for (const syntax::Element* c : is.each("connect")) {
+    const char* nodeField = c->attribute("nodeField");
+    const char* protoField = c->attribute("protoField");
     if (!nodeField || !protoField) {
       warn(*c, "<connect> needs nodeField and protoField; ignored");
       continue;

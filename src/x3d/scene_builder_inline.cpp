@@ -11,56 +11,56 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "x3d/parser_impl.h"
+#include "x3d/front_end.h"
+#include "x3d/scene_builder.h"
 
 namespace x3d::detail {
 
-std::string Parser::shownPath(const std::string& canonical) const {
+std::string SceneBuilder::shownPath(const std::string& canonical) const {
   if (!relativeNames_) return canonical;
   std::error_code ec;
   std::filesystem::path cwd = std::filesystem::current_path(ec);
   return ec ? canonical : std::filesystem::path(canonical).lexically_proximate(cwd).string();
 }
 
-std::string Parser::chainTo(const std::string& path) const {
+std::string SceneBuilder::chainTo(const std::string& path) const {
   std::string chain;
   for (const std::string& f : fileChain_) chain += std::filesystem::path(f).filename().string() + " -> ";
   return chain + std::filesystem::path(path).filename().string();
 }
 
-const tinyxml2::XMLDocument* Parser::loadDocument(const XMLElement& from, const std::string& path,
+const syntax::Element* SceneBuilder::loadDocument(const syntax::Element& from, const std::string& path,
                                                   const char* what) {
-  auto file = std::make_unique<XmlFile>();
-  if (!readSceneFile(path, file->text, diag_, Severity::Warning)) {
+  std::string text;
+  if (!readSceneFile(path, text, diag_, Severity::Warning)) {
     warn(from, std::string(what) + ": '" + path + "' could not be read");
     return nullptr;
   }
-  if (!loadXml(*file, path, diag_, Severity::Warning)) {
-    warn(from, std::string(what) + ": '" + path + "' is not well-formed XML");
+  std::optional<syntax::Document> document = readDocument(std::move(text), path, diag_, Severity::Warning);
+  if (!document) {
+    warn(from, std::string(what) + ": '" + path + "' is not a scene vkx3d can read");
     return nullptr;
   }
-  const XMLElement* root = file->document.RootElement();
-  if (!root || std::string_view(root->Name()) != "X3D" || !root->FirstChildElement("Scene")) {
-    diag_.warning({path, root ? root->GetLineNum() : 1},
-                  "not an X3D scene (the root must be <X3D> with a <Scene>); not used");
+  const syntax::Element& root = document->root;
+  if (!root.is("X3D") || !root.firstChild("Scene")) {
+    diag_.warning({path, root.line}, "not an X3D scene (the root must be <X3D> with a <Scene>); not used");
     return nullptr;
   }
-  registerFile(*file);
-  documents_.push_back(std::move(file));
-  return &documents_.back()->document;
+  documents_.push_back(std::make_unique<syntax::Document>(std::move(*document)));
+  return &documents_.back()->root;
 }
 
-const InlinedFile* Parser::inlinedFile(const XMLElement& e, const std::string& path) {
+const InlinedFile* SceneBuilder::inlinedFile(const syntax::Element& e, const std::string& path) {
   if (auto it = inlined_.find(path); it != inlined_.end()) return &it->second;
-  const tinyxml2::XMLDocument* doc = loadDocument(e, path, "Inline");
-  if (!doc) return nullptr;
+  const syntax::Element* root = loadDocument(e, path, "Inline");
+  if (!root) return nullptr;
   InlinedFile file;
   Namespace theirs{.file = shownPath(path)};
   Namespace* outer = ns_;
   ns_ = &theirs;
   fileChain_.push_back(path);
-  warnUnappliedUnits(*doc->RootElement());
-  parseSceneChildren(*doc->RootElement()->FirstChildElement("Scene"), file.roots);
+  warnUnappliedUnits(*root);
+  parseSceneChildren(*root->firstChild("Scene"), file.roots);
   resolveRoutes(theirs);
   fileChain_.pop_back();
   ns_ = outer;
@@ -69,7 +69,7 @@ const InlinedFile* Parser::inlinedFile(const XMLElement& e, const std::string& p
   return &inlined_.emplace(path, std::move(file)).first->second;
 }
 
-void Parser::loadInline(const XMLElement& e, Inline& node) {
+void SceneBuilder::loadInline(const syntax::Element& e, Inline& node) {
   if (!node.load) return;
   std::vector<std::string> tried;
   for (const std::string& url : node.url) {
@@ -106,12 +106,12 @@ void Parser::loadInline(const XMLElement& e, Inline& node) {
 }
 
 // <IMPORT inlineDEF='I' importedDEF='X' AS='Y'/>: Y names, here, what I's file EXPORTs as X.
-void Parser::importDef(const XMLElement& e) {
-  const char* inlineDef = e.Attribute("inlineDEF");
+void SceneBuilder::importDef(const syntax::Element& e) {
+  const char* inlineDef = e.attribute("inlineDEF");
   // X3D 3 spelled importedDEF exportedDEF; files of both ages are common.
-  const char* imported = e.Attribute("importedDEF") ? e.Attribute("importedDEF") : e.Attribute("exportedDEF");
+  const char* imported = e.attribute("importedDEF") ? e.attribute("importedDEF") : e.attribute("exportedDEF");
   if (!inlineDef || !imported) return warn(e, "<IMPORT> needs inlineDEF and importedDEF; ignored");
-  const char* as = e.Attribute("AS") ? e.Attribute("AS") : imported;
+  const char* as = e.attribute("AS") ? e.attribute("AS") : imported;
   auto it = ns_->defs.find(inlineDef);
   auto* node = it == ns_->defs.end() || it->second->kind != NodeKind::Inline
                    ? nullptr
@@ -131,10 +131,10 @@ void Parser::importDef(const XMLElement& e) {
 }
 
 // <EXPORT localDEF='X' AS='Z'/>: a file including this one may IMPORT X as Z.
-void Parser::exportDef(const XMLElement& e) {
-  const char* local = e.Attribute("localDEF");
+void SceneBuilder::exportDef(const syntax::Element& e) {
+  const char* local = e.attribute("localDEF");
   if (!local) return warn(e, "<EXPORT> needs localDEF; ignored");
-  const char* as = e.Attribute("AS") ? e.Attribute("AS") : local;
+  const char* as = e.attribute("AS") ? e.attribute("AS") : local;
   auto it = ns_->defs.find(local);
   if (it == ns_->defs.end()) return warn(e, "EXPORT: '" + std::string(local) + "' names no earlier DEF; ignored");
   ns_->exports[as] = it->second;

@@ -1,0 +1,28 @@
+// Reading a scene file into the neutral tree (syntax.h): the bytes decide which front end
+// reads them, whatever the file's name. Only the XML encoding has a front end so far; the
+// others are recognised and refused with a message that says which encoding the file is.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "x3d/diagnostics.h"
+#include "x3d/syntax.h"
+
+namespace x3d::detail {
+
+// The encodings a file's first bytes show (after a UTF-8 byte order mark and white space):
+// "<" XML; "#X3D" ClassicVRML; "#VRML V2.0" VRML 97; "#VRML V1.0" VRML 1.0; "{" JSON;
+// 1f 8b gzip.
+enum class Encoding { Xml, ClassicVrml, Vrml97, Vrml1, Json, Gzip, Unknown };
+Encoding encodingOf(std::string_view bytes);
+
+// `text` (used up) as a tree; nullopt, with a diagnostic of `severity` naming `fileName`,
+// when it is not a scene this front end can read.
+std::optional<syntax::Document> readDocument(std::string&& text, const std::string& fileName,
+                                             Diagnostics& diagnostics, Severity severity);
+
+// Reads a scene file within the size limits; false (with a diagnostic) if it cannot.
+bool readSceneFile(const std::string& path, std::string& text, Diagnostics& diagnostics,
+                   Severity severity);
+
+}  // namespace x3d::detail

@@ -1,0 +1,80 @@
+#include "x3d/xml_front_end.h"
+
+#include <tinyxml2.h>
+
+#include "x3d/long_attributes.h"
+
+namespace x3d::detail {
+namespace {
+
+// What the tree's views point into: the file (where the long values stay), its copy with
+// placeholders, and tinyxml2's document (which holds the names and the other values).
+struct XmlFile {
+  std::string text;
+  LiftedXml lifted;
+  tinyxml2::XMLDocument document;
+};
+
+syntax::Element elementOf(const tinyxml2::XMLElement& e, const LiftedXml& lifted) {
+  syntax::Element out{.name = e.Name(), .line = e.GetLineNum()};
+  // Counted first so each vector is allocated once (a scene of 50k nodes is 100k vectors).
+  size_t attributes = 0, children = 0;
+  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) ++attributes;
+  for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
+  out.attributes.reserve(attributes);
+  out.children.reserve(children);
+  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
+    // A placeholder's value is read from the file where it stayed (no copy of a mesh's numbers).
+    std::string_view value = lifted.lifted() && a->Value()[0] == kPlaceholder ? attributeValue(lifted, *a)
+                                                                              : std::string_view(a->Value());
+    out.attributes.push_back({a->Name(), value});
+  }
+  for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
+    out.children.push_back(elementOf(*c, lifted));
+  return out;
+}
+
+// tinyxml2's error, in words that say what is wrong with the file.
+std::string describeError(const tinyxml2::XMLDocument& doc) {
+  if (doc.ErrorID() == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED)
+    return "elements nested deeper than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
+           " levels: the limit of the XML reader (tinyxml2)";
+  // tinyxml2's ErrorStr() repeats the line; ErrorName() plus our own wording reads better.
+  std::string detail = doc.ErrorName();
+  if (const char* str = doc.ErrorStr()) {
+    std::string_view s = str;
+    if (auto p = s.find(": "); p != std::string_view::npos) detail = std::string(s.substr(p + 2));
+  }
+  // tinyxml2's own words ("XMLElement name=Shape") say little to a user; name the usual causes.
+  std::string element;
+  if (detail.starts_with("XMLElement name=")) element = detail.substr(16);
+  switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      return "malformed XML: the file has no XML element (is it empty?)";
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      return "malformed XML: text where an element should be (is this an XML file?)";
+    default:
+      if (!element.empty()) return "malformed XML: <" + element + "> is broken or not closed (a truncated file?)";
+      return "malformed XML: " + detail;
+  }
+}
+
+}  // namespace
+
+std::optional<syntax::Document> readXml(std::string&& text, const std::string& fileName,
+                                        Diagnostics& diagnostics, Severity severity) {
+  auto file = std::make_shared<XmlFile>();
+  file->text = std::move(text);
+  file->lifted = liftLongAttributes(file->text);
+  const std::string_view xml = file->lifted.lifted() ? std::string_view(file->lifted.text) : file->text;
+  tinyxml2::XMLDocument& doc = file->document;
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    diagnostics.add({fileName, doc.ErrorLineNum()}, severity, describeError(doc));
+    return std::nullopt;
+  }
+  file->lifted.text = {};  // tinyxml2 parsed a copy of it
+  syntax::Document out{.root = elementOf(*doc.RootElement(), file->lifted), .storage = file};
+  return out;
+}
+
+}  // namespace x3d::detail
