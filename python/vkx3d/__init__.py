@@ -277,6 +277,8 @@ class Scene:
               shading: str = "phong", **keywords: Any) -> dict:
         """Why pixel (x, y) of the picture ``render`` makes with these keywords has its colour:
         the same keys as one element of ``vkx3d --probe-json``."""
+        if keywords.pop("depth", False):
+            raise ValueError("probe renders the picture only: depth is not one of its keywords")
         kw = _RenderKeywords.check(width=width, height=height, shading=shading, **keywords)
         if not (0 <= x < kw.width and 0 <= y < kw.height):
             raise ValueError(f"pixel ({x}, {y}) is outside the {kw.width}x{kw.height} picture")
@@ -333,9 +335,10 @@ def loads(text: str, base_dir: Optional[PathLike] = None, *, name: str = "<strin
     ``base_dir`` (default: the working directory); messages call the text ``name``."""
     if not isinstance(text, str):
         raise ValueError(f"loads takes the scene's text as a str, not {type(text).__name__}")
-    folder = os.fspath(base_dir) if base_dir is not None else os.getcwd()
+    # A relative name is relative to the working directory, as the urls then are.
+    file_name = name if base_dir is None else os.path.join(os.fspath(base_dir), name)
     kw = _load_keywords(time, headlight, root, max_triangles, max_instances)
-    return _loaded(_vkx3d.World.load_string(text, os.path.join(folder, name), **kw), name)
+    return _loaded(_vkx3d.World.load_string(text, file_name, **kw), file_name)
 
 
 # --- Renderer ------------------------------------------------------------------------------

@@ -113,6 +113,8 @@ def test_probe_has_the_command_lines_keys(renderer, cli, tmp_path):
     assert got["rendered"] == expected["rendered"]
     with pytest.raises(ValueError, match="outside"):
         vkx3d.load(path).probe(W, 0, width=W, height=H)
+    with pytest.raises(ValueError, match="depth"):
+        vkx3d.load(path).probe(1, 1, width=W, height=H, depth=True)
 
 
 def test_viewpoints_and_repr_png():
@@ -149,6 +151,12 @@ def test_limits_and_root_reach_the_loader(tmp_path):
     (tmp_path / "box.x3d").write_text("<X3D><Scene><Shape><Box/></Shape></Scene></X3D>")
     with pytest.warns(vkx3d.SceneWarning, match="outside"):
         vkx3d.loads("<X3D><Scene><Inline url='\"../box.x3d\"'/></Scene></X3D>", base_dir=inner, root=inner)
+
+
+def test_loads_names_the_text_as_given():
+    with pytest.raises(vkx3d.SceneError) as caught:
+        vkx3d.loads("<X3D><Scene><Shape>", name="lesson.x3d")
+    assert str(caught.value).startswith("lesson.x3d:1: error: malformed XML")
 
 
 def test_warnings_go_to_python_warnings_with_file_and_line(tmp_path):
