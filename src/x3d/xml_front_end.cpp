@@ -73,7 +73,10 @@ std::optional<syntax::Document> readXml(std::string&& text, const std::string& f
     return std::nullopt;
   }
   file->lifted.text = {};  // tinyxml2 parsed a copy of it
-  syntax::Document out{.root = elementOf(*doc.RootElement(), file->lifted), .storage = file};
+  // Well-formed XML with no element at all (a declaration and a stray end tag, say) is an
+  // unnamed root: the builder then says the root must be <X3D>.
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  syntax::Document out{.root = root ? elementOf(*root, file->lifted) : syntax::Element{.line = 1}, .storage = file};
   return out;
 }
 
