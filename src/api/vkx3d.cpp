@@ -58,16 +58,7 @@ Image publicOf(image::Image in) {
 Image imageOf(const gpu::Readback& read, uint32_t channels) {
   const uint32_t w = read.extent.width, h = read.extent.height;
   Image out{.width = w, .height = h, .channels = channels, .pixels = std::vector<uint8_t>(size_t(w) * h * channels)};
-  for (uint32_t y = 0; y < h; ++y) {
-    const uint8_t* src = read.rgba + size_t(h - 1 - y) * w * 4;
-    uint8_t* dst = out.pixels.data() + size_t(y) * w * channels;
-    if (channels == 4) {
-      std::memcpy(dst, src, size_t(w) * 4);
-    } else {
-      for (uint32_t x = 0; x < w; ++x)
-        for (int c = 0; c < 3; ++c) dst[x * 3 + c] = src[x * 4 + c];
-    }
-  }
+  gpu::copyUpright(read, channels, out.pixels.data());
   return out;
 }
 

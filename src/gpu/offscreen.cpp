@@ -1,6 +1,7 @@
 #include "gpu/offscreen.h"
 
 #include <chrono>
+#include <cstring>
 
 namespace gpu {
 namespace {
@@ -24,21 +25,28 @@ void recordDepthReadback(VkCommandBuffer cmd, const RenderTarget& target, const 
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-// RGBA to RGB, and the target's bottom-up rows to the image's top-down ones.
 image::Image imageFromReadback(const Buffer& readback, VkExtent2D extent) {
   image::Image out{extent.width, extent.height,
                    std::vector<uint8_t>(size_t(extent.width) * extent.height * 3)};
-  const auto* rgba = static_cast<const uint8_t*>(readback.mapped);
-  for (uint32_t y = 0; y < extent.height; ++y) {
-    const uint8_t* src = rgba + size_t(extent.height - 1 - y) * extent.width * 4;
-    uint8_t* dst = out.rgb.data() + size_t(y) * extent.width * 3;
-    for (uint32_t x = 0; x < extent.width; ++x)
-      for (int c = 0; c < 3; ++c) dst[x * 3 + c] = src[x * 4 + c];
-  }
+  copyUpright({.extent = extent, .rgba = static_cast<const uint8_t*>(readback.mapped)}, 3, out.rgb.data());
   return out;
 }
 
 }  // namespace
+
+void copyUpright(const Readback& read, uint32_t channels, uint8_t* out) {
+  const uint32_t w = read.extent.width, h = read.extent.height;
+  for (uint32_t y = 0; y < h; ++y) {
+    const uint8_t* src = read.rgba + size_t(h - 1 - y) * w * 4;
+    uint8_t* dst = out + size_t(y) * w * channels;
+    if (channels == 4) {
+      std::memcpy(dst, src, size_t(w) * 4);
+    } else {
+      for (uint32_t x = 0; x < w; ++x)
+        for (int c = 0; c < 3; ++c) dst[x * 3 + c] = src[x * 4 + c];
+    }
+  }
+}
 
 OffscreenContext::OffscreenContext(const Device& device) : device_(device), pipelines_(device) {}
 

@@ -30,6 +30,10 @@ struct Readback {
   const float* depth = nullptr;  // null without keepDepth
 };
 
+// The readback's bottom-up RGBA rows, upright, into `out` (width * height * channels bytes):
+// RGB with 3 channels, RGBA with 4. The one copy a picture takes out of mapped memory.
+void copyUpright(const Readback& read, uint32_t channels, uint8_t* out);
+
 class OffscreenContext {
  public:
   explicit OffscreenContext(const Device& device);

@@ -93,18 +93,36 @@ x3d::Diagnostic errorAbout(const x3d::Scene& scene, std::string message) {
   return {.loc = {scene.file, 0}, .severity = x3d::Severity::Error, .message = std::move(message)};
 }
 
+// The node named `defName` and its field `field`, when it can be set (`settable`) or read;
+// else why not.
+struct FieldFound {
+  x3d::Node* node = nullptr;
+  const x3d::FieldBinding* binding = nullptr;
+  std::string why;
+};
+
+// (The graph's nodes are reached through shared_ptr<Node>: a const Scene still gives them.)
+FieldFound findField(const World& world, const x3d::Scene& scene, const std::string& defName,
+                     std::string_view field, bool settable) {
+  if (!world.ok()) return {.why = "the scene did not load"};
+  auto found = scene.defs.find(defName);
+  if (found == scene.defs.end()) return {.why = "no node is named '" + defName + "'"};
+  x3d::Node& node = *found->second;
+  const x3d::FieldBinding* binding = node.type ? x3d::findField(*node.type, field) : nullptr;
+  if (!binding || !(settable ? bool(binding->parse) : bool(binding->get)))
+    return {.why = std::string(node.typeName) + " '" + defName + "' has no field '" + std::string(field) +
+                   (settable ? "' that can be set" : "' that can be read")};
+  return {.node = &node, .binding = binding};
+}
+
 }  // namespace
 
 WorldUpdate World::setField(const std::string& defName, std::string_view field, std::string_view value) {
   auto fail = [&](std::string message) { return WorldUpdate{.error = errorAbout(scene_, std::move(message))}; };
-  if (!ok()) return fail("the scene did not load");
-  auto found = scene_.defs.find(defName);
-  if (found == scene_.defs.end()) return fail("no node is named '" + defName + "'");
-  x3d::Node& node = *found->second;
-  const x3d::FieldBinding* binding = node.type ? x3d::findField(*node.type, field) : nullptr;
-  if (!binding || !binding->parse)
-    return fail(std::string(node.typeName) + " '" + defName + "' has no field '" + std::string(field) +
-                "' that can be set");
+  FieldFound found = findField(*this, scene_, defName, field, true);
+  if (!found.node) return fail(std::move(found.why));
+  x3d::Node& node = *found.node;
+  const x3d::FieldBinding* binding = found.binding;
   std::string error = binding->parse(node, value);
   if (!error.empty() && !error.starts_with(x3d::kValueKept))
     return fail(std::string(node.typeName) + " '" + defName + "' " + std::string(field) + ": " + error);
@@ -113,16 +131,9 @@ WorldUpdate World::setField(const std::string& defName, std::string_view field, 
 }
 
 World::FieldRead World::getField(const std::string& defName, std::string_view field) const {
-  auto fail = [&](std::string message) { return FieldRead{.error = errorAbout(scene_, std::move(message))}; };
-  if (!ok()) return fail("the scene did not load");
-  auto found = scene_.defs.find(defName);
-  if (found == scene_.defs.end()) return fail("no node is named '" + defName + "'");
-  const x3d::Node& node = *found->second;
-  const x3d::FieldBinding* binding = node.type ? x3d::findField(*node.type, field) : nullptr;
-  if (!binding || !binding->get)
-    return fail(std::string(node.typeName) + " '" + defName + "' has no field '" + std::string(field) +
-                "' that can be read");
-  return {.type = binding->type, .value = binding->get(node)};
+  FieldFound found = findField(*this, scene_, defName, field, false);
+  if (!found.node) return {.error = errorAbout(scene_, std::move(found.why))};
+  return {.type = found.binding->type, .value = found.binding->get(*found.node)};
 }
 
 std::vector<const x3d::Node*> World::viewpoints() const {

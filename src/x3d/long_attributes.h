@@ -1,3 +1,4 @@
+// Part of the XML front end (xml_front_end.cpp), hence tinyxml2 here and nowhere else past it.
 // Long attribute values (the number lists of a big mesh, most of its file) kept away from
 // tinyxml2, which reads each value twice, once to find its end and once to normalize it in
 // place, at a few hundred MB/s. liftLongAttributes() copies the file with each long value
