@@ -67,6 +67,17 @@ TEST(Cli, BrokenXmlExitsWith2AndSaysWhere) {
   EXPECT_FALSE(std::filesystem::exists(tempDir() / "broken.png"));
 }
 
+// Nothing to draw is a picture of the background, clean under the validation layer (a scene
+// with no draws once made a descriptor pool size of 0).
+TEST(Cli, AnEmptySceneRendersCleanly) {
+  REQUIRE_DEVICE(device);
+  std::string path = writeFile("empty.x3d", "<X3D><Scene></Scene></X3D>");
+  auto out = tempDir() / "empty.png";
+  CommandResult r = cli("--offscreen --device llvmpipe --validation -w 40 -h 30 " + path + " " + out.string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output, "") << r.output;
+}
+
 TEST(Cli, RendersAPngWithWarningsAllowed) {
   REQUIRE_DEVICE(device);
   std::string path = writeFile("warn.x3d", "<X3D><Scene>\n<Unknown/>\n" + kScene.substr(12));

@@ -173,7 +173,9 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings}}};
   VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                       .maxSets = 1 + textureSets,
-                                      .poolSizeCount = static_cast<uint32_t>(sizes.size()),
+                                      // A scene with no draws has no texture sets, and a
+                                      // pool size may not be 0 (VUID-...-00302).
+                                      .poolSizeCount = textureSets > 0 ? 2u : 1u,
                                       .pPoolSizes = sizes.data()};
   VK_CHECK(vkCreateDescriptorPool(device.device, &poolInfo, nullptr, &s.pool));
 
