@@ -42,7 +42,7 @@ set(VKX3D_IMAGE_SOURCES
   src/image/mipmaps.cpp src/image/compare.cpp src/image/font.cpp src/image/sheet.cpp)
 set(VKX3D_SCENE_SOURCES
   src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp src/x3d/node_tables.cpp
-  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/scene_builder.cpp
+  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
   src/x3d/scene_builder_protos.cpp src/x3d/scene_builder_inline.cpp
   src/scene/geometry.cpp src/scene/grouping.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
   src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
@@ -68,6 +68,7 @@ if(VKX3D_FUZZ)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
   find_package(Freetype REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${VKX3D_BASE_SOURCES} ${VKX3D_IMAGE_SOURCES}
                  ${VKX3D_SCENE_SOURCES})
@@ -76,7 +77,8 @@ if(VKX3D_FUZZ)
   target_compile_options(fuzz_scene PRIVATE -g -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=all)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_scene PRIVATE tinyxml2::tinyxml2 PkgConfig::LCMS2 ZLIB::ZLIB Freetype::Freetype)
+  target_link_libraries(fuzz_scene PRIVATE tinyxml2::tinyxml2 PkgConfig::LCMS2 ZLIB::ZLIB Freetype::Freetype
+                        nlohmann_json::nlohmann_json)
   return()
 endif()
 
@@ -90,6 +92,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
 # Text: glyph outlines (libfreetype-dev); the fonts themselves are read at run time.
 find_package(Freetype REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)  # the JSON front end (header only)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
 # Shaders: GLSL -> SPIR-V -> C header (uint32_t array) in the build tree, at build time.
@@ -170,7 +173,7 @@ target_compile_definitions(vkx3d_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FOR
 target_include_directories(vkx3d_image PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(vkx3d_image PUBLIC vkx3d_base PRIVATE PkgConfig::LCMS2 ZLIB::ZLIB)
 target_link_libraries(vkx3d_scene PUBLIC vkx3d_image tinyxml2::tinyxml2 Freetype::Freetype
-                      PRIVATE ZLIB::ZLIB)
+                      PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 add_dependencies(vkx3d_gpu shaders)
 target_include_directories(vkx3d_gpu PUBLIC shaders ${SHADER_HEADERS_DIR})
 target_link_libraries(vkx3d_gpu PUBLIC vkx3d_scene Vulkan::Vulkan)

@@ -4,7 +4,8 @@
 # make report : the conformance cases side by side with their references, in build/report/index.html
 # make test-asan : every test again, built with AddressSanitizer + UBSan (in build-asan)
 # make test-tsan : the tests without a device again, built with ThreadSanitizer (in build-tsan)
-# make fuzz : the libFuzzer target over parse/animate/flatten for FUZZ_SECONDS (needs clang)
+# make fuzz : the libFuzzer target over parse/animate/flatten for FUZZ_SECONDS (needs clang),
+#             then over the ClassicVRML and JSON front ends for FUZZ_FRONT_END_SECONDS each
 # make bench : vkx3d, view3dscene and the floor side by side on the issue-8 cases (not in CI)
 # make bench-scaling : vkx3d's end-to-end time against triangle count and resolution
 BUILD    ?= build
@@ -19,6 +20,7 @@ ASAN_BUILD   ?= build-asan
 TSAN_BUILD   ?= build-tsan
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 120
+FUZZ_FRONT_END_SECONDS ?= 60
 # LeakSanitizer: suppressions for third-party libraries only (Mesa, the Vulkan loader, LLVM).
 SAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0 \
            LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
@@ -98,7 +100,7 @@ test-tsan: deps
 
 # clang is only needed here, so `make test` does not install it.
 deps-fuzz:
-	@$(MAKE) --no-print-directory deps PACKAGES="clang libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
+	@$(MAKE) --no-print-directory deps PACKAGES="clang nlohmann-json3-dev libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
 
 # New inputs go to $(FUZZ_BUILD)/corpus, findings (crash-*, timeout-*, oom-*) to
 # $(FUZZ_BUILD)/findings/; libFuzzer exits non-zero on a finding, so this target fails.
@@ -110,6 +112,14 @@ fuzz: deps-fuzz
 	$(FUZZ_BUILD)/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	  -max_len=65536 -dict=tests/fuzz/x3d.dict -print_final_stats=1 \
 	  -artifact_prefix=$(FUZZ_BUILD)/findings/ $(FUZZ_BUILD)/corpus scenes tests/bad
+	@mkdir -p $(FUZZ_BUILD)/corpus-classic $(FUZZ_BUILD)/corpus-json
+	VKX3D_FUZZ_ENCODING=classic $(FUZZ_BUILD)/fuzz_scene -max_total_time=$(FUZZ_FRONT_END_SECONDS) \
+	  -timeout=10 -rss_limit_mb=2048 -max_len=65536 -dict=tests/fuzz/x3d.dict -print_final_stats=1 \
+	  -artifact_prefix=$(FUZZ_BUILD)/findings/classic- $(FUZZ_BUILD)/corpus-classic \
+	  tests/encodings/classic tests/encodings/vrml97
+	$(FUZZ_BUILD)/fuzz_scene -max_total_time=$(FUZZ_FRONT_END_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  -max_len=65536 -dict=tests/fuzz/x3d.dict -print_final_stats=1 \
+	  -artifact_prefix=$(FUZZ_BUILD)/findings/json- $(FUZZ_BUILD)/corpus-json tests/encodings/json
 
 floor: configure
 	cmake -S $(FLOOR_SRC) -B $(BUILD)/floor -G Ninja -DCMAKE_BUILD_TYPE=Release

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Generated benchmark scenes, each with its twin for the floor (../shared/tools/floor).
 
-  make_mesh.py grid TRIANGLES OUT.x3d OUT.raw
+  make_mesh.py grid TRIANGLES OUT.x3d OUT.raw [OUT.x3dv]
       A wavy grid of about TRIANGLES triangles as one IndexedFaceSet (faceted: creaseAngle 0),
       and the same triangles as the floor's --obj-raw file (float32 xyz, 9 per triangle), so
       both programs are given the same mesh; the scene's OrthoViewpoint frames it as the floor
-      does, so both also cover the same pixels.
+      does, so both also cover the same pixels. OUT.x3dv: the same scene in ClassicVRML, the
+      same numbers in the same text (bench/encodings.py reads both).
   make_mesh.py uses COUNT USES.x3d ONE_MESH.x3d ONE_MESH.raw
       COUNT Transforms in a grid, each USE-ing one DEF'd Box; and one IndexedFaceSet holding
       the same triangles (12 per box, at the same places), plus its raw twin.
@@ -59,6 +60,40 @@ def grid_bounds(nx, ny):
     return (-6.0, -4.0, min(z)), (6.0, 4.0, max(z))
 
 
+def grid_index_rows(nx, ny):
+    """The grid's coordIndex, a line per row of quads (two triangles each)."""
+    for j in range(ny):
+        row = []
+        for i in range(nx):
+            a = j * (nx + 1) + i
+            b, c, d = a + 1, a + nx + 2, a + nx + 1
+            row.append(f"{a} {b} {c} -1 {a} {c} {d} -1")
+        yield " ".join(row) + "\n"
+
+
+def grid_point_rows(nx, ny):
+    """The grid's points, a line per row."""
+    for j in range(ny + 1):
+        yield ", ".join("%.5f %.5f %.5f" % grid_point(i, j, nx, ny) for i in range(nx + 1)) + "\n"
+
+
+def grid_classic(triangles, path):
+    nx, ny = grid_size(triangles)
+    lo, hi = grid_bounds(nx, ny)
+    view = floor_view(lo, hi)  # the XML element's numbers, in classic syntax
+    position = view.split('position="')[1].split('"')[0]
+    fov = view.split('fieldOfView="')[1].split('"')[0]
+    with open(path, "w") as out:
+        out.write("#X3D V3.3 utf8\nPROFILE Interchange\n")
+        out.write(f"OrthoViewpoint {{ position {position} fieldOfView [ {fov} ] }}\n")
+        out.write("Shape { appearance Appearance { material Material { diffuseColor 0.8 0.6 0.3 } }\n")
+        out.write("geometry IndexedFaceSet { coordIndex [\n")
+        out.writelines(grid_index_rows(nx, ny))
+        out.write("]\ncoord Coordinate { point [\n")
+        out.writelines(grid_point_rows(nx, ny))
+        out.write("] } } }\n")
+
+
 def grid(triangles, x3d_path, raw_path):
     nx, ny = grid_size(triangles)
     with open(x3d_path, "w") as out:
@@ -66,16 +101,9 @@ def grid(triangles, x3d_path, raw_path):
         out.write(floor_view(*grid_bounds(nx, ny)))
         out.write('<Shape><Appearance><Material diffuseColor="0.8 0.6 0.3"/></Appearance>\n')
         out.write('<IndexedFaceSet coordIndex="')
-        for j in range(ny):
-            row = []
-            for i in range(nx):
-                a = j * (nx + 1) + i
-                b, c, d = a + 1, a + nx + 2, a + nx + 1
-                row.append(f"{a} {b} {c} -1 {a} {c} {d} -1")
-            out.write(" ".join(row) + "\n")
+        out.writelines(grid_index_rows(nx, ny))
         out.write('">\n<Coordinate point="')
-        for j in range(ny + 1):
-            out.write(", ".join("%.5f %.5f %.5f" % grid_point(i, j, nx, ny) for i in range(nx + 1)) + "\n")
+        out.writelines(grid_point_rows(nx, ny))
         out.write('"/></IndexedFaceSet></Shape>\n')
         out.write(FOOTER)
     with open(raw_path, "wb") as raw:
@@ -157,8 +185,10 @@ def uses(count, uses_path, mesh_path, raw_path):
 
 
 def main(argv):
-    if len(argv) == 5 and argv[1] == "grid":
+    if len(argv) in (5, 6) and argv[1] == "grid":
         n = grid(int(argv[2]), argv[3], argv[4])
+        if len(argv) == 6:
+            grid_classic(int(argv[2]), argv[5])
     elif len(argv) == 6 and argv[1] == "uses":
         n = uses(int(argv[2]), argv[3], argv[4], argv[5])
     else:

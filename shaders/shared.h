@@ -23,8 +23,8 @@ using uint = uint32_t;
 
 #define DRAW_LIT 1u               // has a Material; otherwise unlit
 #define DRAW_VERTEX_COLOR 2u      // vertex colours replace the diffuse colour (or are the colour)
-#define DRAW_TEXTURE 4u           // an RGB(A) texture replaces the diffuse colour
-#define DRAW_TEXTURE_MODULATE 8u  // ... a one- or two-channel texture multiplies it instead
+#define DRAW_TEXTURE 4u           // an RGB(A) texture replaces the diffuse colour (X3D 3)
+#define DRAW_TEXTURE_MODULATE 8u  // ... multiplies it instead (X3D 4, or one or two channels)
 #define DRAW_POINTS_LINES 16u     // points and lines: unlit, emissiveColor or the vertex colour
 #define DRAW_EMISSIVE_TEXTURE 32u         // texture binding 1 multiplies the emissive colour
 #define DRAW_METALLIC_ROUGHNESS_TEXTURE 64u  // binding 2: B scales metallic, G roughness

@@ -7,10 +7,10 @@ get_filename_component(REFS_DIR ${CMAKE_SOURCE_DIR}/../shared/refs ABSOLUTE)
 # these, over the threaded parts below the GPU (PNG strips, the frame writer, parallel
 # parsing and triangulation); lavapipe is not instrumented, so its threads would only add
 # noise. Every other build runs them all.
-set(CPU_TESTS fields long_attributes parser options world url_root grouping inline prototypes geometry
+set(CPU_TESTS fields long_attributes parser encodings options world url_root grouping inline prototypes geometry
     geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer)
 set(DEVICE_TESTS appearance materials render conformance cli animation probe tools window
-    bad_input instancing batch shader_features)
+    bad_input instancing batch shader_features encoding_render)
 if(VKX3D_TSAN)
   set(DEVICE_TESTS)
 endif()

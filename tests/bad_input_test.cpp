@@ -120,6 +120,8 @@ void generate(const fs::path& dir, const std::string& wanted) {
     corrupt[corrupt.size() / 2] ^= 0x55;
     write("gzip_corrupt.x3d.gz", corrupt);
     write("gzip_classic.x3dvz", gzipped({{"#X3D V3.3 utf8\nShape { geometry Box {} }\n", 1}}));
+    const std::string classic = gzipped({{"#X3D V3.3 utf8\nTransform { children [ Shape { geometry Box {} } ] }\n", 1}});
+    write("gzip_classic_truncated.x3dvz", classic.substr(0, classic.size() / 2));
     // Two members, the scene split between them, as `cat a.gz b.gz` makes.
     write("gzip_two_members.x3d", gzipped({{scene.substr(0, 20), 1}}) + gzipped({{scene.substr(20), 1}}));
     // 1 GiB and 1 MiB of spaces inside the scene, past the 1 GiB a file may be: one member of
@@ -168,6 +170,23 @@ void generate(const fs::path& dir, const std::string& wanted) {
     write("nesting_100k.x3d", nested(100000));
     write("nesting_90.x3d", nested(90));
     write("nesting_150.x3d", nested(150));
+  }
+  if (want("classic_nesting")) {  // the classic front end's own limit: the scene depth, 1000
+    auto nested = [](int depth) {
+      std::string s = "#X3D V3.3 utf8\n";
+      for (int i = 0; i < depth; ++i) s += "Group { children ";
+      s += "Shape { geometry Box {} }";
+      for (int i = 0; i < depth; ++i) s += "}";
+      return s + "\n";
+    };
+    write("classic_nesting_100k.x3dv", nested(100000));
+    write("classic_nesting_990.x3dv", nested(990));
+  }
+  if (want("json_nesting")) {  // nlohmann parses it; the JSON front end stops at 1000 levels
+    std::string s = "{\"X3D\": {\"Scene\": {\"-children\": [";
+    for (int i = 0; i < 100000; ++i) s += "{\"Group\": {\"-children\": [";
+    for (int i = 0; i < 100000; ++i) s += "]}}";
+    write("json_nesting_100k.x3dj", s + "]}}}\n");
   }
   if (want("concave") || want("self_intersecting")) {
     // One concave face of 50k points (a star) and a self-intersecting one of 5000: ear

@@ -246,6 +246,19 @@ const Measured kOwn[] = {
     // geometry without normals; with normals (PHONG) X_ITE generates per-vertex tangents, which
     // vkx3d does not (measured there: MAE 5.9, 10% of pixels over 16).
     {"normal_texture",    "xite/normal_texture-flat.png",         Flat,     0.097,  0.108,   0.039},
+    // The other encodings and what comes with them (a scene name with its extension).
+    {"classic_protos.x3dv", "xite/classic_protos.png",            Phong,    0.059,  0.163,   0.189},
+    {"classic_protos.x3dv", "xite/classic_protos-flat.png",       Flat,     0.061,  0.160,   0.212},
+    {"vrml97.wrl",        "xite/vrml97.png",                      Phong,    0.201,  0.530,   0.026},
+    {"vrml97.wrl",        "xite/vrml97-flat.png",                 Flat,     0.200,  0.543,   0.036},
+    {"json_scene.x3dj",   "xite/json_scene.png",                  Phong,    0.030,  0.065,   0.029},
+    {"json_scene.x3dj",   "xite/json_scene-flat.png",             Flat,     0.031,  0.065,   0.042},
+    {"units",             "xite/units.png",                       Phong,    0.031,  0.095,   0.060},
+    {"units",             "xite/units-flat.png",                  Flat,     0.034,  0.100,   0.052},
+    {"inline_wrl",        "xite/inline_wrl.png",                  Phong,    0.043,  0.118,   0.104},
+    {"inline_wrl",        "xite/inline_wrl-flat.png",             Flat,     0.053,  0.113,   0.262},
+    {"compressed.x3dvz",  "xite/compressed.png",                  Phong,    0.036,  0.058,   0.042},
+    {"compressed.x3dvz",  "xite/compressed-flat.png",             Flat,     0.039,  0.107,   0.063},
 };
 // clang-format on
 
@@ -377,9 +390,11 @@ std::vector<Case> cases() {
     all.push_back(c);
   }
   for (const Measured& m : kOwn)
-    all.push_back({.scene = m.scene,
+    all.push_back({.scene = std::filesystem::path(m.scene).stem().string(),
                    .scenePath = std::filesystem::path(VKX3D_SOURCE_DIR "/scenes") /
-                                (std::string(m.scene) + ".x3d"),
+                                (std::string(m.scene).find('.') == std::string::npos
+                                     ? std::string(m.scene) + ".x3d"
+                                     : std::string(m.scene)),
                    .referencePath = kOwnRefs / m.image,
                    .reference = m.image,
                    .shading = m.mode,

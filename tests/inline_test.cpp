@@ -1,7 +1,6 @@
 // Inline: urls relative to the including file and tried in order, load FALSE, cycles, DEF
 // namespaces, IMPORT/EXPORT (USE and ROUTE), problems reported with the inlined file's name.
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <fstream>
 
@@ -199,38 +198,27 @@ TEST(Inline, MessagesNameTheInlinedFileAsTheMainFileIsNamed) {
 }
 
 // The front end is picked by the included file's bytes: a gzip-compressed X3D file (here
-// named .x3dz, and one named .x3d) inlines like the plain one, its prototypes too; a
-// ClassicVRML file is refused with a warning that says which encoding it is, naming it.
+// named .x3dz, and one named .x3d) inlines like the plain one, its prototypes too; so does a
+// ClassicVRML file; a VRML 1.0 file is refused with a warning that names it.
 TEST(Inline, TheIncludedFilesBytesPickItsFrontEnd) {
   fs::path dir = testing_support::testTempDir("inline_encodings");
-  auto gzip = [](const std::string& text) {
-    z_stream z{};
-    deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY);
-    std::string out(deflateBound(&z, text.size()) + 32, '\0');
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
-    z.avail_in = uInt(text.size());
-    z.next_out = reinterpret_cast<Bytef*>(out.data());
-    z.avail_out = uInt(out.size());
-    EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-    out.resize(z.total_out);
-    deflateEnd(&z);
-    return out;
-  };
+  auto gzip = testing_support::gzipCompressed;
   write(dir / "box.x3dz", gzip(x3dDocument("<Transform translation='2 0 0'><Shape><Box/></Shape></Transform>")));
   write(dir / "protos.x3d",
         gzip(x3dDocument("<ProtoDeclare name='Ball'><ProtoBody><Shape><Sphere/></Shape></ProtoBody></ProtoDeclare>")));
   write(dir / "classic.x3dv", "#X3D V3.3 utf8\nShape { geometry Cone {} }\n");
+  write(dir / "old.wrl", "#VRML V1.0 ascii\nCube {}\n");
   write(dir / "main.x3d",
         x3dDocument("<ExternProtoDeclare name='Ball' url='\"protos.x3d#Ball\"'/>\n"
-                    "<Inline url='\"box.x3dz\"'/>\n<ProtoInstance name='Ball'/>\n<Inline url='\"classic.x3dv\"'/>"));
+                    "<Inline url='\"box.x3dz\"'/>\n<ProtoInstance name='Ball'/>\n<Inline url='\"classic.x3dv\"'/>\n"
+                    "<Inline url='\"old.wrl\"'/>"));
   Loaded l = load(dir / "main.x3d");
   ASSERT_TRUE(l.parsed.ok()) << allDiagnostics(l.parsed.diagnostics);
-  ASSERT_EQ(l.list.draws.size(), 2u) << "the box and the ball; nothing of the classic file";
+  ASSERT_EQ(l.list.draws.size(), 3u) << "the box, the ball and the classic file's cone; nothing of VRML 1.0";
   EXPECT_FLOAT_EQ(l.list.draws[0].worldFromLocal[3].x, 2.0f);
   const std::string text = allDiagnostics(l.parsed.diagnostics);
-  EXPECT_NE(text.find((dir / "classic.x3dv").string() +
-                      ":1: warning: this file is in X3D's ClassicVRML encoding ('#X3D V3.3 utf8')"),
+  EXPECT_NE(text.find((dir / "old.wrl").string() + ":1: warning: this file is VRML 1.0, which neither X3D nor vkx3d reads"),
             std::string::npos) << text;
-  EXPECT_NE(text.find("Inline: '" + (dir / "classic.x3dv").string() + "' is not a scene vkx3d can read"),
+  EXPECT_NE(text.find("Inline: '" + (dir / "old.wrl").string() + "' is not a scene vkx3d can read"),
             std::string::npos) << text;
 }

@@ -115,7 +115,9 @@ TEST(Materials, MaterialTexturesAndWhichTextureWins) {
   EXPECT_STREQ(url(material.emissiveTexture), "b");
   const Draw& plain = f.list.draws[1];
   EXPECT_STREQ(url(plain.texture), "c");
-  EXPECT_FALSE(plain.textureModulates) << "an RGB Appearance texture replaces diffuseColor";
+  // A file without a version has X3D 4's rules (17.2.2: multiplied); X3D 3's replacing is in
+  // encodings_test.cpp, Versions.
+  EXPECT_TRUE(plain.textureModulates) << "an RGB Appearance texture multiplies diffuseColor in X3D 4";
   const Draw& physical = f.list.draws[2];
   EXPECT_STREQ(url(physical.texture), "a");
   EXPECT_STREQ(url(physical.metallicRoughnessTexture), "c");

@@ -236,14 +236,17 @@ TEST(Parser, FieldsByNameWithTypesAndSetChangedNames) {
 }
 
 // UNIT statements are not applied: one warning each for those that would change a value.
-TEST(Parser, UnitStatementsThatChangeValuesWarn) {
+// UNIT statements are applied (encodings_test.cpp, Units): only one that cannot be is named.
+TEST(Parser, UnitStatementsAreAppliedAndOnlyBadOnesWarn) {
   auto r = parseString(
       "<X3D version='4.0'>\n<head>\n<unit category='length' name='km' conversionFactor='1000'/>\n"
-      "<unit category='angle' name='radian' conversionFactor='1'/>\n</head>\n<Scene/>\n</X3D>\n");
+      "<unit category='angle' name='radian' conversionFactor='1'/>\n"
+      "<unit category='mass' name='g' conversionFactor='0.001'/>\n"
+      "<unit category='volume' name='l' conversionFactor='0.001'/>\n</head>\n<Scene/>\n</X3D>\n");
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.diagnostics.items.size(), 1u) << all(r.diagnostics);
-  EXPECT_TRUE(hasMessage(r.diagnostics, 3, Severity::Warning,
-                         "UNIT length (conversionFactor 1000) is not applied"))
+  EXPECT_TRUE(hasMessage(r.diagnostics, 6, Severity::Warning,
+                         "UNIT category 'volume' is not one of angle, force, length, mass; ignored"))
       << all(r.diagnostics);
 }
 
@@ -257,14 +260,20 @@ TEST(FrontEnd, TheEncodingIsFoundFromTheBytes) {
   EXPECT_EQ(encodingOf("#VRML V1.0 ascii\n"), Encoding::Vrml1);
   EXPECT_EQ(encodingOf(" {\"X3D\": {}}"), Encoding::Json);
   EXPECT_EQ(encodingOf("\x1f\x8b\x08"), Encoding::Gzip);
+  EXPECT_EQ(encodingOf("glTF\x02\0\0\0"), Encoding::Glb);
   EXPECT_EQ(encodingOf("hello"), Encoding::Unknown);
   EXPECT_EQ(encodingOf(""), Encoding::Unknown);
 }
 
 TEST(FrontEnd, AStringIsReadByItsBytesToo) {
-  x3d::ParseResult classic = x3d::parseString("#X3D V3.3 utf8\nShape { geometry Box {} }", "c.x3dv");
-  ASSERT_FALSE(classic.ok());
-  EXPECT_EQ(classic.diagnostics.items[0].format(),
-            "c.x3dv:1: error: this file is in X3D's ClassicVRML encoding ('#X3D V3.3 utf8'); vkx3d reads "
-            "the XML encoding only");
+  for (const char* text : {"#X3D V3.3 utf8\nShape { geometry Box {} }", "#VRML V2.0 utf8\nShape { geometry Box {} }",
+                           "\xEF\xBB\xBF#X3D V4.0 utf8\nShape { geometry Box {} }",
+                           R"({"X3D": {"Scene": {"-children": [{"Shape": {"-geometry": {"Box": {}}}}]}}})"}) {
+    x3d::ParseResult r = x3d::parseString(text, "named.x3d");
+    EXPECT_TRUE(r.ok()) << (r.diagnostics.items.empty() ? "" : r.diagnostics.items[0].format());
+    EXPECT_EQ(r.scene.roots.size(), 1u) << text;
+  }
+  x3d::ParseResult vrml1 = x3d::parseString("#VRML V1.0 ascii\nCube {}", "old.wrl");
+  ASSERT_FALSE(vrml1.ok());
+  EXPECT_EQ(vrml1.diagnostics.items[0].format(), "old.wrl:1: error: this file is VRML 1.0, which neither X3D nor vkx3d reads");
 }

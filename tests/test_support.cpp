@@ -11,6 +11,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include <zlib.h>
+
 #include "image/compare.h"
 #include "image/png.h"
 #include "scene/camera.h"
@@ -261,6 +263,20 @@ std::vector<JsonObject> parseFlatJsonArray(const std::string& text) {
   r.skipSpace();
   if (r.at != text.size()) r.fail("trailing characters");
   return objects;
+}
+
+std::string gzipCompressed(const std::string& text) {
+  z_stream z{};
+  deflateInit2(&z, 9, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY);  // 16: a gzip header
+  std::string out(deflateBound(&z, text.size()) + 32, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+  z.avail_in = uInt(text.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  if (deflate(&z, Z_FINISH) != Z_STREAM_END) throw std::runtime_error("zlib could not compress");
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
 }
 
 }  // namespace testing_support

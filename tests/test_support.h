@@ -92,6 +92,9 @@ std::string sceneFile(const std::string& name);
 // /tmp/SUITE/TESTNAME: ctest runs tests in parallel processes.
 std::filesystem::path testTempDir(const std::string& suite);
 
+// `text` as one gzip member (zlib, level 9), as `gzip` writes a file.
+std::string gzipCompressed(const std::string& text);
+
 // Writes NAME-actual.png and NAME-diff.png into the build directory; returns the folder.
 std::string writeFailureImages(const std::string& name, const image::Image& actual,
                                const image::Image& expected);

@@ -174,8 +174,9 @@ struct Draw {
   std::vector<uint32_t> lights;            // indices into DrawList::lights that reach it
   int32_t texture = -1;                    // into DrawList::textures; -1: none
   // The surface texture multiplies the colour (a material's diffuse/baseTexture, any texture
-  // under UnlitMaterial or PhysicalMaterial, a one- or two-channel Appearance texture) rather
-  // than replacing it (an RGB(A) Appearance texture under Material, X3D 4 18.2.2).
+  // under UnlitMaterial or PhysicalMaterial, a one- or two-channel Appearance texture, any
+  // texture in an X3D 4 file) rather than replacing it (an RGB(A) Appearance texture under
+  // Material in an X3D 3 or VRML 97 file: 17.2.2 of each version).
   bool textureModulates = false;
   int32_t emissiveTexture = -1;             // multiplies emissiveColor
   int32_t metallicRoughnessTexture = -1;    // Physical: B scales metallic, G roughness

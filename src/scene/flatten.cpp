@@ -346,7 +346,9 @@ class Flattener {
     if (textures.surface) {
       draw.texture = textureFor(*textures.surface);
       if (draw.texture >= 0)
-        draw.textureModulates = textures.surfaceFromMaterial ||
+        // 17.2.2: X3D 4 multiplies diffuseColor by an RGB(A) texture, X3D 3 and VRML 97
+        // replace it (the version of the file the Appearance is in).
+        draw.textureModulates = textures.surfaceFromMaterial || appearance.version >= 40 ||
                                 out_.textures[draw.texture].channels <= 2 ||
                                 (draw.material && draw.material->model != MaterialModel::Phong);
     }

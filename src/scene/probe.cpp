@@ -204,7 +204,7 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
                    b.z * hit.triangle[2].texCoord;
     r.texCoord = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
     r.texel = sampleBilinear(tex, r.texCoord);
-    r.textureModulates = tex.channels <= 2;
+    r.textureModulates = draw.textureModulates;
     fragmentOD = r.textureModulates ? fragmentOD * glm::vec3(r.texel) : glm::vec3(r.texel);
   }
   // Back faces of solid FALSE geometry are lit from their own side (mesh.frag flips N).

@@ -5,7 +5,8 @@
 namespace x3d {
 
 std::string Diagnostic::format() const {
-  return loc.file + ":" + std::to_string(loc.line) + ": " +
+  std::string column = loc.column > 0 ? ":" + std::to_string(loc.column) : "";
+  return loc.file + ":" + std::to_string(loc.line) + column + ": " +
          (severity == Severity::Error ? "error: " : "warning: ") + message;
 }
 

@@ -1,4 +1,4 @@
-// Messages about the input, each with the place it refers to: "file:line: error: message".
+// Messages about the input, each with the place it refers to: "file:line: error: message" (or file:line:column).
 #pragma once
 #include <string>
 #include <vector>
@@ -8,6 +8,7 @@ namespace x3d {
 struct FileLoc {
   std::string file;
   int line = 0;  // 0: the file as a whole (it could not be opened, say)
+  int column = 0;  // 1-based where a front end knows it (a syntax error); 0: not said
 };
 
 enum class Severity { Warning, Error };

@@ -9,6 +9,8 @@
 #include <memory>
 
 #include "base/huge_pages.h"
+#include "x3d/classic_front_end.h"
+#include "x3d/json_front_end.h"
 #include "x3d/xml_front_end.h"
 
 namespace x3d::detail {
@@ -23,12 +25,6 @@ std::string_view afterByteOrderMarkAndSpace(std::string_view s) {
   if (s.starts_with("\xEF\xBB\xBF")) s.remove_prefix(3);
   while (!s.empty() && (s[0] == ' ' || s[0] == '\t' || s[0] == '\r' || s[0] == '\n')) s.remove_prefix(1);
   return s;
-}
-
-// The header line of a classic file, for the message ("#X3D V3.3 utf8").
-std::string firstLine(std::string_view s) {
-  s = afterByteOrderMarkAndSpace(s);
-  return std::string(s.substr(0, std::min(s.find_first_of("\r\n"), size_t(80))));
 }
 
 // gzip (RFC 1952) through zlib, every member of it (concatenated .gz files are one file),
@@ -76,6 +72,7 @@ std::string inflateGzip(const std::string& compressed, std::string& out) {
 
 Encoding encodingOf(std::string_view bytes) {
   if (bytes.size() >= 2 && uint8_t(bytes[0]) == 0x1f && uint8_t(bytes[1]) == 0x8b) return Encoding::Gzip;
+  if (bytes.starts_with("glTF")) return Encoding::Glb;
   std::string_view s = afterByteOrderMarkAndSpace(bytes);
   if (s.starts_with("<")) return Encoding::Xml;
   if (s.starts_with("#X3D")) return Encoding::ClassicVrml;
@@ -102,14 +99,15 @@ std::optional<syntax::Document> readDocument(std::string&& text, const std::stri
   }
   switch (encoding) {
     case Encoding::ClassicVrml:
-      return refuse("this file is in X3D's ClassicVRML encoding ('" + firstLine(text) +
-                    "'); vkx3d reads the XML encoding only");
+      return readClassic(std::move(text), fileName, diagnostics, severity, false);
     case Encoding::Vrml97:
-      return refuse("this file is VRML 97 ('" + firstLine(text) + "'); vkx3d reads X3D's XML encoding only");
+      return readClassic(std::move(text), fileName, diagnostics, severity, true);
+    case Encoding::Glb:
+      return refuse("this is binary glTF (.glb), not X3D; vkx3d does not read glTF yet");
     case Encoding::Vrml1:
       return refuse("this file is VRML 1.0, which neither X3D nor vkx3d reads");
     case Encoding::Json:
-      return refuse("this file looks like X3D's JSON encoding; vkx3d reads the XML encoding only");
+      return readJson(std::move(text), fileName, diagnostics, severity);
     default:  // XML, or what tinyxml2 will say is not XML
       return readXml(std::move(text), fileName, diagnostics, severity);
   }

@@ -1,6 +1,7 @@
 // Reading a scene file into the neutral tree (syntax.h): the bytes decide which front end
-// reads them, whatever the file's name. Only the XML encoding has a front end so far; the
-// others are recognised and refused with a message that says which encoding the file is.
+// reads them, whatever the file's name: XML (xml_front_end), ClassicVRML and VRML 97
+// (classic_front_end), JSON (json_front_end); gzip is inflated first. VRML 1.0 is recognised
+// and refused with a message that says it is VRML 1.0.
 #pragma once
 #include <optional>
 #include <string>
@@ -13,7 +14,8 @@ namespace x3d::detail {
 // The encodings a file's first bytes show (after a UTF-8 byte order mark and white space):
 // "<" XML; "#X3D" ClassicVRML; "#VRML V2.0" VRML 97; "#VRML V1.0" VRML 1.0; "{" JSON;
 // 1f 8b gzip.
-enum class Encoding { Xml, ClassicVrml, Vrml97, Vrml1, Json, Gzip, Unknown };
+// "glTF" binary glTF (.glb), refused for now.
+enum class Encoding { Xml, ClassicVrml, Vrml97, Vrml1, Json, Gzip, Glb, Unknown };
 Encoding encodingOf(std::string_view bytes);
 
 // `text` (used up) as a tree; nullopt, with a diagnostic of `severity` naming `fileName`,

@@ -60,6 +60,9 @@ struct Node {
   NodeKind kind = NodeKind::Other;  // its type's kind, here so that a switch needs no lookup
   std::string defName;        // DEF name, empty if none
   FileLoc loc;                // where the node was defined
+  // The X3D version of the file it was written in, as major * 10 + minor (40: X3D 4.0, 33:
+  // 3.3, 20: VRML 97), for the rules that differ between versions (README, "Versions").
+  int version = 40;
 };
 using NodePtr = std::shared_ptr<Node>;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -38,6 +39,7 @@ std::string_view internTypeName(std::string_view name) {
 
 void SceneBuilder::build(const syntax::Document& document, Scene& scene) {
   Namespace top{.file = scene.file, .top = true};
+  top.scene = document.root.firstChild("Scene");
   ns_ = &top;
   std::error_code ec;
   std::filesystem::path canonical = std::filesystem::weakly_canonical(scene.file, ec);
@@ -53,7 +55,8 @@ void SceneBuilder::build(const syntax::Document& document, Scene& scene) {
     diag_.error(at(root->line), "<X3D> has no <Scene>");
     return;
   }
-  warnUnappliedUnits(*root);
+  readUnits(*root);
+  readVersion(*root);
   parseSceneChildren(*sceneElement, scene.roots);
   resolveRoutes(top);
   reportUnsupported();
@@ -63,22 +66,50 @@ void SceneBuilder::build(const syntax::Document& document, Scene& scene) {
   ns_ = nullptr;
 }
 
-// X3D 4.3.6: a UNIT statement scales every value of its category (length, angle, mass, force)
-// in the file. vkx3d reads values in the default units; a file whose lengths are in km would
-// otherwise render wrong without a word.
-void SceneBuilder::warnUnappliedUnits(const syntax::Element& root) {
+// X3D 4.3.6: a UNIT statement scales every value of its category in its file. Mass and force
+// govern no field vkx3d draws; a repeated category takes the last statement.
+void SceneBuilder::readUnits(const syntax::Element& root) {
+  ns_->units = {};
   const syntax::Element* head = root.firstChild("head");
   if (!head) return;
   for (const syntax::Element* u : head->each("unit")) {
-    double factor = 1.0;
-    if (const char* text = u->attribute("conversionFactor"))
-      std::from_chars(text, text + std::strlen(text), factor);
-    if (factor == 1.0) continue;
     const char* category = u->attribute("category");
-    warn(*u, std::string("UNIT ") + (category ? category : "?") + " (conversionFactor " +
-                 (u->attribute("conversionFactor") ? u->attribute("conversionFactor") : "") +
-                 ") is not applied: values are read in the default units");
+    const char* text = u->attribute("conversionFactor");
+    std::string_view c = category ? category : "";
+    double factor = 0.0;
+    if (text) {
+      auto [end, ec] = std::from_chars(text, text + std::strlen(text), factor);
+      if (ec != std::errc() || *end != '\0') factor = 0.0;
+    }
+    if (c != "angle" && c != "length" && c != "mass" && c != "force") {
+      warn(*u, "UNIT category '" + std::string(c) + "' is not one of angle, force, length, mass; ignored");
+    } else if (!(factor > 0.0) || !std::isfinite(factor)) {
+      warn(*u, "UNIT " + std::string(c) + ": conversionFactor '" + (text ? text : "") +
+                   "' is not a positive number; ignored");
+    } else if (c == "angle") {
+      ns_->units.angle = factor;
+    } else if (c == "length") {
+      ns_->units.length = factor;
+    }
   }
+}
+
+void SceneBuilder::readVersion(const syntax::Element& root) {
+  ns_->version = 40;
+  const char* text = root.attribute("version");
+  if (!text) return;
+  int major = 0, minor = 0;
+  const char* end = text + std::strlen(text);
+  auto [dot, ec] = std::from_chars(text, end, major);
+  if (ec != std::errc() || major < 1 || major > 9) return;
+  if (*dot == '.') std::from_chars(dot + 1, end, minor);
+  ns_->version = major * 10 + std::clamp(minor, 0, 9);
+}
+
+std::string_view SceneBuilder::inDefaultUnits(const NodeType& type, const FieldBinding& binding,
+                                              std::string_view text, std::string& scratch) const {
+  if (!ns_->units.any()) return text;
+  return toDefaultUnits(text, unitRule(type.name, binding), ns_->units, scratch) ? std::string_view(scratch) : text;
 }
 
 void SceneBuilder::parseSceneChildren(const syntax::Element& sceneElement, std::vector<NodePtr>& roots) {
@@ -100,7 +131,9 @@ bool SceneBuilder::statement(const syntax::Element& e) {
   if (name == "ROUTE") ns_->routes.push_back(parseRoute(e));
   else if (name == "ProtoDeclare") declareProto(e);
   else if (name == "ExternProtoDeclare") declareExternProto(e);
-  else if (name == "IMPORT") importDef(e);
+  else if (name == "IMPORT") {
+    if (!importedEarly_.count(&e)) importDef(e);
+  }
   else if (name == "EXPORT") exportDef(e);
   else return false;
   return true;
@@ -167,6 +200,7 @@ void SceneBuilder::resolveRoutes(Namespace& ns) {
 
 NodePtr SceneBuilder::resolveUse(const syntax::Element& e, const char* use) {
   auto it = ns_->defs.find(use);
+  if (it == ns_->defs.end() && importAhead(use)) it = ns_->defs.find(use);
   if (it == ns_->defs.end()) {
     warn(e, "USE '" + std::string(use) + "' names no earlier DEF; ignored");
     return nullptr;
@@ -197,7 +231,8 @@ void SceneBuilder::parseFields(const syntax::Element& e, const NodeType& type, N
                   (binding->access == Access::OutputOnly ? "outputOnly" : "inputOnly") +
                   ": only events set it; ignored");
     } else if (binding != type.fields.end()) {
-      std::string err = binding->parse(node, a.value);
+      std::string scaled;
+      std::string err = binding->parse(node, inDefaultUnits(type, *binding, a.value, scaled));
       if (err.starts_with(kValueKept))
         warn(e, "field '" + std::string(name) + "' of <" + e.name +
                     ">: " + err.substr(kValueKept.size()));
@@ -231,7 +266,8 @@ bool SceneBuilder::assignValue(const syntax::Element& where, const NodeType& typ
   if (!binding) binding = findField(type, name);
   if (!binding) return false;
   if (!binding->parse || value.text.empty()) return true;  // events only, or nothing to set
-  std::string err = binding->parse(node, value.text);
+  std::string scaled;
+  std::string err = binding->parse(node, inDefaultUnits(type, *binding, value.text, scaled));
   if (!err.empty() && !err.starts_with(kValueKept))
     warn(where, "field '" + std::string(name) + "' of <" + std::string(type.name) + ">: " + err +
                     "; default kept");
@@ -326,6 +362,7 @@ NodePtr SceneBuilder::parseNode(const syntax::Element& e) {
   }
   NodePtr node = type->create();
   node->loc = at(e.line);
+  node->version = ns_->version;
   if (protoNesting_ > 0) ++protoNodes_;
   registerDef(e, node);
   if (type->noPicture) {

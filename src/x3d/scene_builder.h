@@ -22,6 +22,7 @@
 #include "x3d/nodes_grouping.h"
 #include "x3d/parser.h"
 #include "x3d/syntax.h"
+#include "x3d/units.h"
 
 namespace x3d::detail {
 
@@ -47,6 +48,8 @@ struct ProtoDecl {
   std::vector<ProtoField> fields;
   const syntax::Element* body = nullptr;  // <ProtoBody>
   ProtoMap scope;                    // the prototypes declared before this one, in its file
+  Units units;                       // its file's UNIT statements, which its body's values are in
+  int version = 40;                  // its file's X3D version (Node::version)
   bool unresolved = false;  // an ExternProtoDeclare that found no body: instances draw nothing
   const ProtoField* field(std::string_view name) const {
     for (const ProtoField& f : fields)
@@ -87,6 +90,9 @@ struct Namespace {
   std::unordered_map<std::string, std::shared_ptr<Interface>> instances;  // ProtoInstance DEFs
   std::vector<Route> routes;                                              // as written
   std::unordered_map<std::string, NodePtr> exports;                      // EXPORT AS name
+  Units units;                    // the file's UNIT statements (a ProtoBody: its declaring file's)
+  int version = 40;               // the file's X3D version, as Node::version
+  const syntax::Element* scene = nullptr;  // the file's <Scene> (not for a ProtoBody)
   ProtoContext* proto = nullptr;  // set inside a ProtoBody
   bool top = false;               // the main file: unresolved ROUTEs are left to the animation
 };
@@ -115,8 +121,15 @@ class SceneBuilder {
   // ROUTE, ProtoDeclare, ExternProtoDeclare, IMPORT, EXPORT: true if `e` was one.
   bool statement(const syntax::Element& e);
   void parseSceneChildren(const syntax::Element& sceneElement, std::vector<NodePtr>& roots);
-  // One warning per UNIT statement of <head> that would change a value: they are not applied.
-  void warnUnappliedUnits(const syntax::Element& root);
+  // The UNIT statements of the file's <head>, into ns_->units; a warning for each that cannot be
+  // applied (an unknown category, a factor that is not a positive number).
+  void readUnits(const syntax::Element& root);
+  // The root's version attribute into ns_->version: "3.3" is 33; none (or unreadable) is the
+  // newest rules, X3D 4.
+  void readVersion(const syntax::Element& root);
+  // `text` for field `binding` of a `type` node, in X3D's default units (into `scratch`).
+  std::string_view inDefaultUnits(const NodeType& type, const FieldBinding& binding, std::string_view text,
+                                  std::string& scratch) const;
   NodePtr resolveUse(const syntax::Element& e, const char* use);
   void parseFields(const syntax::Element& e, const NodeType& type, Node& node);
   int parseChildren(const syntax::Element& e, const NodeType& type, Node& node);
@@ -148,6 +161,9 @@ class SceneBuilder {
   void loadInline(const syntax::Element& e, Inline& node);
   const InlinedFile* inlinedFile(const syntax::Element& e, const std::string& path);
   void importDef(const syntax::Element& e);
+  // A USE of `name` before the IMPORT that defines it (X_ITE writes every IMPORT after the
+  // nodes): that IMPORT of the file's Scene, done now if its Inline is loaded; false if none.
+  bool importAhead(const std::string& name);
   void exportDef(const syntax::Element& e);
   // `url` relative to the current file; its canonical path is the file's identity.
   base::ResolvedUrl localPath(const std::string& url) const { return urls_.resolve(url, ns_->file); }
@@ -174,6 +190,7 @@ class SceneBuilder {
   std::unordered_map<std::string, ProtoMap> externFiles_;  // by canonical path
   std::unordered_map<const Node*, const InlinedFile*> inlineOf_;  // Inline node -> its file
   std::vector<std::unique_ptr<syntax::Document>> documents_;  // included files
+  std::unordered_set<const syntax::Element*> importedEarly_;  // IMPORTs a USE before them made
   int protoNesting_ = 0;
   size_t protoNodes_ = 0;        // nodes made inside prototype bodies
   bool warnedProtoNodes_ = false;

@@ -56,10 +56,12 @@ const InlinedFile* SceneBuilder::inlinedFile(const syntax::Element& e, const std
   if (!root) return nullptr;
   InlinedFile file;
   Namespace theirs{.file = shownPath(path)};
+  theirs.scene = root->firstChild("Scene");
   Namespace* outer = ns_;
   ns_ = &theirs;
   fileChain_.push_back(path);
-  warnUnappliedUnits(*root);
+  readUnits(*root);
+  readVersion(*root);
   parseSceneChildren(*root->firstChild("Scene"), file.roots);
   resolveRoutes(theirs);
   fileChain_.pop_back();
@@ -128,6 +130,19 @@ void SceneBuilder::importDef(const syntax::Element& e) {
                        imported + "'; ignored");
   if (ns_->defs.count(as)) warn(e, "IMPORT AS '" + std::string(as) + "' redefines a DEF name");
   ns_->defs[as] = exported->second;
+}
+
+bool SceneBuilder::importAhead(const std::string& name) {
+  if (!ns_->scene) return false;
+  for (const syntax::Element* e : ns_->scene->each("IMPORT")) {
+    const char* imported = e->attribute("importedDEF") ? e->attribute("importedDEF") : e->attribute("exportedDEF");
+    const char* as = e->attribute("AS") ? e->attribute("AS") : imported;
+    if (!as || name != as || importedEarly_.count(e)) continue;
+    importedEarly_.insert(e);
+    importDef(*e);
+    return ns_->defs.count(name) > 0;
+  }
+  return false;
 }
 
 // <EXPORT localDEF='X' AS='Z'/>: a file including this one may IMPORT X as Z.

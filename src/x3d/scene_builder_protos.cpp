@@ -40,6 +40,8 @@ void SceneBuilder::declareProto(const syntax::Element& e) {
   if (decl->name.empty()) return warn(e, "<ProtoDeclare> without a name; ignored");
   decl->file = ns_->file;
   decl->scope = ns_->protos;
+  decl->units = ns_->units;
+  decl->version = ns_->version;
   if (const syntax::Element* iface = e.firstChild("ProtoInterface"))
     decl->fields = interfaceFields(*iface);
   decl->body = e.firstChild("ProtoBody");
@@ -87,6 +89,8 @@ void SceneBuilder::declareExternProto(const syntax::Element& e) {
         Namespace* outer = ns_;
         ns_ = &theirs;
         fileChain_.push_back(path);
+        readUnits(*root);
+        readVersion(*root);
         for (const syntax::Element* c : scene->each()) {
           std::string_view n = c->name;
           if (n == "ProtoDeclare") declareProto(*c);
@@ -195,7 +199,7 @@ NodePtr SceneBuilder::parseProtoInstance(const syntax::Element& e) {
 NodePtr SceneBuilder::instantiate(const syntax::Element& e, const ProtoDecl& decl, ProtoContext& context) {
   context.held = std::make_shared<Interface>(Interface{.decl = &decl});
   context.interface = context.held.get();
-  Namespace body{.file = decl.file, .protos = decl.scope, .proto = &context};
+  Namespace body{.file = decl.file, .protos = decl.scope, .units = decl.units, .version = decl.version, .proto = &context};
   Namespace* outer = ns_;
   ns_ = &body;
   ++protoNesting_;

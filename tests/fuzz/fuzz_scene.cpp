@@ -1,9 +1,15 @@
-// libFuzzer target: X3D text -> parse -> animate -> flatten, everything before the GPU.
-// Built by `make fuzz` (clang, -fsanitize=fuzzer,address,undefined); seeded with scenes/ and
-// tests/bad/. A crash, a sanitizer report, a timeout or running out of memory is a finding:
-// each one becomes a case in tests/bad/cases.txt.
+// libFuzzer target: a scene file's bytes -> front end -> SceneBuilder -> animate -> flatten,
+// everything before the GPU. Built by `make fuzz` (clang, -fsanitize=fuzzer,address,undefined)
+// and run once per front end: XML seeded with scenes/ and tests/bad/; ClassicVRML with
+// VKX3D_FUZZ_ENCODING=classic, every input behind a "#X3D V4.0 utf8" line so that no mutation
+// leaves the classic reader, seeded with tests/encodings/classic and vrml97; JSON seeded with
+// tests/encodings/json. A crash, a sanitizer report, a timeout or running out of memory is a
+// finding: each one becomes a case in tests/bad/cases.txt.
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 #include <string_view>
 
 #include "scene/animation.h"
@@ -11,9 +17,14 @@
 #include "x3d/parser.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  std::string_view xml(reinterpret_cast<const char*>(data), size);
+  static const bool classic = [] {
+    const char* e = std::getenv("VKX3D_FUZZ_ENCODING");
+    return e && std::strcmp(e, "classic") == 0;
+  }();
+  std::string text = classic ? "#X3D V4.0 utf8\n" : "";
+  text.append(reinterpret_cast<const char*>(data), size);
   // A file name in a folder that does not exist: relative texture urls fail fast.
-  x3d::ParseResult parsed = x3d::parseString(xml, "/nonexistent/fuzz.x3d");
+  x3d::ParseResult parsed = x3d::parseString(text, "/nonexistent/fuzz.x3d");
   if (!parsed.ok()) return 0;
   scene::Animation animation = scene::prepareAnimation(parsed.scene, parsed.diagnostics);
   scene::FlattenCache cache;
