@@ -114,6 +114,12 @@ TEST(Api, ABrokenSceneIsDiagnosticsNotAnException) {
   EXPECT_EQ(world->diagnostics()[0].severity, vkx3d::Diagnostic::Severity::Error);
   EXPECT_NE(world->diagnostics()[0].format().find("broken.x3d:1: error: malformed XML"), std::string::npos)
       << world->diagnostics()[0].format();
+  // A ClassicVRML syntax error also says the column.
+  auto classic = vkx3d::World::loadString("#X3D V3.3 utf8\nShape { geometry Box { size [ 1 }\n", "broken.x3dv");
+  ASSERT_FALSE(classic->diagnostics().empty());
+  EXPECT_EQ(classic->diagnostics()[0].line, 2);
+  EXPECT_EQ(classic->diagnostics()[0].column, 33);
+  EXPECT_EQ(classic->diagnostics()[0].format().substr(0, 35), "broken.x3dv:2:33: error: '}' inside");
   auto limited = vkx3d::World::loadString(kTurning, "turning.x3d", {.maxTriangles = 4});
   EXPECT_FALSE(limited->ok());
 }

@@ -171,7 +171,7 @@ void generate(const fs::path& dir, const std::string& wanted) {
     write("nesting_90.x3d", nested(90));
     write("nesting_150.x3d", nested(150));
   }
-  if (want("classic_nesting")) {  // the classic front end's own limit: the scene depth, 1000
+  if (want("classic_nesting")) {  // the classic front end's own limit: 250 levels
     auto nested = [](int depth) {
       std::string s = "#X3D V3.3 utf8\n";
       for (int i = 0; i < depth; ++i) s += "Group { children ";
@@ -180,9 +180,9 @@ void generate(const fs::path& dir, const std::string& wanted) {
       return s + "\n";
     };
     write("classic_nesting_100k.x3dv", nested(100000));
-    write("classic_nesting_990.x3dv", nested(990));
+    write("classic_nesting_240.x3dv", nested(240));
   }
-  if (want("json_nesting")) {  // nlohmann parses it; the JSON front end stops at 1000 levels
+  if (want("json_nesting")) {  // nlohmann parses it; the JSON front end stops at 250 levels
     std::string s = "{\"X3D\": {\"Scene\": {\"-children\": [";
     for (int i = 0; i < 100000; ++i) s += "{\"Group\": {\"-children\": [";
     for (int i = 0; i < 100000; ++i) s += "]}}";

@@ -265,6 +265,19 @@ TEST(FrontEnd, TheEncodingIsFoundFromTheBytes) {
   EXPECT_EQ(encodingOf(""), Encoding::Unknown);
 }
 
+// XML forbids "--" in a comment; browsers refuse such a file, vkx3d reads it and says so once.
+TEST(FrontEnd, ACommentWithTwoHyphensIsReadAndNamed) {
+  auto r = parseString("<X3D>\n<!-- fine -->\n<Scene>\n<!-- run with --time 3 -->\n<!-- and -- again -->\n</Scene>\n</X3D>\n");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.items.size(), 1u) << all(r.diagnostics);
+  EXPECT_TRUE(hasMessage(r.diagnostics, 4, Severity::Warning, "this XML comment holds \"--\", which XML forbids"))
+      << all(r.diagnostics);
+  auto cdata = parseString("<X3D><Scene><Script><![CDATA[ecmascript: // <!-- x -- y --> ]]></Script>"
+                           "<!-- <![CDATA[ -->\n</Scene></X3D>");
+  for (const auto& d : cdata.diagnostics.items)
+    EXPECT_EQ(d.message.find("XML comment"), std::string::npos) << d.format();
+}
+
 TEST(FrontEnd, AStringIsReadByItsBytesToo) {
   for (const char* text : {"#X3D V3.3 utf8\nShape { geometry Box {} }", "#VRML V2.0 utf8\nShape { geometry Box {} }",
                            "\xEF\xBB\xBF#X3D V4.0 utf8\nShape { geometry Box {} }",

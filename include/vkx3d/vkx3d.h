@@ -38,8 +38,9 @@ struct Diagnostic {
   enum class Severity { Warning, Error } severity = Severity::Warning;
   std::string file;
   int line = 0;
+  int column = 0;  // 1-based where it is known (a ClassicVRML or JSON syntax error); 0: not said
   std::string message;
-  VKX3D_API std::string format() const;  // "file:line: warning: message"
+  VKX3D_API std::string format() const;  // "file:line: warning: message" (file:line:column)
 };
 
 // 8-bit RGB or RGBA (channels 3 or 4), rows top to bottom, channels interleaved.

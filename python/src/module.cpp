@@ -23,10 +23,11 @@ using namespace nb::literals;
 
 namespace {
 
-using DiagnosticTuple = std::tuple<std::string, std::string, int, std::string>;
+using DiagnosticTuple = std::tuple<std::string, std::string, int, int, std::string>;
 
 DiagnosticTuple tupleOf(const vkx3d::Diagnostic& d) {
-  return {d.severity == vkx3d::Diagnostic::Severity::Error ? "error" : "warning", d.file, d.line, d.message};
+  return {d.severity == vkx3d::Diagnostic::Severity::Error ? "error" : "warning", d.file, d.line, d.column,
+          d.message};
 }
 
 std::optional<DiagnosticTuple> tupleOf(const std::optional<vkx3d::Diagnostic>& d) {

@@ -47,15 +47,19 @@ _DEFAULT_LIMITS = {"max_triangles": 50_000_000, "max_instances": 2_000_000}
 @dataclass(frozen=True)
 class Diagnostic:
     """A message about the scene: ``severity`` is "error" or "warning"; ``line`` 0 means the
-    file as a whole."""
+    file as a whole; ``column`` (1-based) is given by the ClassicVRML and JSON readers' syntax
+    errors, else 0."""
 
     severity: str
     file: str
     line: int
+    column: int
     message: str
 
     def __str__(self) -> str:
         place = f"{self.file}:{self.line}" if self.line > 0 else self.file
+        if self.line > 0 and self.column > 0:
+            place += f":{self.column}"
         return f"{place}: {self.severity}: {self.message}"
 
 
@@ -75,11 +79,17 @@ class SceneWarning(UserWarning):
     """A warning about the scene (an unsupported node, a bad value that was replaced...)."""
 
 
-def _diagnostic(raw: Tuple[str, str, int, str]) -> Diagnostic:
+def _diagnostic(raw: Tuple[str, str, int, int, str]) -> Diagnostic:
     return Diagnostic(*raw)
 
 
-def _error_from(raw: Tuple[str, str, int, str]) -> SceneError:
+def _is_diagnostic(got: Tuple[Any, ...]) -> bool:
+    """get_field's answer is a field (type name, components: int, ...) or a diagnostic
+    (severity, file: str, ...)."""
+    return isinstance(got[1], str)
+
+
+def _error_from(raw: Tuple[str, str, int, int, str]) -> SceneError:
     d = _diagnostic(raw)
     return SceneError(str(d), d.file, d.line, [d])
 
@@ -247,7 +257,7 @@ class Scene:
         single values, a tuple for vectors and colours (SFVec3f, SFRotation...), a numpy array
         for MF fields ((n, 3) for MFVec3f), a list for MFString."""
         got = self._world.get_field(str(def_name), str(field))
-        if len(got) == 4:
+        if _is_diagnostic(got):
             raise _error_from(got)
         return _field_value(*got)
 
@@ -256,7 +266,7 @@ class Scene:
         numpy arrays for MF fields); the next render shows it. A bad value, an unknown node or
         field raises ``SceneError`` (``ValueError``) and changes nothing."""
         got = self._world.get_field(str(def_name), str(field))
-        if len(got) == 4:
+        if _is_diagnostic(got):
             raise _error_from(got)
         type_name, components, multiple, _, _ = got
         text = _field_text(type_name, components, multiple, value)
@@ -300,7 +310,7 @@ def _loaded(world: "_vkx3d.World", source: str) -> Scene:
     diagnostics = [_diagnostic(d) for d in world.diagnostics]
     if not world.ok:
         errors = [d for d in diagnostics if d.severity == "error"]
-        first = errors[0] if errors else Diagnostic("error", source, 0, "the scene did not load")
+        first = errors[0] if errors else Diagnostic("error", source, 0, 0, "the scene did not load")
         raise SceneError(str(first), first.file, first.line, diagnostics)
     _warn(diagnostics)
     return Scene(world, source)
@@ -317,7 +327,8 @@ def _load_keywords(time: Any, headlight: Any, root: Any, max_triangles: Any,
 def load(path: PathLike, *, time: float = 0.0, headlight: Optional[bool] = None,
          root: Optional[PathLike] = None, max_triangles: int = 50_000_000,
          max_instances: int = 2_000_000) -> Scene:
-    """Reads an X3D file into a ``Scene`` at simulation time ``time``. ``headlight`` overrides
+    """Reads an X3D file (XML, ClassicVRML, VRML 97 or JSON, plain or gzip-compressed: its
+    bytes decide) into a ``Scene`` at simulation time ``time``. ``headlight`` overrides
     NavigationInfo's; ``root``: no file outside that folder is read for the scene's urls; past
     either limit the scene does not load. A missing file raises ``FileNotFoundError``, a scene
     with errors ``SceneError``; warnings go to ``warnings`` as ``SceneWarning``."""
@@ -331,7 +342,7 @@ def load(path: PathLike, *, time: float = 0.0, headlight: Optional[bool] = None,
 def loads(text: str, base_dir: Optional[PathLike] = None, *, name: str = "<string>",
           time: float = 0.0, headlight: Optional[bool] = None, root: Optional[PathLike] = None,
           max_triangles: int = 50_000_000, max_instances: int = 2_000_000) -> Scene:
-    """A ``Scene`` from X3D text. Relative urls (Inline, textures) are relative to
+    """A ``Scene`` from X3D text in any encoding (its first characters decide). Relative urls (Inline, textures) are relative to
     ``base_dir`` (default: the working directory); messages call the text ``name``."""
     if not isinstance(text, str):
         raise ValueError(f"loads takes the scene's text as a str, not {type(text).__name__}")

@@ -4,7 +4,7 @@ from typing import List, Optional, Tuple, Union
 
 import numpy as np
 
-_Diagnostic = Tuple[str, str, int, str]  # severity ("error" | "warning"), file, line, message
+_Diagnostic = Tuple[str, str, int, int, str]  # severity ("error" | "warning"), file, line, column, message
 
 class DeviceError(RuntimeError): ...
 

@@ -31,6 +31,7 @@ Diagnostic toPublic(const x3d::Diagnostic& d) {
                                                          : Diagnostic::Severity::Warning,
           .file = d.loc.file,
           .line = d.loc.line,
+          .column = d.loc.column,
           .message = d.message};
 }
 
@@ -87,7 +88,7 @@ DepthImage depthOf(const gpu::Readback& read, const glm::mat4& clipFromView) {
 const char* version() { return VKX3D_VERSION; }
 
 std::string Diagnostic::format() const {
-  return x3d::Diagnostic{.loc = {file, line},
+  return x3d::Diagnostic{.loc = {file, line, column},
                          .severity = severity == Severity::Error ? x3d::Severity::Error : x3d::Severity::Warning,
                          .message = message}
       .format();

@@ -9,8 +9,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "x3d/front_end.h"
 #include "x3d/node_types.h"
-#include "x3d/parser.h"
 
 namespace x3d::detail {
 namespace {
@@ -458,8 +458,8 @@ class ClassicReader {
   syntax::Element node(const Token& type, std::string_view def) {
     if (type.kind != Kind::Word || !(std::isalpha(uint8_t(type.text[0])) || type.text[0] == '_'))
       throw unexpected(type, "a node type");
-    if (++depth_ > kMaxSceneDepth)
-      throw SyntaxError{type.line, type.column, "nodes nested deeper than " + std::to_string(kMaxSceneDepth) + " levels"};
+    if (++depth_ > kMaxNodeNesting)
+      throw SyntaxError{type.line, type.column, "nodes nested deeper than " + std::to_string(kMaxNodeNesting) + " levels"};
     expect(Kind::OpenBrace, "'{' after " + std::string(type.text));
     auto proto = protos_.find(std::string(type.text));
     syntax::Element e = proto != protos_.end() ? protoInstance(type, def, proto->second) : builtIn(type, def);

@@ -11,6 +11,11 @@
 
 namespace x3d::detail {
 
+// Nodes nested in a ClassicVRML or JSON file, at most: their front ends read nodes recursively,
+// and under AddressSanitizer (frames with red zones) 990 levels overflowed the 8 MiB stack.
+// No real file comes near it (the XML reader, tinyxml2, stops at 100 element levels).
+inline constexpr int kMaxNodeNesting = 250;
+
 // The encodings a file's first bytes show (after a UTF-8 byte order mark and white space):
 // "<" XML; "#X3D" ClassicVRML; "#VRML V2.0" VRML 97; "#VRML V1.0" VRML 1.0; "{" JSON;
 // 1f 8b gzip.

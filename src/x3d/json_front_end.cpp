@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
-#include "x3d/parser.h"
+#include "x3d/front_end.h"
 
 namespace x3d::detail {
 namespace {
@@ -42,7 +42,7 @@ class JsonReader {
       throw JsonError{0, "this is glTF (JSON with an \"asset\" object), not X3D; vkx3d does not read glTF yet"};
     if (!document.is_object() || !document.contains("X3D") || !document["X3D"].is_object())
       throw JsonError{0, "an X3D JSON document is an object with an \"X3D\" object; this one has none"};
-    return element("X3D", document["X3D"], 0);
+    return element("X3D", document["X3D"], -1);  // -1: the Scene is 0, its nodes count from 1, as in classic
   }
 
  private:
@@ -110,8 +110,8 @@ class JsonReader {
   // of them) child elements named by their key; "#comment", "#sourceCode" and the document's
   // own strings ("encoding", "JSON schema") are not scene content.
   syntax::Element element(std::string_view elementName, const Json& body, int depth) {
-    if (depth > kMaxSceneDepth)
-      throw JsonError{cursor_, "nodes nested deeper than " + std::to_string(kMaxSceneDepth) + " levels"};
+    if (depth > kMaxNodeNesting)
+      throw JsonError{cursor_, "nodes nested deeper than " + std::to_string(kMaxNodeNesting) + " levels"};
     syntax::Element e{.name = name(elementName), .line = line_};
     if (!body.is_object())
       throw JsonError{cursor_, "\"" + std::string(elementName) + "\" must be an object"};

@@ -2,6 +2,8 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+
 #include "x3d/long_attributes.h"
 
 namespace x3d::detail {
@@ -59,6 +61,31 @@ std::string describeError(const tinyxml2::XMLDocument& doc) {
   }
 }
 
+// XML forbids "--" inside a comment (XML 1.0, 2.5). tinyxml2 reads such a file; the XML parsers
+// of web browsers, X_ITE's among them, refuse it whole: worth a word to the file's author.
+// The first such comment, by its line; 0 when there is none. CDATA (a Script's code) is skipped.
+int firstCommentWithDoubleHyphen(std::string_view text) {
+  constexpr auto npos = std::string_view::npos;
+  size_t comment = text.find("<!--"), cdata = text.find("<![CDATA[");
+  while (comment != npos) {
+    size_t at;
+    if (cdata < comment) {  // a CDATA section first: a "<!--" inside it is its text
+      size_t end = text.find("]]>", cdata);
+      if (end == npos) return 0;
+      at = end + 3;
+    } else {
+      size_t end = text.find("-->", comment + 4);
+      if (end == npos) return 0;
+      if (text.substr(comment + 4, end - comment - 4).find("--") != npos)
+        return 1 + int(std::count(text.begin(), text.begin() + comment, '\n'));
+      at = end + 3;
+    }
+    if (comment < at) comment = text.find("<!--", at);
+    if (cdata < at) cdata = text.find("<![CDATA[", at);
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::optional<syntax::Document> readXml(std::string&& text, const std::string& fileName,
@@ -73,6 +100,9 @@ std::optional<syntax::Document> readXml(std::string&& text, const std::string& f
     return std::nullopt;
   }
   file->lifted.text = {};  // tinyxml2 parsed a copy of it
+  if (int line = firstCommentWithDoubleHyphen(file->text))
+    diagnostics.warning({fileName, line}, "this XML comment holds \"--\", which XML forbids: vkx3d reads the file, "
+                                          "web browsers' XML parsers (X_ITE's) refuse it");
   // Well-formed XML with no element at all (a declaration and a stray end tag, say) is an
   // unnamed root: the builder then says the root must be <X3D>.
   const tinyxml2::XMLElement* root = doc.RootElement();

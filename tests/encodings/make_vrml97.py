@@ -2,9 +2,10 @@
 """Makes tests/encodings/vrml97/*.wrl from X_ITE's ClassicVRML conversions in
 tests/encodings/classic/, for the scenes whose nodes VRML 97 has: the header becomes
 '#VRML V2.0 utf8', PROFILE/COMPONENT/META/UNIT go, the access types take VRML 97's names
-(exposedField, field, eventIn, eventOut), and Switch 'children' / LOD 'children' take VRML 97's
-'choice' / 'level'. Scenes with an ImageTexture are left out: VRML 97 replaces diffuseColor by
-an RGB texture where X3D 4 multiplies (17.2.2), so they would not render like their original.
+(exposedField, field, eventIn, eventOut), Switch 'children' / LOD 'children' take VRML 97's
+'choice' / 'level', and an Inline of a classic file that has a twin here names the twin.
+Scenes with an ImageTexture are left out: VRML 97 replaces diffuseColor by an RGB texture
+where X3D 4 multiplies (17.2.2), so they would not render like their original.
 usage: tests/encodings/make_vrml97.py   (from the repository root)"""
 import pathlib
 import re
@@ -52,11 +53,17 @@ def main():
     root = pathlib.Path("tests/encodings")
     for old in (root / "vrml97").glob("*.wrl"):
         old.unlink()
+    made = {}
     for path in sorted((root / "classic").glob("*.x3dv")):
         text = convert(path.read_text())
         if text is not None:
-            (root / "vrml97" / (path.stem + ".wrl")).write_text(text)
-            print("made", path.stem + ".wrl")
+            made[path.stem] = text
+    for stem, text in made.items():
+        # An Inline of a classic file that has a VRML 97 twin names the twin.
+        for other in made:
+            text = text.replace(f'"{other}.x3dv"', f'"{other}.wrl"')
+        (root / "vrml97" / (stem + ".wrl")).write_text(text)
+        print("made", stem + ".wrl")
 
 
 if __name__ == "__main__":

@@ -153,6 +153,31 @@ def test_limits_and_root_reach_the_loader(tmp_path):
         vkx3d.loads("<X3D><Scene><Inline url='\"../box.x3d\"'/></Scene></X3D>", base_dir=inner, root=inner)
 
 
+def test_every_encoding_loads_to_the_same_picture(renderer, tmp_path):
+    xml = ("<X3D><Scene><Viewpoint position='0 0 4'/><Shape><Appearance><Material diffuseColor='1 0 0'/>"
+           "</Appearance><Box size='2 1 1'/></Shape></Scene></X3D>")
+    classic = ("#X3D V4.0 utf8\nViewpoint { position 0 0 4 }\nShape { appearance Appearance { "
+               "material Material { diffuseColor 1 0 0 } } geometry Box { size 2 1 1 } }\n")
+    json_text = json.dumps({"X3D": {"Scene": {"-children": [
+        {"Viewpoint": {"@position": [0, 0, 4]}},
+        {"Shape": {"-appearance": {"Appearance": {"-material": {"Material": {"@diffuseColor": [1, 0, 0]}}}},
+                   "-geometry": {"Box": {"@size": [2, 1, 1]}}}}]}}})
+    expected = renderer.render(vkx3d.loads(xml), width=W, height=H)
+    assert expected[H // 2, W // 2, 0] > 100, "the red box is in the middle"
+    for text in (classic, json_text):
+        assert np.array_equal(renderer.render(vkx3d.loads(text), width=W, height=H), expected)
+    path = tmp_path / "box.wrl"
+    path.write_text(classic.replace("#X3D V4.0 utf8", "#VRML V2.0 utf8"))
+    assert np.array_equal(renderer.render(vkx3d.load(path), width=W, height=H), expected)
+
+
+def test_a_classic_syntax_error_says_line_and_column():
+    with pytest.raises(vkx3d.SceneError) as caught:
+        vkx3d.loads("#X3D V3.3 utf8\nShape { geometry Box { size [ 1 2 3 }\n", name="lesson.x3dv")
+    assert str(caught.value).startswith("lesson.x3dv:2:37: error: '}' inside a field value")
+    assert (caught.value.diagnostics[0].line, caught.value.diagnostics[0].column) == (2, 37)
+
+
 def test_loads_names_the_text_as_given():
     with pytest.raises(vkx3d.SceneError) as caught:
         vkx3d.loads("<X3D><Scene><Shape>", name="lesson.x3d")
