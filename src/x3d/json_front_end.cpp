@@ -27,11 +27,6 @@ struct JsonError {
   std::string message;
 };
 
-bool isStatement(std::string_view name) {
-  return name == "ROUTE" || name == "ProtoDeclare" || name == "ExternProtoDeclare" ||
-         name == "IMPORT" || name == "EXPORT";
-}
-
 class JsonReader {
  public:
   explicit JsonReader(JsonFile& file) : file_(file) {}
@@ -132,7 +127,7 @@ class JsonReader {
             int line = lineOf(type);
             syntax::Element child = element(type, nodeBody, depth + 1);
             child.line = line;
-            if (!top && !isStatement(type)) child.attributes.push_back({"containerField", field});
+            if (!top && !syntax::isStatement(type)) child.attributes.push_back({"containerField", field});
             e.children.push_back(std::move(child));
           }
         };

@@ -78,6 +78,13 @@ inline Children::iterator& Children::iterator::operator++() {
   return *this;
 }
 
+// The statements a front end puts among nodes (ROUTE, ProtoDeclare, ExternProtoDeclare,
+// IMPORT, EXPORT): elements that are not nodes, and so have no containerField.
+inline bool isStatement(std::string_view name) {
+  return name == "ROUTE" || name == "ProtoDeclare" || name == "ExternProtoDeclare" || name == "IMPORT" ||
+         name == "EXPORT";
+}
+
 // One file's tree. The names and values are views into `storage` (the file's text and
 // whatever the front end made of it), which lives as long as the Document.
 struct Document {
