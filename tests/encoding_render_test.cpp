@@ -87,9 +87,11 @@ TEST_P(EncodingRender, LooksExactlyLikeTheXmlOriginal) {
     std::ofstream(file, std::ios::binary) << gzipCompressed(readAll(c.file));
   }
   std::string problems;
+  uint32_t messagesBefore = device->validationMessages();
   image::Image expected = renderFile(*device, c.original, problems);
   image::Image actual = renderFile(*device, file, problems);
   ASSERT_TRUE(problems.empty()) << problems;
+  EXPECT_EQ(device->validationMessages(), messagesBefore) << "Vulkan validation messages";
   ASSERT_EQ(actual.width, expected.width);
   if (actual.rgb != expected.rgb) {
     image::Difference d = image::compare(actual, expected);

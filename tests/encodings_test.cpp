@@ -389,7 +389,7 @@ TEST(Units, AnglesAndLengthsAreScaledInTheFieldsTheyGovern) {
 }
 
 // 17.2.2: an RGB texture replaces Material.diffuseColor in VRML 97 and X3D 3, and multiplies
-// it in X3D 4 (also when a file names no version: the newest rules).
+// it in X3D 4 (also when a file names no version at all: the newest rules).
 TEST(Versions, AnRgbTextureReplacesDiffuseColorBeforeX3d4AndMultipliesItFrom4) {
   const std::string texture = (fs::path(VKX3D_SOURCE_DIR) / "scenes/textures/checker.png").string();
   const std::string shape = "<Shape><Appearance><Material diffuseColor='1 0 0'/><ImageTexture url='\"" + texture +
@@ -404,6 +404,14 @@ TEST(Versions, AnRgbTextureReplacesDiffuseColorBeforeX3d4AndMultipliesItFrom4) {
   EXPECT_FALSE(modulates("<X3D version='3.0'>"));
   EXPECT_TRUE(modulates("<X3D version='4.0'>"));
   EXPECT_TRUE(modulates("<X3D>"));
+  // No version attribute: the DOCTYPE's or the schema's number, which the X3D DTDs fix.
+  EXPECT_FALSE(modulates("<!DOCTYPE X3D PUBLIC \"ISO//Web3D//DTD X3D 3.0//EN\" "
+                         "\"http://www.web3d.org/specifications/x3d-3.0.dtd\">\n<X3D profile='Interchange'>"));
+  EXPECT_FALSE(modulates("<X3D xmlns:xsd='http://www.w3.org/2001/XMLSchema-instance' "
+                         "xsd:noNamespaceSchemaLocation='http://www.web3d.org/specifications/x3d-3.2.xsd'>"));
+  EXPECT_TRUE(modulates("<!DOCTYPE X3D PUBLIC \"ISO//Web3D//DTD X3D 4.0//EN\" "
+                        "\"http://www.web3d.org/specifications/x3d-4.0.dtd\">\n<X3D>"));
+  EXPECT_FALSE(modulates("<!DOCTYPE X3D PUBLIC \"ISO//Web3D//DTD X3D 4.0//EN\" \"x\">\n<X3D version='3.3'>"));
   Flat vrml = flattenText("#VRML V2.0 utf8\nShape { appearance Appearance { material Material { diffuseColor 1 0 0 } "
                           "texture ImageTexture { url \"" + texture + "\" } } geometry Box { } }\n",
                           "v.wrl");

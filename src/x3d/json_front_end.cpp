@@ -185,6 +185,18 @@ std::optional<syntax::Document> readJson(std::string&& text, const std::string& 
     if (size_t colon = why.find(": "); colon != std::string::npos) why = why.substr(colon + 2);
     // Its byte is one past the offending character.
     return fail(e.byte > 0 ? e.byte - 1 : 0, "malformed JSON: " + why);
+  } catch (const Json::out_of_range& e) {
+    // A number past a double's range (1e400): nlohmann refuses the whole document and gives
+    // no offset, but names the number ("number overflow parsing '1e400'"): found in the text.
+    std::string why = e.what();
+    size_t quote = why.find('\'');
+    std::string number = quote == std::string::npos ? "" : why.substr(quote + 1, why.rfind('\'') - quote - 1);
+    size_t at = number.empty() ? 0 : file->text.find(number);
+    return fail(at == std::string::npos ? 0 : at,
+                "malformed JSON: the number " + (number.empty() ? why : number) +
+                    " is outside the range of a double");
+  } catch (const Json::exception& e) {  // nothing else is documented to come from parse()
+    return fail(0, std::string("malformed JSON: ") + e.what());
   }
   try {
     JsonReader reader(*file);

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 
 #include "x3d/long_attributes.h"
 
@@ -15,6 +16,7 @@ struct XmlFile {
   std::string text;
   LiftedXml lifted;
   tinyxml2::XMLDocument document;
+  std::string declaredVersion;  // see versionFromDoctype
 };
 
 syntax::Element elementOf(const tinyxml2::XMLElement& e, const LiftedXml& lifted) {
@@ -86,6 +88,29 @@ int firstCommentWithDoubleHyphen(std::string_view text) {
   return 0;
 }
 
+// The version a file without a version attribute declares by its DOCTYPE ("ISO//Web3D//DTD X3D
+// 3.0//EN") or its schema ("x3d-3.0.xsd"). The X3D DTDs fix the version attribute to their own
+// number, so a validating parser supplies it; tinyxml2 does not read DTDs, so it is read here.
+// Empty when the file names neither (the builder then takes X3D 4).
+std::string versionFromDoctype(std::string_view text) {
+  size_t root = text.find("<X3D");
+  if (root == std::string_view::npos) return {};
+  size_t rootEnd = text.find('>', root);
+  std::string_view head = text.substr(0, rootEnd == std::string_view::npos ? text.size() : rootEnd);
+  auto versionAfter = [&](std::string_view marker) -> std::string {
+    size_t at = head.find(marker);
+    if (at == std::string_view::npos) return {};
+    at += marker.size();
+    if (at + 3 > head.size() || !std::isdigit((unsigned char)head[at]) || head[at + 1] != '.' ||
+        !std::isdigit((unsigned char)head[at + 2]))
+      return {};
+    return std::string(head.substr(at, 3));
+  };
+  std::string version = versionAfter("DTD X3D ");
+  if (version.empty()) version = versionAfter("specifications/x3d-");
+  return version;
+}
+
 }  // namespace
 
 std::optional<syntax::Document> readXml(std::string&& text, const std::string& fileName,
@@ -107,6 +132,10 @@ std::optional<syntax::Document> readXml(std::string&& text, const std::string& f
   // unnamed root: the builder then says the root must be <X3D>.
   const tinyxml2::XMLElement* root = doc.RootElement();
   syntax::Document out{.root = root ? elementOf(*root, file->lifted) : syntax::Element{.line = 1}, .storage = file};
+  if (out.root.is("X3D") && !out.root.attribute("version")) {
+    file->declaredVersion = versionFromDoctype(file->text);
+    if (!file->declaredVersion.empty()) out.root.attributes.push_back({"version", file->declaredVersion.c_str()});
+  }
   return out;
 }
 
