@@ -259,6 +259,16 @@ const Measured kOwn[] = {
     {"inline_wrl",        "xite/inline_wrl-flat.png",             Flat,     0.053,  0.113,   0.262},
     {"compressed.x3dvz",  "xite/compressed.png",                  Phong,    0.036,  0.058,   0.042},
     {"compressed.x3dvz",  "xite/compressed-flat.png",             Flat,     0.039,  0.107,   0.063},
+    // Events, at the time in the image's name ("@t1.5"). The latch's references step X_ITE's
+    // clock from 0 at 1/60 s (render.mjs pins it at T, which shows none of the events before T).
+    {"event_utilities",   "xite/event_utilities@t1.5.png",        Phong,    0.020,  0.023,   0.042},
+    {"event_utilities",   "xite/event_utilities@t3.5.png",        Phong,    0.019,  0.023,   0.006},
+    {"event_utilities",   "xite/event_utilities-flat@t1.5.png",   Flat,     0.021,  0.022,   0.031},
+    {"event_utilities",   "xite/event_utilities-flat@t3.5.png",   Flat,     0.021,  0.027,   0.059},
+    {"event_latch",       "xite/event_latch@t0.5.png",            Phong,    0.009,  0.010,   0.038},
+    {"event_latch",       "xite/event_latch@t2.5.png",            Phong,    0.011,  0.018,   0.043},
+    {"event_latch",       "xite/event_latch-flat@t0.5.png",       Flat,     0.009,  0.012,   0.041},
+    {"event_latch",       "xite/event_latch-flat@t2.5.png",       Flat,     0.011,  0.020,   0.034},
 };
 // clang-format on
 
@@ -389,6 +399,12 @@ std::vector<Case> cases() {
       if (c.reference == m.image) c.measured = &m;
     all.push_back(c);
   }
+  // An own reference of an animated scene names its time: "NAME@t2.5.png".
+  auto timeIn = [](std::string_view image) -> std::optional<double> {
+    size_t at = image.rfind("@t"), dot = image.rfind(".png");
+    if (at == std::string_view::npos || dot == std::string_view::npos || dot < at) return std::nullopt;
+    return std::stod(std::string(image.substr(at + 2, dot - at - 2)));
+  };
   for (const Measured& m : kOwn)
     all.push_back({.scene = std::filesystem::path(m.scene).stem().string(),
                    .scenePath = std::filesystem::path(VKX3D_SOURCE_DIR "/scenes") /
@@ -399,7 +415,8 @@ std::vector<Case> cases() {
                    .reference = m.image,
                    .shading = m.mode,
                    .own = true,
-                   .measured = &m});
+                   .measured = &m,
+                   .time = timeIn(m.image)});
   return all;
 }
 
@@ -419,6 +436,7 @@ std::string variantName(const Case& c) {
   std::string stem = std::filesystem::path(c.reference).stem().string();
   if (stem.rfind(c.scene, 0) != 0) return "";
   std::string rest = stem.substr(c.scene.size());
+  if (size_t at = rest.rfind("@t"); at != std::string::npos) rest.resize(at);  // the time is named apart
   if (rest == "-flat" || rest.empty()) return "";
   std::string name = "_";
   for (char ch : rest.substr(1)) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';

@@ -44,8 +44,8 @@ TEST(Options, HelpListsEveryOptionAndABatchLineTakesTheMarkedOnes) {
     EXPECT_EQ(refused, !option.perScene) << line.error;
     perScene += option.perScene;
   }
-  EXPECT_EQ(perScene, 14) << "-w --width -h --height --size --shading --msaa --headlight "
-                             "--texture-filter --time --frames --fps --max-triangles --max-instances";
+  EXPECT_EQ(perScene, 15) << "-w --width -h --height --size --shading --msaa --headlight "
+                             "--texture-filter --time --step --frames --fps --max-triangles --max-instances";
   const char* unknown[] = {"vkx3d", "--bogus"};
   EXPECT_EQ(parseOptions(2, unknown).error, "unknown option '--bogus'");
 }
@@ -61,4 +61,10 @@ TEST(Options, MissingAndEmptyValuesSayWhatIsNeeded) {
   EXPECT_EQ(error({"--width", ""}), "--width must be a whole number from 1 to 16384, got ''");
   EXPECT_EQ(error({"--frames"}), "--frames needs a value");
   EXPECT_EQ(error({"--shading=toon"}), "--shading must be flat, gouraud, phong or all, got 'toon'");
+  EXPECT_EQ(error({"--step", "0"}), "--step must be from 0.0001 to 1 seconds, got '0'");
+  EXPECT_EQ(error({"--step", "2"}), "--step must be from 0.0001 to 1 seconds, got '2'");
+  const char* good[] = {"vkx3d", "--offscreen", "--step", "0.25", "a.x3d", "b.png"};
+  ParsedOptions parsed = parseOptions(6, good);
+  EXPECT_EQ(parsed.error, "");
+  EXPECT_EQ(worldSettings(parsed.options).step, 0.25);
 }

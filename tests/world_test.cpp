@@ -105,3 +105,19 @@ TEST(World, AFileThatDoesNotParseIsNotOk) {
   EXPECT_TRUE(world->drawList().draws.empty());
   EXPECT_FALSE(world->goTo(1).changed);
 }
+
+// The event runtime's step comes from the settings, and one outside 0.0001..1 s is an error.
+TEST(World, TheStepComesFromTheSettings) {
+  const char* latch = VKX3D_SOURCE_DIR "/scenes/event_latch.x3d";
+  auto fine = World::loadFile(latch, {.time = 2.5});
+  auto coarse = World::loadFile(latch, {.time = 2.5, .step = 1.0});
+  ASSERT_TRUE(fine->ok() && coarse->ok());
+  auto x = [](const World& w) { return std::get<glm::vec3>(w.getField("slider", "translation").value).x; };
+  EXPECT_NEAR(x(*fine), 1.0f, 1e-4f);    // the clock stopped at 1.5 was seen at 1.5
+  EXPECT_NEAR(x(*coarse), 0.0f, 1e-4f);  // and with 1 s steps at 2
+  auto zero = World::loadFile(latch, {.step = 0.0});
+  EXPECT_FALSE(zero->ok());
+  ASSERT_FALSE(zero->diagnostics().items.empty());
+  EXPECT_NE(zero->diagnostics().items[0].message.find("the event step must be from 0.0001 to 1 seconds"),
+            std::string::npos);
+}

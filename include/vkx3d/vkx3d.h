@@ -71,6 +71,9 @@ struct FieldValue {
 
 struct LoadOptions {
   double time = 0.0;              // simulation time of the scene, in seconds
+  // For a scene whose state builds up over events (a BooleanToggle...): the event runtime's
+  // step from time 0, in seconds, from 0.0001 to 1 (outside: the scene does not load).
+  double step = 1.0 / 60.0;
   std::optional<bool> headlight;  // overrides NavigationInfo.headlight when set
   // Past either limit the scene does not load (or a later time draws nothing), with an error.
   uint64_t maxTriangles = 50'000'000, maxInstances = 2'000'000;

@@ -60,9 +60,10 @@ nb::object arrayOfImage(vkx3d::Image&& image) {
   return nb::cast(arrayOf(std::move(image.pixels), {h, w, c}));
 }
 
-vkx3d::LoadOptions loadOptions(double time, std::optional<bool> headlight, uint64_t maxTriangles,
+vkx3d::LoadOptions loadOptions(double time, double step, std::optional<bool> headlight, uint64_t maxTriangles,
                                uint64_t maxInstances, const std::string& root) {
-  return {.time = time, .headlight = headlight, .maxTriangles = maxTriangles, .maxInstances = maxInstances, .root = root};
+  return {.time = time, .step = step, .headlight = headlight, .maxTriangles = maxTriangles,
+          .maxInstances = maxInstances, .root = root};
 }
 
 }  // namespace
@@ -75,21 +76,21 @@ NB_MODULE(_vkx3d, m) {
   nb::class_<vkx3d::World>(m, "World")
       .def_static(
           "load_file",
-          [](const std::string& path, double time, std::optional<bool> headlight, uint64_t maxTriangles,
-             uint64_t maxInstances, const std::string& root) {
-            nb::gil_scoped_release released;
-            return vkx3d::World::loadFile(path, loadOptions(time, headlight, maxTriangles, maxInstances, root));
-          },
-          "path"_a, "time"_a, "headlight"_a.none(), "max_triangles"_a, "max_instances"_a, "root"_a)
-      .def_static(
-          "load_string",
-          [](const std::string& text, const std::string& fileName, double time, std::optional<bool> headlight,
+          [](const std::string& path, double time, double step, std::optional<bool> headlight,
              uint64_t maxTriangles, uint64_t maxInstances, const std::string& root) {
             nb::gil_scoped_release released;
-            return vkx3d::World::loadString(text, fileName,
-                                            loadOptions(time, headlight, maxTriangles, maxInstances, root));
+            return vkx3d::World::loadFile(path, loadOptions(time, step, headlight, maxTriangles, maxInstances, root));
           },
-          "text"_a, "file_name"_a, "time"_a, "headlight"_a.none(), "max_triangles"_a, "max_instances"_a, "root"_a)
+          "path"_a, "time"_a, "step"_a, "headlight"_a.none(), "max_triangles"_a, "max_instances"_a, "root"_a)
+      .def_static(
+          "load_string",
+          [](const std::string& text, const std::string& fileName, double time, double step,
+             std::optional<bool> headlight, uint64_t maxTriangles, uint64_t maxInstances, const std::string& root) {
+            nb::gil_scoped_release released;
+            return vkx3d::World::loadString(text, fileName,
+                                            loadOptions(time, step, headlight, maxTriangles, maxInstances, root));
+          },
+          "text"_a, "file_name"_a, "time"_a, "step"_a, "headlight"_a.none(), "max_triangles"_a, "max_instances"_a, "root"_a)
       .def_prop_ro("ok", &vkx3d::World::ok)
       .def_prop_ro("animates", &vkx3d::World::animates)
       .def_prop_ro("time", &vkx3d::World::time)

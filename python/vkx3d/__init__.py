@@ -316,39 +316,52 @@ def _loaded(world: "_vkx3d.World", source: str) -> Scene:
     return Scene(world, source)
 
 
-def _load_keywords(time: Any, headlight: Any, root: Any, max_triangles: Any,
+def _step(value: Any) -> float:
+    try:
+        s = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"step must be a number of seconds, not {value!r}") from None
+    if not 0.0001 <= s <= 1.0:
+        raise ValueError(f"step must be from 0.0001 to 1 seconds, not {value!r}")
+    return s
+
+
+def _load_keywords(time: Any, step: Any, headlight: Any, root: Any, max_triangles: Any,
                    max_instances: Any) -> dict:
-    return {"time": _time(time), "headlight": _optional_bool("headlight", headlight),
+    return {"time": _time(time), "step": _step(step), "headlight": _optional_bool("headlight", headlight),
             "max_triangles": _positive_int("max_triangles", max_triangles),
             "max_instances": _positive_int("max_instances", max_instances),
             "root": "" if root is None else os.fspath(root)}
 
 
-def load(path: PathLike, *, time: float = 0.0, headlight: Optional[bool] = None,
+def load(path: PathLike, *, time: float = 0.0, step: float = 1 / 60, headlight: Optional[bool] = None,
          root: Optional[PathLike] = None, max_triangles: int = 50_000_000,
          max_instances: int = 2_000_000) -> Scene:
     """Reads an X3D file (XML, ClassicVRML, VRML 97 or JSON, plain or gzip-compressed: its
-    bytes decide) into a ``Scene`` at simulation time ``time``. ``headlight`` overrides
+    bytes decide) into a ``Scene`` at simulation time ``time``. A scene whose state builds up
+    over events (a BooleanToggle...) is run from 0 in steps of ``step`` seconds (from 0.0001 to
+    1), as the command line's ``--step``. ``headlight`` overrides
     NavigationInfo's; ``root``: no file outside that folder is read for the scene's urls; past
     either limit the scene does not load. A missing file raises ``FileNotFoundError``, a scene
     with errors ``SceneError``; warnings go to ``warnings`` as ``SceneWarning``."""
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise FileNotFoundError(2, "No such file", path)
-    kw = _load_keywords(time, headlight, root, max_triangles, max_instances)
+    kw = _load_keywords(time, step, headlight, root, max_triangles, max_instances)
     return _loaded(_vkx3d.World.load_file(path, **kw), path)
 
 
 def loads(text: str, base_dir: Optional[PathLike] = None, *, name: str = "<string>",
-          time: float = 0.0, headlight: Optional[bool] = None, root: Optional[PathLike] = None,
-          max_triangles: int = 50_000_000, max_instances: int = 2_000_000) -> Scene:
+          time: float = 0.0, step: float = 1 / 60, headlight: Optional[bool] = None,
+          root: Optional[PathLike] = None, max_triangles: int = 50_000_000,
+          max_instances: int = 2_000_000) -> Scene:
     """A ``Scene`` from X3D text in any encoding (its first characters decide). Relative urls (Inline, textures) are relative to
     ``base_dir`` (default: the working directory); messages call the text ``name``."""
     if not isinstance(text, str):
         raise ValueError(f"loads takes the scene's text as a str, not {type(text).__name__}")
     # A relative name is relative to the working directory, as the urls then are.
     file_name = name if base_dir is None else os.path.join(os.fspath(base_dir), name)
-    kw = _load_keywords(time, headlight, root, max_triangles, max_instances)
+    kw = _load_keywords(time, step, headlight, root, max_triangles, max_instances)
     return _loaded(_vkx3d.World.load_string(text, file_name, **kw), file_name)
 
 

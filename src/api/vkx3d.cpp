@@ -109,6 +109,7 @@ scene::WorldSettings settingsOf(const LoadOptions& o) {
           .maxTriangles = o.maxTriangles,
           .maxInstances = o.maxInstances,
           .time = o.time,
+          .step = o.step,
           .flattensAgain = true,  // a library user may render again after goTo or setField
           .urls = o.root.empty() ? base::UrlResolver() : base::UrlResolver(o.root)};
 }

@@ -191,6 +191,16 @@ const std::vector<OptionSpec>& optionTable() {
          if (!script) return why;
          return o.script = std::move(*script), std::string();
        }},
+      {{"--step"}, "SECONDS",
+       "the event runtime's step for scenes whose state builds up\n"
+       "over events (BooleanToggle, TimeTrigger...): run from 0 to\n"
+       "the time in steps of SECONDS (default 1/60; 0.0001 to 1)",
+       true,
+       [](O& o, S, S v) {
+         if (!parseSeconds(v, o.step) || !(o.step >= 0.0001 && o.step <= 1.0))
+           return "--step must be from 0.0001 to 1 seconds, got '" + v + "'";
+         return std::string();
+       }},
       {{"--fps"}, "F", "frames per second of a sequence (default 30)", true,
        [](O& o, S, S v) {
          if (!parseSeconds(v, o.fps) || !(o.fps > 0 && o.fps <= 10000))
@@ -432,6 +442,7 @@ scene::WorldSettings worldSettings(const Options& o) {
           .maxTriangles = o.maxTriangles,
           .maxInstances = o.maxInstances,
           .time = o.time,
+          .step = o.step,
           .flattensAgain = !o.offscreen || o.frames > 1,
           .urls = o.root.empty() ? base::UrlResolver() : base::UrlResolver(o.root)};
 }

@@ -40,6 +40,7 @@ struct Options {
   uint32_t frames = 0;
   double time = 0.0;  // simulation time (seconds) of the picture, or of the first frame
   double fps = 30.0;
+  double step = 1.0 / 60.0;  // the stepped event runtime's (--step)
   std::vector<gpu::ScriptCommand> script;  // window: --script, one command before each frame
   std::string screenshot;                  // window: --screenshot, the last picture at exit
   bool help = false, version = false;

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 
+#include "scene/event_cascade.h"
 #include "scene/interpolators.h"
 
 namespace scene {
@@ -66,48 +66,6 @@ void checkInterpolator(const x3d::Node& node, x3d::Diagnostics& diag) {
                                "; the keys without values are ignored");
 }
 
-struct Cascade {
-  Animation& animation;
-  AnimateResult& result;
-  std::set<std::pair<const x3d::Node*, const x3d::FieldBinding*>> sent;
-  struct Delivery {
-    x3d::Node* node;
-    const x3d::FieldBinding* field;
-    x3d::FieldValue value;
-  };
-  std::deque<Delivery> queue;
-
-  void send(x3d::Node* node, const x3d::FieldBinding* field, const x3d::FieldValue& value) {
-    if (!sent.insert({node, field}).second) {
-      ++result.dropped;  // 4.4.8.3: one event per field per timestamp
-      return;
-    }
-    auto it = animation.routesFrom.find({node, field});
-    if (it == animation.routesFrom.end()) return;
-    for (size_t r : it->second) {
-      const Route& route = animation.routes[r];
-      queue.push_back({route.to, route.toField, value});
-    }
-  }
-
-  void sendField(x3d::Node* node, std::string_view name) {
-    const x3d::NodeType* type = node->type;
-    if (const x3d::FieldBinding* f = type ? x3d::findField(*type, name) : nullptr)
-      send(node, f, f->get(*node));
-  }
-
-  void run() {
-    while (!queue.empty()) {
-      Delivery d = std::move(queue.front());
-      queue.pop_front();
-      ++result.events;
-      d.field->set(*d.node, d.value);
-      if (d.field->access == x3d::Access::InputOutput) send(d.node, d.field, d.value);
-      if (d.field->name == "set_fraction" && interpolate(*d.node)) sendField(d.node, "value_changed");
-    }
-  }
-};
-
 }  // namespace
 
 std::vector<x3d::Node*> allNodes(const x3d::Scene& scene) {
@@ -119,22 +77,27 @@ std::vector<x3d::Node*> allNodes(const x3d::Scene& scene) {
 }
 
 std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& s, double t) {
-  if (!s.enabled || !(s.cycleInterval > 0.0) || t < s.startTime) return std::nullopt;
+  return timeSensorAt(s, t, s.startTime, s.cycleInterval);
+}
+
+std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& s, double t, double startTime,
+                                            double cycleInterval) {
+  if (!s.enabled || !(cycleInterval > 0.0) || t < startTime) return std::nullopt;
   // 8.4.1: a stopTime at or before startTime is ignored.
   const double inf = std::numeric_limits<double>::infinity();
-  const double stop = s.stopTime > s.startTime ? s.stopTime : inf;
-  const double end = s.loop ? stop : std::min(stop, s.startTime + s.cycleInterval);
+  const double stop = s.stopTime > startTime ? s.stopTime : inf;
+  const double end = s.loop ? stop : std::min(stop, startTime + cycleInterval);
   TimeSensorState state{.isActive = t < end};
   const double now = state.isActive ? t : end;
-  const double cycles = (now - s.startTime) / s.cycleInterval;
+  const double cycles = (now - startTime) / cycleInterval;
   double whole = std::floor(cycles);
   double fraction = cycles - whole;
   // 8.4.1: at the end of a cycle fraction_changed is 1, not 0.
-  if (fraction == 0.0 && now > s.startTime) fraction = 1.0, whole -= 1.0;
+  if (fraction == 0.0 && now > startTime) fraction = 1.0, whole -= 1.0;
   state.fraction = static_cast<float>(fraction);
   state.time = now;
-  state.elapsedTime = now - s.startTime;
-  state.cycleTime = s.startTime + whole * s.cycleInterval;
+  state.elapsedTime = now - startTime;
+  state.cycleTime = startTime + whole * cycleInterval;
   return state;
 }
 
@@ -152,6 +115,19 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
     checkInterpolator(*node, diag);
   }
   std::set<std::pair<const x3d::Node*, const x3d::FieldBinding*>> saved;
+  auto save = [&](x3d::Node* node, const x3d::FieldBinding* field) {
+    if (saved.insert({node, field}).second) a.initial.push_back({node, field, field->get(*node)});
+  };
+  auto stepBecause = [&](const x3d::FileLoc& loc, const std::string& what) {
+    if (!a.stepped) a.stepped = true, a.steppedBecause = what + " (" + loc.file + ":" + std::to_string(loc.line) + ")";
+  };
+  for (x3d::Node* node : nodes) {
+    if (!x3d::isEventUtility(node->kind)) continue;
+    for (const x3d::FieldBinding& f : node->type->fields)
+      if (f.get && f.set) save(node, &f);
+    if (node->kind == x3d::NodeKind::BooleanSequencer || node->kind == x3d::NodeKind::IntegerSequencer)
+      a.sequencers.push_back(static_cast<x3d::SequencerNode*>(node));
+  }
   for (const x3d::Route& r : scene.routes) {
     auto endpoint = [&](const std::string& nodeName, const std::string& fieldName, bool output,
                         x3d::Node*& node, const x3d::FieldBinding*& field) {
@@ -205,24 +181,68 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
     }
     a.routesFrom[{route.from, route.fromField}].push_back(a.routes.size());
     a.routes.push_back(route);
-    if (saved.insert({route.to, route.toField}).second)
-      a.initial.push_back({route.to, route.toField, route.toField->get(*route.to)});
+    save(route.to, route.toField);
+    // What makes state build up over events: a toggle's count of TRUEs, a trigger's time of
+    // its event, a sequencer stepped by next/previous, a TimeSensor started or stopped by one,
+    // an output that is sent for some inputs only.
+    const x3d::NodeKind to = route.to->kind;
+    std::string_view input = route.toField->name;
+    if (to == x3d::NodeKind::BooleanToggle || to == x3d::NodeKind::TimeTrigger)
+      stepBecause(r.loc, "a ROUTE into " + std::string(route.to->typeName));
+    else if ((to == x3d::NodeKind::BooleanSequencer || to == x3d::NodeKind::IntegerSequencer) &&
+             (input == "next" || input == "previous"))
+      stepBecause(r.loc, "a ROUTE into " + std::string(route.to->typeName) + "." + std::string(input));
+    else if (to == x3d::NodeKind::TimeSensor)
+      stepBecause(r.loc, "a ROUTE into TimeSensor." + std::string(input));
+    // inputTrue and inputFalse send only for one value: what they drive holds the last one.
+    else if (route.from->kind == x3d::NodeKind::BooleanFilter && route.fromField->name != "inputNegate")
+      stepBecause(r.loc, "a ROUTE from BooleanFilter." + std::string(route.fromField->name));
   }
+  a.runs.assign(a.sensors.size(), {});
+  a.fileState = detail::take(a);
   return a;
 }
 
-AnimateResult animate(Animation& a, double t) {
-  AnimateResult result;
-  std::vector<x3d::FieldValue> before;
-  before.reserve(a.initial.size());
-  for (const Animation::Saved& s : a.initial) {
-    before.push_back(s.field->get(*s.node));
-    s.field->set(*s.node, s.value);
+namespace detail {
+
+Animation::Snapshot take(const Animation& a) {
+  Animation::Snapshot s{.runs = a.runs, .tick = a.tick};
+  s.fields.reserve(a.initial.size());
+  for (const Animation::Saved& saved : a.initial) s.fields.push_back(saved.field->get(*saved.node));
+  for (const x3d::TimeSensor* t : a.sensors)
+    s.outputs.push_back({.isActive = t->isActive, .fraction = t->fraction_changed, .time = t->time,
+                         .cycleTime = t->cycleTime, .elapsedTime = t->elapsedTime});
+  for (const x3d::SequencerNode* q : a.sequencers) s.indices.push_back(q->index);
+  return s;
+}
+
+void restore(Animation& a, const Animation::Snapshot& s) {
+  for (size_t i = 0; i < a.initial.size(); ++i) a.initial[i].field->set(*a.initial[i].node, s.fields[i]);
+  for (size_t i = 0; i < a.sensors.size(); ++i) {
+    x3d::TimeSensor& t = *a.sensors[i];
+    const TimeSensorState& o = s.outputs[i];
+    t.isActive = o.isActive, t.fraction_changed = o.fraction, t.time = o.time;
+    t.cycleTime = o.cycleTime, t.elapsedTime = o.elapsedTime;
   }
-  Cascade cascade{a, result};
+  for (size_t i = 0; i < a.sequencers.size(); ++i) a.sequencers[i]->index = s.indices[i];
+  a.runs = s.runs;
+  a.tick = s.tick;
+}
+
+}  // namespace detail
+
+namespace {
+
+// The closed form (animation.h): the file's values, then one cascade at t.
+void animateClosedForm(Animation& a, double t, AnimateResult& result) {
+  for (const Animation::Saved& s : a.initial) s.field->set(*s.node, s.value);
+  for (x3d::SequencerNode* q : a.sequencers) q->index = -1;
+  result.steps = 1;
+  detail::Cascade cascade{a, result, t};
   for (x3d::TimeSensor* sensor : a.sensors) {
     std::optional<TimeSensorState> state = timeSensorAt(*sensor, t);
-    if (!state) continue;
+    // Not started, or its run ended by time 0, before the world began: it sends nothing.
+    if (!state || (!state->isActive && state->time <= 0.0)) continue;
     sensor->isActive = state->isActive;
     sensor->fraction_changed = state->fraction;
     sensor->time = state->time;
@@ -232,6 +252,17 @@ AnimateResult animate(Animation& a, double t) {
       cascade.sendField(sensor, name);
     cascade.run();
   }
+}
+
+}  // namespace
+
+AnimateResult animate(Animation& a, double t) {
+  AnimateResult result;
+  std::vector<x3d::FieldValue> before;
+  before.reserve(a.initial.size());
+  for (const Animation::Saved& s : a.initial) before.push_back(s.field->get(*s.node));
+  if (a.stepped) detail::stepTo(a, t, result);
+  else animateClosedForm(a, t, result);
   for (size_t i = 0; i < a.initial.size(); ++i)
     if (a.initial[i].field->get(*a.initial[i].node) != before[i]) result.changed.insert(a.initial[i].node);
   return result;

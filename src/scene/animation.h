@@ -1,14 +1,29 @@
-// The animation runtime (ISO/IEC 19775-1, 4.4.8 and 8): TimeSensors, interpolators and the
-// ROUTE event cascade, run on the node graph. animate() sets the graph's fields to their
-// values at simulation time t; flatten() then turns the graph into a DrawList as for a still.
+// The animation runtime (ISO/IEC 19775-1, 4.4.8, 8 and 30): TimeSensors, interpolators, the
+// event utilities and the ROUTE event cascade, run on the node graph. animate() sets the
+// graph's fields to their values at simulation time t; flatten() then turns the graph into a
+// DrawList as for a still.
 //
-// The state at t is computed directly, not by stepping from 0: every TimeSensor's outputs at t
-// come from closed forms (timeSensorAt), and one cascade at timestamp t carries them through
-// the ROUTEs. Before that cascade every field a ROUTE writes is reset to its value in the
-// file, so the result does not depend on earlier calls. What X3D would make depend on
-// history is decided so:
-//   - a TimeSensor that has not started by t (t < startTime, or enabled FALSE) sends nothing:
-//     the fields it drives keep their values from the file;
+// Two ways to t, chosen per scene by prepareAnimation():
+//
+// Stepped, for a scene with state that builds up over events (a BooleanToggle or TimeTrigger
+// that receives events, a sequencer's next or previous routed, a ROUTE into a TimeSensor or
+// from BooleanFilter's inputTrue or inputFalse, which send for one value only):
+// the world runs from time 0 in steps of Animation::step (1/60 s by default), one cascade per
+// timestamp, each TimeSensor sending what changed since the last step as 8.4.1 says (isActive
+// at its start and end, fraction_changed and time while active, cycleTime at each cycle), then
+// one more timestamp at t itself when t is between steps. The steps are always the multiples
+// of the step, whichever times were asked for before, so the same scene, t and step give the
+// same state; going back in time runs again from 0 (event_stepping.cpp).
+//
+// Closed form, for every other scene: the state at t is computed directly, not by stepping
+// from 0: every TimeSensor's outputs at t come from closed forms (timeSensorAt), and one
+// cascade at timestamp t carries them through the ROUTEs. Before that cascade every field a
+// ROUTE writes is reset to its value in the file, so the result does not depend on earlier
+// calls. Without state both ways give the same picture (animation_test shows it on every
+// animated scene of scenes/). What X3D would make depend on history is decided so:
+//   - a TimeSensor that has not started by t (t < startTime, or enabled FALSE), or whose run
+//     ended by time 0 (before the world began), sends nothing: the fields it drives keep
+//     their values from the file;
 //   - a TimeSensor that has stopped by t sends, at t, what it sent when it stopped (its final
 //     fraction_changed, time = the stop time, isActive FALSE): a chain it drove stays where it
 //     was left;
@@ -19,8 +34,9 @@
 //     change; pauseTime and resumeTime are read but not run.
 #pragma once
 #include <map>
-#include <set>
 #include <optional>
+#include <set>
+#include <string>
 #include <unordered_set>
 #include <vector>
 
@@ -37,6 +53,16 @@ struct TimeSensorState {
   double time = 0.0, cycleTime = 0.0, elapsedTime = 0.0;
 };
 std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& sensor, double t);
+// The same with the startTime and cycleInterval of a run that began earlier.
+std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& sensor, double t, double startTime,
+                                            double cycleInterval);
+
+// A TimeSensor's run in the stepped runtime: active since `start`, with the startTime and
+// cycleInterval it had then (8.4.1: set_startTime and set_cycleInterval wait while active).
+struct SensorRun {
+  bool active = false;
+  double start = 0.0, interval = 1.0, cycleTime = 0.0;
+};
 
 struct Route {
   x3d::Node* from;
@@ -56,9 +82,36 @@ struct Animation {
     const x3d::FieldBinding* field;
     x3d::FieldValue value;
   };
-  std::vector<Saved> initial;  // each routed-to field once
+  // The reset list: each routed-to field once, and every field of every event utility (their
+  // outputs and BooleanToggle's toggle are state too), with their values in the file.
+  std::vector<Saved> initial;
+  std::vector<x3d::SequencerNode*> sequencers;  // their positions are state as well
   bool animates() const { return !sensors.empty() && !routes.empty(); }
+
+  // Stepped or closed form (above); `steppedBecause` names the first node or ROUTE that made
+  // the scene stepped (empty: closed form).
+  bool stepped = false;
+  std::string steppedBecause;
+  double step = 1.0 / 60.0;  // seconds; kMaxSteps per call at most
+  struct Snapshot {
+    std::vector<x3d::FieldValue> fields;   // parallel to initial
+    std::vector<TimeSensorState> outputs;  // parallel to sensors
+    std::vector<SensorRun> runs;
+    std::vector<int64_t> indices;          // parallel to sequencers
+    int64_t tick = -1;                     // the last step run: time tick * step
+  };
+  // The stepped runtime's state: the file's (to start again from), the current, and the last
+  // step's when the current state is at a time between steps.
+  Snapshot fileState;
+  std::vector<SensorRun> runs;  // parallel to sensors
+  int64_t tick = -1;
+  double tickStep = 0.0;  // the step `tick` counts in
+  std::optional<Snapshot> lastStep;
 };
+
+// Steps one animate() call may run: beyond that the step is made longer for that call, with
+// a warning (AnimateResult::warning).
+inline constexpr int64_t kMaxSteps = 2'000'000;
 
 // Resolves the ROUTEs: one warning with the ROUTE's file:line for a missing node or field, a
 // field that cannot send or receive, or differing field types; those ROUTEs are dropped.
@@ -68,6 +121,8 @@ struct AnimateResult {
   std::unordered_set<const x3d::Node*> changed;  // nodes with a field now unlike before the call
   size_t events = 0;                             // events delivered
   size_t dropped = 0;                            // events not sent: a field's second this timestamp
+  size_t steps = 0;                              // timestamps run (closed form: 1)
+  std::string warning;                           // the step was made longer (kMaxSteps)
 };
 AnimateResult animate(Animation& animation, double t);
 

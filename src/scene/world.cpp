@@ -38,10 +38,15 @@ void World::load(x3d::ParseResult parsed, const WorldSettings& settings, double 
   scene_ = std::move(parsed.scene);
   diagnostics_ = std::move(parsed.diagnostics);
   parseSeconds_ = parseSeconds;
+  if (!(settings.step >= 0.0001 && settings.step <= 1.0))
+    diagnostics_.error({scene_.file, 0}, "the event step must be from 0.0001 to 1 seconds, got " +
+                                             std::to_string(settings.step));
   if (!ok()) return;
   auto start = std::chrono::steady_clock::now();
   animation_ = prepareAnimation(scene_, diagnostics_);
-  animate(animation_, settings_.time);
+  animation_.step = settings_.step;
+  AnimateResult first = animate(animation_, settings_.time);
+  if (!first.warning.empty()) diagnostics_.warning({scene_.file, 0}, first.warning);
   drawList_ = flatten(scene_, flattenOptions(nullptr), diagnostics_);
   flattenSeconds_ = secondsSince(start);
 }

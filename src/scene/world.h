@@ -27,6 +27,8 @@ struct WorldSettings {
   std::optional<bool> headlight;  // overrides NavigationInfo.headlight when set
   uint64_t maxTriangles = 50'000'000, maxInstances = 2'000'000;  // FlattenOptions' limits
   double time = 0.0;  // simulation time of the first flatten
+  // The stepped event runtime's step in seconds (scene/animation.h), for scenes with state.
+  double step = 1.0 / 60.0;
   // Keep a copy of every mesh for later flattens (frames, a moving viewer). One still picture
   // flattens once, and a big mesh would cost twice its memory.
   bool flattensAgain = true;

@@ -350,6 +350,18 @@ std::string parseField(std::string_view text, bool& out) {
   return "expected TRUE or FALSE, got " + quoted(token);
 }
 
+std::string parseBools(std::string_view text, std::vector<int32_t>& out) {
+  std::vector<int32_t> values;
+  Tokens tokens{text};
+  for (std::string_view token; tokens.next(token);) {
+    if (token == "TRUE" || token == "true") values.push_back(1);
+    else if (token == "FALSE" || token == "false") values.push_back(0);
+    else return "expected TRUE or FALSE, got " + quoted(token);
+  }
+  out = std::move(values);
+  return {};
+}
+
 std::string parseField(std::string_view text, float& out) {
   std::vector<float> values;
   if (auto err = numbers(text, values); !err.empty()) return err;

@@ -32,5 +32,6 @@ std::string parseField(std::string_view text, std::vector<glm::vec3>& out);  // 
 std::string parseField(std::string_view text, std::vector<glm::vec4>& out);   // MFColorRGBA
 std::string parseField(std::string_view text, std::string& out);              // SFString
 std::string parseField(std::string_view text, std::vector<std::string>& out); // MFString
+std::string parseBools(std::string_view text, std::vector<int32_t>& out);      // MFBool as 0 and 1
 
 }  // namespace x3d

@@ -217,6 +217,13 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, SplinePositionInterpolator>) return NodeKind::SplinePositionInterpolator;
   else if constexpr (std::is_same_v<N, SplinePositionInterpolator2D>) return NodeKind::SplinePositionInterpolator2D;
   else if constexpr (std::is_same_v<N, SplineScalarInterpolator>) return NodeKind::SplineScalarInterpolator;
+  else if constexpr (std::is_same_v<N, BooleanFilter>) return NodeKind::BooleanFilter;
+  else if constexpr (std::is_same_v<N, BooleanToggle>) return NodeKind::BooleanToggle;
+  else if constexpr (std::is_same_v<N, BooleanTrigger>) return NodeKind::BooleanTrigger;
+  else if constexpr (std::is_same_v<N, IntegerTrigger>) return NodeKind::IntegerTrigger;
+  else if constexpr (std::is_same_v<N, TimeTrigger>) return NodeKind::TimeTrigger;
+  else if constexpr (std::is_same_v<N, BooleanSequencer>) return NodeKind::BooleanSequencer;
+  else if constexpr (std::is_same_v<N, IntegerSequencer>) return NodeKind::IntegerSequencer;
   else return NodeKind::Other;  // Node itself: the nodes with no picture
 }
 
@@ -282,6 +289,7 @@ inline std::vector<FieldBinding> transformFields() {
 
 // The tables of node_tables.cpp, which node_types.cpp joins with its own.
 std::vector<NodeType> animationTypes();
+std::vector<NodeType> eventUtilityTypes();
 std::vector<NodeType> textTypes();
 std::vector<NodeType> groupingTypes();
 std::vector<NodeType> noPictureTypes();

@@ -68,6 +68,52 @@ std::vector<NodeType> animationTypes() {
   };
 }
 
+// --- Event utilities (30) ---------------------------------------------------------------------
+// MFBool is a vector of int32_t 0 and 1 with its own parser: not an MFInt32 to ROUTEs.
+inline FieldBinding boolsField(std::string_view name, std::vector<int32_t> SequencerNode::*member) {
+  FieldBinding b = field(name, member, FieldType::MFBool);
+  b.parse = [member](Node& node, std::string_view text) {
+    return parseBools(text, static_cast<SequencerNode&>(node).*member);
+  };
+  return b;
+}
+
+std::vector<FieldBinding> sequencerFields() {
+  return {field("key", &SequencerNode::key), inputOnly("set_fraction", &SequencerNode::set_fraction),
+          inputOnly("next", &SequencerNode::next), inputOnly("previous", &SequencerNode::previous)};
+}
+
+std::vector<NodeType> eventUtilityTypes() {
+  using F = FieldType;
+  return {
+      {"BooleanFilter", "children", creator<BooleanFilter>(),
+       {inputOnly("set_boolean", &BooleanFilter::set_boolean), outputOnly("inputFalse", &BooleanFilter::inputFalse),
+        outputOnly("inputTrue", &BooleanFilter::inputTrue), outputOnly("inputNegate", &BooleanFilter::inputNegate)},
+       {}, {}},
+      {"BooleanToggle", "children", creator<BooleanToggle>(),
+       {inputOnly("set_boolean", &BooleanToggle::set_boolean), field("toggle", &BooleanToggle::toggle)}, {}, {}},
+      {"BooleanTrigger", "children", creator<BooleanTrigger>(),
+       {inputOnly("set_triggerTime", &BooleanTrigger::set_triggerTime),
+        outputOnly("triggerTrue", &BooleanTrigger::triggerTrue)},
+       {}, {}},
+      {"IntegerTrigger", "children", creator<IntegerTrigger>(),
+       {inputOnly("set_boolean", &IntegerTrigger::set_boolean), field("integerKey", &IntegerTrigger::integerKey),
+        outputOnly("triggerValue", &IntegerTrigger::triggerValue)},
+       {}, {}},
+      {"TimeTrigger", "children", creator<TimeTrigger>(),
+       {inputOnly("set_boolean", &TimeTrigger::set_boolean), outputOnly("triggerTime", &TimeTrigger::triggerTime)},
+       {}, {}},
+      {"BooleanSequencer", "children", creator<BooleanSequencer>(),
+       concat(sequencerFields(), {boolsField("keyValue", &SequencerNode::keyValue),
+                                  outputOnly("value_changed", &BooleanSequencer::value_changed)}),
+       {}, {}},
+      {"IntegerSequencer", "children", creator<IntegerSequencer>(),
+       concat(sequencerFields(), {field("keyValue", &SequencerNode::keyValue, F::MFInt32),
+                                  outputOnly("value_changed", &IntegerSequencer::value_changed)}),
+       {}, {}},
+  };
+}
+
 // --- Text -------------------------------------------------------------------------------------
 std::vector<NodeType> textTypes() {
   return {
@@ -145,8 +191,7 @@ std::vector<NodeType> groupingTypes() {
 }
 
 // Nodes with nothing to draw: accepted without a word (7 Metadata; 20, 21 and 22 pointing,
-// key and environmental sensors; 16 Sound). Event utilities (BooleanToggle, IntegerSequencer...)
-// are not here: they change what is drawn, so leaving them out earns the unknown-node warning.
+// key and environmental sensors; 16 Sound).
 std::vector<NodeType> noPictureTypes() {
   std::vector<NodeType> out;
   auto add = [&](std::string_view name, std::string_view container) {

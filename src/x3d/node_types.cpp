@@ -216,6 +216,7 @@ const NodeType* findNodeType(std::string_view name) {
   static const std::vector<NodeType> types = [] {
     std::vector<NodeType> all = makeTypes();
     for (NodeType& t : animationTypes()) all.push_back(std::move(t));
+    for (NodeType& t : eventUtilityTypes()) all.push_back(std::move(t));
     for (NodeType& t : textTypes()) all.push_back(std::move(t));
     for (NodeType& t : groupingTypes()) all.push_back(std::move(t));
     for (NodeType& t : noPictureTypes()) all.push_back(std::move(t));
@@ -248,7 +249,7 @@ std::string_view fieldTypeName(FieldType type) {
   static constexpr std::string_view kNames[] = {
       "SFBool",  "SFFloat", "SFTime",  "SFInt32", "SFVec2f", "SFVec3f",     "SFColor",    "SFRotation",
       "SFString", "MFFloat", "MFInt32", "MFVec2f", "MFVec3f", "MFColor", "MFColorRGBA", "MFRotation",
-      "MFString"};
+      "MFString", "MFBool"};
   return kNames[static_cast<size_t>(type)];
 }
 

@@ -17,6 +17,7 @@ namespace x3d {
 enum class FieldType {
   SFBool, SFFloat, SFTime, SFInt32, SFVec2f, SFVec3f, SFColor, SFRotation, SFString,
   MFFloat, MFInt32, MFVec2f, MFVec3f, MFColor, MFColorRGBA, MFRotation, MFString,
+  MFBool,  // held as std::vector<int32_t> of 0 and 1
 };
 std::string_view fieldTypeName(FieldType type);
 

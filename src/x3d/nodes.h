@@ -41,6 +41,8 @@ enum class NodeKind : uint8_t {
   Viewpoint, OrthoViewpoint, NavigationInfo, Background, Fog,
   // time and interpolation
   TimeSensor, ScalarInterpolator, PositionInterpolator, PositionInterpolator2D, ColorInterpolator, OrientationInterpolator, CoordinateInterpolator, CoordinateInterpolator2D, NormalInterpolator, SplinePositionInterpolator, SplinePositionInterpolator2D, SplineScalarInterpolator,
+  // event utilities
+  BooleanFilter, BooleanToggle, BooleanTrigger, IntegerTrigger, TimeTrigger, BooleanSequencer, IntegerSequencer,
 };
 
 constexpr bool isGrouping(NodeKind k) { return k >= NodeKind::Group && k <= NodeKind::CADPart; }
@@ -49,6 +51,7 @@ constexpr bool isLight(NodeKind k) { return k >= NodeKind::DirectionalLight && k
 constexpr bool isComposedGeometry(NodeKind k) {
   return k >= NodeKind::IndexedFaceSet && k <= NodeKind::IndexedTriangleFanSet;
 }
+constexpr bool isEventUtility(NodeKind k) { return k >= NodeKind::BooleanFilter && k <= NodeKind::IntegerSequencer; }
 constexpr bool isViewpoint(NodeKind k) { return k == NodeKind::Viewpoint || k == NodeKind::OrthoViewpoint; }
 
 struct NodeType;  // node_types.h: the table entry of a node type
@@ -451,6 +454,46 @@ struct SplineInterpolator : KeyedInterpolator<T> {
 struct SplinePositionInterpolator : SplineInterpolator<glm::vec3> {};
 struct SplinePositionInterpolator2D : SplineInterpolator<glm::vec2> {};
 struct SplineScalarInterpolator : SplineInterpolator<float> {};
+
+// --- Event utilities (ISO/IEC 19775-1, 30) ----------------------------------------------------
+// Inputs and outputs are members, as the interpolators'; what each does on an event is in
+// scene/event_utilities.cpp. MFBool is held as int32_t 0 or 1 (FieldType::MFBool).
+struct BooleanFilter : Node {
+  bool set_boolean = false;
+  bool inputFalse = false, inputTrue = true, inputNegate = false;
+};
+struct BooleanToggle : Node {
+  bool set_boolean = false;
+  bool toggle = false;
+};
+struct BooleanTrigger : Node {
+  double set_triggerTime = 0.0;
+  bool triggerTrue = true;
+};
+struct IntegerTrigger : Node {
+  bool set_boolean = false;
+  int32_t integerKey = -1;
+  int32_t triggerValue = 0;
+};
+struct TimeTrigger : Node {
+  bool set_boolean = false;
+  double triggerTime = 0.0;
+};
+struct SequencerNode : Node {
+  std::vector<float> key;
+  std::vector<int32_t> keyValue;  // MFBool (0 or 1) or MFInt32
+  float set_fraction = 0.0f;
+  bool next = false, previous = false;
+  // Which keyValue was sent last; -1 none yet. Not a field: state of the event runtime, which
+  // resets it with the fields.
+  int64_t index = -1;
+};
+struct BooleanSequencer : SequencerNode {
+  bool value_changed = false;
+};
+struct IntegerSequencer : SequencerNode {
+  int32_t value_changed = 0;
+};
 
 // --- The document -----------------------------------------------------------------------------
 struct Route {

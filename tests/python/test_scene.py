@@ -153,6 +153,20 @@ def test_limits_and_root_reach_the_loader(tmp_path):
         vkx3d.loads("<X3D><Scene><Inline url='\"../box.x3d\"'/></Scene></X3D>", base_dir=inner, root=inner)
 
 
+LATCH = pathlib.Path(__file__).resolve().parents[2] / "scenes" / "event_latch.x3d"
+
+
+def test_step_reaches_the_event_runtime():
+    # A clock stops at 1.5 s and a TimeTrigger starts another, which slides the box: with the
+    # default 1/60 s steps the stop is seen at 1.5 (the box half way out at 2.5), with 1 s
+    # steps at 2 (a quarter of the way).
+    assert vkx3d.load(LATCH, time=2.5).get("slider", "translation") == pytest.approx((1, 0, 0), abs=1e-4)
+    assert vkx3d.load(LATCH, time=2.5, step=1).get("slider", "translation") == pytest.approx((0, 0, 0), abs=1e-4)
+    assert vkx3d.load(LATCH).at(2.5).get("slider", "translation") == pytest.approx((1, 0, 0), abs=1e-4)
+    with pytest.raises(ValueError, match="step must be from 0.0001 to 1 seconds"):
+        vkx3d.load(LATCH, step=0)
+
+
 def test_every_encoding_loads_to_the_same_picture(renderer, tmp_path):
     xml = ("<X3D><Scene><Viewpoint position='0 0 4'/><Shape><Appearance><Material diffuseColor='1 0 0'/>"
            "</Appearance><Box size='2 1 1'/></Shape></Scene></X3D>")

@@ -1,0 +1,108 @@
+// The stepped runtime (animation.h): the world from time 0 in steps, one cascade per
+// timestamp, the TimeSensors sending what changed since the last step (8.4.1).
+#include <cmath>
+#include <limits>
+
+#include "scene/event_cascade.h"
+
+namespace scene::detail {
+namespace {
+
+void setOutputs(x3d::TimeSensor& s, const TimeSensorState& state) {
+  s.isActive = state.isActive;
+  s.fraction_changed = state.fraction;
+  s.time = state.time;
+  s.cycleTime = state.cycleTime;
+  s.elapsedTime = state.elapsedTime;
+}
+
+// One TimeSensor at timestamp `now`, the previous step having been at `before` (-inf at the
+// world's first timestamp).
+void stepSensor(x3d::TimeSensor& sensor, SensorRun& run, double now, double before, Cascade& cascade) {
+  auto send = [&](std::initializer_list<std::string_view> names) {
+    for (std::string_view name : names) cascade.sendField(&sensor, name);
+  };
+  if (!run.active) {
+    std::optional<TimeSensorState> state = timeSensorAt(sensor, now);
+    if (!state) return;
+    if (state->isActive) {  // started since the last step
+      run = {.active = true, .start = sensor.startTime, .interval = sensor.cycleInterval, .cycleTime = state->cycleTime};
+      setOutputs(sensor, *state);
+      send({"isActive", "cycleTime", "fraction_changed", "time", "elapsedTime"});
+    } else if (state->time > before && state->time > 0.0) {
+      // Its whole run lay between the last step and this one: it starts now, with what it sent
+      // when it stopped, and stops at the next step (as a browser drawing frames sees it).
+      run = {.active = true, .start = sensor.startTime, .interval = sensor.cycleInterval, .cycleTime = state->cycleTime};
+      setOutputs(sensor, *state);
+      sensor.isActive = true;
+      send({"isActive", "cycleTime", "fraction_changed", "time", "elapsedTime"});
+    }
+    // (A run that ended by time 0 lay before the world began: it sends nothing.)
+    return;
+  }
+  if (!sensor.enabled) {  // 8.4.1: disabled while active, it stops where it is
+    run.active = false;
+    sensor.isActive = false;
+    send({"isActive"});
+    return;
+  }
+  // While active, a new startTime or cycleInterval waits for the next run (8.4.1).
+  std::optional<TimeSensorState> state = timeSensorAt(sensor, now, run.start, run.interval);
+  if (!state) return;
+  bool newCycle = state->cycleTime != run.cycleTime;
+  run.cycleTime = state->cycleTime;
+  setOutputs(sensor, *state);
+  if (newCycle) send({"cycleTime"});
+  send({"fraction_changed", "time", "elapsedTime"});
+  if (!state->isActive) {
+    run.active = false;
+    send({"isActive"});
+  }
+}
+
+void runTimestamp(Animation& a, double now, double before, AnimateResult& result) {
+  Cascade cascade{a, result, now};
+  for (size_t i = 0; i < a.sensors.size(); ++i) {
+    stepSensor(*a.sensors[i], a.runs[i], now, before, cascade);
+    cascade.run();
+  }
+  ++result.steps;
+}
+
+}  // namespace
+
+void stepTo(Animation& a, double t, AnimateResult& result) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!std::isfinite(t)) {
+    result.warning = "the time " + std::to_string(t) + " is not a finite number of seconds; the scene stays as it was";
+    return;
+  }
+  if (a.lastStep) {  // the current state is between steps: back to the last step
+    restore(a, *a.lastStep);
+    a.lastStep.reset();
+  }
+  double step = a.step;
+  const double ticks = std::max(t, 0.0) / step;
+  if (ticks > double(kMaxSteps)) {
+    step = std::max(t, 0.0) / double(kMaxSteps);
+    result.warning = "the time " + std::to_string(t) + " s is " + std::to_string(int64_t(ticks)) +
+                     " steps of " + std::to_string(a.step) + " s from the start; stepped in " +
+                     std::to_string(kMaxSteps) + " steps of " + std::to_string(step) + " s instead";
+  }
+  // The last step at or before t (a hair of tolerance, so that 2.0 with 1/60 s steps is a step).
+  const int64_t last = t < 0 ? -1 : int64_t(std::floor(t / step + 1e-9));
+  // Back in time, or steps of another length than the state's: from the start.
+  if (last < a.tick || step != a.tickStep) restore(a, a.fileState);
+  a.tickStep = step;
+  for (int64_t k = a.tick + 1; k <= last; ++k) {
+    runTimestamp(a, double(k) * step, k == 0 ? -inf : double(k - 1) * step, result);
+    a.tick = k;
+  }
+  const double lastTime = last < 0 ? -inf : double(last) * step;
+  if (t > lastTime + 1e-9 * std::max(1.0, std::abs(t))) {  // between steps: one more timestamp, at t
+    a.lastStep = take(a);
+    runTimestamp(a, t, lastTime, result);
+  }
+}
+
+}  // namespace scene::detail

@@ -1,0 +1,260 @@
+// The event runtime: each event utility (ISO/IEC 19775-1, 30) on its inputs, which scenes are
+// stepped and why, the stepped runtime (TimeSensor events by 8.4.1, determinism whatever the
+// times asked before) and its agreement with the closed form on every animated scene that
+// holds no state. No device needed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scene/animation.h"
+#include "test_support.h"
+#include "x3d/nodes_grouping.h"
+#include "x3d/parser.h"
+
+using namespace scene;
+
+namespace {
+
+std::string wrap(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<X3D version='4.0'>\n<Scene>\n" + body + "\n</Scene>\n</X3D>\n";
+}
+
+std::string all(const x3d::Diagnostics& d) {
+  std::string s;
+  for (const auto& item : d.items) s += item.format() + "\n";
+  return s;
+}
+
+template <class T>
+T& def(x3d::Scene& scene, const std::string& name) {
+  auto it = scene.defs.find(name);
+  EXPECT_NE(it, scene.defs.end()) << name;
+  return dynamic_cast<T&>(*it->second);
+}
+
+struct Loaded {
+  x3d::ParseResult parsed;
+  Animation animation;
+};
+
+std::unique_ptr<Loaded> load(const std::string& body) {
+  auto l = std::make_unique<Loaded>();
+  l->parsed = x3d::parseString(wrap(body), "events.x3d");
+  EXPECT_TRUE(l->parsed.diagnostics.items.empty()) << all(l->parsed.diagnostics);
+  x3d::Diagnostics d;
+  l->animation = prepareAnimation(l->parsed.scene, d);
+  EXPECT_TRUE(d.items.empty()) << all(d);
+  return l;
+}
+
+std::unique_ptr<Loaded> loadFile(const std::filesystem::path& path) {
+  auto l = std::make_unique<Loaded>();
+  l->parsed = x3d::parseFile(path.string());
+  x3d::Diagnostics d;
+  l->animation = prepareAnimation(l->parsed.scene, d);
+  return l;
+}
+
+// Every value the runtime may set, in the reset list's order: what two runs are compared by.
+std::vector<x3d::FieldValue> state(const Animation& a) {
+  std::vector<x3d::FieldValue> out;
+  for (const Animation::Saved& s : a.initial) out.push_back(s.field->get(*s.node));
+  return out;
+}
+
+const char* kClock = "<TimeSensor DEF='clock' cycleInterval='4' loop='true'/>";
+
+}  // namespace
+
+// --- Each utility ---------------------------------------------------------------------------
+
+TEST(EventUtilities, SequencersStepThroughTheirKeysAsAStepFunction) {
+  auto l = load(std::string(kClock) +
+                "<IntegerSequencer DEF='s' key='0 0.25 0.5 0.75' keyValue='10 11 12 13'/>"
+                "<BooleanSequencer DEF='b' key='0 0.5' keyValue='true false'/>"
+                "<Switch DEF='sw'/><DirectionalLight DEF='light'/>"
+                "<ROUTE fromNode='clock' fromField='fraction_changed' toNode='s' toField='set_fraction'/>"
+                "<ROUTE fromNode='s' fromField='value_changed' toNode='sw' toField='whichChoice'/>"
+                "<ROUTE fromNode='clock' fromField='fraction_changed' toNode='b' toField='set_fraction'/>"
+                "<ROUTE fromNode='b' fromField='value_changed' toNode='light' toField='on'/>");
+  EXPECT_FALSE(l->animation.stepped) << l->animation.steppedBecause;
+  auto& sw = def<x3d::Switch>(l->parsed.scene, "sw");
+  auto& light = def<x3d::DirectionalLight>(l->parsed.scene, "light");
+  for (auto [t, choice, on] : {std::tuple{0.0, 10, true}, {0.99, 10, true}, {1.0, 11, true}, {2.5, 12, false},
+                               {3.5, 13, false}, {4.5, 10, true}}) {
+    SCOPED_TRACE(t);
+    animate(l->animation, t);
+    EXPECT_EQ(sw.whichChoice, choice);
+    EXPECT_EQ(light.on, on);
+  }
+}
+
+TEST(EventUtilities, BooleanFilterTriggersAndTimeTriggerDoWhatTheirNamesSay) {
+  auto l = load(std::string(kClock) +
+                "<BooleanFilter DEF='f'/><IntegerTrigger DEF='it' integerKey='7'/><BooleanTrigger DEF='bt'/>"
+                "<Switch DEF='sw'/><DirectionalLight DEF='negated' on='true'/><DirectionalLight DEF='triggered' on='false'/>"
+                "<ROUTE fromNode='clock' fromField='isActive' toNode='f' toField='set_boolean'/>"
+                "<ROUTE fromNode='f' fromField='inputNegate' toNode='negated' toField='on'/>"
+                "<ROUTE fromNode='clock' fromField='isActive' toNode='it' toField='set_boolean'/>"
+                "<ROUTE fromNode='it' fromField='triggerValue' toNode='sw' toField='whichChoice'/>"
+                "<ROUTE fromNode='clock' fromField='cycleTime' toNode='bt' toField='set_triggerTime'/>"
+                "<ROUTE fromNode='bt' fromField='triggerTrue' toNode='triggered' toField='on'/>");
+  EXPECT_FALSE(l->animation.stepped) << l->animation.steppedBecause;
+  animate(l->animation, 1.0);
+  EXPECT_FALSE(def<x3d::DirectionalLight>(l->parsed.scene, "negated").on);
+  EXPECT_TRUE(def<x3d::DirectionalLight>(l->parsed.scene, "triggered").on);
+  EXPECT_EQ(def<x3d::Switch>(l->parsed.scene, "sw").whichChoice, 7);
+  auto& f = def<x3d::BooleanFilter>(l->parsed.scene, "f");
+  EXPECT_TRUE(f.inputTrue);
+  EXPECT_FALSE(f.inputNegate);
+}
+
+// A looping 1 s clock's cycleTime flips a toggle and steps a sequencer by next: their values
+// count the cycles begun, which only stepping from 0 can know.
+TEST(EventUtilities, AToggleAndASequencerCountTheCyclesBegun) {
+  auto l = load("<TimeSensor DEF='clock' cycleInterval='1' loop='true'/><BooleanTrigger DEF='bt'/>"
+                "<BooleanToggle DEF='toggle'/><IntegerSequencer DEF='counter' key='0 0.5 1' keyValue='0 1 2'/>"
+                "<ROUTE fromNode='clock' fromField='cycleTime' toNode='bt' toField='set_triggerTime'/>"
+                "<ROUTE fromNode='bt' fromField='triggerTrue' toNode='toggle' toField='set_boolean'/>"
+                "<ROUTE fromNode='bt' fromField='triggerTrue' toNode='counter' toField='next'/>");
+  ASSERT_TRUE(l->animation.stepped);
+  EXPECT_NE(l->animation.steppedBecause.find("a ROUTE into BooleanToggle (events.x3d:"), std::string::npos)
+      << l->animation.steppedBecause;
+  auto& toggle = def<x3d::BooleanToggle>(l->parsed.scene, "toggle");
+  auto& counter = def<x3d::IntegerSequencer>(l->parsed.scene, "counter");
+  // Cycles begin at 0, 1, 2...; at exactly 4 the fourth cycle ends (fraction 1) and the fifth
+  // has not begun.
+  for (auto [t, cycles] : {std::pair{0.0, 1}, {0.5, 1}, {1.01, 2}, {2.5, 3}, {4.0, 4}, {7.3, 8}}) {
+    SCOPED_TRACE(t);
+    animate(l->animation, t);
+    EXPECT_EQ(toggle.toggle, cycles % 2 == 1);
+    EXPECT_EQ(counter.value_changed, (cycles - 1) % 3);
+  }
+  animate(l->animation, 0.5);  // back in time: from the start again
+  EXPECT_TRUE(toggle.toggle);
+  EXPECT_EQ(counter.value_changed, 0);
+}
+
+// When the first clock stops, BooleanFilter's inputFalse fires a TimeTrigger, whose time starts
+// the second clock (8.4.1: startTime set while inactive, in the present).
+TEST(EventUtilities, ATimeTriggerStartsAClockWhenAnotherStops) {
+  auto m = load("<TimeSensor DEF='first' cycleInterval='1.5'/><BooleanFilter DEF='f'/><TimeTrigger DEF='stamp'/>"
+                "<TimeSensor DEF='second' cycleInterval='2' startTime='-10'/>"
+                "<Transform DEF='moved'/><PositionInterpolator DEF='p' key='0 1' keyValue='0 0 0  2 0 0'/>"
+                "<ROUTE fromNode='first' fromField='isActive' toNode='f' toField='set_boolean'/>"
+                "<ROUTE fromNode='f' fromField='inputFalse' toNode='stamp' toField='set_boolean'/>"
+                "<ROUTE fromNode='stamp' fromField='triggerTime' toNode='second' toField='startTime'/>"
+                "<ROUTE fromNode='second' fromField='fraction_changed' toNode='p' toField='set_fraction'/>"
+                "<ROUTE fromNode='p' fromField='value_changed' toNode='moved' toField='translation'/>");
+  ASSERT_TRUE(m->animation.stepped);
+  auto& stamp = def<x3d::TimeTrigger>(m->parsed.scene, "stamp");
+  auto& second = def<x3d::TimeSensor>(m->parsed.scene, "second");
+  auto& moved = def<x3d::Transform>(m->parsed.scene, "moved");
+  animate(m->animation, 1.0);
+  EXPECT_EQ(second.startTime, -10.0);
+  // The second clock's run ended before the world began: it sent nothing.
+  EXPECT_FLOAT_EQ(moved.translation.x, 0.0f);
+  EXPECT_FALSE(second.isActive);
+  animate(m->animation, 2.5);
+  EXPECT_NEAR(stamp.triggerTime, 1.5, 1e-9);
+  EXPECT_NEAR(second.startTime, 1.5, 1e-9);
+  EXPECT_NEAR(moved.translation.x, 1.0f, 1e-5f);  // half way: (2.5 - 1.5) / 2
+  EXPECT_TRUE(second.isActive);
+  animate(m->animation, 4.0);
+  EXPECT_FALSE(second.isActive);
+  EXPECT_FLOAT_EQ(moved.translation.x, 2.0f);
+}
+
+// 8.4.1 while active: a new startTime waits, enabled FALSE stops the run where it is.
+TEST(EventUtilities, AnActiveClockIgnoresANewStartTimeAndStopsWhenDisabled) {
+  auto l = load("<TimeSensor DEF='driver' cycleInterval='1' loop='true'/><TimeTrigger DEF='stamp'/>"
+                "<TimeSensor DEF='clock' cycleInterval='10'/>"
+                "<Transform DEF='moved'/><PositionInterpolator DEF='p' key='0 1' keyValue='0 0 0  10 0 0'/>"
+                "<BooleanTrigger DEF='bt'/>"
+                "<ROUTE fromNode='driver' fromField='cycleTime' toNode='bt' toField='set_triggerTime'/>"
+                "<ROUTE fromNode='bt' fromField='triggerTrue' toNode='stamp' toField='set_boolean'/>"
+                "<ROUTE fromNode='stamp' fromField='triggerTime' toNode='clock' toField='startTime'/>"
+                "<ROUTE fromNode='clock' fromField='fraction_changed' toNode='p' toField='set_fraction'/>"
+                "<ROUTE fromNode='p' fromField='value_changed' toNode='moved' toField='translation'/>");
+  ASSERT_TRUE(l->animation.stepped);
+  auto& moved = def<x3d::Transform>(l->parsed.scene, "moved");
+  auto& clock = def<x3d::TimeSensor>(l->parsed.scene, "clock");
+  // cycleTime events at 1, 2, 3... set startTime again and again: the run from 0 goes on.
+  animate(l->animation, 3.5);
+  EXPECT_TRUE(clock.isActive);
+  EXPECT_NEAR(moved.translation.x, 3.5f, 1e-4f);
+  clock.enabled = false;
+  animate(l->animation, 3.6);
+  EXPECT_FALSE(clock.isActive);
+  EXPECT_NEAR(moved.translation.x, 3.5f, 1e-4f);
+}
+
+TEST(EventUtilities, MfBoolIsReadAndABadValueIsAWarning) {
+  auto r = x3d::parseString(wrap("<BooleanSequencer DEF='b' key='0 0.5 1' keyValue='true FALSE TRUE'/>"
+                                 "<BooleanSequencer DEF='bad' keyValue='true maybe'/>"),
+                            "b.x3d");
+  EXPECT_EQ(def<x3d::BooleanSequencer>(r.scene, "b").keyValue, (std::vector<int32_t>{1, 0, 1}));
+  EXPECT_TRUE(def<x3d::BooleanSequencer>(r.scene, "bad").keyValue.empty());
+  EXPECT_NE(all(r.diagnostics).find("field 'keyValue' of <BooleanSequencer>: expected TRUE or FALSE, got 'maybe'"),
+            std::string::npos)
+      << all(r.diagnostics);
+}
+
+// --- The stepped runtime --------------------------------------------------------------------
+
+// The same scene, time and step give the same state, whichever times were asked for before
+// (the steps are the multiples of the step, plus one timestamp at the time asked).
+TEST(Stepping, TheStateAtATimeDoesNotDependOnTheTimesAskedBefore) {
+  const std::filesystem::path latch = VKX3D_SOURCE_DIR "/scenes/event_latch.x3d";
+  for (double t : {0.0, 1.0 / 60.0, 0.5, 1.5, 2.51, 3.3333, 9.87}) {
+    SCOPED_TRACE(t);
+    auto fresh = loadFile(latch);
+    ASSERT_TRUE(fresh->animation.stepped);
+    animate(fresh->animation, t);
+    auto visited = loadFile(latch);
+    for (double before : {0.123, 3.0, 2.0 + 1.0 / 120.0, 12.5, 0.4}) animate(visited->animation, before);
+    animate(visited->animation, t);
+    EXPECT_TRUE(state(fresh->animation) == state(visited->animation));
+  }
+}
+
+TEST(Stepping, AShorterStepRunsMoreTimestampsAndAHugeTimeIsCappedWithAWarning) {
+  auto l = loadFile(VKX3D_SOURCE_DIR "/scenes/event_latch.x3d");
+  EXPECT_EQ(animate(l->animation, 2.0).steps, 121u);  // 0, 1/60, ... 2
+  l->animation.step = 0.5;
+  EXPECT_EQ(animate(l->animation, 2.2).steps, 6u);  // 0, 0.5, ... 2, then 2.2
+  AnimateResult huge = animate(l->animation, 1e9);
+  EXPECT_EQ(huge.steps, size_t(kMaxSteps) + 1);
+  EXPECT_NE(huge.warning.find("stepped in 2000000 steps of 500.000000 s instead"), std::string::npos) << huge.warning;
+  EXPECT_FALSE(animate(l->animation, std::nan("")).warning.empty());
+}
+
+// Without state, stepping from 0 and the closed form give the same values at every time, on
+// every animated scene of scenes/ and the course's.
+TEST(Stepping, AgreesWithTheClosedFormOnEveryStatelessScene) {
+  std::vector<std::filesystem::path> scenes;
+  for (const auto& entry : std::filesystem::directory_iterator(VKX3D_SOURCE_DIR "/scenes"))
+    if (entry.path().extension() == ".x3d") scenes.push_back(entry.path());
+  for (const char* course : {"onda.x3d", "piramide.x3d", "avatar_animado.x3d", "girando.x3d", "danca.x3d", "voltas.x3d"})
+    scenes.push_back(testing_support::sceneFile(course));
+  int compared = 0;
+  for (const std::filesystem::path& path : scenes) {
+    SCOPED_TRACE(path.string());
+    auto closed = loadFile(path);
+    if (!closed->animation.animates()) continue;
+    if (closed->animation.stepped) {
+      EXPECT_EQ(path.filename(), "event_latch.x3d") << closed->animation.steppedBecause;
+      continue;
+    }
+    auto stepped = loadFile(path);
+    stepped->animation.stepped = true;
+    for (double t : {0.0, 0.37, 1.0, 2.75, 4.0, 6.1, 13.02}) {
+      SCOPED_TRACE(t);
+      animate(closed->animation, t);
+      animate(stepped->animation, t);
+      EXPECT_TRUE(state(closed->animation) == state(stepped->animation));
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 8) << "interpolators, animated_view, lighting_showcase, event_utilities and the course's";
+}
