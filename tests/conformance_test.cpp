@@ -259,8 +259,10 @@ const Measured kOwn[] = {
     {"inline_wrl",        "xite/inline_wrl-flat.png",             Flat,     0.053,  0.113,   0.262},
     {"compressed.x3dvz",  "xite/compressed.png",                  Phong,    0.036,  0.058,   0.042},
     {"compressed.x3dvz",  "xite/compressed-flat.png",             Flat,     0.039,  0.107,   0.063},
-    // Events, at the time in the image's name ("@t1.5"). The latch's references step X_ITE's
-    // clock from 0 at 1/60 s (render.mjs pins it at T, which shows none of the events before T).
+    // Events, at the time in the image's name ("@t1.5"). The latch's and the followers'
+    // references step X_ITE's clock from 0 at 1/60 s, its frame rate pinned at 60 (render.mjs
+    // pins the clock at T, which shows none of the events before T; X_ITE's dampers step by
+    // 1 / the real frame rate): see the scenes' README.
     {"event_utilities",   "xite/event_utilities@t1.5.png",        Phong,    0.020,  0.023,   0.042},
     {"event_utilities",   "xite/event_utilities@t3.5.png",        Phong,    0.019,  0.023,   0.006},
     {"event_utilities",   "xite/event_utilities-flat@t1.5.png",   Flat,     0.021,  0.022,   0.031},
@@ -269,6 +271,10 @@ const Measured kOwn[] = {
     {"event_latch",       "xite/event_latch@t2.5.png",            Phong,    0.011,  0.018,   0.043},
     {"event_latch",       "xite/event_latch-flat@t0.5.png",       Flat,     0.009,  0.012,   0.041},
     {"event_latch",       "xite/event_latch-flat@t2.5.png",       Flat,     0.011,  0.020,   0.034},
+    {"followers",         "xite/followers@t0.5.png",              Phong,    0.016,  0.022,   0.115},
+    {"followers",         "xite/followers@t1.7.png",              Phong,    0.016,  0.032,   0.078},
+    {"followers",         "xite/followers-flat@t0.5.png",         Flat,     0.016,  0.020,   0.115},
+    {"followers",         "xite/followers-flat@t1.7.png",         Flat,     0.016,  0.028,   0.099},
 };
 // clang-format on
 

@@ -1,9 +1,11 @@
-// The event runtime: each event utility (ISO/IEC 19775-1, 30) on its inputs, which scenes are
+// The event runtime: each event utility (ISO/IEC 19775-1, 30) on its inputs, the followers
+// (39) against their closed forms, which scenes are
 // stepped and why, the stepped runtime (TimeSensor events by 8.4.1, determinism whatever the
 // times asked before) and its agreement with the closed form on every animated scene that
 // holds no state. No device needed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "scene/animation.h"
@@ -200,14 +202,77 @@ TEST(EventUtilities, MfBoolIsReadAndABadValueIsAWarning) {
       << all(r.diagnostics);
 }
 
+// --- Followers ------------------------------------------------------------------------------
+
+// One filter (order 1) from 0 towards 1: exactly 1 - exp(-t / tau) at every time, steps or not.
+TEST(Followers, AFirstOrderDamperIsTheExponentialOfItsTau) {
+  auto l = load("<ScalarDamper DEF='d' order='1' tau='0.5' initialValue='0' initialDestination='1'/>"
+                "<Transform DEF='t'/><ScalarInterpolator DEF='unused' key='0 1' keyValue='0 1'/>"
+                "<TimeSensor DEF='clock' loop='true'/>"
+                "<ROUTE fromNode='clock' fromField='fraction_changed' toNode='unused' toField='set_fraction'/>");
+  ASSERT_TRUE(l->animation.stepped);
+  EXPECT_NE(l->animation.steppedBecause.find("a follower <ScalarDamper>"), std::string::npos);
+  auto& d = def<x3d::ScalarDamper>(l->parsed.scene, "d");
+  for (double t : {0.0, 0.25, 0.51, 1.0, 2.0}) {
+    SCOPED_TRACE(t);
+    animate(l->animation, t);
+    EXPECT_NEAR(d.value_changed, 1.0 - std::exp(-t / 0.5), 1e-5);
+    EXPECT_EQ(d.isActive, t < 5.0);
+  }
+  animate(l->animation, 8.0);  // within the tolerance (1e-4): it rests there
+  EXPECT_FALSE(d.isActive);
+  EXPECT_NEAR(d.value_changed, 1.0f, 1e-4f);
+}
+
+// A chaser eases in by half a cosine over its duration and arrives exactly; a colour damper
+// goes the short way round the hue circle (red to blue through magenta, never green).
+TEST(Followers, AChaserArrivesAfterItsDurationAndColoursTurnTheShortWay) {
+  auto l = load("<ScalarChaser DEF='c' duration='1' initialValue='0' initialDestination='1'/>"
+                "<ColorDamper DEF='tint' order='2' tau='0.5' initialValue='1 0 0' initialDestination='0 0 1'/>"
+                "<Shape><Appearance><Material DEF='m'/></Appearance><Box/></Shape><TimeSensor DEF='clock' loop='true'/>"
+                "<ROUTE fromNode='tint' fromField='value_changed' toNode='m' toField='diffuseColor'/>");
+  auto& c = def<x3d::ScalarChaser>(l->parsed.scene, "c");
+  auto& m = def<x3d::Material>(l->parsed.scene, "m");
+  animate(l->animation, 0.25);
+  EXPECT_NEAR(c.value_changed, 0.5 - 0.5 * std::cos(0.25 * M_PI), 0.02);
+  animate(l->animation, 0.5);
+  EXPECT_NEAR(c.value_changed, 0.5f, 0.02f);
+  EXPECT_TRUE(c.isActive);
+  EXPECT_GT(m.diffuseColor.r, 0.2f);
+  EXPECT_GT(m.diffuseColor.b, 0.2f);
+  EXPECT_LT(m.diffuseColor.g, 0.01f);
+  animate(l->animation, 1.1);
+  EXPECT_FLOAT_EQ(c.value_changed, 1.0f);
+  EXPECT_FALSE(c.isActive);
+}
+
+// set_destination starts a follower again; set_value jumps it there at once.
+TEST(Followers, SetDestinationAndSetValueComeThroughRoutes) {
+  auto l = load("<TimeSensor DEF='clock' cycleInterval='2' loop='true'/>"
+                "<PositionInterpolator DEF='places' key='0 0.5 0.5 1' keyValue='0 0 0  0 0 0  4 0 0  4 0 0'/>"
+                "<PositionDamper DEF='d' order='1' tau='0.1'/><PositionChaser DEF='c' duration='0.5'/>"
+                "<ROUTE fromNode='clock' fromField='fraction_changed' toNode='places' toField='set_fraction'/>"
+                "<ROUTE fromNode='places' fromField='value_changed' toNode='d' toField='set_destination'/>"
+                "<ROUTE fromNode='places' fromField='value_changed' toNode='c' toField='set_value'/>");
+  auto& d = def<x3d::PositionDamper>(l->parsed.scene, "d");
+  auto& c = def<x3d::PositionChaser>(l->parsed.scene, "c");
+  animate(l->animation, 0.9);
+  EXPECT_FLOAT_EQ(d.value_changed.x, 0.0f);
+  EXPECT_FLOAT_EQ(c.value_changed.x, 0.0f);
+  animate(l->animation, 1.5);  // the destination jumped to 4 at 1 s
+  EXPECT_NEAR(d.value_changed.x, 4.0f * (1.0f - std::exp(-0.5f / 0.1f)), 1e-3f);
+  EXPECT_FLOAT_EQ(c.value_changed.x, 4.0f);
+}
+
 // --- The stepped runtime --------------------------------------------------------------------
 
 // The same scene, time and step give the same state, whichever times were asked for before
 // (the steps are the multiples of the step, plus one timestamp at the time asked).
 TEST(Stepping, TheStateAtATimeDoesNotDependOnTheTimesAskedBefore) {
-  const std::filesystem::path latch = VKX3D_SOURCE_DIR "/scenes/event_latch.x3d";
+  for (const char* scene : {"event_latch.x3d", "followers.x3d"})
   for (double t : {0.0, 1.0 / 60.0, 0.5, 1.5, 2.51, 3.3333, 9.87}) {
-    SCOPED_TRACE(t);
+    SCOPED_TRACE(std::string(scene) + " at " + std::to_string(t));
+    const std::filesystem::path latch = std::filesystem::path(VKX3D_SOURCE_DIR "/scenes") / scene;
     auto fresh = loadFile(latch);
     ASSERT_TRUE(fresh->animation.stepped);
     animate(fresh->animation, t);
@@ -243,7 +308,8 @@ TEST(Stepping, AgreesWithTheClosedFormOnEveryStatelessScene) {
     auto closed = loadFile(path);
     if (!closed->animation.animates()) continue;
     if (closed->animation.stepped) {
-      EXPECT_EQ(path.filename(), "event_latch.x3d") << closed->animation.steppedBecause;
+      EXPECT_TRUE(path.filename() == "event_latch.x3d" || path.filename() == "followers.x3d")
+          << closed->animation.steppedBecause;
       continue;
     }
     auto stepped = loadFile(path);

@@ -122,9 +122,14 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
     if (!a.stepped) a.stepped = true, a.steppedBecause = what + " (" + loc.file + ":" + std::to_string(loc.line) + ")";
   };
   for (x3d::Node* node : nodes) {
-    if (!x3d::isEventUtility(node->kind)) continue;
+    if (!x3d::isEventUtility(node->kind) && !x3d::isFollower(node->kind)) continue;
     for (const x3d::FieldBinding& f : node->type->fields)
       if (f.get && f.set) save(node, &f);
+    if (x3d::isFollower(node->kind)) {
+      a.followerIndex[node] = a.followers.size();
+      a.followers.push_back(node);
+      stepBecause(node->loc, "a follower <" + std::string(node->typeName) + ">");
+    }
     if (node->kind == x3d::NodeKind::BooleanSequencer || node->kind == x3d::NodeKind::IntegerSequencer)
       a.sequencers.push_back(static_cast<x3d::SequencerNode*>(node));
   }
@@ -199,6 +204,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
       stepBecause(r.loc, "a ROUTE from BooleanFilter." + std::string(route.fromField->name));
   }
   a.runs.assign(a.sensors.size(), {});
+  a.followerRuns.assign(a.followers.size(), {});
   a.fileState = detail::take(a);
   return a;
 }
@@ -206,7 +212,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
 namespace detail {
 
 Animation::Snapshot take(const Animation& a) {
-  Animation::Snapshot s{.runs = a.runs, .tick = a.tick};
+  Animation::Snapshot s{.runs = a.runs, .followerRuns = a.followerRuns, .tick = a.tick};
   s.fields.reserve(a.initial.size());
   for (const Animation::Saved& saved : a.initial) s.fields.push_back(saved.field->get(*saved.node));
   for (const x3d::TimeSensor* t : a.sensors)
@@ -226,6 +232,7 @@ void restore(Animation& a, const Animation::Snapshot& s) {
   }
   for (size_t i = 0; i < a.sequencers.size(); ++i) a.sequencers[i]->index = s.indices[i];
   a.runs = s.runs;
+  a.followerRuns = s.followerRuns;
   a.tick = s.tick;
 }
 

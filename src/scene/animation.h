@@ -5,9 +5,9 @@
 //
 // Two ways to t, chosen per scene by prepareAnimation():
 //
-// Stepped, for a scene with state that builds up over events (a BooleanToggle or TimeTrigger
-// that receives events, a sequencer's next or previous routed, a ROUTE into a TimeSensor or
-// from BooleanFilter's inputTrue or inputFalse, which send for one value only):
+// Stepped, for a scene with state that builds up over events (a follower, a BooleanToggle or
+// TimeTrigger that receives events, a sequencer's next or previous routed, a ROUTE into a
+// TimeSensor or from BooleanFilter's inputTrue or inputFalse, which send for one value only):
 // the world runs from time 0 in steps of Animation::step (1/60 s by default), one cascade per
 // timestamp, each TimeSensor sending what changed since the last step as 8.4.1 says (isActive
 // at its start and end, fraction_changed and time while active, cycleTime at each cycle), then
@@ -40,6 +40,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "scene/followers.h"
 #include "x3d/diagnostics.h"
 #include "x3d/node_types.h"
 #include "x3d/nodes.h"
@@ -86,6 +87,8 @@ struct Animation {
   // outputs and BooleanToggle's toggle are state too), with their values in the file.
   std::vector<Saved> initial;
   std::vector<x3d::SequencerNode*> sequencers;  // their positions are state as well
+  std::vector<x3d::Node*> followers;            // dampers and chasers, document order
+  std::map<const x3d::Node*, size_t> followerIndex;
   bool animates() const { return !sensors.empty() && !routes.empty(); }
 
   // Stepped or closed form (above); `steppedBecause` names the first node or ROUTE that made
@@ -98,12 +101,14 @@ struct Animation {
     std::vector<TimeSensorState> outputs;  // parallel to sensors
     std::vector<SensorRun> runs;
     std::vector<int64_t> indices;          // parallel to sequencers
+    std::vector<FollowerRun> followerRuns;  // parallel to followers; empty buffers: not started
     int64_t tick = -1;                     // the last step run: time tick * step
   };
   // The stepped runtime's state: the file's (to start again from), the current, and the last
   // step's when the current state is at a time between steps.
   Snapshot fileState;
   std::vector<SensorRun> runs;  // parallel to sensors
+  std::vector<FollowerRun> followerRuns;  // parallel to followers
   int64_t tick = -1;
   double tickStep = 0.0;  // the step `tick` counts in
   std::optional<Snapshot> lastStep;

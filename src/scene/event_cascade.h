@@ -8,6 +8,7 @@
 
 #include "scene/animation.h"
 #include "scene/event_utilities.h"
+#include "scene/followers.h"
 #include "scene/interpolators.h"
 
 namespace scene::detail {
@@ -53,6 +54,9 @@ struct Cascade {
       if (d.field->name == "set_fraction" && interpolate(*d.node)) sendField(d.node, "value_changed");
       else if (x3d::isEventUtility(d.node->kind))
         reactToEvent(*d.node, d.field->name, now, [&](std::string_view output) { sendField(d.node, output); });
+      else if (x3d::isFollower(d.node->kind))
+        followerInput(*d.node, animation.followerRuns[animation.followerIndex.at(d.node)], d.field->name, now,
+                      [&](std::string_view output) { sendField(d.node, output); });
     }
   }
 };

@@ -62,6 +62,15 @@ void stepSensor(x3d::TimeSensor& sensor, SensorRun& run, double now, double befo
 
 void runTimestamp(Animation& a, double now, double before, AnimateResult& result) {
   Cascade cascade{a, result, now};
+  // The followers first (a browser's prepareEvents): started with the world, then stepped.
+  for (size_t i = 0; i < a.followers.size(); ++i) {
+    x3d::Node* node = a.followers[i];
+    auto sent = [&](std::string_view output) { cascade.sendField(node, output); };
+    FollowerRun& run = a.followerRuns[i];
+    if (run.buffer.empty()) run = startFollower(*node, sent);
+    else stepFollower(*node, run, now, now - before, sent);
+  }
+  cascade.run();
   for (size_t i = 0; i < a.sensors.size(); ++i) {
     stepSensor(*a.sensors[i], a.runs[i], now, before, cascade);
     cascade.run();

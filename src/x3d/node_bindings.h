@@ -224,6 +224,20 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, TimeTrigger>) return NodeKind::TimeTrigger;
   else if constexpr (std::is_same_v<N, BooleanSequencer>) return NodeKind::BooleanSequencer;
   else if constexpr (std::is_same_v<N, IntegerSequencer>) return NodeKind::IntegerSequencer;
+  else if constexpr (std::is_same_v<N, ColorDamper>) return NodeKind::ColorDamper;
+  else if constexpr (std::is_same_v<N, CoordinateDamper>) return NodeKind::CoordinateDamper;
+  else if constexpr (std::is_same_v<N, OrientationDamper>) return NodeKind::OrientationDamper;
+  else if constexpr (std::is_same_v<N, PositionDamper>) return NodeKind::PositionDamper;
+  else if constexpr (std::is_same_v<N, PositionDamper2D>) return NodeKind::PositionDamper2D;
+  else if constexpr (std::is_same_v<N, ScalarDamper>) return NodeKind::ScalarDamper;
+  else if constexpr (std::is_same_v<N, TexCoordDamper2D>) return NodeKind::TexCoordDamper2D;
+  else if constexpr (std::is_same_v<N, ColorChaser>) return NodeKind::ColorChaser;
+  else if constexpr (std::is_same_v<N, CoordinateChaser>) return NodeKind::CoordinateChaser;
+  else if constexpr (std::is_same_v<N, OrientationChaser>) return NodeKind::OrientationChaser;
+  else if constexpr (std::is_same_v<N, PositionChaser>) return NodeKind::PositionChaser;
+  else if constexpr (std::is_same_v<N, PositionChaser2D>) return NodeKind::PositionChaser2D;
+  else if constexpr (std::is_same_v<N, ScalarChaser>) return NodeKind::ScalarChaser;
+  else if constexpr (std::is_same_v<N, TexCoordChaser2D>) return NodeKind::TexCoordChaser2D;
   else return NodeKind::Other;  // Node itself: the nodes with no picture
 }
 
@@ -290,6 +304,7 @@ inline std::vector<FieldBinding> transformFields() {
 // The tables of node_tables.cpp, which node_types.cpp joins with its own.
 std::vector<NodeType> animationTypes();
 std::vector<NodeType> eventUtilityTypes();
+std::vector<NodeType> followerTypes();
 std::vector<NodeType> textTypes();
 std::vector<NodeType> groupingTypes();
 std::vector<NodeType> noPictureTypes();

@@ -114,6 +114,53 @@ std::vector<NodeType> eventUtilityTypes() {
   };
 }
 
+// --- Followers (39) ---------------------------------------------------------------------------
+template <class N, class T>
+std::vector<FieldBinding> followerFields(FieldType type) {
+  using F = FollowerNode<T>;
+  return {field("initialDestination", &F::initialDestination, type, Access::InitializeOnly),
+          field("initialValue", &F::initialValue, type, Access::InitializeOnly),
+          inputOnly("set_destination", &F::set_destination, type), inputOnly("set_value", &F::set_value, type),
+          outputOnly("value_changed", &F::value_changed, type), outputOnly("isActive", &F::isActive)};
+}
+template <class N, class T>
+NodeType damper(std::string_view name, FieldType type) {
+  using D = DamperNode<T>;
+  return {name, "children", creator<N>(),
+          concat(followerFields<N, T>(type), {field("order", &D::order, FieldType::SFInt32, Access::InitializeOnly),
+                                              field("tau", &D::tau), field("tolerance", &D::tolerance)}),
+          {}, {}};
+}
+template <class N, class T>
+NodeType chaser(std::string_view name, FieldType type) {
+  using C = ChaserNode<T>;
+  return {name, "children", creator<N>(),
+          concat(followerFields<N, T>(type), {field("duration", &C::duration, FieldType::SFTime, Access::InitializeOnly)}),
+          {}, {}};
+}
+
+std::vector<NodeType> followerTypes() {
+  using F = FieldType;
+  using V2 = glm::vec2;
+  using V3 = glm::vec3;
+  return {
+      damper<ColorDamper, V3>("ColorDamper", F::SFColor),
+      damper<CoordinateDamper, std::vector<V3>>("CoordinateDamper", F::MFVec3f),
+      damper<OrientationDamper, glm::vec4>("OrientationDamper", F::SFRotation),
+      damper<PositionDamper, V3>("PositionDamper", F::SFVec3f),
+      damper<PositionDamper2D, V2>("PositionDamper2D", F::SFVec2f),
+      damper<ScalarDamper, float>("ScalarDamper", F::SFFloat),
+      damper<TexCoordDamper2D, std::vector<V2>>("TexCoordDamper2D", F::MFVec2f),
+      chaser<ColorChaser, V3>("ColorChaser", F::SFColor),
+      chaser<CoordinateChaser, std::vector<V3>>("CoordinateChaser", F::MFVec3f),
+      chaser<OrientationChaser, glm::vec4>("OrientationChaser", F::SFRotation),
+      chaser<PositionChaser, V3>("PositionChaser", F::SFVec3f),
+      chaser<PositionChaser2D, V2>("PositionChaser2D", F::SFVec2f),
+      chaser<ScalarChaser, float>("ScalarChaser", F::SFFloat),
+      chaser<TexCoordChaser2D, std::vector<V2>>("TexCoordChaser2D", F::MFVec2f),
+  };
+}
+
 // --- Text -------------------------------------------------------------------------------------
 std::vector<NodeType> textTypes() {
   return {

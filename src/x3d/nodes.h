@@ -43,6 +43,9 @@ enum class NodeKind : uint8_t {
   TimeSensor, ScalarInterpolator, PositionInterpolator, PositionInterpolator2D, ColorInterpolator, OrientationInterpolator, CoordinateInterpolator, CoordinateInterpolator2D, NormalInterpolator, SplinePositionInterpolator, SplinePositionInterpolator2D, SplineScalarInterpolator,
   // event utilities
   BooleanFilter, BooleanToggle, BooleanTrigger, IntegerTrigger, TimeTrigger, BooleanSequencer, IntegerSequencer,
+  // followers (dampers, then chasers)
+  ColorDamper, CoordinateDamper, OrientationDamper, PositionDamper, PositionDamper2D, ScalarDamper, TexCoordDamper2D,
+  ColorChaser, CoordinateChaser, OrientationChaser, PositionChaser, PositionChaser2D, ScalarChaser, TexCoordChaser2D,
 };
 
 constexpr bool isGrouping(NodeKind k) { return k >= NodeKind::Group && k <= NodeKind::CADPart; }
@@ -52,6 +55,8 @@ constexpr bool isComposedGeometry(NodeKind k) {
   return k >= NodeKind::IndexedFaceSet && k <= NodeKind::IndexedTriangleFanSet;
 }
 constexpr bool isEventUtility(NodeKind k) { return k >= NodeKind::BooleanFilter && k <= NodeKind::IntegerSequencer; }
+constexpr bool isFollower(NodeKind k) { return k >= NodeKind::ColorDamper && k <= NodeKind::TexCoordChaser2D; }
+constexpr bool isDamper(NodeKind k) { return k >= NodeKind::ColorDamper && k <= NodeKind::TexCoordDamper2D; }
 constexpr bool isViewpoint(NodeKind k) { return k == NodeKind::Viewpoint || k == NodeKind::OrthoViewpoint; }
 
 struct NodeType;  // node_types.h: the table entry of a node type
@@ -494,6 +499,45 @@ struct BooleanSequencer : SequencerNode {
 struct IntegerSequencer : SequencerNode {
   int32_t value_changed = 0;
 };
+
+// --- Followers (ISO/IEC 19775-1, 39) ----------------------------------------------------------
+// The value chases or is damped towards its destination over time (scene/followers.cpp; their
+// buffers are state of the event runtime, not fields).
+template <class T>
+struct FollowerNode : Node {
+  T initialDestination{}, initialValue{};
+  T set_destination{}, set_value{};
+  T value_changed{};
+  bool isActive = false;
+};
+template <class T>
+struct DamperNode : FollowerNode<T> {
+  int32_t order = 3;   // 0 to 5 filters in a row
+  double tau = 0.3;    // seconds; 0: the destination at once
+  float tolerance = -1.0f;  // below 0: the browser's (1e-4)
+};
+template <class T>
+struct ChaserNode : FollowerNode<T> {
+  double duration = 1.0;
+};
+template <class T, class Base>
+struct WithDefault : Base {
+  explicit WithDefault(T v) { this->initialDestination = this->initialValue = this->set_destination = this->set_value = this->value_changed = v; }
+};
+struct ColorDamper : WithDefault<glm::vec3, DamperNode<glm::vec3>> { ColorDamper() : WithDefault(glm::vec3(0.8f)) {} };
+struct CoordinateDamper : DamperNode<std::vector<glm::vec3>> {};
+struct OrientationDamper : WithDefault<glm::vec4, DamperNode<glm::vec4>> { OrientationDamper() : WithDefault({0, 1, 0, 0}) {} };
+struct PositionDamper : DamperNode<glm::vec3> {};
+struct PositionDamper2D : DamperNode<glm::vec2> {};
+struct ScalarDamper : DamperNode<float> {};
+struct TexCoordDamper2D : DamperNode<std::vector<glm::vec2>> {};
+struct ColorChaser : WithDefault<glm::vec3, ChaserNode<glm::vec3>> { ColorChaser() : WithDefault(glm::vec3(0.8f)) {} };
+struct CoordinateChaser : ChaserNode<std::vector<glm::vec3>> {};
+struct OrientationChaser : WithDefault<glm::vec4, ChaserNode<glm::vec4>> { OrientationChaser() : WithDefault({0, 1, 0, 0}) {} };
+struct PositionChaser : ChaserNode<glm::vec3> {};
+struct PositionChaser2D : ChaserNode<glm::vec2> {};
+struct ScalarChaser : ChaserNode<float> {};
+struct TexCoordChaser2D : ChaserNode<std::vector<glm::vec2>> {};
 
 // --- The document -----------------------------------------------------------------------------
 struct Route {
