@@ -324,3 +324,25 @@ TEST(Stepping, AgreesWithTheClosedFormOnEveryStatelessScene) {
   }
   EXPECT_GE(compared, 8) << "interpolators, animated_view, lighting_showcase, event_utilities and the course's";
 }
+
+// A follower too big to step at every timestamp jumps to its destination, and says so.
+TEST(Followers, OneTooBigToFollowJumpsWithAWarning) {
+  std::string points;
+  for (int i = 0; i < 6000; ++i) points += "0 0 0 ";
+  std::string there;
+  for (int i = 0; i < 6000; ++i) there += "1 2 3 ";
+  auto r = x3d::parseString(wrap("<CoordinateChaser DEF='c' initialValue='" + points + "' initialDestination='" +
+                                 there + "'/>"),
+                            "big.x3d");
+  x3d::Diagnostics d;
+  Animation a = prepareAnimation(r.scene, d);
+  EXPECT_NE(all(d).find("<CoordinateChaser> follows 18000 numbers in 60 buffers, more than 1000000 in all: "
+                        "it jumps to each destination at once"),
+            std::string::npos)
+      << all(d);
+  animate(a, 0.1);
+  auto& c = def<x3d::CoordinateChaser>(r.scene, "c");
+  ASSERT_EQ(c.value_changed.size(), 6000u);
+  EXPECT_EQ(c.value_changed[5999], glm::vec3(1, 2, 3));
+  EXPECT_FALSE(c.isActive);
+}

@@ -129,6 +129,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
       a.followerIndex[node] = a.followers.size();
       a.followers.push_back(node);
       stepBecause(node->loc, "a follower <" + std::string(node->typeName) + ">");
+      if (std::string tooBig = followerTooBig(*node); !tooBig.empty()) diag.warning(node->loc, tooBig);
     }
     if (node->kind == x3d::NodeKind::BooleanSequencer || node->kind == x3d::NodeKind::IntegerSequencer)
       a.sequencers.push_back(static_cast<x3d::SequencerNode*>(node));

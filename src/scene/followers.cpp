@@ -228,7 +228,31 @@ void stepChaser(Fields& f, Space space, FollowerRun& run, double now, const Sent
   if (distance(space, output, run.destination) < kChaserTolerance) setActive(f, false, sent);
 }
 
+size_t numbersIn(const x3d::FieldValue& v) {
+  return std::visit(
+      [](const auto& x) -> size_t {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, std::vector<glm::vec2>>) return x.size() * 2;
+        else if constexpr (std::is_same_v<T, std::vector<glm::vec3>>) return x.size() * 3;
+        else return 4;
+      },
+      v);
+}
+
+size_t buffersOf(x3d::Node& node) { return x3d::isDamper(node.kind) ? size_t(orderOf(node)) + 1 : size_t(kChaserBuffers); }
+
+bool tooBig(x3d::Node& node, const x3d::FieldValue& v) { return numbersIn(v) * buffersOf(node) > kMaxFollowerNumbers; }
+
 }  // namespace
+
+std::string followerTooBig(x3d::Node& node) {
+  Fields f{node};
+  size_t most = std::max(numbersIn(f.get("initialValue")), numbersIn(f.get("initialDestination")));
+  if (most * buffersOf(node) <= kMaxFollowerNumbers) return "";
+  return "<" + std::string(node.typeName) + "> follows " + std::to_string(most) + " numbers in " +
+         std::to_string(buffersOf(node)) + " buffers, more than " + std::to_string(kMaxFollowerNumbers) +
+         " in all: it jumps to each destination at once";
+}
 
 FollowerRun startFollower(x3d::Node& node, const Sent& sent) {
   Fields f{node};
@@ -242,8 +266,10 @@ FollowerRun startFollower(x3d::Node& node, const Sent& sent) {
   run.previous = value;
   run.destination = destination;
   run.bufferEndTime = 0.0;
+  run.jumps = tooBig(node, value) || tooBig(node, destination);
+  if (run.jumps) run.buffer.resize(1);  // only the destination is kept
   const double tolerance = damper ? damperTolerance(f) : kChaserTolerance;
-  if (distance(space, destination, value) < tolerance) {
+  if (run.jumps || distance(space, destination, value) < tolerance) {
     setValue(f, space, destination, sent);
   } else {
     setValue(f, space, value, sent);
@@ -254,16 +280,26 @@ FollowerRun startFollower(x3d::Node& node, const Sent& sent) {
 
 void stepFollower(x3d::Node& node, FollowerRun& run, double now, double dt, const Sent& sent) {
   Fields f{node};
-  if (!std::get<bool>(f.get("isActive"))) return;
+  if (run.jumps || !std::get<bool>(f.get("isActive"))) return;
   if (x3d::isDamper(node.kind)) stepDamper(f, spaceOf(node.kind), run, dt, sent);
   else stepChaser(f, spaceOf(node.kind), run, now, sent);
 }
 
 void followerInput(x3d::Node& node, FollowerRun& run, std::string_view input, double now, const Sent& sent) {
+  if (input != "set_destination" && input != "set_value") return;  // tau, tolerance: read at each step
   if (run.buffer.empty()) run = startFollower(node, sent);
   Fields f{node};
   const Space space = spaceOf(node.kind);
   const bool active = std::get<bool>(f.get("isActive"));
+  const x3d::FieldValue arrived = in(space, f.get(input));
+  if (run.jumps || tooBig(node, arrived)) {  // too big to follow: straight there
+    run.jumps = true;
+    run.buffer.assign(1, arrived);
+    run.destination = arrived;
+    setValue(f, space, arrived, sent);
+    setActive(f, false, sent);
+    return;
+  }
   if (input == "set_destination") {
     x3d::FieldValue d = in(space, f.get("set_destination"));
     if (x3d::isDamper(node.kind)) {

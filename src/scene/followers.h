@@ -6,6 +6,7 @@
 // steps of its destination, each eased in by a half cosine over `duration`.
 #pragma once
 #include <functional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -20,7 +21,15 @@ struct FollowerRun {
   std::vector<x3d::FieldValue> buffer;
   x3d::FieldValue previous, destination;  // chasers
   double bufferEndTime = 0.0;             // chasers
+  bool jumps = false;                     // too big to follow (kMaxFollowerNumbers): jumps to its destination
 };
+
+// A follower steps every number of every buffer at each timestamp: one whose values times its
+// buffers (60 for a chaser, order + 1 for a damper) hold more numbers than this jumps to each
+// destination at once instead, with a warning (followerTooBig) when the scene is prepared.
+inline constexpr size_t kMaxFollowerNumbers = 1'000'000;
+// The warning for a follower too big to follow, or "".
+std::string followerTooBig(x3d::Node& node);
 
 using Sent = std::function<void(std::string_view output)>;
 
