@@ -325,6 +325,18 @@ TEST(Stepping, AgreesWithTheClosedFormOnEveryStatelessScene) {
   EXPECT_GE(compared, 8) << "interpolators, animated_view, lighting_showcase, event_utilities and the course's";
 }
 
+// A follower moves with no TimeSensor in the scene: the world's time is enough.
+TEST(Followers, MoveWithoutATimeSensor) {
+  auto l = load("<PositionChaser DEF='c' duration='1' initialDestination='2 0 0'/><Transform DEF='t'/>"
+                "<ROUTE fromNode='c' fromField='value_changed' toNode='t' toField='translation'/>");
+  EXPECT_TRUE(l->animation.animates());
+  auto& t = def<x3d::Transform>(l->parsed.scene, "t");
+  EXPECT_FALSE(animate(l->animation, 0.5).changed.empty());
+  EXPECT_NEAR(t.translation.x, 1.0f, 0.05f);
+  animate(l->animation, 1.5);
+  EXPECT_FLOAT_EQ(t.translation.x, 2.0f);
+}
+
 // A follower too big to step at every timestamp jumps to its destination, and says so.
 TEST(Followers, OneTooBigToFollowJumpsWithAWarning) {
   std::string points;

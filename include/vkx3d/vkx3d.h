@@ -94,7 +94,7 @@ class VKX3D_API World {
 
   bool ok() const;
   const std::vector<Diagnostic>& diagnostics() const;  // of loading
-  bool animates() const;
+  bool animates() const;  // a TimeSensor or a follower drives something through a ROUTE
   // The scene at simulation time t. An error when a limit is exceeded (nothing is drawn).
   std::optional<Diagnostic> goTo(double t);
   // Sets a field of the node DEF'd `def` from its XML attribute text ("1 0 0"); an error,

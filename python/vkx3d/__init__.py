@@ -236,7 +236,7 @@ class Scene:
 
     @property
     def animates(self) -> bool:
-        """Whether a TimeSensor drives something, so that the time changes the picture."""
+        """Whether a TimeSensor or a follower drives something, so that the time changes the picture."""
         return self._world.animates
 
     @property

@@ -89,7 +89,8 @@ struct Animation {
   std::vector<x3d::SequencerNode*> sequencers;  // their positions are state as well
   std::vector<x3d::Node*> followers;            // dampers and chasers, document order
   std::map<const x3d::Node*, size_t> followerIndex;
-  bool animates() const { return !sensors.empty() && !routes.empty(); }
+  // Something moves over time: a TimeSensor or a follower, with a ROUTE to carry it.
+  bool animates() const { return (!sensors.empty() || !followers.empty()) && !routes.empty(); }
 
   // Stepped or closed form (above); `steppedBecause` names the first node or ROUTE that made
   // the scene stepped (empty: closed form).
