@@ -1,5 +1,5 @@
-// The animation runtime (ISO/IEC 19775-1, 4.4.8, 8 and 30): TimeSensors, interpolators, the
-// event utilities and the ROUTE event cascade, run on the node graph. animate() sets the
+// The animation runtime (ISO/IEC 19775-1, 4.4.8, 8, 30 and 39): TimeSensors, interpolators, the
+// event utilities, the followers and the ROUTE event cascade, run on the node graph. animate() sets the
 // graph's fields to their values at simulation time t; flatten() then turns the graph into a
 // DrawList as for a still.
 //
@@ -19,8 +19,8 @@
 // from 0: every TimeSensor's outputs at t come from closed forms (timeSensorAt), and one
 // cascade at timestamp t carries them through the ROUTEs. Before that cascade every field a
 // ROUTE writes is reset to its value in the file, so the result does not depend on earlier
-// calls. Without state both ways give the same picture (animation_test shows it on every
-// animated scene of scenes/). What X3D would make depend on history is decided so:
+// calls. Without state both ways give the same picture (events_test shows it on every
+// animated scene of scenes/ and the course's). What X3D would make depend on history is decided so:
 //   - a TimeSensor that has not started by t (t < startTime, or enabled FALSE), or whose run
 //     ended by time 0 (before the world began), sends nothing: the fields it drives keep
 //     their values from the file;
