@@ -21,11 +21,7 @@ std::string wrap(const std::string& body) {
   return "<?xml version=\"1.0\"?>\n<X3D version='4.0'>\n<Scene>\n" + body + "\n</Scene>\n</X3D>\n";
 }
 
-std::string all(const x3d::Diagnostics& d) {
-  std::string s;
-  for (const auto& item : d.items) s += item.format() + "\n";
-  return s;
-}
+std::string all(const x3d::Diagnostics& d) { return testing_support::allDiagnostics(d); }
 
 template <class T>
 T& def(x3d::Scene& scene, const std::string& name) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/gtc/quaternion.hpp>
 
 #include "scene/interpolators.h"
 
@@ -19,28 +18,12 @@ Space spaceOf(x3d::NodeKind k) {
   return Space::Linear;
 }
 
-glm::quat quatOf(const glm::vec4& r) {
-  glm::vec3 axis(r);
-  float length = glm::length(axis);
-  if (length == 0.0f) return glm::quat(1, 0, 0, 0);
-  return glm::angleAxis(r.w, axis / length);
-}
-
 glm::vec4 rotationOf(glm::quat q) {
   q = glm::normalize(q);
   if (q.w < 0.0f) q = -q;
   float sinHalf = std::sqrt(std::max(0.0f, 1.0f - q.w * q.w));
   if (sinHalf < 1e-7f) return {0, 0, 1, 0};
   return {q.x / sinHalf, q.y / sinHalf, q.z / sinHalf, 2.0f * std::acos(std::clamp(q.w, -1.0f, 1.0f))};
-}
-
-// Hue the shorter way round the circle (turns).
-glm::vec3 lerpHsv(const glm::vec3& a, const glm::vec3& b, float t) {
-  float dh = b.x - a.x;
-  if (dh > 0.5f) dh -= 1.0f;
-  else if (dh < -0.5f) dh += 1.0f;
-  float h = a.x + dh * t;
-  return {h - std::floor(h), a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
 }
 
 template <class T>

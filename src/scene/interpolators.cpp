@@ -21,12 +21,6 @@ float magnitude(const glm::vec<N, float>& v) {
   return glm::length(v);
 }
 
-glm::quat quatOf(const glm::vec4& r) {
-  glm::vec3 axis(r);
-  float length = glm::length(axis);
-  if (length == 0.0f) return glm::quat(1, 0, 0, 0);
-  return glm::angleAxis(r.w, axis / length);
-}
 
 // Hermite tangents of 19.2.4, scaled for non-uniform keys: T0[i] leaves key i, T1[i] arrives
 // at it. This is the spec's form, as X_ITE and X3DOM implement it: T0 takes the factor F+ of
@@ -162,6 +156,13 @@ KeySpan findSpan(const std::vector<float>& key, size_t count, float f) {
   return {i, i + 1, width > 0.0f ? (f - key[i]) / width : 0.0f};
 }
 
+glm::quat quatOf(const glm::vec4& r) {
+  glm::vec3 axis(r);
+  float length = glm::length(axis);
+  if (length == 0.0f) return glm::quat(1, 0, 0, 0);
+  return glm::angleAxis(r.w, axis / length);
+}
+
 glm::vec4 slerpRotation(const glm::vec4& a, const glm::vec4& b, float t) {
   glm::quat qa = quatOf(a), qb = quatOf(b);
   float cosine = glm::dot(qa, qb);
@@ -228,11 +229,15 @@ glm::vec3 lerpColorHsv(const glm::vec3& a, const glm::vec3& b, float t) {
   glm::vec3 ha = hsvFromRgb(a), hb = hsvFromRgb(b);
   if (ha.y == 0.0f) ha.x = hb.x;
   if (hb.y == 0.0f) hb.x = ha.x;
-  float dh = hb.x - ha.x;
+  return rgbFromHsv(lerpHsv(ha, hb, t));
+}
+
+glm::vec3 lerpHsv(const glm::vec3& a, const glm::vec3& b, float t) {
+  float dh = b.x - a.x;
   if (dh > 0.5f) dh -= 1.0f;
   else if (dh < -0.5f) dh += 1.0f;
-  float h = ha.x + dh * t;
-  return rgbFromHsv({h - std::floor(h), lerp(ha.y, hb.y, t), lerp(ha.z, hb.z, t)});
+  float h = a.x + dh * t;
+  return {h - std::floor(h), lerp(a.y, b.y, t), lerp(a.z, b.z, t)};
 }
 
 float splineValue(const x3d::SplineInterpolator<float>& node, float f) { return spline(node, f); }

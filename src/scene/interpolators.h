@@ -4,6 +4,7 @@
 // the functions directly.
 #pragma once
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <vector>
 
 #include "x3d/nodes.h"
@@ -19,6 +20,8 @@ struct KeySpan {
 };
 KeySpan findSpan(const std::vector<float>& key, size_t count, float f);
 
+// An axis-angle rotation as a unit quaternion (a zero axis: no rotation).
+glm::quat quatOf(const glm::vec4& axisAngle);
 // Axis-angle rotations along the shorter arc (quaternion slerp; q and -q are one rotation).
 glm::vec4 slerpRotation(const glm::vec4& a, const glm::vec4& b, float t);
 // Unit vectors along their great circle; the result is unit length.
@@ -27,8 +30,10 @@ glm::vec3 slerpNormal(const glm::vec3& a, const glm::vec3& b, float t);
 // HSV with h, s, v in [0, 1] (h in turns).
 glm::vec3 hsvFromRgb(const glm::vec3& rgb);
 glm::vec3 rgbFromHsv(const glm::vec3& hsv);
-// X3D 19.4.1: in HSV, hue the shorter way round the circle; an unsaturated end (grey, whose
-// hue means nothing) takes the other end's hue.
+// Between two HSV colours, hue the shorter way round the circle (hue in turns).
+glm::vec3 lerpHsv(const glm::vec3& a, const glm::vec3& b, float t);
+// X3D 19.4.1: RGB colours through HSV, hue the shorter way round the circle; an unsaturated
+// end (grey, whose hue means nothing) takes the other end's hue.
 glm::vec3 lerpColorHsv(const glm::vec3& a, const glm::vec3& b, float t);
 
 // The spline value at fraction f (19.2.4), for SplineScalarInterpolator, SplinePosition-
