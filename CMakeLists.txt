@@ -44,10 +44,12 @@ set(VKX3D_SCENE_SOURCES
   src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp src/x3d/node_tables.cpp
   src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
   src/x3d/scene_builder_protos.cpp src/x3d/scene_builder_inline.cpp
+  src/x3d/script_node.cpp src/x3d/scene_builder_script.cpp
   src/scene/geometry.cpp src/scene/grouping.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
   src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
   src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
-  src/scene/animation.cpp src/scene/event_utilities.cpp src/scene/event_stepping.cpp src/scene/followers.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
+  src/scene/animation.cpp src/scene/event_utilities.cpp src/scene/event_stepping.cpp src/scene/followers.cpp
+  src/scene/script_runtime.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp)
 
@@ -58,6 +60,8 @@ if(VKX3D_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+
+include(cmake/duktape.cmake)
 
 # VKX3D_FUZZ: only the libFuzzer target over parse, animate and flatten (no Vulkan, no GPU);
 # needs clang (`make fuzz`, build dir build-fuzz).
@@ -71,7 +75,8 @@ if(VKX3D_FUZZ)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${VKX3D_BASE_SOURCES} ${VKX3D_IMAGE_SOURCES}
-                 ${VKX3D_SCENE_SOURCES})
+                 ${VKX3D_SCENE_SOURCES} $<TARGET_OBJECTS:vkx3d_duktape>)
+  target_include_directories(fuzz_scene BEFORE PRIVATE ${DUKTAPE_DIR})
   target_include_directories(fuzz_scene PRIVATE src include shaders ${STB_INCLUDE_DIR})
   target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
   target_compile_options(fuzz_scene PRIVATE -g -fsanitize=fuzzer,address,undefined
@@ -172,6 +177,8 @@ target_compile_definitions(vkx3d_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FOR
                            VKX3D_VERSION="${PROJECT_VERSION}")
 target_include_directories(vkx3d_image PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(vkx3d_image PUBLIC vkx3d_base PRIVATE PkgConfig::LCMS2 ZLIB::ZLIB)
+target_sources(vkx3d_scene PRIVATE $<TARGET_OBJECTS:vkx3d_duktape>)
+target_include_directories(vkx3d_scene BEFORE PRIVATE ${DUKTAPE_DIR})
 target_link_libraries(vkx3d_scene PUBLIC vkx3d_image tinyxml2::tinyxml2 Freetype::Freetype
                       PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 add_dependencies(vkx3d_gpu shaders)

@@ -259,8 +259,8 @@ const Measured kOwn[] = {
     {"inline_wrl",        "xite/inline_wrl-flat.png",             Flat,     0.053,  0.113,   0.262},
     {"compressed.x3dvz",  "xite/compressed.png",                  Phong,    0.036,  0.058,   0.042},
     {"compressed.x3dvz",  "xite/compressed-flat.png",             Flat,     0.039,  0.107,   0.063},
-    // Events, at the time in the image's name ("@t1.5"). The latch's and the followers'
-    // references step X_ITE's clock from 0 at 1/60 s, its frame rate pinned at 60 (render.mjs
+    // Events, at the time in the image's name ("@t1.5"). The latch's, the followers' and the
+    // script's references step X_ITE's clock from 0 at 1/60 s, its frame rate pinned at 60 (render.mjs
     // pins the clock at T, which shows none of the events before T; X_ITE's dampers step by
     // 1 / the real frame rate): see the scenes' README.
     {"event_utilities",   "xite/event_utilities@t1.5.png",        Phong,    0.020,  0.023,   0.042},
@@ -275,6 +275,10 @@ const Measured kOwn[] = {
     {"followers",         "xite/followers@t1.7.png",              Phong,    0.016,  0.032,   0.078},
     {"followers",         "xite/followers-flat@t0.5.png",         Flat,     0.016,  0.020,   0.115},
     {"followers",         "xite/followers-flat@t1.7.png",         Flat,     0.016,  0.028,   0.099},
+    {"script_basics",     "xite/script_basics@t1.5.png",          Phong,    0.013,  0.023,   0.071},
+    {"script_basics",     "xite/script_basics@t2.5.png",          Phong,    0.015,  0.027,   0.057},
+    {"script_basics",     "xite/script_basics-flat@t1.5.png",     Flat,     0.014,  0.038,   0.075},
+    {"script_basics",     "xite/script_basics-flat@t2.5.png",     Flat,     0.015,  0.038,   0.062},
 };
 // clang-format on
 

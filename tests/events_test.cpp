@@ -304,7 +304,8 @@ TEST(Stepping, AgreesWithTheClosedFormOnEveryStatelessScene) {
     auto closed = loadFile(path);
     if (!closed->animation.animates()) continue;
     if (closed->animation.stepped) {
-      EXPECT_TRUE(path.filename() == "event_latch.x3d" || path.filename() == "followers.x3d")
+      EXPECT_TRUE(path.filename() == "event_latch.x3d" || path.filename() == "followers.x3d" ||
+                  path.filename() == "script_basics.x3d")
           << closed->animation.steppedBecause;
       continue;
     }

@@ -190,7 +190,7 @@ TEST(Prototypes, AnInstanceOfAnUnresolvedExternProtoTakesItsRoutesSilently) {
   EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 4);
 }
 
-TEST(WarningPolicy, OneScriptWarningPerFileAndOnePerUnknownType) {
+TEST(WarningPolicy, OneWarningPerScriptWithoutCodeAndOnePerUnknownType) {
   Flattened f = flattenXml("<Script DEF='s1'><field name='x' type='SFBool' accessType='inputOutput'/></Script>\n"
                       "<Script DEF='s2'/>\n"
                       "<HAnimHumanoid/><Group><HAnimHumanoid/><HAnimHumanoid/><ParticleSystem/></Group>\n"
@@ -201,10 +201,13 @@ TEST(WarningPolicy, OneScriptWarningPerFileAndOnePerUnknownType) {
   EXPECT_EQ(f.list.draws.size(), 1u) << "the rest still renders";
   x3d::Diagnostics& d = f.parsed.diagnostics;
   scene::Animation a = scene::prepareAnimation(f.parsed.scene, d);
-  ASSERT_EQ(d.items.size(), 3u) << allDiagnostics(d);
-  EXPECT_EQ(d.items[0].format(), "test.x3d:4: warning: <Script> (2 in this file) is not run: vkx3d has no scripting; ignored");
-  EXPECT_EQ(d.items[1].format(), "test.x3d:6: warning: unknown node <HAnimHumanoid> (3 in this file); they and their children are ignored");
-  EXPECT_EQ(d.items[2].format(), "test.x3d:6: warning: unknown node <ParticleSystem>; it and its children are ignored");
+  ASSERT_EQ(d.items.size(), 5u) << allDiagnostics(d);
+  EXPECT_EQ(d.items[0].format(), "test.x3d:4: warning: <Script> has no code vkx3d can run (no url and nothing inside it); it sends no events");
+  EXPECT_EQ(d.items[1].format(), "test.x3d:5: warning: <Script> has no code vkx3d can run (no url and nothing inside it); it sends no events");
+  EXPECT_EQ(d.items[2].format(), "test.x3d:6: warning: unknown node <HAnimHumanoid> (3 in this file); they and their children are ignored");
+  EXPECT_EQ(d.items[3].format(), "test.x3d:6: warning: unknown node <ParticleSystem>; it and its children are ignored");
+  // s1's field x exists (the ROUTE to it is kept); s2 declares no field y.
+  EXPECT_EQ(d.items[4].format(), "test.x3d:10: warning: ROUTE: <Script> 's2' has no field 'y'; ROUTE ignored");
 }
 
 TEST(WarningPolicy, NodesWithNoPictureAreAcceptedSilently) {

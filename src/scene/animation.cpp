@@ -121,7 +121,17 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
   auto stepBecause = [&](const x3d::FileLoc& loc, const std::string& what) {
     if (!a.stepped) a.stepped = true, a.steppedBecause = what + " (" + loc.file + ":" + std::to_string(loc.line) + ")";
   };
+  std::vector<x3d::Script*> scripts;
   for (x3d::Node* node : nodes) {
+    if (node->kind == x3d::NodeKind::Script) {
+      auto* script = static_cast<x3d::Script*>(node);
+      if (script->sourceCode.empty()) continue;  // warned about by the builder
+      scripts.push_back(script);
+      stepBecause(node->loc, "a <Script>");
+      for (const x3d::FieldBinding& f : node->type->fields)  // a Script's fields are its state
+        if (f.get && f.set) save(node, &f);
+      continue;
+    }
     if (!x3d::isEventUtility(node->kind) && !x3d::isFollower(node->kind)) continue;
     for (const x3d::FieldBinding& f : node->type->fields)
       if (f.get && f.set) save(node, &f);
@@ -204,6 +214,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
     else if (route.from->kind == x3d::NodeKind::BooleanFilter && route.fromField->name != "inputNegate")
       stepBecause(r.loc, "a ROUTE from BooleanFilter." + std::string(route.fromField->name));
   }
+  if (!scripts.empty()) a.scripts = std::make_unique<ScriptRuntime>(std::move(scripts), a.step);
   a.runs.assign(a.sensors.size(), {});
   a.followerRuns.assign(a.followers.size(), {});
   a.fileState = detail::take(a);

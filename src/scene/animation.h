@@ -5,7 +5,7 @@
 //
 // Two ways to t, chosen per scene by prepareAnimation():
 //
-// Stepped, for a scene with state that builds up over events (a follower, a BooleanToggle or
+// Stepped, for a scene with state that builds up over events (a Script, a follower, a BooleanToggle or
 // TimeTrigger that receives events, a sequencer's next or previous routed, a ROUTE into a
 // TimeSensor or from BooleanFilter's inputTrue or inputFalse, which send for one value only):
 // the world runs from time 0 in steps of Animation::step (1/60 s by default), one cascade per
@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "scene/followers.h"
+#include "scene/script_runtime.h"
 #include "x3d/diagnostics.h"
 #include "x3d/node_types.h"
 #include "x3d/nodes.h"
@@ -89,8 +90,11 @@ struct Animation {
   std::vector<x3d::SequencerNode*> sequencers;  // their positions are state as well
   std::vector<x3d::Node*> followers;            // dampers and chasers, document order
   std::map<const x3d::Node*, size_t> followerIndex;
-  // Something moves over time: a TimeSensor or a follower, with a ROUTE to carry it.
-  bool animates() const { return (!sensors.empty() || !followers.empty()) && !routes.empty(); }
+  // The Scripts with code, run in the stepped runtime (script_runtime.h); null: none.
+  std::unique_ptr<ScriptRuntime> scripts;
+  // Something moves over time: a TimeSensor or a follower, with a ROUTE to carry it, or a
+  // Script (its prepareEvents() runs at every timestamp, and it may set nodes directly).
+  bool animates() const { return ((!sensors.empty() || !followers.empty()) && !routes.empty()) || scripts; }
 
   // Stepped or closed form (above); `steppedBecause` names the first node or ROUTE that made
   // the scene stepped (empty: closed form).
@@ -129,6 +133,7 @@ struct AnimateResult {
   size_t dropped = 0;                            // events not sent: a field's second this timestamp
   size_t steps = 0;                              // timestamps run (closed form: 1)
   std::string warning;                           // the step was made longer (kMaxSteps)
+  std::vector<x3d::Diagnostic> messages;         // what went wrong in scripts (script_runtime.h)
 };
 AnimateResult animate(Animation& animation, double t);
 

@@ -44,6 +44,16 @@ struct Cascade {
       send(node, f, f->get(*node));
   }
 
+  // What a Script's calls send: its outputs on their ROUTEs, its sets of other nodes' fields
+  // as events to them.
+  ScriptRuntime::Events scriptEvents() {
+    return {.sent = [this](x3d::Node& node, const x3d::FieldBinding& field) { send(&node, &field, field.get(node)); },
+            .deliver = [this](x3d::Node& node, const x3d::FieldBinding& field, const x3d::FieldValue& value) {
+              queue.push_back({&node, &field, value});
+              result.changed.insert(&node);
+            }};
+  }
+
   void run() {
     while (!queue.empty()) {
       Delivery d = std::move(queue.front());
@@ -54,6 +64,8 @@ struct Cascade {
       if (d.field->name == "set_fraction" && interpolate(*d.node)) sendField(d.node, "value_changed");
       else if (x3d::isEventUtility(d.node->kind))
         reactToEvent(*d.node, d.field->name, now, [&](std::string_view output) { sendField(d.node, output); });
+      else if (d.node->kind == x3d::NodeKind::Script && animation.scripts)
+        animation.scripts->input(static_cast<x3d::Script&>(*d.node), *d.field, now, scriptEvents());
       else if (x3d::isFollower(d.node->kind))
         followerInput(*d.node, animation.followerRuns[animation.followerIndex.at(d.node)], d.field->name, now,
                       [&](std::string_view output) { sendField(d.node, output); });

@@ -62,6 +62,8 @@ void stepSensor(x3d::TimeSensor& sensor, SensorRun& run, double now, double befo
 
 void runTimestamp(Animation& a, double now, double before, AnimateResult& result) {
   Cascade cascade{a, result, now};
+  // The Scripts' initialize() at the first timestamp, then their prepareEvents().
+  if (a.scripts) a.scripts->beginTimestamp(now, 1.0 / a.step, cascade.scriptEvents());
   // The followers first (a browser's prepareEvents): started with the world, then stepped.
   for (size_t i = 0; i < a.followers.size(); ++i) {
     x3d::Node* node = a.followers[i];
@@ -75,6 +77,9 @@ void runTimestamp(Animation& a, double now, double before, AnimateResult& result
     stepSensor(*a.sensors[i], a.runs[i], now, before, cascade);
     cascade.run();
   }
+  // eventsProcessed() of the Scripts that received events; what they send goes on in this
+  // cascade (each field still sends once per timestamp, so this ends).
+  while (a.scripts && a.scripts->eventsProcessed(now, cascade.scriptEvents())) cascade.run();
   ++result.steps;
 }
 
@@ -87,7 +92,12 @@ void stepTo(Animation& a, double t, AnimateResult& result) {
     return;
   }
   if (a.lastStep) {  // the current state is between steps: back to the last step
-    restore(a, *a.lastStep);
+    if (a.scripts) {  // a script's heap cannot be put back: from the start
+      restore(a, a.fileState);
+      a.scripts->restart();
+    } else {
+      restore(a, *a.lastStep);
+    }
     a.lastStep.reset();
   }
   double step = a.step;
@@ -101,7 +111,10 @@ void stepTo(Animation& a, double t, AnimateResult& result) {
   // The last step at or before t (a hair of tolerance, so that 2.0 with 1/60 s steps is a step).
   const int64_t last = t < 0 ? -1 : int64_t(std::floor(t / step + 1e-9));
   // Back in time, or steps of another length than the state's: from the start.
-  if (last < a.tick || step != a.tickStep) restore(a, a.fileState);
+  if (last < a.tick || step != a.tickStep) {
+    restore(a, a.fileState);
+    if (a.scripts) a.scripts->restart();
+  }
   a.tickStep = step;
   for (int64_t k = a.tick + 1; k <= last; ++k) {
     runTimestamp(a, double(k) * step, k == 0 ? -inf : double(k - 1) * step, result);
@@ -112,6 +125,7 @@ void stepTo(Animation& a, double t, AnimateResult& result) {
     a.lastStep = take(a);
     runTimestamp(a, t, lastTime, result);
   }
+  if (a.scripts) result.messages = a.scripts->takeMessages();
 }
 
 }  // namespace scene::detail

@@ -47,6 +47,7 @@ void World::load(x3d::ParseResult parsed, const WorldSettings& settings, double 
   animation_.step = settings_.step;
   AnimateResult first = animate(animation_, settings_.time);
   if (!first.warning.empty()) diagnostics_.warning({scene_.file, 0}, first.warning);
+  for (x3d::Diagnostic& d : first.messages) diagnostics_.items.push_back(std::move(d));
   drawList_ = flatten(scene_, flattenOptions(nullptr), diagnostics_);
   flattenSeconds_ = secondsSince(start);
 }
@@ -82,6 +83,7 @@ WorldUpdate World::flattenAgain(const std::unordered_set<const x3d::Node*>* chan
 WorldUpdate World::goTo(double t) {
   if (!ok() || !animation_.animates()) return {};
   AnimateResult changes = animate(animation_, t);
+  for (x3d::Diagnostic& d : changes.messages) diagnostics_.items.push_back(std::move(d));
   if (changes.changed.empty()) return {};
   return flattenAgain(&changes.changed);
 }

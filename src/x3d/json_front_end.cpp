@@ -133,6 +133,16 @@ class JsonReader {
         };
         if (value.is_array()) for (const Json& wrapper : value) add(wrapper);
         else add(value);
+      } else if (key == "#sourceCode" && e.is("Script")) {
+        // The X3D JSON encoding writes a Script's code as an array of lines (or one string).
+        std::string code;
+        if (value.is_string()) code = value.get<std::string>();
+        else if (value.is_array())
+          for (const Json& line : value)
+            if (line.is_string()) code += line.get<std::string>() + "\n";
+        int line = lineOf(key);
+        e.attributes.push_back({"#sourceCode", file_.values.emplace_back(std::move(code))});
+        e.attributes.push_back({"#sourceLine", file_.values.emplace_back(std::to_string(value.is_array() ? line + 1 : line))});
       } else if (value.is_object()) {
         int line = lineOf(key);
         syntax::Element child = element(key, value, depth + 1);

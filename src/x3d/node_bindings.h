@@ -11,6 +11,7 @@
 #include "x3d/fields.h"
 #include "x3d/node_types.h"
 #include "x3d/nodes_grouping.h"
+#include "x3d/script_node.h"
 
 namespace x3d::node_tables {
 
@@ -238,6 +239,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, PositionChaser2D>) return NodeKind::PositionChaser2D;
   else if constexpr (std::is_same_v<N, ScalarChaser>) return NodeKind::ScalarChaser;
   else if constexpr (std::is_same_v<N, TexCoordChaser2D>) return NodeKind::TexCoordChaser2D;
+  else if constexpr (std::is_same_v<N, Script>) return NodeKind::Script;
   else return NodeKind::Other;  // Node itself: the nodes with no picture
 }
 
@@ -304,6 +306,7 @@ inline std::vector<FieldBinding> transformFields() {
 // The tables of node_tables.cpp, which node_types.cpp joins with its own.
 std::vector<NodeType> animationTypes();
 std::vector<NodeType> eventUtilityTypes();
+std::vector<NodeType> scriptTypes();  // script_node.cpp
 std::vector<NodeType> followerTypes();
 std::vector<NodeType> textTypes();
 std::vector<NodeType> groupingTypes();

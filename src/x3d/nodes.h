@@ -46,6 +46,8 @@ enum class NodeKind : uint8_t {
   // followers (dampers, then chasers)
   ColorDamper, CoordinateDamper, OrientationDamper, PositionDamper, PositionDamper2D, ScalarDamper, TexCoordDamper2D,
   ColorChaser, CoordinateChaser, OrientationChaser, PositionChaser, PositionChaser2D, ScalarChaser, TexCoordChaser2D,
+  // scripting (x3d/script_node.h)
+  Script,
 };
 
 constexpr bool isGrouping(NodeKind k) { return k >= NodeKind::Group && k <= NodeKind::CADPart; }

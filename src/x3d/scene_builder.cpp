@@ -17,8 +17,9 @@ namespace {
 
 // Attributes of every element that are not fields.
 bool isStructuralAttribute(std::string_view name) {
+  // "#..." are what a front end adds (syntax.h: a Script's "#sourceCode").
   return name == "DEF" || name == "USE" || name == "containerField" || name == "class" ||
-         name == "id";
+         name == "id" || name.starts_with('#');
 }
 
 // Nodes kept out of every slot without a word: those with no picture (Metadata, sensors...)
@@ -340,10 +341,7 @@ void SceneBuilder::noteUnsupported(const syntax::Element& e) {
 void SceneBuilder::reportUnsupported() {
   for (const Unsupported& u : unsupported_) {
     std::string many = u.count > 1 ? " (" + std::to_string(u.count) + " in this file)" : "";
-    if (u.type == "Script")
-      diag_.warning({u.file, u.line}, "<Script>" + many +
-                                          " is not run: vkx3d has no scripting; ignored");
-    else if (u.count > 1)
+    if (u.count > 1)
       diag_.warning({u.file, u.line}, "unknown node <" + u.type + ">" + many +
                                           "; they and their children are ignored");
     else
@@ -360,6 +358,7 @@ NodePtr SceneBuilder::parseNode(const syntax::Element& e) {
     noteUnsupported(e);
     return nullptr;
   }
+  if (type->kind() == NodeKind::Script) return parseScript(e, *type);
   NodePtr node = type->create();
   node->loc = at(e.line);
   node->version = ns_->version;

@@ -21,6 +21,7 @@
 #include "x3d/nodes.h"
 #include "x3d/nodes_grouping.h"
 #include "x3d/parser.h"
+#include "x3d/script_node.h"
 #include "x3d/syntax.h"
 #include "x3d/units.h"
 
@@ -135,6 +136,8 @@ class SceneBuilder {
   int parseChildren(const syntax::Element& e, const NodeType& type, Node& node);
   int heightOf(const Node& node) const;
   NodePtr parseNode(const syntax::Element& e);
+  NodePtr parseScript(const syntax::Element& e, const NodeType& base);  // scene_builder_script.cpp
+  void findCode(const syntax::Element& e, Script& script);
   void registerDef(const syntax::Element& e, const NodePtr& node);
   void noteUnsupported(const syntax::Element& e);
   // A DEF on a node that is not kept (unsupported, or an instance of a prototype that could

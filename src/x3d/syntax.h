@@ -6,7 +6,9 @@
 // IMPORT, EXPORT, head, unit, meta); fields and the structural words (DEF, USE,
 // containerField) are attributes whose values are the field's text in the XML encoding's
 // syntax; nodes of SFNode and MFNode fields are child elements. A front end for another
-// encoding (ClassicVRML, JSON) makes the same elements of its own syntax.
+// encoding (ClassicVRML, JSON) makes the same elements of its own syntax. Code written inside a
+// Script (XML's CDATA, JSON's "#sourceCode") is the attribute "#sourceCode", and the line it
+// starts on "#sourceLine" (decimal digits).
 #pragma once
 #include <cstring>
 #include <memory>

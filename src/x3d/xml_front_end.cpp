@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <deque>
 
 #include "x3d/long_attributes.h"
 
@@ -17,9 +18,29 @@ struct XmlFile {
   LiftedXml lifted;
   tinyxml2::XMLDocument document;
   std::string declaredVersion;  // see versionFromDoctype
+  std::deque<std::string> made;  // a Script's code and its line (syntax.h: "#sourceCode")
 };
 
-syntax::Element elementOf(const tinyxml2::XMLElement& e, const LiftedXml& lifted) {
+// The text inside a Script (its CDATA sections and any plain text, in order) as "#sourceCode"
+// and "#sourceLine"; nothing when it is only white space.
+void addSourceCode(const tinyxml2::XMLElement& e, syntax::Element& out, XmlFile& file) {
+  std::string code;
+  int line = 0;
+  for (const tinyxml2::XMLNode* c = e.FirstChild(); c; c = c->NextSibling()) {
+    const tinyxml2::XMLText* text = c->ToText();
+    if (!text) continue;
+    std::string_view value = text->Value();
+    if (line == 0 && value.find_first_not_of(" \t\r\n") == std::string_view::npos) continue;
+    if (line == 0) line = text->GetLineNum();
+    code += value;
+  }
+  if (line == 0) return;
+  out.attributes.push_back({"#sourceCode", file.made.emplace_back(std::move(code))});
+  out.attributes.push_back({"#sourceLine", file.made.emplace_back(std::to_string(line))});
+}
+
+syntax::Element elementOf(const tinyxml2::XMLElement& e, XmlFile& file) {
+  const LiftedXml& lifted = file.lifted;
   syntax::Element out{.name = e.Name(), .line = e.GetLineNum()};
   // Counted first so each vector is allocated once (a scene of 50k nodes is 100k vectors).
   size_t attributes = 0, children = 0;
@@ -34,7 +55,8 @@ syntax::Element elementOf(const tinyxml2::XMLElement& e, const LiftedXml& lifted
     out.attributes.push_back({a->Name(), value});
   }
   for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
-    out.children.push_back(elementOf(*c, lifted));
+    out.children.push_back(elementOf(*c, file));
+  if (out.is("Script")) addSourceCode(e, out, file);
   return out;
 }
 
@@ -131,7 +153,7 @@ std::optional<syntax::Document> readXml(std::string&& text, const std::string& f
   // Well-formed XML with no element at all (a declaration and a stray end tag, say) is an
   // unnamed root: the builder then says the root must be <X3D>.
   const tinyxml2::XMLElement* root = doc.RootElement();
-  syntax::Document out{.root = root ? elementOf(*root, file->lifted) : syntax::Element{.line = 1}, .storage = file};
+  syntax::Document out{.root = root ? elementOf(*root, *file) : syntax::Element{.line = 1}, .storage = file};
   if (out.root.is("X3D") && !out.root.attribute("version")) {
     file->declaredVersion = versionFromDoctype(file->text);
     if (!file->declaredVersion.empty()) out.root.attributes.push_back({"version", file->declaredVersion.c_str()});

@@ -1,0 +1,89 @@
+// Script nodes run (ISO/IEC 19775-1, 29; the ECMAScript binding, ISO/IEC 19777-1): one
+// duktape heap per Script, its fields as globals, its functions called by the stepped event
+// runtime (event_stepping.cpp, event_cascade.h): initialize() at the world's first timestamp,
+// prepareEvents() before each cascade, one function per event received, with (value,
+// timestamp), and eventsProcessed() after the cascade. What a function assigns to an output
+// field is sent when it returns; a node an SFNode field holds can be read and set, a set being
+// an event into that node's field (directOutput).
+//
+// The sandbox: the heap offers no file, network or process access (duktape has none, and the
+// Browser object gives none); each call has an instruction budget and a time limit (an endless
+// loop is stopped with a warning and that Script runs no more); each heap has a memory cap; duktape's call
+// stack limit stops deep recursion with a RangeError (a warning, the Script goes on).
+//
+// Holds raw pointers into the Scene, which must outlive it. Not part of the interface.
+#pragma once
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "x3d/diagnostics.h"
+#include "x3d/script_node.h"
+
+namespace scene {
+
+struct ScriptCall;  // script_runtime.cpp: one call into a heap
+
+// Bytecode instructions one call may run (duktape counts them in rounds of 256 Ki), and the
+// bytes one heap may hold.
+inline constexpr int64_t kScriptInstructionBudget = 200 * 256 * 1024;
+// The budget stops an endless loop at the same point on every machine. Work that runs few
+// instructions (native calls on huge strings and arrays) is stopped by wall-clock time instead.
+inline constexpr int kScriptSecondsPerCall = 10;
+inline constexpr size_t kScriptMemoryCap = size_t(256) << 20;
+
+class ScriptRuntime {
+ public:
+  // Where the events a script makes go: an output of the Script itself, sent on its ROUTEs;
+  // an event into a field of another node (an SFNode field's node, set by the script).
+  struct Events {
+    std::function<void(x3d::Node&, const x3d::FieldBinding&)> sent;
+    std::function<void(x3d::Node&, const x3d::FieldBinding&, const x3d::FieldValue&)> deliver;
+  };
+
+  // The Scripts with code to run, in document order. `step` gives getCurrentFrameRate().
+  ScriptRuntime(std::vector<x3d::Script*> scripts, double step);
+  ~ScriptRuntime();
+  ScriptRuntime(const ScriptRuntime&) = delete;
+  ScriptRuntime& operator=(const ScriptRuntime&) = delete;
+
+  // One timestamp: the heaps made and initialize() run at the first one, then prepareEvents().
+  void beginTimestamp(double now, double frameRate, const Events& events);
+  // `field` of `script` has just received an event (its value is set on the node).
+  void input(x3d::Script& script, const x3d::FieldBinding& field, double now, const Events& events);
+  // eventsProcessed() of each Script that received events since the last call; false when
+  // none did.
+  bool eventsProcessed(double now, const Events& events);
+  // Back to the file's state: the heaps dropped (made again at the next timestamp) and every
+  // field a script set on another node put back.
+  void restart();
+
+  // What went wrong in scripts since the last call (errors, stopped loops): warnings with the
+  // Script's file:line.
+  std::vector<x3d::Diagnostic> takeMessages();
+  // What Browser.print and println wrote; by default to stderr.
+  std::function<void(const std::string&)> printed;
+
+  struct Heap;  // script_runtime.cpp
+  // Keeps the value in the file of a field a script is about to set on another node.
+  void noteOriginal(x3d::Node& node, const x3d::FieldBinding& field);
+
+ private:
+  bool makeHeap(size_t i, ScriptCall& call);
+  bool protectedCall(ScriptCall& call, const std::string& what, int args);
+  void callFunction(ScriptCall& call, const std::string& name, const x3d::ScriptField* argument);
+  std::vector<x3d::Script*> scripts_;
+  std::vector<std::unique_ptr<Heap>> heaps_;  // parallel to scripts_; empty until a timestamp
+  std::map<const x3d::Node*, size_t> index_;
+  double step_, frameRate_ = 60.0;
+  x3d::Diagnostics messages_;
+  std::set<std::string> reported_;  // each message once
+  // The value in the file of each field a script set on another node.
+  std::map<std::pair<x3d::Node*, const x3d::FieldBinding*>, x3d::FieldValue> originals_;
+};
+
+}  // namespace scene
