@@ -310,3 +310,121 @@ TEST(Scripts, AScriptWithoutCodeIsAWarningAndSendsNothing) {
   std::string text = all(parsed.diagnostics);
   EXPECT_NE(text.find("<Script> has no code vkx3d can run: http://example.com/a.js"), std::string::npos) << text;
 }
+
+TEST(Scripts, BrowserAddRouteAndDeleteRouteJoinTheNodesOfSfNodeFields) {
+  auto l = load(scripted(
+      "<field name='clock' type='SFNode' accessType='initializeOnly'><TimeSensor USE='clock'/></field>"
+      "<field name='mover' type='SFNode' accessType='initializeOnly'><PositionInterpolator USE='P'/></field>"
+      "<field name='t' type='SFNode' accessType='initializeOnly'><Transform USE='T'/></field>"
+      "<field name='set_fraction' type='SFFloat' accessType='inputOnly'/>\n",
+      "function initialize() {\n"
+      "  Browser.addRoute(clock, 'fraction_changed', mover, 'set_fraction');\n"
+      "  Browser.addRoute(mover, 'value_changed', t, 'set_translation');\n"
+      "}\n"
+      "function set_fraction(f) { if (f > 0.5) Browser.deleteRoute(mover, 'value_changed', t, 'translation'); }",
+      "<PositionInterpolator DEF='P' key='0 1' keyValue='0 0 0 10 0 0'/><Transform DEF='T'/>"
+      "<ROUTE fromNode='clock' fromField='fraction_changed' toNode='S' toField='set_fraction'/>"));
+  auto& t = l->def<x3d::Transform>("T");
+  AnimateResult r = animate(l->animation, 0.25);
+  EXPECT_TRUE(r.messages.empty()) << all(r.messages);
+  EXPECT_NEAR(t.translation.x, 2.5f, 1e-5f);
+  EXPECT_TRUE(r.changed.count(&t));
+  animate(l->animation, 0.75);  // deleted once past a half: the Transform stays where it was
+  EXPECT_LT(t.translation.x, 5.2f);
+  EXPECT_GT(t.translation.x, 4.9f);
+  animate(l->animation, 0.0);  // back to the start: the added ROUTEs are gone, and made again
+  EXPECT_EQ(l->animation.routes.size(), l->animation.fileRoutes + 2);
+  EXPECT_FLOAT_EQ(t.translation.x, 0.0f);
+}
+
+TEST(Scripts, ABadRouteFromAScriptIsAWarning) {
+  auto l = load(scripted(
+      "<field name='t' type='SFNode' accessType='initializeOnly'><Transform USE='T'/></field>\n",
+      "function initialize() { Browser.addRoute(t, 'translation_changed', t, 'set_scale'); Browser.addRoute(t, 'nothing', t, 'scale'); }",
+      "<Transform DEF='T'/>"));
+  AnimateResult r = animate(l->animation, 0.0);
+  ASSERT_EQ(r.messages.size(), 1u) << all(r.messages);
+  // The first is fine (same type); the second names the field.
+  EXPECT_NE(r.messages[0].message.find("Browser.addRoute: <Transform> has no field 'nothing' that sends events"), std::string::npos)
+      << all(r.messages);
+}
+
+TEST(Scripts, FieldsOfTheScriptOnlyTypesHoldTheirValues) {
+  auto l = load(scripted(
+      "<field name='c' type='SFColorRGBA' accessType='inputOutput' value='0.1 0.2 0.3 0.4'/>"
+      "<field name='d' type='SFDouble' accessType='initializeOnly' value='2.5'/>"
+      "<field name='v' type='SFVec3d' accessType='outputOnly'/>"
+      "<field name='w' type='MFVec4f' accessType='outputOnly'/>\n",
+      "function initialize() { v = new SFVec3d(d, c.a, c.r); w = new MFVec4f(new SFVec4f(1, 2, 3, 4)); c.a = 1; }"));
+  animate(l->animation, 0.0);
+  auto& s = l->def<x3d::Script>("S");
+  EXPECT_EQ(std::get<glm::vec3>(field(s, "v").value), glm::vec3(2.5f, 0.4f, 0.1f));
+  EXPECT_EQ(std::get<std::vector<glm::vec4>>(field(s, "w").value), (std::vector<glm::vec4>{{1, 2, 3, 4}}));
+  EXPECT_FLOAT_EQ(std::get<glm::vec4>(field(s, "c").value).w, 1.0f);
+}
+
+TEST(Scripts, MfArraysGrowWithDefaultElements) {
+  auto l = load(scripted("<field name='out' type='MFVec3f' accessType='outputOnly'/>\n",
+                         "function initialize() { var a = new MFVec3f(); a[2][1] = 5; a[3] = new SFVec3f(1, 1, 1); out = a; }"));
+  animate(l->animation, 0.0);
+  EXPECT_EQ(std::get<std::vector<glm::vec3>>(field(l->def<x3d::Script>("S"), "out").value),
+            (std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 0}, {0, 5, 0}, {1, 1, 1}}));
+}
+
+TEST(Scripts, NodeFieldsAreSetAndAddChildrenRemoveChildrenChangeTheGraph) {
+  auto l = load(scripted(
+      "<field name='g' type='SFNode' accessType='initializeOnly'><Group USE='G'/></field>"
+      "<field name='spare' type='SFNode' accessType='initializeOnly'><Shape DEF='spareShape'><Box/></Shape></field>\n",
+      "function initialize() {\n"
+      "  var made = Browser.createX3DFromString(\"<Transform DEF='made' translation='1 2 3'><Shape><Sphere/></Shape></Transform>\");\n"
+      "  g.addChildren = made.rootNodes;\n"
+      "  g.addChildren = new MFNode(spare);\n"
+      "  g.removeChildren = new MFNode(g.children[0]);\n"
+      "  var vrml = Browser.createVrmlFromString('Group { children Shape { geometry Cone {} } }');\n"
+      "  g.children[0].children = vrml;\n"
+      "}",
+      "<Group DEF='G'><Shape><Box/></Shape></Group>"));
+  AnimateResult r = animate(l->animation, 0.0);
+  EXPECT_TRUE(r.messages.empty()) << all(r.messages);
+  auto& g = l->def<x3d::Group>("G");
+  ASSERT_EQ(g.children.size(), 2u);  // the Box removed; the Transform and the spare Shape added
+  EXPECT_EQ(g.children[0]->typeName, "Transform");
+  auto& made = static_cast<x3d::Transform&>(*g.children[0]);
+  EXPECT_EQ(made.translation, glm::vec3(1, 2, 3));
+  ASSERT_EQ(made.children.size(), 1u);  // its Shape replaced by the VRML Group
+  EXPECT_EQ(made.children[0]->typeName, "Group");
+  EXPECT_EQ(g.children[1]->typeName, "Shape");
+  EXPECT_TRUE(r.changed.count(&g));
+  animate(l->animation, 1.0 / 60.0);  // on from there: initialize does not run again
+  EXPECT_EQ(g.children.size(), 2u);
+}
+
+TEST(Scripts, ANodeFieldThatWouldMakeACycleOrTheWrongTypeIsRefused) {
+  auto l = load(scripted(
+      "<field name='g' type='SFNode' accessType='initializeOnly'><Group USE='G'/></field>"
+      "<field name='m' type='SFNode' accessType='initializeOnly'><Material USE='M'/></field>\n",
+      "function initialize() {\n"
+      "  try { g.children = new MFNode(g); } catch (e) { Browser.println(e.message); }\n"
+      "  try { g.children[0].appearance = m; } catch (e) { Browser.println(e.message); }\n"
+      "}",
+      "<Group DEF='G'><Shape><Appearance><Material DEF='M'/></Appearance><Box/></Shape></Group>"));
+  AnimateResult r = animate(l->animation, 0.0);
+  EXPECT_TRUE(r.messages.empty()) << all(r.messages);
+  EXPECT_EQ(l->printed,
+            "field 'children' of <Group>: a node cannot hold itself (a cycle)\n"
+            "field 'appearance' of <Shape> cannot hold a <Material>\n");
+  EXPECT_EQ(l->def<x3d::Group>("G").children.size(), 1u);
+}
+
+TEST(Scripts, AGraphMadeDeeperThanTheParsersLimitIsPutBack) {
+  auto l = load(scripted("<field name='g' type='SFNode' accessType='initializeOnly'><Group USE='G'/></field>\n",
+                         "function initialize() {\n"
+                         "  var at = g;\n"
+                         "  for (var i = 0; i < 1200; ++i) { var next = Browser.createVrmlFromString('Group {}')[0]; at.children = new MFNode(next); at = next; }\n"
+                         "}",
+                         "<Group DEF='G'/>"));
+  AnimateResult r = animate(l->animation, 0.0);
+  ASSERT_EQ(r.messages.size(), 1u) << all(r.messages);
+  EXPECT_NE(r.messages[0].message.find("deeper than 1000 levels; they are put back"), std::string::npos) << all(r.messages);
+  EXPECT_TRUE(l->def<x3d::Group>("G").children.empty());
+}

@@ -71,6 +71,7 @@ struct Route {
   const x3d::FieldBinding* fromField;
   x3d::Node* to;
   const x3d::FieldBinding* toField;
+  bool added = false;  // by a script's Browser.addRoute, not in the file
 };
 
 // The scene's ROUTEs resolved against its DEF map, its TimeSensors, and the file's values of
@@ -92,6 +93,7 @@ struct Animation {
   std::map<const x3d::Node*, size_t> followerIndex;
   // The Scripts with code, run in the stepped runtime (script_runtime.h); null: none.
   std::unique_ptr<ScriptRuntime> scripts;
+  size_t fileRoutes = 0;  // routes[0, fileRoutes) are the file's; scripts add after them
   // Something moves over time: a TimeSensor or a follower, with a ROUTE to carry it, or a
   // Script (its prepareEvents() runs at every timestamp, and it may set nodes directly).
   bool animates() const { return ((!sensors.empty() || !followers.empty()) && !routes.empty()) || scripts; }

@@ -13,6 +13,10 @@
 
 namespace scene::detail {
 
+// Browser.addRoute (add) or deleteRoute from a script: "" or why not (event_stepping.cpp).
+std::string scriptRoute(Animation& a, x3d::Node& from, const std::string& fromField, x3d::Node& to,
+                        const std::string& toField, bool add);
+
 struct Cascade {
   Animation& animation;
   AnimateResult& result;
@@ -35,6 +39,7 @@ struct Cascade {
     for (size_t r : it->second) {
       const Route& route = animation.routes[r];
       queue.push_back({route.to, route.toField, value});
+      if (route.added) result.changed.insert(route.to);  // not in the reset list
     }
   }
 
@@ -51,7 +56,10 @@ struct Cascade {
             .deliver = [this](x3d::Node& node, const x3d::FieldBinding& field, const x3d::FieldValue& value) {
               queue.push_back({&node, &field, value});
               result.changed.insert(&node);
-            }};
+            },
+            .reshaped = [this](x3d::Node& node) { result.changed.insert(&node); },
+            .route = [this](x3d::Node& from, const std::string& fromField, x3d::Node& to, const std::string& toField,
+                            bool add) { return scriptRoute(animation, from, fromField, to, toField, add); }};
   }
 
   void run() {

@@ -1,5 +1,6 @@
 // The stepped runtime (animation.h): the world from time 0 in steps, one cascade per
 // timestamp, the TimeSensors sending what changed since the last step (8.4.1).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -83,7 +84,45 @@ void runTimestamp(Animation& a, double now, double before, AnimateResult& result
   ++result.steps;
 }
 
+// Back to the file's scripts: the heaps, the fields scripts set, the ROUTEs they added.
+void restartScripts(Animation& a) {
+  if (!a.scripts) return;
+  a.scripts->restart();
+  if (a.routes.size() == a.fileRoutes) return;
+  a.routes.resize(a.fileRoutes);
+  a.routesFrom.clear();
+  for (size_t r = 0; r < a.routes.size(); ++r) a.routesFrom[{a.routes[r].from, a.routes[r].fromField}].push_back(r);
+}
+
+bool canSend(const x3d::FieldBinding& f) { return f.access == x3d::Access::OutputOnly || f.access == x3d::Access::InputOutput; }
+bool canReceive(const x3d::FieldBinding& f) { return f.access == x3d::Access::InputOnly || f.access == x3d::Access::InputOutput; }
+
 }  // namespace
+
+std::string scriptRoute(Animation& a, x3d::Node& from, const std::string& fromField, x3d::Node& to,
+                        const std::string& toField, bool add) {
+  const x3d::FieldBinding* out = from.type ? x3d::findField(*from.type, fromField) : nullptr;
+  const x3d::FieldBinding* in = to.type ? x3d::findField(*to.type, toField) : nullptr;
+  if (!out || !out->get || !canSend(*out))
+    return "<" + std::string(from.typeName) + "> has no field '" + fromField + "' that sends events";
+  if (!in || !in->set || !canReceive(*in))
+    return "<" + std::string(to.typeName) + "> has no field '" + toField + "' that receives events";
+  if (out->type != in->type)
+    return "the types differ (" + std::string(x3d::fieldTypeName(out->type)) + " to " +
+           std::string(x3d::fieldTypeName(in->type)) + ")";
+  std::vector<size_t>& outgoing = a.routesFrom[{&from, out}];
+  auto same = [&](size_t r) { return a.routes[r].to == &to && a.routes[r].toField == in; };
+  auto existing = std::find_if(outgoing.begin(), outgoing.end(), same);
+  if (!add) {
+    if (existing != outgoing.end()) outgoing.erase(existing);
+    return "";
+  }
+  if (existing != outgoing.end()) return "";  // 4.4.8.2: a ROUTE made twice is one
+  a.scripts->noteOriginal(to, *in);
+  outgoing.push_back(a.routes.size());
+  a.routes.push_back({&from, out, &to, in, true});
+  return "";
+}
 
 void stepTo(Animation& a, double t, AnimateResult& result) {
   const double inf = std::numeric_limits<double>::infinity();
@@ -94,7 +133,7 @@ void stepTo(Animation& a, double t, AnimateResult& result) {
   if (a.lastStep) {  // the current state is between steps: back to the last step
     if (a.scripts) {  // a script's heap cannot be put back: from the start
       restore(a, a.fileState);
-      a.scripts->restart();
+      restartScripts(a);
     } else {
       restore(a, *a.lastStep);
     }
@@ -113,7 +152,7 @@ void stepTo(Animation& a, double t, AnimateResult& result) {
   // Back in time, or steps of another length than the state's: from the start.
   if (last < a.tick || step != a.tickStep) {
     restore(a, a.fileState);
-    if (a.scripts) a.scripts->restart();
+    restartScripts(a);
   }
   a.tickStep = step;
   for (int64_t k = a.tick + 1; k <= last; ++k) {

@@ -178,7 +178,9 @@ const char* const kScriptPrelude = R"js(
     }
     return true;
   }
-  function index(key) { return typeof key === 'string' ? Number(key) : NaN; }
+  // A trap's key as an index (duktape gives array indices as numbers, other keys as strings
+  // or symbols); NaN when it is none.
+  function index(key) { return typeof key === 'number' ? key : typeof key === 'string' ? Number(key) : NaN; }
   function mf(name, array) {
     var make = elementDefault[name];
     Object.defineProperty(array, 'equals', { value: equalArrays });
@@ -223,6 +225,7 @@ const char* const kScriptPrelude = R"js(
     Object.defineProperty(node, 'getNodeName', { value: function () { return store.nodeName(id); } });
     Object.defineProperty(node, 'getTypeName', { value: function () { return typeName; } });
     Object.defineProperty(node, 'toString', { value: function () { return typeName + ' { }'; } });
+    Object.defineProperty(node, 'equals', { value: function (o) { return !!o && o.__id === id; } });
     names.forEach(function (name) {
       var key = id + '.' + name;
       Object.defineProperty(node, name, {

@@ -2,15 +2,18 @@
 
 #include <duktape.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <unordered_set>
 
 #include "scene/script_prelude.h"
 #include "scene/script_values.h"
+#include "x3d/parser.h"
 
 namespace scene {
 
@@ -25,10 +28,13 @@ struct ScriptRuntime::Heap {
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   uint32_t allocations = 0;
   bool outOfMemory = false, outOfTime = false;
+  size_t slack = 0;  // bytes allowed past the cap, to read the error that the cap caused
   bool stopped = false;   // over its budget or its memory: it runs no more
   bool received = false;  // an event since the last eventsProcessed()
-  std::vector<x3d::Node*> nodes;
+  std::vector<x3d::NodePtr> nodes;  // kept alive: a node a script made has no other owner
   std::map<const x3d::Node*, int> nodeIds;
+  bool reshaped = false;  // a node field (children...) was set in this call
+  std::map<std::pair<x3d::Node*, const x3d::SlotBinding*>, std::vector<x3d::NodePtr>> slotsBefore;  // this call's
   struct ScriptCall* call = nullptr;  // the call running now
   bool pastDeadline() {
     if (!outOfTime && std::chrono::steady_clock::now() > deadline) outOfTime = true;
@@ -63,12 +69,18 @@ namespace {
 
 using Heap = ScriptRuntime::Heap;
 
+constexpr size_t kScriptErrorSlack = size_t(4) << 20;
+
 // The memory cap: every block carries its size ahead of it, so the heap's total is known.
 constexpr size_t kHeader = 16;
+bool fits(const Heap& heap, size_t more) {
+  const size_t limit = kScriptMemoryCap + heap.slack;
+  return more <= limit && heap.bytes <= limit - more;
+}
 void* allocate(void* udata, duk_size_t size) {
   auto* heap = static_cast<Heap*>(udata);
   if (heap->outOfTime || ((++heap->allocations & 63) == 0 && heap->pastDeadline())) return nullptr;
-  if (size > kScriptMemoryCap - heap->bytes) return heap->outOfMemory = true, nullptr;
+  if (!fits(*heap, size)) return heap->outOfMemory = true, nullptr;
   auto* block = static_cast<unsigned char*>(std::malloc(size + kHeader));
   if (!block) return heap->outOfMemory = true, nullptr;
   std::memcpy(block, &size, sizeof size);
@@ -91,7 +103,7 @@ void* reallocate(void* udata, void* ptr, duk_size_t size) {
   size_t old;
   std::memcpy(&old, block, sizeof old);
   if (heap->outOfTime || ((++heap->allocations & 63) == 0 && heap->pastDeadline())) return nullptr;
-  if (size > old && size - old > kScriptMemoryCap - heap->bytes) return heap->outOfMemory = true, nullptr;
+  if (size > old && !fits(*heap, size - old)) return heap->outOfMemory = true, nullptr;
   auto* moved = static_cast<unsigned char*>(std::realloc(block, size + kHeader));
   if (!moved) return heap->outOfMemory = true, nullptr;
   std::memcpy(moved, &size, sizeof size);
@@ -110,6 +122,8 @@ Heap& heapOf(duk_context* ctx) {
   return *static_cast<Heap*>(functions.udata);
 }
 ScriptCall& callOf(duk_context* ctx) { return *heapOf(ctx).call; }
+
+void pushNode(duk_context* ctx, Heap& heap, const x3d::NodePtr& node);
 
 std::string joinedArguments(duk_context* ctx) {
   std::string text;
@@ -139,6 +153,67 @@ duk_ret_t browserUnsupported(duk_context* ctx) {
   return duk_error(ctx, DUK_ERR_ERROR, "Browser.%s is not supported by vkx3d yet", name.c_str());
 }
 
+// The node an SFNode object stands for (its __id), or an error.
+x3d::Node& nodeOf(duk_context* ctx, Heap& heap, duk_idx_t i, const char* what) {
+  if (duk_is_object(ctx, i)) {
+    duk_get_prop_string(ctx, i, "__id");
+    if (duk_is_number(ctx, -1)) {
+      duk_int_t id = duk_get_int(ctx, -1);
+      duk_pop(ctx);
+      if (id >= 0 && size_t(id) < heap.nodes.size()) return *heap.nodes[size_t(id)];
+    } else {
+      duk_pop(ctx);
+    }
+  }
+  (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "%s: expected a node (an SFNode field's value)", what);
+  std::abort();  // not reached: duk_error throws
+}
+
+// Browser.addRoute(fromNode, fromField, toNode, toField) and deleteRoute (19777-1, 7.2).
+duk_ret_t browserRoute(duk_context* ctx, bool add) {
+  ScriptCall& call = callOf(ctx);
+  const char* what = add ? "Browser.addRoute" : "Browser.deleteRoute";
+  x3d::Node& from = nodeOf(ctx, call.heap, 0, what);
+  std::string fromField = duk_require_string(ctx, 1);
+  x3d::Node& to = nodeOf(ctx, call.heap, 2, what);
+  std::string toField = duk_require_string(ctx, 3);
+  std::string why = call.events.route ? call.events.route(from, fromField, to, toField, add) : "no event runtime";
+  if (!why.empty()) return duk_error(ctx, DUK_ERR_TYPE_ERROR, "%s: %s", what, why.c_str());
+  return 0;
+}
+duk_ret_t browserAddRoute(duk_context* ctx) { return browserRoute(ctx, true); }
+duk_ret_t browserDeleteRoute(duk_context* ctx) { return browserRoute(ctx, false); }
+
+// Browser.createX3DFromString(text) and createVrmlFromString(text) (19777-1, 7.2): the nodes
+// of a scene in any encoding vkx3d reads; a fragment (nodes without the <X3D> or header
+// around them) is read as X3D 4. Its ROUTEs, TimeSensors and interpolators do not run.
+duk_ret_t browserCreate(duk_context* ctx, bool x3dScene) {
+  ScriptCall& call = callOf(ctx);
+  std::string text = duk_require_string(ctx, 0);
+  size_t start = text.find_first_not_of(" \t\r\n");
+  std::string_view body = start == std::string::npos ? std::string_view() : std::string_view(text).substr(start);
+  if (body.starts_with('<') && !body.starts_with("<?xml") && !body.starts_with("<X3D"))
+    text = "<X3D version='4.0'><Scene>" + text + "</Scene></X3D>";
+  else if (!body.starts_with('<') && !body.starts_with('{') && !body.starts_with('#'))
+    text = "#X3D V4.0 utf8\n" + text;
+  const char* what = x3dScene ? "Browser.createX3DFromString" : "Browser.createVrmlFromString";
+  x3d::ParseResult parsed = x3d::parseString(text, call.script.sourceLoc.file);
+  for (const x3d::Diagnostic& d : parsed.diagnostics.items)
+    call.runtime.report(call.script.sourceLoc, std::string(what) + ": " + d.message);
+  if (parsed.diagnostics.hasErrors()) return duk_error(ctx, DUK_ERR_SYNTAX_ERROR, "%s: the text is not a scene", what);
+  if (x3dScene) duk_push_object(ctx);
+  duk_push_array(ctx);
+  duk_uarridx_t n = 0;
+  for (const x3d::NodePtr& root : parsed.scene.roots) {
+    pushNode(ctx, call.heap, root);
+    duk_put_prop_index(ctx, -2, n++);
+  }
+  if (x3dScene) duk_put_prop_string(ctx, -2, "rootNodes");
+  return 1;
+}
+duk_ret_t browserCreateX3d(duk_context* ctx) { return browserCreate(ctx, true); }
+duk_ret_t browserCreateVrml(duk_context* ctx) { return browserCreate(ctx, false); }
+
 void defineBrowser(duk_context* ctx) {
   duk_push_object(ctx);
   struct Entry {
@@ -158,8 +233,15 @@ void defineBrowser(duk_context* ctx) {
     duk_push_c_function(ctx, e.fn, e.args);
     duk_put_prop_string(ctx, -2, e.name);
   }
-  for (const char* name : {"createX3DFromString", "createX3DFromURL", "createVrmlFromString", "createVrmlFromURL",
-                           "addRoute", "deleteRoute", "loadURL", "replaceWorld"}) {
+  duk_push_c_function(ctx, browserAddRoute, 4);
+  duk_put_prop_string(ctx, -2, "addRoute");
+  duk_push_c_function(ctx, browserDeleteRoute, 4);
+  duk_put_prop_string(ctx, -2, "deleteRoute");
+  duk_push_c_function(ctx, browserCreateX3d, 1);
+  duk_put_prop_string(ctx, -2, "createX3DFromString");
+  duk_push_c_function(ctx, browserCreateVrml, 1);
+  duk_put_prop_string(ctx, -2, "createVrmlFromString");
+  for (const char* name : {"createX3DFromURL", "createVrmlFromURL", "loadURL", "replaceWorld"}) {
     duk_push_c_function(ctx, browserUnsupported, DUK_VARARGS);
     duk_push_string(ctx, name);
     duk_put_prop_string(ctx, -2, "unsupported");  // (a function's name cannot be set)
@@ -172,8 +254,6 @@ void defineBrowser(duk_context* ctx) {
 }
 
 // --- Nodes of SFNode fields ----------------------------------------------------------------
-void pushNode(duk_context* ctx, Heap& heap, x3d::Node* node);
-
 x3d::Node& nodeArgument(duk_context* ctx, Heap& heap) {
   duk_int_t id = duk_require_int(ctx, 0);
   if (id < 0 || size_t(id) >= heap.nodes.size()) (void)duk_error(ctx, DUK_ERR_RANGE_ERROR, "no such node");
@@ -205,12 +285,12 @@ duk_ret_t nodeRead(duk_context* ctx) {
       bool single = name != "children" && name != "addChildren" && children.size() <= 1;
       if (single) {
         if (children.empty()) duk_push_null(ctx);
-        else pushNode(ctx, heap, children[0].get());
+        else pushNode(ctx, heap, children[0]);
         return 1;
       }
       duk_push_array(ctx);
       for (size_t i = 0; i < children.size(); ++i) {
-        pushNode(ctx, heap, children[i].get());
+        pushNode(ctx, heap, children[i]);
         duk_put_prop_index(ctx, -2, duk_uarridx_t(i));
       }
       return 1;
@@ -224,20 +304,106 @@ duk_ret_t nodeRead(duk_context* ctx) {
   return 1;
 }
 
+// The nodes a script gives for a node field: null, an SFNode object, or an array of them.
+std::vector<x3d::NodePtr> nodesArgument(duk_context* ctx, Heap& heap, duk_idx_t i, const std::string& field) {
+  std::vector<x3d::NodePtr> out;
+  auto one = [&](duk_idx_t at) {
+    at = duk_normalize_index(ctx, at);
+    if (duk_is_null_or_undefined(ctx, at)) return;
+    duk_get_prop_string(ctx, at, "__id");
+    bool ok = duk_is_object(ctx, at) && duk_is_number(ctx, -1) && duk_get_int(ctx, -1) >= 0 &&
+              size_t(duk_get_int(ctx, -1)) < heap.nodes.size();
+    size_t id = ok ? size_t(duk_get_int(ctx, -1)) : 0;
+    duk_pop(ctx);
+    if (!ok) (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s': expected nodes", field.c_str());
+    out.push_back(heap.nodes[id]);
+  };
+  i = duk_normalize_index(ctx, i);
+  if (duk_is_object(ctx, i) && !duk_has_prop_string(ctx, i, "__id")) {
+    duk_get_prop_string(ctx, i, "length");
+    duk_size_t n = duk_is_number(ctx, -1) ? duk_size_t(duk_get_number(ctx, -1)) : 0;
+    duk_pop(ctx);
+    for (duk_size_t k = 0; k < n; ++k) {
+      duk_get_prop_index(ctx, i, duk_uarridx_t(k));
+      one(-1);
+      duk_pop(ctx);
+    }
+  } else {
+    one(i);
+  }
+  return out;
+}
+
+// Whether `from` is `target` or holds it, through node fields.
+bool reaches(const x3d::Node& from, const x3d::Node& target) {
+  std::vector<const x3d::Node*> stack{&from};
+  std::unordered_set<const x3d::Node*> seen;
+  while (!stack.empty()) {
+    const x3d::Node* n = stack.back();
+    stack.pop_back();
+    if (n == &target) return true;
+    if (!seen.insert(n).second || !n->type) continue;
+    for (const x3d::SlotBinding& slot : n->type->slots)
+      if (slot.nodes)
+        for (const x3d::NodePtr& c : slot.nodes(*n)) stack.push_back(c.get());
+  }
+  return false;
+}
+
+// A node field set by a script (children, appearance...; addChildren and removeChildren on
+// a grouping node); false when `name` is not one.
+bool writeSlot(duk_context* ctx, ScriptCall& call, x3d::Node& node, const std::string& name) {
+  std::string slotName = name == "addChildren" || name == "removeChildren" || name == "set_children" ? "children" : name;
+  const x3d::SlotBinding* slot = nullptr;
+  for (const x3d::SlotBinding& s : node.type->slots)
+    if (s.name == slotName) slot = &s;
+  if (!slot) return false;
+  if (!slot->assign || !slot->nodes || !slot->clear)
+    (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "vkx3d cannot set the node field '%s' of <%s>", name.c_str(),
+                    std::string(node.typeName).c_str());
+  std::vector<x3d::NodePtr> given = nodesArgument(ctx, call.heap, 2, name);
+  for (const x3d::NodePtr& child : given)
+    if (reaches(*child, node))
+      (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s' of <%s>: a node cannot hold itself (a cycle)", name.c_str(),
+                      std::string(node.typeName).c_str());
+  std::vector<x3d::NodePtr> now = slot->nodes(node);
+  std::vector<x3d::NodePtr> next;
+  if (name == "addChildren") {
+    next = now;
+    for (const x3d::NodePtr& c : given)
+      if (std::find(next.begin(), next.end(), c) == next.end()) next.push_back(c);
+  } else if (name == "removeChildren") {
+    for (const x3d::NodePtr& c : now)
+      if (std::find(given.begin(), given.end(), c) == given.end()) next.push_back(c);
+  } else {
+    next = given;
+  }
+  call.runtime.noteOriginalSlot(node, *slot);
+  call.heap.slotsBefore.try_emplace({&node, slot}, now);
+  slot->clear(node);
+  for (const x3d::NodePtr& c : next)
+    if (!slot->assign(node, c)) {
+      std::string refused(c->typeName);
+      slot->clear(node);
+      for (const x3d::NodePtr& back : now) slot->assign(node, back);
+      (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s' of <%s> cannot hold a <%s>", name.c_str(),
+                      std::string(node.typeName).c_str(), refused.c_str());
+    }
+  call.heap.reshaped = true;
+  call.events.reshaped(node);
+  return true;
+}
+
 // store.write(id, name, value): an event into the node's field (directOutput).
 duk_ret_t nodeWrite(duk_context* ctx) {
   ScriptCall& call = callOf(ctx);
   x3d::Node& node = nodeArgument(ctx, call.heap);
   std::string name = duk_require_string(ctx, 1);
+  if (writeSlot(ctx, call, node, name)) return 0;
   const x3d::FieldBinding* field = x3d::findField(*node.type, name);
-  if (!field || !field->set) {
-    bool slot = false;
-    for (const x3d::SlotBinding& s : node.type->slots) slot = slot || s.name == name;
-    return duk_error(ctx, DUK_ERR_TYPE_ERROR,
-                     slot ? "vkx3d cannot set the node field '%s' of <%s> from a script yet"
-                          : "<%s> has no field '%s' that vkx3d can set",
-                     slot ? name.c_str() : std::string(node.typeName).c_str(), slot ? std::string(node.typeName).c_str() : name.c_str());
-  }
+  if (!field || !field->set)
+    return duk_error(ctx, DUK_ERR_TYPE_ERROR, "<%s> has no field '%s' that vkx3d can set", std::string(node.typeName).c_str(),
+                     name.c_str());
   if (field->access != x3d::Access::InputOnly && field->access != x3d::Access::InputOutput)
     return duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s' of <%s> cannot receive events", name.c_str(),
                      std::string(node.typeName).c_str());
@@ -249,9 +415,9 @@ duk_ret_t nodeWrite(duk_context* ctx) {
   return 0;
 }
 
-void pushNode(duk_context* ctx, Heap& heap, x3d::Node* node) {
+void pushNode(duk_context* ctx, Heap& heap, const x3d::NodePtr& node) {
   if (!node || !node->type) return duk_push_null(ctx);
-  auto [it, added] = heap.nodeIds.try_emplace(node, int(heap.nodes.size()));
+  auto [it, added] = heap.nodeIds.try_emplace(node.get(), int(heap.nodes.size()));
   if (added) heap.nodes.push_back(node);
   duk_get_global_string(ctx, "__vkx3d");
   duk_get_prop_string(ctx, -1, "node");
@@ -266,6 +432,11 @@ void pushNode(duk_context* ctx, Heap& heap, x3d::Node* node) {
   for (const x3d::SlotBinding& s : node->type->slots) {
     duk_push_lstring(ctx, s.name.data(), s.name.size());
     duk_put_prop_index(ctx, -2, n++);
+    if (s.name == "children")  // a grouping node's events (10.3.1)
+      for (const char* event : {"addChildren", "removeChildren"}) {
+        duk_push_string(ctx, event);
+        duk_put_prop_index(ctx, -2, n++);
+      }
   }
   duk_call(ctx, 3);  // inside a protected call: an error here is the script's
   duk_remove(ctx, -2);
@@ -276,6 +447,36 @@ void pushNode(duk_context* ctx, Heap& heap, x3d::Node* node) {
 
 namespace scene {
 namespace {
+
+// The line in the script's code where the error on the stack top was thrown: the innermost
+// frame of its stack trace in the script's file (an error thrown inside the prelude or a native
+// function, a node's setter say, is the script's line that called it); 0 if none.
+int errorLine(duk_context* ctx, duk_idx_t error, const std::string& file) {
+  if (!duk_is_error(ctx, error)) return 0;
+  duk_get_prop_string(ctx, error, "stack");
+  std::string stack = duk_is_string(ctx, -1) ? duk_get_string(ctx, -1) : "";
+  duk_pop(ctx);
+  const std::string frame = "(" + file + ":";
+  if (size_t at = stack.find(frame); at != std::string::npos) return std::atoi(stack.c_str() + at + frame.size());
+  duk_get_prop_string(ctx, error, "lineNumber");
+  int line = duk_is_number(ctx, -1) ? duk_get_int(ctx, -1) : 0;
+  duk_pop(ctx);
+  return line;
+}
+
+// The error below a safe call's (empty) arguments: its line and text. Its getters may throw,
+// hence the protected call.
+struct ErrorText {
+  std::string file;
+  int line = 0;
+  std::string message;
+};
+duk_ret_t describeError(duk_context* ctx, void* udata) {
+  auto& out = *static_cast<ErrorText*>(udata);
+  out.line = errorLine(ctx, -1, out.file);
+  out.message = duk_safe_to_string(ctx, -1);
+  return 0;
+}
 
 std::string scriptName(const x3d::Script& script) {
   return script.defName.empty() ? "<Script>" : "<Script> '" + script.defName + "'";
@@ -315,11 +516,11 @@ duk_ret_t defineFields(duk_context* ctx, void* udata) {
     if (f.routable) {
       pushValue(ctx, f.type, f.value);
     } else if (f.typeName == "SFNode") {
-      pushNode(ctx, call.heap, f.nodes.empty() ? nullptr : f.nodes[0].get());
+      pushNode(ctx, call.heap, f.nodes.empty() ? nullptr : f.nodes[0]);
     } else if (f.typeName == "MFNode") {
       duk_push_array(ctx);
       for (size_t i = 0; i < f.nodes.size(); ++i) {
-        pushNode(ctx, call.heap, f.nodes[i].get());
+        pushNode(ctx, call.heap, f.nodes[i]);
         duk_put_prop_index(ctx, -2, duk_uarridx_t(i));
       }
     } else {
@@ -394,7 +595,8 @@ duk_ret_t collectOutputs(duk_context* ctx, void* udata) {
 
 }  // namespace
 
-ScriptRuntime::ScriptRuntime(std::vector<x3d::Script*> scripts, double step) : scripts_(std::move(scripts)), step_(step) {
+ScriptRuntime::ScriptRuntime(std::vector<x3d::Script*> scripts, std::vector<x3d::NodePtr> roots, double step)
+    : scripts_(std::move(scripts)), roots_(std::move(roots)), step_(step) {
   for (size_t i = 0; i < scripts_.size(); ++i) index_[scripts_[i]] = i;
   printed = [](const std::string& text) { std::fputs(text.c_str(), stderr); };
 }
@@ -405,10 +607,59 @@ void ScriptRuntime::noteOriginal(x3d::Node& node, const x3d::FieldBinding& field
   originals_.try_emplace({&node, &field}, field.get(node));
 }
 
+void ScriptRuntime::noteOriginalSlot(x3d::Node& node, const x3d::SlotBinding& slot) {
+  originalSlots_.try_emplace({&node, &slot}, slot.nodes(node));
+}
+
+void ScriptRuntime::report(const x3d::FileLoc& loc, const std::string& text) {
+  if (reported_.insert(text).second) messages_.warning(loc, text);
+}
+
 void ScriptRuntime::restart() {
   heaps_.clear();
   for (auto& [key, value] : originals_) key.second->set(*key.first, value);
   originals_.clear();
+  for (auto& [key, nodes] : originalSlots_) {
+    key.second->clear(*key.first);
+    for (const x3d::NodePtr& n : nodes) key.second->assign(*key.first, n);
+  }
+  originalSlots_.clear();
+}
+
+// The scene graph's depth from its roots, iteratively (a script may have made it deep); more
+// than `limit` stops early.
+int ScriptRuntime::graphDepth(int limit) const {
+  std::map<const x3d::Node*, int> height;
+  int deepest = 0;
+  for (const x3d::NodePtr& root : roots_) {
+    // Post-order: a node's height once its children's are known.
+    std::vector<std::pair<const x3d::Node*, bool>> stack{{root.get(), false}};
+    while (!stack.empty()) {
+      auto [n, childrenDone] = stack.back();
+      stack.pop_back();
+      if (!n || height.count(n)) continue;
+      std::vector<x3d::NodePtr> children;
+      if (n->type)
+        for (const x3d::SlotBinding& slot : n->type->slots)
+          if (slot.nodes)
+            for (const x3d::NodePtr& c : slot.nodes(*n)) children.push_back(c);
+      if (!childrenDone) {
+        stack.push_back({n, true});
+        for (const x3d::NodePtr& c : children) stack.push_back({c.get(), false});
+        if (stack.size() > size_t(limit) * 64 + 1024) return limit + 1;  // (a sure sign, and a bound)
+        continue;
+      }
+      int h = 1;
+      for (const x3d::NodePtr& c : children) {
+        auto it = height.find(c.get());
+        if (it != height.end()) h = std::max(h, it->second + 1);
+      }
+      height[n] = h;
+      deepest = std::max(deepest, h);
+      if (deepest > limit) return deepest;
+    }
+  }
+  return deepest;
 }
 
 std::vector<x3d::Diagnostic> ScriptRuntime::takeMessages() {
@@ -426,24 +677,28 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
   heap.rounds = 0;
   heap.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kScriptSecondsPerCall);
   bool ok = duk_pcall(ctx, args) == DUK_EXEC_SUCCESS;
+  // Reading the error allocates: the call's limits are lifted for that (a stopped script's
+  // heap is not used again).
+  const bool outOfTime = heap.outOfTime, outOfMemory = heap.outOfMemory;
+  heap.outOfTime = heap.outOfMemory = false;
+  heap.deadline = std::chrono::steady_clock::time_point::max();
+  heap.slack = kScriptErrorSlack;
   if (!ok) {
     x3d::FileLoc loc = call.script.sourceLoc;
-    if (duk_is_error(ctx, -1)) {
-      duk_get_prop_string(ctx, -1, "lineNumber");
-      int line = duk_is_number(ctx, -1) ? duk_get_int(ctx, -1) : 0;
-      duk_pop(ctx);
-      if (line > 0) loc.line += line - 1;
-    }
-    std::string message = duk_safe_to_string(ctx, -1);
+    ErrorText error{call.script.sourceLoc.file};
+    if (duk_safe_call(ctx, describeError, &error, 0, 1) != DUK_EXEC_SUCCESS) error.message = "(an error that could not be read)";
+    duk_pop(ctx);
+    if (error.line > 0) loc.line += error.line - 1;
+    std::string message = error.message;
     if (heap.rounds > kScriptInstructionBudget / (256 * 1024)) {
       message = "stopped after " + withCommas(kScriptInstructionBudget) +
                 " instructions, the budget of one call (an endless loop?); this Script runs no more";
       heap.stopped = true;
-    } else if (heap.outOfTime) {
+    } else if (outOfTime) {
       message = "stopped after " + std::to_string(kScriptSecondsPerCall) +
                 " s, the time limit of one call; this Script runs no more";
       heap.stopped = true;
-    } else if (heap.outOfMemory) {
+    } else if (outOfMemory) {
       message = "stopped: it needed more than its " + std::to_string(kScriptMemoryCap >> 20) +
                 " MiB of memory; this Script runs no more";
       heap.stopped = true;
@@ -452,6 +707,7 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
     if (reported_.insert(text).second) messages_.warning(loc, text);
   }
   duk_pop(ctx);
+  heap.slack = 0;
   if (!heap.stopped) {
     Collected collected{call, {}};
     heap.rounds = 0;
@@ -466,6 +722,18 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
       if (reported_.insert(text).second) messages_.warning(loc, text);
     }
   }
+  if (heap.reshaped) {  // node fields set: the graph must stay within the parser's depth
+    heap.reshaped = false;
+    if (int depth = graphDepth(x3d::kMaxSceneDepth); depth > x3d::kMaxSceneDepth) {
+      for (auto& [key, nodes] : heap.slotsBefore) {
+        key.second->clear(*key.first);
+        for (const x3d::NodePtr& n : nodes) key.second->assign(*key.first, n);
+      }
+      report(call.script.sourceLoc, scriptName(call.script) + " " + what + ": the node fields it set made the scene graph deeper than " +
+                                        std::to_string(x3d::kMaxSceneDepth) + " levels; they are put back");
+    }
+  }
+  heap.slotsBefore.clear();
   heap.call = nullptr;
   heap.deadline = std::chrono::steady_clock::time_point::max();
   return ok;

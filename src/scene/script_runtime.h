@@ -43,10 +43,17 @@ class ScriptRuntime {
   struct Events {
     std::function<void(x3d::Node&, const x3d::FieldBinding&)> sent;
     std::function<void(x3d::Node&, const x3d::FieldBinding&, const x3d::FieldValue&)> deliver;
+    // A node field of `node` (children...) was set: the graph below it changed.
+    std::function<void(x3d::Node&)> reshaped;
+    // Browser.addRoute and deleteRoute: "" or why the ROUTE cannot be made.
+    std::function<std::string(x3d::Node& from, const std::string& fromField, x3d::Node& to, const std::string& toField,
+                              bool add)>
+        route;
   };
 
   // The Scripts with code to run, in document order. `step` gives getCurrentFrameRate().
-  ScriptRuntime(std::vector<x3d::Script*> scripts, double step);
+  // `roots`: the scene's (its roots and undrawn nodes), for the depth of what scripts build.
+  ScriptRuntime(std::vector<x3d::Script*> scripts, std::vector<x3d::NodePtr> roots, double step);
   ~ScriptRuntime();
   ScriptRuntime(const ScriptRuntime&) = delete;
   ScriptRuntime& operator=(const ScriptRuntime&) = delete;
@@ -59,7 +66,8 @@ class ScriptRuntime {
   // none did.
   bool eventsProcessed(double now, const Events& events);
   // Back to the file's state: the heaps dropped (made again at the next timestamp) and every
-  // field a script set on another node put back.
+  // field a script set on another node, or that a ROUTE it added reached, put back (the
+  // caller drops the ROUTEs).
   void restart();
 
   // What went wrong in scripts since the last call (errors, stopped loops): warnings with the
@@ -71,12 +79,17 @@ class ScriptRuntime {
   struct Heap;  // script_runtime.cpp
   // Keeps the value in the file of a field a script is about to set on another node.
   void noteOriginal(x3d::Node& node, const x3d::FieldBinding& field);
+  void noteOriginalSlot(x3d::Node& node, const x3d::SlotBinding& slot);
+  // A warning at `loc`, once per text.
+  void report(const x3d::FileLoc& loc, const std::string& text);
 
  private:
   bool makeHeap(size_t i, ScriptCall& call);
   bool protectedCall(ScriptCall& call, const std::string& what, int args);
   void callFunction(ScriptCall& call, const std::string& name, const x3d::ScriptField* argument);
+  int graphDepth(int limit) const;
   std::vector<x3d::Script*> scripts_;
+  std::vector<x3d::NodePtr> roots_;
   std::vector<std::unique_ptr<Heap>> heaps_;  // parallel to scripts_; empty until a timestamp
   std::map<const x3d::Node*, size_t> index_;
   double step_, frameRate_ = 60.0;
@@ -84,6 +97,7 @@ class ScriptRuntime {
   std::set<std::string> reported_;  // each message once
   // The value in the file of each field a script set on another node.
   std::map<std::pair<x3d::Node*, const x3d::FieldBinding*>, x3d::FieldValue> originals_;
+  std::map<std::pair<x3d::Node*, const x3d::SlotBinding*>, std::vector<x3d::NodePtr>> originalSlots_;
 };
 
 }  // namespace scene

@@ -15,12 +15,15 @@ void construct(duk_context* ctx, const char* type, std::initializer_list<double>
   duk_new(ctx, duk_idx_t(numbers.size()));
 }
 
-void pushVec(duk_context* ctx, FieldType type, const glm::vec2& v) { construct(ctx, "SFVec2f", {v.x, v.y}); (void)type; }
+void pushVec(duk_context* ctx, FieldType, const glm::vec2& v) { construct(ctx, "SFVec2f", {v.x, v.y}); }
 void pushVec(duk_context* ctx, FieldType type, const glm::vec3& v) {
   construct(ctx, type == FieldType::SFColor || type == FieldType::MFColor ? "SFColor" : "SFVec3f", {v.x, v.y, v.z});
 }
 void pushVec(duk_context* ctx, FieldType type, const glm::vec4& v) {
-  construct(ctx, type == FieldType::MFColorRGBA ? "SFColorRGBA" : "SFRotation", {v.x, v.y, v.z, v.w});
+  const char* name = type == FieldType::SFRotation || type == FieldType::MFRotation                   ? "SFRotation"
+                     : type == FieldType::MFColorRGBA || type == FieldType::SFColorRGBA ? "SFColorRGBA"
+                                                                                          : "SFVec4f";
+  construct(ctx, name, {v.x, v.y, v.z, v.w});
 }
 
 template <class T>
@@ -77,6 +80,7 @@ std::optional<glm::vec<N, float>> components(duk_context* ctx, duk_idx_t i, cons
 
 constexpr const char* kXy[] = {"x", "y"};
 constexpr const char* kXyz[] = {"x", "y", "z"};
+constexpr const char* kXyzw[] = {"x", "y", "z", "w"};
 constexpr const char* kRgb[] = {"r", "g", "b"};
 constexpr const char* kRgba[] = {"r", "g", "b", "a"};
 constexpr const char* kRotation[] = {"x", "y", "z", "angle"};
@@ -91,6 +95,7 @@ std::optional<x3d::FieldValue> readSingle(duk_context* ctx, duk_idx_t i, FieldTy
     case FieldType::SFFloat:
     case FieldType::MFFloat:
     case FieldType::SFTime:
+    case FieldType::SFDouble:
     case FieldType::SFInt32:
     case FieldType::MFInt32: {
       std::optional<double> n = number(ctx, i);
@@ -98,7 +103,7 @@ std::optional<x3d::FieldValue> readSingle(duk_context* ctx, duk_idx_t i, FieldTy
         why = "expected a number";
         return std::nullopt;
       }
-      if (type == FieldType::SFTime) return *n;
+      if (type == FieldType::SFTime || type == FieldType::SFDouble) return *n;
       if (type == FieldType::SFInt32 || type == FieldType::MFInt32)
         return std::isfinite(*n) ? int32_t(std::fmod(std::trunc(*n), 4294967296.0)) : int32_t(0);
       return float(*n);
@@ -111,10 +116,14 @@ std::optional<x3d::FieldValue> readSingle(duk_context* ctx, duk_idx_t i, FieldTy
     }
     case FieldType::SFVec2f:
     case FieldType::MFVec2f:
+    case FieldType::SFVec2d:
+    case FieldType::MFVec2d:
       if (auto v = components<2>(ctx, i, kXy, why)) return *v;
       return std::nullopt;
     case FieldType::SFVec3f:
     case FieldType::MFVec3f:
+    case FieldType::SFVec3d:
+    case FieldType::MFVec3d:
       if (auto v = components<3>(ctx, i, kXyz, why)) return *v;
       return std::nullopt;
     case FieldType::SFColor:
@@ -122,7 +131,13 @@ std::optional<x3d::FieldValue> readSingle(duk_context* ctx, duk_idx_t i, FieldTy
       if (auto v = components<3>(ctx, i, kRgb, why)) return *v;
       return std::nullopt;
     case FieldType::MFColorRGBA:
+    case FieldType::SFColorRGBA:
       if (auto v = components<4>(ctx, i, kRgba, why)) return *v;
+      return std::nullopt;
+    case FieldType::SFVec4f:
+    case FieldType::SFVec4d:
+    case FieldType::MFVec4f:
+      if (auto v = components<4>(ctx, i, kXyzw, why)) return *v;
       return std::nullopt;
     case FieldType::SFRotation:
     case FieldType::MFRotation:
@@ -131,8 +146,6 @@ std::optional<x3d::FieldValue> readSingle(duk_context* ctx, duk_idx_t i, FieldTy
   }
   return std::nullopt;
 }
-
-bool isMulti(FieldType t) { return t >= FieldType::MFFloat; }
 
 template <class T>
 constexpr bool isStdVector = false;
@@ -158,20 +171,20 @@ void pushValue(duk_context* ctx, FieldType type, const x3d::FieldValue& value) {
 
 std::optional<x3d::FieldValue> readValue(duk_context* ctx, duk_idx_t index, FieldType type, std::string& why) {
   index = duk_normalize_index(ctx, index);
-  if (!isMulti(type)) return readSingle(ctx, index, type, why);
+  if (!x3d::isMultipleValued(type)) return readSingle(ctx, index, type, why);
   // An array, or the prelude's MF array (a Proxy of one).
   duk_size_t n = 0;
-  bool array = duk_is_array(ctx, index);
-  if (!array && duk_is_object(ctx, index)) {
-    duk_get_prop_string(ctx, index, "length");
-    array = duk_is_number(ctx, -1) && !duk_is_function(ctx, index);
+  bool array = false;
+  if (duk_is_object(ctx, index) && !duk_is_function(ctx, index)) {
+    duk_get_prop_string(ctx, index, "length");  // (duk_get_length does not see through a Proxy)
+    array = duk_is_number(ctx, -1) && duk_get_number(ctx, -1) >= 0;
+    if (array) n = duk_size_t(duk_get_number(ctx, -1));
     duk_pop(ctx);
   }
   if (!array) {
     why = "expected an array";
     return std::nullopt;
   }
-  n = duk_get_length(ctx, index);
   x3d::FieldValue out = x3d::defaultValue(type);
   for (duk_size_t i = 0; i < n; ++i) {
     duk_get_prop_index(ctx, index, duk_uarridx_t(i));

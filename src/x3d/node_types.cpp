@@ -251,7 +251,8 @@ std::string_view fieldTypeName(FieldType type) {
   static constexpr std::string_view kNames[] = {
       "SFBool",  "SFFloat", "SFTime",  "SFInt32", "SFVec2f", "SFVec3f",     "SFColor",    "SFRotation",
       "SFString", "MFFloat", "MFInt32", "MFVec2f", "MFVec3f", "MFColor", "MFColorRGBA", "MFRotation",
-      "MFString", "MFBool"};
+      "MFString", "MFBool",  "SFDouble", "SFVec2d", "SFVec3d", "SFVec4f", "SFVec4d", "SFColorRGBA",
+      "MFVec2d",  "MFVec3d", "MFVec4f"};
   return kNames[static_cast<size_t>(type)];
 }
 

@@ -18,7 +18,14 @@ enum class FieldType {
   SFBool, SFFloat, SFTime, SFInt32, SFVec2f, SFVec3f, SFColor, SFRotation, SFString,
   MFFloat, MFInt32, MFVec2f, MFVec3f, MFColor, MFColorRGBA, MFRotation, MFString,
   MFBool,  // held as std::vector<int32_t> of 0 and 1
+  // Types that Script fields hold (no built-in node field of vkx3d has them): the d types in
+  // single precision, as vkx3d draws.
+  SFDouble, SFVec2d, SFVec3d, SFVec4f, SFVec4d, SFColorRGBA, MFVec2d, MFVec3d, MFVec4f,
 };
+inline constexpr FieldType kLastFieldType = FieldType::MFVec4f;
+constexpr bool isMultipleValued(FieldType t) {
+  return (t >= FieldType::MFFloat && t <= FieldType::MFBool) || t >= FieldType::MFVec2d;
+}
 std::string_view fieldTypeName(FieldType type);
 
 // A field's value as ROUTEs and interpolators pass it; the FieldType says which X3D type a

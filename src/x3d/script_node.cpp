@@ -6,7 +6,7 @@
 namespace x3d {
 
 std::optional<FieldType> routableFieldType(std::string_view typeName) {
-  for (size_t i = 0; i <= size_t(FieldType::MFBool); ++i)
+  for (size_t i = 0; i <= size_t(kLastFieldType); ++i)
     if (fieldTypeName(FieldType(i)) == typeName) return FieldType(i);
   return std::nullopt;
 }
@@ -15,7 +15,16 @@ FieldValue defaultValue(FieldType type) {
   switch (type) {
     case FieldType::SFBool: return false;
     case FieldType::SFFloat: return 0.0f;
-    case FieldType::SFTime: return 0.0;
+    case FieldType::SFTime:
+    case FieldType::SFDouble: return 0.0;
+    case FieldType::SFVec2d: return glm::vec2(0.0f);
+    case FieldType::SFVec3d: return glm::vec3(0.0f);
+    case FieldType::SFVec4f:
+    case FieldType::SFVec4d:
+    case FieldType::SFColorRGBA: return glm::vec4(0.0f);
+    case FieldType::MFVec2d: return std::vector<glm::vec2>();
+    case FieldType::MFVec3d: return std::vector<glm::vec3>();
+    case FieldType::MFVec4f: return std::vector<glm::vec4>();
     case FieldType::SFInt32: return int32_t(0);
     case FieldType::SFVec2f: return glm::vec2(0.0f);
     case FieldType::SFVec3f:
