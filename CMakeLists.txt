@@ -78,7 +78,8 @@ if(VKX3D_FUZZ)
                  ${VKX3D_SCENE_SOURCES} $<TARGET_OBJECTS:vkx3d_duktape>)
   target_include_directories(fuzz_scene BEFORE PRIVATE ${DUKTAPE_DIR})
   target_include_directories(fuzz_scene PRIVATE src include shaders ${STB_INCLUDE_DIR})
-  target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+  target_compile_definitions(fuzz_scene PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
+                             VKX3D_VERSION="${PROJECT_VERSION}")
   target_compile_options(fuzz_scene PRIVATE -g -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=all)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)

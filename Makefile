@@ -100,7 +100,7 @@ test-tsan: deps
 
 # clang is only needed here, so `make test` does not install it.
 deps-fuzz:
-	@$(MAKE) --no-print-directory deps PACKAGES="clang nlohmann-json3-dev libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
+	@$(MAKE) --no-print-directory deps PACKAGES="clang nlohmann-json3-dev duktape-dev libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
 
 # New inputs go to $(FUZZ_BUILD)/corpus, findings (crash-*, timeout-*, oom-*) to
 # $(FUZZ_BUILD)/findings/; libFuzzer exits non-zero on a finding, so this target fails.

@@ -279,6 +279,10 @@ const Measured kOwn[] = {
     {"script_basics",     "xite/script_basics@t2.5.png",          Phong,    0.015,  0.027,   0.057},
     {"script_basics",     "xite/script_basics-flat@t1.5.png",     Flat,     0.014,  0.038,   0.075},
     {"script_basics",     "xite/script_basics-flat@t2.5.png",     Flat,     0.015,  0.038,   0.062},
+    {"script_styles.x3dv", "xite/script_styles@t1.4.png",         Phong,    0.021,  0.072,   0.049},
+    {"script_styles.x3dv", "xite/script_styles@t2.2.png",         Phong,    0.022,  0.078,   0.042},
+    {"script_styles.x3dv", "xite/script_styles-flat@t1.4.png",    Flat,     0.022,  0.082,   0.055},
+    {"script_styles.x3dv", "xite/script_styles-flat@t2.2.png",    Flat,     0.023,  0.075,   0.071},
 };
 // clang-format on
 

@@ -236,7 +236,7 @@ TEST(Scripts, AnEndlessLoopIsStoppedAndTheScriptRunsNoMore) {
       "<ROUTE fromNode='clock' fromField='fraction_changed' toNode='S' toField='set_fraction'/>"));
   AnimateResult r = animate(l->animation, 1.0);
   ASSERT_EQ(r.messages.size(), 1u) << all(r.messages);
-  EXPECT_NE(r.messages[0].message.find("stopped after 52,428,800 instructions"), std::string::npos) << all(r.messages);
+  EXPECT_NE(r.messages[0].message.find("stopped after 26,214,400 instructions"), std::string::npos) << all(r.messages);
   EXPECT_EQ(std::get<int32_t>(field(l->def<x3d::Script>("S"), "n").value), 2);  // the stopped call sent nothing
 }
 
@@ -262,7 +262,7 @@ TEST(Scripts, NativeWorkThatRunsFewInstructionsIsStoppedByTime) {
   auto l = load(scripted("", "function initialize() { var a = []; while (true) a.push(new Array(1 << 20).join('x')); }"));
   AnimateResult r = animate(l->animation, 0.0);
   ASSERT_EQ(r.messages.size(), 1u) << all(r.messages);
-  EXPECT_NE(r.messages[0].message.find("stopped after 10 s, the time limit of one call"), std::string::npos) << all(r.messages);
+  EXPECT_NE(r.messages[0].message.find("stopped after 1 s, the time limit of one call"), std::string::npos) << all(r.messages);
 }
 
 TEST(Scripts, TheSandboxOffersNoHostAccess) {

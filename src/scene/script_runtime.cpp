@@ -27,6 +27,7 @@ struct ScriptRuntime::Heap {
   // big strings and arrays): checked at each round and at every 64th allocation.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   uint32_t allocations = 0;
+  ScriptLimits limits;
   bool outOfMemory = false, outOfTime = false;
   size_t slack = 0;  // bytes allowed past the cap, to read the error that the cap caused
   bool stopped = false;   // over its budget or its memory: it runs no more
@@ -36,8 +37,16 @@ struct ScriptRuntime::Heap {
   bool reshaped = false;  // a node field (children...) was set in this call
   std::map<std::pair<x3d::Node*, const x3d::SlotBinding*>, std::vector<x3d::NodePtr>> slotsBefore;  // this call's
   struct ScriptCall* call = nullptr;  // the call running now
+  // Past the time limit, a call that runs bytecode (a twentieth of its budget or more) is
+  // left to its instruction budget, which stops it at the same point on every machine, fast or
+  // slow (ASan, TSan); one that runs few instructions is stopped; any call at ten times the
+  // limit.
   bool pastDeadline() {
-    if (!outOfTime && std::chrono::steady_clock::now() > deadline) outOfTime = true;
+    if (outOfTime || deadline == std::chrono::steady_clock::time_point::max()) return outOfTime;
+    const auto now = std::chrono::steady_clock::now();
+    if (now <= deadline) return false;
+    const bool runsBytecode = rounds * 20 >= limits.instructions / (256 * 1024);
+    if (!runsBytecode || now > deadline + std::chrono::seconds(9 * limits.seconds)) outOfTime = true;
     return outOfTime;
   }
   ~Heap() {
@@ -60,7 +69,7 @@ struct ScriptCall {
 // bytecode instructions; true stops the running call with a RangeError.
 extern "C" int vkx3d_script_interrupt(void* udata) {
   auto* heap = static_cast<scene::ScriptRuntime::Heap*>(udata);
-  if (++heap->rounds > scene::kScriptInstructionBudget / (256 * 1024)) return 1;
+  if (++heap->rounds > heap->limits.instructions / (256 * 1024)) return 1;
   return heap->pastDeadline();
 }
 
@@ -74,7 +83,7 @@ constexpr size_t kScriptErrorSlack = size_t(4) << 20;
 // The memory cap: every block carries its size ahead of it, so the heap's total is known.
 constexpr size_t kHeader = 16;
 bool fits(const Heap& heap, size_t more) {
-  const size_t limit = kScriptMemoryCap + heap.slack;
+  const size_t limit = heap.limits.bytes + heap.slack;
   return more <= limit && heap.bytes <= limit - more;
 }
 void* allocate(void* udata, duk_size_t size) {
@@ -675,7 +684,7 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
   duk_context* ctx = heap.ctx;
   heap.call = &call;
   heap.rounds = 0;
-  heap.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kScriptSecondsPerCall);
+  heap.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(heap.limits.seconds);
   bool ok = duk_pcall(ctx, args) == DUK_EXEC_SUCCESS;
   // Reading the error allocates: the call's limits are lifted for that (a stopped script's
   // heap is not used again).
@@ -690,16 +699,16 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
     duk_pop(ctx);
     if (error.line > 0) loc.line += error.line - 1;
     std::string message = error.message;
-    if (heap.rounds > kScriptInstructionBudget / (256 * 1024)) {
-      message = "stopped after " + withCommas(kScriptInstructionBudget) +
+    if (heap.rounds > heap.limits.instructions / (256 * 1024)) {
+      message = "stopped after " + withCommas(heap.limits.instructions) +
                 " instructions, the budget of one call (an endless loop?); this Script runs no more";
       heap.stopped = true;
     } else if (outOfTime) {
-      message = "stopped after " + std::to_string(kScriptSecondsPerCall) +
+      message = "stopped after " + std::to_string(heap.limits.seconds) +
                 " s, the time limit of one call; this Script runs no more";
       heap.stopped = true;
     } else if (outOfMemory) {
-      message = "stopped: it needed more than its " + std::to_string(kScriptMemoryCap >> 20) +
+      message = "stopped: it needed more than its " + std::to_string(heap.limits.bytes >> 20) +
                 " MiB of memory; this Script runs no more";
       heap.stopped = true;
     }
@@ -711,7 +720,7 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
   if (!heap.stopped) {
     Collected collected{call, {}};
     heap.rounds = 0;
-    heap.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kScriptSecondsPerCall);
+    heap.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(heap.limits.seconds);
     if (duk_safe_call(ctx, collectOutputs, &collected, 0, 1) != DUK_EXEC_SUCCESS) {
       std::string text = scriptName(call.script) + " " + what + ": " + duk_safe_to_string(ctx, -1);
       if (reported_.insert(text).second) messages_.warning(call.script.sourceLoc, text);
@@ -794,7 +803,10 @@ bool ScriptRuntime::makeHeap(size_t i, ScriptCall& call) {
 void ScriptRuntime::beginTimestamp(double now, double frameRate, const Events& events) {
   frameRate_ = frameRate;
   if (heaps_.empty()) {
-    for (size_t i = 0; i < scripts_.size(); ++i) heaps_.push_back(std::make_unique<Heap>());
+    for (size_t i = 0; i < scripts_.size(); ++i) {
+      heaps_.push_back(std::make_unique<Heap>());
+      heaps_.back()->limits = limits;
+    }
     for (size_t i = 0; i < scripts_.size(); ++i) {
       ScriptCall call{*this, *heaps_[i], *scripts_[i], events, now, frameRate};
       if (makeHeap(i, call)) callFunction(call, "initialize", nullptr);

@@ -28,13 +28,15 @@ namespace scene {
 
 struct ScriptCall;  // script_runtime.cpp: one call into a heap
 
-// Bytecode instructions one call may run (duktape counts them in rounds of 256 Ki), and the
-// bytes one heap may hold.
-inline constexpr int64_t kScriptInstructionBudget = 200 * 256 * 1024;
-// The budget stops an endless loop at the same point on every machine. Work that runs few
-// instructions (native calls on huge strings and arrays) is stopped by wall-clock time instead.
-inline constexpr int kScriptSecondsPerCall = 10;
-inline constexpr size_t kScriptMemoryCap = size_t(256) << 20;
+// What one call may spend, and one heap hold. The instruction budget (duktape counts in rounds
+// of 256 Ki) stops an endless loop at the same point on every machine; work that runs few
+// instructions (native calls on huge strings and arrays) is stopped by wall-clock time
+// (ScriptRuntime::Heap::pastDeadline says when).
+struct ScriptLimits {
+  int64_t instructions = 100 * 256 * 1024;  // 0.07-0.45 s here, by what the code does
+  int seconds = 1;
+  size_t bytes = size_t(256) << 20;
+};
 
 class ScriptRuntime {
  public:
@@ -75,6 +77,8 @@ class ScriptRuntime {
   std::vector<x3d::Diagnostic> takeMessages();
   // What Browser.print and println wrote; by default to stderr.
   std::function<void(const std::string&)> printed;
+  // Set before the first timestamp (the fuzz target lowers them).
+  ScriptLimits limits;
 
   struct Heap;  // script_runtime.cpp
   // Keeps the value in the file of a field a script is about to set on another node.

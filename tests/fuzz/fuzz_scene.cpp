@@ -27,6 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   x3d::ParseResult parsed = x3d::parseString(text, "/nonexistent/fuzz.x3d");
   if (!parsed.ok()) return 0;
   scene::Animation animation = scene::prepareAnimation(parsed.scene, parsed.diagnostics);
+  // A script may run at each of the 331 timestamps to 5.5 s: lower limits than the command
+  // line's, so that an input takes a few seconds at most.
+  if (animation.scripts) animation.scripts->limits = {.instructions = 256 * 1024, .seconds = 1, .bytes = size_t(64) << 20};
   scene::FlattenCache cache;
   // Lower limits than the command line's: an input may take a few seconds at most.
   scene::FlattenOptions options{.cache = &cache, .maxTriangles = 2'000'000, .maxInstances = 200'000};
