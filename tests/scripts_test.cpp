@@ -182,8 +182,10 @@ TEST(Scripts, TheSfAndMfObjectsHaveTheirMethods) {
 TEST(Scripts, BrowserGivesTimeFrameRateNameAndVersion) {
   auto l = load(scripted("",
                          "function prepareEvents() { Browser.println(Browser.getCurrentTime(), Browser.getCurrentFrameRate(), "
-                         "Browser.getName(), typeof Browser.getVersion()); }"));
+                         "Browser.getName(), typeof Browser.getVersion()); }\n"
+                         "function initialize() { print('print'); console.log('console', 1); }"));
   animate(l->animation, 0.5);
+  EXPECT_TRUE(l->printed.starts_with("print\nconsole 1\n")) << l->printed;
   EXPECT_TRUE(l->printed.ends_with("\n0.5 60 vkx3d string\n")) << l->printed;
 }
 

@@ -24,8 +24,9 @@ struct ScriptRuntime::Heap {
   size_t bytes = 0;
   int64_t rounds = 0;     // interrupt rounds of this call (256 Ki instructions each)
   // The wall-clock limit of this call, for work that runs few instructions (native calls on
-  // big strings and arrays): checked at each round and at every 64th allocation.
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  // big strings and arrays): checked at each round and at allocations (checkClock).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(), lastDeadline;
+  int64_t windowRounds = 0;  // `rounds` when the current window of the time limit began
   uint32_t allocations = 0;
   ScriptLimits limits;
   bool outOfMemory = false, outOfTime = false;
@@ -37,17 +38,32 @@ struct ScriptRuntime::Heap {
   bool reshaped = false;  // a node field (children...) was set in this call
   std::map<std::pair<x3d::Node*, const x3d::SlotBinding*>, std::vector<x3d::NodePtr>> slotsBefore;  // this call's
   struct ScriptCall* call = nullptr;  // the call running now
-  // Past the time limit, a call that runs bytecode (a twentieth of its budget or more) is
-  // left to its instruction budget, which stops it at the same point on every machine, fast or
-  // slow (ASan, TSan); one that runs few instructions is stopped; any call at ten times the
-  // limit.
+  // Past the time limit, a call that is running bytecode (a twentieth of its budget in the
+  // last window or more) gets one more second, so that it ends at its instruction budget, the
+  // same point on every machine, fast or slow (ASan, TSan); one that runs few instructions
+  // (native work) is stopped; any call at ten times the limit.
   bool pastDeadline() {
     if (outOfTime || deadline == std::chrono::steady_clock::time_point::max()) return outOfTime;
     const auto now = std::chrono::steady_clock::now();
     if (now <= deadline) return false;
-    const bool runsBytecode = rounds * 20 >= limits.instructions / (256 * 1024);
-    if (!runsBytecode || now > deadline + std::chrono::seconds(9 * limits.seconds)) outOfTime = true;
-    return outOfTime;
+    const int64_t budget = std::max<int64_t>(1, limits.instructions / (256 * 1024));
+    if ((rounds - windowRounds) * 20 >= budget && now < lastDeadline) {
+      windowRounds = rounds;
+      deadline = now + std::chrono::seconds(1);
+      return false;
+    }
+    outOfTime = true;
+    return true;
+  }
+  // Whether an allocation of `size` bytes reads the clock: every 64th, and every big one
+  // (native work on big strings and arrays allocates big blocks).
+  bool checkClock(size_t size) { return (++allocations & 63) == 0 || size >= 65536; }
+  // A new call: its time limit from now.
+  void startClock() {
+    const auto now = std::chrono::steady_clock::now();
+    deadline = now + std::chrono::seconds(limits.seconds);
+    lastDeadline = now + std::chrono::seconds(10 * limits.seconds);
+    windowRounds = 0;
   }
   ~Heap() {
     if (ctx) duk_destroy_heap(ctx);
@@ -88,7 +104,7 @@ bool fits(const Heap& heap, size_t more) {
 }
 void* allocate(void* udata, duk_size_t size) {
   auto* heap = static_cast<Heap*>(udata);
-  if (heap->outOfTime || ((++heap->allocations & 63) == 0 && heap->pastDeadline())) return nullptr;
+  if (heap->outOfTime || (heap->checkClock(size) && heap->pastDeadline())) return nullptr;
   if (!fits(*heap, size)) return heap->outOfMemory = true, nullptr;
   auto* block = static_cast<unsigned char*>(std::malloc(size + kHeader));
   if (!block) return heap->outOfMemory = true, nullptr;
@@ -111,7 +127,7 @@ void* reallocate(void* udata, void* ptr, duk_size_t size) {
   auto* block = static_cast<unsigned char*>(ptr) - kHeader;
   size_t old;
   std::memcpy(&old, block, sizeof old);
-  if (heap->outOfTime || ((++heap->allocations & 63) == 0 && heap->pastDeadline())) return nullptr;
+  if (heap->outOfTime || (heap->checkClock(size) && heap->pastDeadline())) return nullptr;
   if (size > old && !fits(*heap, size - old)) return heap->outOfMemory = true, nullptr;
   auto* moved = static_cast<unsigned char*>(std::realloc(block, size + kHeader));
   if (!moved) return heap->outOfMemory = true, nullptr;
@@ -257,9 +273,15 @@ void defineBrowser(duk_context* ctx) {
     duk_put_prop_string(ctx, -2, name);
   }
   duk_put_global_string(ctx, "Browser");
-  // print() as VRML 97 browsers offer it.
+  // print() as VRML 97 browsers offer it, and console as X_ITE (a web page) does.
   duk_push_c_function(ctx, browserPrintln, DUK_VARARGS);
   duk_put_global_string(ctx, "print");
+  duk_push_object(ctx);
+  for (const char* name : {"log", "info", "warn", "error", "debug"}) {
+    duk_push_c_function(ctx, browserPrintln, DUK_VARARGS);
+    duk_put_prop_string(ctx, -2, name);
+  }
+  duk_put_global_string(ctx, "console");
 }
 
 // --- Nodes of SFNode fields ----------------------------------------------------------------
@@ -684,7 +706,7 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
   duk_context* ctx = heap.ctx;
   heap.call = &call;
   heap.rounds = 0;
-  heap.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(heap.limits.seconds);
+  heap.startClock();
   bool ok = duk_pcall(ctx, args) == DUK_EXEC_SUCCESS;
   // Reading the error allocates: the call's limits are lifted for that (a stopped script's
   // heap is not used again).
@@ -720,7 +742,7 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
   if (!heap.stopped) {
     Collected collected{call, {}};
     heap.rounds = 0;
-    heap.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(heap.limits.seconds);
+    heap.startClock();
     if (duk_safe_call(ctx, collectOutputs, &collected, 0, 1) != DUK_EXEC_SUCCESS) {
       std::string text = scriptName(call.script) + " " + what + ": " + duk_safe_to_string(ctx, -1);
       if (reported_.insert(text).second) messages_.warning(call.script.sourceLoc, text);
