@@ -430,3 +430,17 @@ TEST(Scripts, AGraphMadeDeeperThanTheParsersLimitIsPutBack) {
   EXPECT_NE(r.messages[0].message.find("deeper than 1000 levels; they are put back"), std::string::npos) << all(r.messages);
   EXPECT_TRUE(l->def<x3d::Group>("G").children.empty());
 }
+
+TEST(Scripts, AScriptInsideTheNodeItMovesHoldsItWithoutACycle) {
+  // The Transform holds the Script, the Script's field holds the Transform (and itself): the
+  // file is valid, and the graph must free (ASan's leak check) and draw as any other.
+  auto l = load("<Transform DEF='T'><Shape><Box/></Shape>\n<Script DEF='S'>"
+                "<field name='t' type='SFNode' accessType='initializeOnly'><Transform USE='T'/></field>"
+                "<field name='self' type='SFNode' accessType='initializeOnly'><Script USE='S'/></field>\n"
+                "<![CDATA[\nfunction initialize() { t.translation = new SFVec3f(1, 2, 3); Browser.println(t.children.length, self.getNodeName()); }\n]]>"
+                "</Script></Transform>");
+  AnimateResult r = animate(l->animation, 0.0);
+  EXPECT_TRUE(r.messages.empty()) << all(r.messages);
+  EXPECT_EQ(l->def<x3d::Transform>("T").translation, glm::vec3(1, 2, 3));
+  EXPECT_EQ(l->printed, "2 S\n");
+}

@@ -547,11 +547,13 @@ duk_ret_t defineFields(duk_context* ctx, void* udata) {
     if (f.routable) {
       pushValue(ctx, f.type, f.value);
     } else if (f.typeName == "SFNode") {
-      pushNode(ctx, call.heap, f.nodes.empty() ? nullptr : f.nodes[0]);
+      std::vector<x3d::NodePtr> nodes = f.nodes();
+      pushNode(ctx, call.heap, nodes.empty() ? nullptr : nodes[0]);
     } else if (f.typeName == "MFNode") {
       duk_push_array(ctx);
-      for (size_t i = 0; i < f.nodes.size(); ++i) {
-        pushNode(ctx, call.heap, f.nodes[i]);
+      std::vector<x3d::NodePtr> nodes = f.nodes();
+      for (size_t i = 0; i < nodes.size(); ++i) {
+        pushNode(ctx, call.heap, nodes[i]);
         duk_put_prop_index(ctx, -2, duk_uarridx_t(i));
       }
     } else {
@@ -670,7 +672,7 @@ int ScriptRuntime::graphDepth(int limit) const {
       stack.pop_back();
       if (!n || height.count(n)) continue;
       std::vector<x3d::NodePtr> children;
-      if (n->type)
+      if (n->type && n->kind != x3d::NodeKind::Script)  // a Script's fields are not drawn
         for (const x3d::SlotBinding& slot : n->type->slots)
           if (slot.nodes)
             for (const x3d::NodePtr& c : slot.nodes(*n)) children.push_back(c);

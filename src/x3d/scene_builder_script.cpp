@@ -138,13 +138,20 @@ NodePtr SceneBuilder::parseScript(const syntax::Element& e, const NodeType& base
     ancestors_.insert(node.get());
     for (const syntax::Element* c : f.each()) {
       if (statement(*c) || c->is("IS")) continue;
-      NodePtr child = parseNode(*c);
+      // A USE of an ancestor (the Transform this Script moves, the Script itself) is no cycle
+      // here: a Script's fields are not drawn. It is referred to, not owned.
+      ScriptNodeRef ref;
+      const char* use = c->attribute("USE");
+      auto def = use ? ns_->defs.find(use) : ns_->defs.end();
+      if (def != ns_->defs.end() && ancestors_.count(def->second.get())) ref.ancestor = def->second;
+      else ref.owned = parseNode(*c);
+      NodePtr child = ref.get();
       if (!child || !child->type) continue;  // a node vkx3d does not know (warned about)
-      if (field.typeName == "SFNode" && !field.nodes.empty()) {
+      if (field.typeName == "SFNode" && !field.nodeRefs.empty()) {
         warn(*c, "<Script> field '" + field.name + "' is an SFNode and holds one node; the later one is kept");
-        field.nodes.clear();
+        field.nodeRefs.clear();
       }
-      field.nodes.push_back(child);
+      field.nodeRefs.push_back(std::move(ref));
     }
     ancestors_.erase(node.get());
   }

@@ -63,13 +63,13 @@ void makeScriptType(Script& script, const NodeType& base) {
       type->slots.push_back(
           {declared.name,
            [i, many](Node& node, const NodePtr& child) {
-             auto& nodes = static_cast<Script&>(node).fields[i].nodes;
-             if (!many) nodes.clear();
-             nodes.push_back(child);
+             auto& refs = static_cast<Script&>(node).fields[i].nodeRefs;
+             if (!many) refs.clear();
+             refs.push_back({.owned = child});
              return true;
            },
-           [i](const Node& node) { return static_cast<const Script&>(node).fields[i].nodes; },
-           [i](Node& node) { static_cast<Script&>(node).fields[i].nodes.clear(); }});
+           [i](const Node& node) { return static_cast<const Script&>(node).fields[i].nodes(); },
+           [i](Node& node) { static_cast<Script&>(node).fields[i].nodeRefs.clear(); }});
       continue;
     }
     if (!declared.routable) continue;

@@ -13,6 +13,15 @@
 
 namespace x3d {
 
+// A node an SFNode or MFNode field holds: owned, or only referred to when it is an ancestor
+// of the Script (a Script inside the Transform it moves, holding USE of it), which owning
+// would make a cycle of shared pointers that never frees.
+struct ScriptNodeRef {
+  NodePtr owned;
+  std::weak_ptr<Node> ancestor;
+  NodePtr get() const { return owned ? owned : ancestor.lock(); }
+};
+
 struct ScriptField {
   std::string name;
   std::string typeName;  // as declared: "SFVec3f", "SFNode"...
@@ -22,7 +31,14 @@ struct ScriptField {
   bool holdsNodes = false;
   FieldType type = FieldType::SFBool;
   FieldValue value;
-  std::vector<NodePtr> nodes;
+  std::vector<ScriptNodeRef> nodeRefs;
+  // The nodes held now (an ancestor that is gone is left out).
+  std::vector<NodePtr> nodes() const {
+    std::vector<NodePtr> out;
+    for (const ScriptNodeRef& r : nodeRefs)
+      if (NodePtr n = r.get()) out.push_back(std::move(n));
+    return out;
+  }
   FileLoc loc;  // its declaration
 };
 
