@@ -253,9 +253,14 @@ TEST(Scripts, DeepRecursionIsARangeErrorAndTheScriptGoesOn) {
 
 TEST(Scripts, MemoryPastTheCapStopsTheScript) {
   auto l = load(scripted("", "function initialize() { var a = []; while (true) a.push(new ArrayBuffer(1 << 24)); }"));
+  // A smaller cap and a longer time limit than the defaults: filling 256 MiB takes more than
+  // the 1 s time limit under ThreadSanitizer, and this test is about the cap.
+  // (tests/bad/script_memory.x3d runs the defaults.)
+  l->animation.scripts->limits.bytes = size_t(48) << 20;
+  l->animation.scripts->limits.seconds = 60;
   AnimateResult r = animate(l->animation, 0.0);
   ASSERT_EQ(r.messages.size(), 1u) << all(r.messages);
-  EXPECT_NE(r.messages[0].message.find("more than its 256 MiB"), std::string::npos) << all(r.messages);
+  EXPECT_NE(r.messages[0].message.find("more than its 48 MiB"), std::string::npos) << all(r.messages);
 }
 
 TEST(Scripts, NativeWorkThatRunsFewInstructionsIsStoppedByTime) {
@@ -421,10 +426,17 @@ TEST(Scripts, ANodeFieldThatWouldMakeACycleOrTheWrongTypeIsRefused) {
 TEST(Scripts, AGraphMadeDeeperThanTheParsersLimitIsPutBack) {
   auto l = load(scripted("<field name='g' type='SFNode' accessType='initializeOnly'><Group USE='G'/></field>\n",
                          "function initialize() {\n"
+                         "  var text = 'Group {}';\n"
+                         "  for (var k = 0; k < 29; ++k) text = 'Group { children ' + text + ' }';\n"
                          "  var at = g;\n"
-                         "  for (var i = 0; i < 1200; ++i) { var next = Browser.createVrmlFromString('Group {}')[0]; at.children = new MFNode(next); at = next; }\n"
+                         "  for (var i = 0; i < 40; ++i) {  // 40 chains of 30 Groups, each hung below the last\n"
+                         "    var chain = Browser.createVrmlFromString(text)[0];\n"
+                         "    at.children = new MFNode(chain);\n"
+                         "    for (at = chain; at.children.length; at = at.children[0]) {}\n"
+                         "  }\n"
                          "}",
                          "<Group DEF='G'/>"));
+  l->animation.scripts->limits.seconds = 60;  // about the depth, not the time (ThreadSanitizer is slow)
   AnimateResult r = animate(l->animation, 0.0);
   ASSERT_EQ(r.messages.size(), 1u) << all(r.messages);
   EXPECT_NE(r.messages[0].message.find("deeper than 1000 levels; they are put back"), std::string::npos) << all(r.messages);
