@@ -217,7 +217,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
   if (!scripts.empty()) {
     std::vector<x3d::NodePtr> roots = scene.roots;
     roots.insert(roots.end(), scene.undrawn.begin(), scene.undrawn.end());
-    a.scripts = std::make_unique<ScriptRuntime>(std::move(scripts), std::move(roots), a.step);
+    a.scripts = std::make_unique<ScriptRuntime>(std::move(scripts), std::move(roots));
   }
   a.runs.assign(a.sensors.size(), {});
   a.followerRuns.assign(a.followers.size(), {});

@@ -1,7 +1,5 @@
 #include "scene/script_runtime.h"
 
-#include <duktape.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cinttypes>
@@ -11,75 +9,10 @@
 #include <cstring>
 #include <unordered_set>
 
+#include "scene/script_heap.h"
 #include "scene/script_prelude.h"
 #include "scene/script_values.h"
 #include "x3d/parser.h"
-
-namespace scene {
-
-// One Script's engine: the heap, what it may spend, and the nodes its SFNode fields reach
-// (their ids in the heap are indices into `nodes`).
-struct ScriptRuntime::Heap {
-  duk_context* ctx = nullptr;
-  size_t bytes = 0;
-  int64_t rounds = 0;     // interrupt rounds of this call (256 Ki instructions each)
-  // The wall-clock limit of this call, for work that runs few instructions (native calls on
-  // big strings and arrays): checked at each round and at allocations (checkClock).
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(), lastDeadline;
-  int64_t windowRounds = 0;  // `rounds` when the current window of the time limit began
-  uint32_t allocations = 0;
-  ScriptLimits limits;
-  bool outOfMemory = false, outOfTime = false;
-  size_t slack = 0;  // bytes allowed past the cap, to read the error that the cap caused
-  bool stopped = false;   // over its budget or its memory: it runs no more
-  bool received = false;  // an event since the last eventsProcessed()
-  std::vector<x3d::NodePtr> nodes;  // kept alive: a node a script made has no other owner
-  std::map<const x3d::Node*, int> nodeIds;
-  bool reshaped = false;  // a node field (children...) was set in this call
-  std::map<std::pair<x3d::Node*, const x3d::SlotBinding*>, std::vector<x3d::NodePtr>> slotsBefore;  // this call's
-  struct ScriptCall* call = nullptr;  // the call running now
-  // Past the time limit, a call that is running bytecode (a twentieth of its budget in the
-  // last window or more) gets one more second, so that it ends at its instruction budget, the
-  // same point on every machine, fast or slow (ASan, TSan); one that runs few instructions
-  // (native work) is stopped; any call at ten times the limit.
-  bool pastDeadline() {
-    if (outOfTime || deadline == std::chrono::steady_clock::time_point::max()) return outOfTime;
-    const auto now = std::chrono::steady_clock::now();
-    if (now <= deadline) return false;
-    const int64_t budget = std::max<int64_t>(1, limits.instructions / (256 * 1024));
-    if ((rounds - windowRounds) * 20 >= budget && now < lastDeadline) {
-      windowRounds = rounds;
-      deadline = now + std::chrono::seconds(1);
-      return false;
-    }
-    outOfTime = true;
-    return true;
-  }
-  // Whether an allocation of `size` bytes reads the clock: every 64th, and every big one
-  // (native work on big strings and arrays allocates big blocks).
-  bool checkClock(size_t size) { return (++allocations & 63) == 0 || size >= 65536; }
-  // A new call: its time limit from now.
-  void startClock() {
-    const auto now = std::chrono::steady_clock::now();
-    deadline = now + std::chrono::seconds(limits.seconds);
-    lastDeadline = now + std::chrono::seconds(10 * limits.seconds);
-    windowRounds = 0;
-  }
-  ~Heap() {
-    if (ctx) duk_destroy_heap(ctx);
-  }
-};
-
-// What a native function needs during a call.
-struct ScriptCall {
-  ScriptRuntime& runtime;
-  ScriptRuntime::Heap& heap;
-  x3d::Script& script;
-  const ScriptRuntime::Events& events;
-  double now, frameRate;
-};
-
-}  // namespace scene
 
 // duktape's DUK_USE_EXEC_TIMEOUT_CHECK (CMakeLists.txt configures it): called every 256 Ki
 // bytecode instructions; true stops the running call with a RangeError.
@@ -140,344 +73,25 @@ void* reallocate(void* udata, void* ptr, duk_size_t size) {
   std::fprintf(stderr, "vkx3d: internal error in the script engine: %s\n", message ? message : "");
   std::abort();
 }
+}  // namespace
+
+namespace script {
 
 Heap& heapOf(duk_context* ctx) {
   duk_memory_functions functions;
   duk_get_memory_functions(ctx, &functions);
   return *static_cast<Heap*>(functions.udata);
 }
-ScriptCall& callOf(duk_context* ctx) { return *heapOf(ctx).call; }
 
-void pushNode(duk_context* ctx, Heap& heap, const x3d::NodePtr& node);
+}  // namespace script
 
-std::string joinedArguments(duk_context* ctx) {
-  std::string text;
-  for (duk_idx_t i = 0, n = duk_get_top(ctx); i < n; ++i) text += (i ? " " : "") + std::string(duk_safe_to_string(ctx, i));
-  return text;
-}
-
-// --- The Browser object (19777-1, 7.2) ---------------------------------------------------
-duk_ret_t browserPrint(duk_context* ctx, bool newline) {
-  ScriptCall& call = callOf(ctx);
-  std::string text = joinedArguments(ctx) + (newline ? "\n" : "");
-  if (call.runtime.printed) call.runtime.printed(text);
-  return 0;
-}
-duk_ret_t browserPrintln(duk_context* ctx) { return browserPrint(ctx, true); }
-duk_ret_t browserPrintNoNewline(duk_context* ctx) { return browserPrint(ctx, false); }
-duk_ret_t browserTime(duk_context* ctx) { return duk_push_number(ctx, callOf(ctx).now), 1; }
-duk_ret_t browserFrameRate(duk_context* ctx) { return duk_push_number(ctx, callOf(ctx).frameRate), 1; }
-duk_ret_t browserName(duk_context* ctx) { return duk_push_string(ctx, "vkx3d"), 1; }
-duk_ret_t browserVersion(duk_context* ctx) { return duk_push_string(ctx, VKX3D_VERSION), 1; }
-duk_ret_t browserSpeed(duk_context* ctx) { return duk_push_number(ctx, 0.0), 1; }
-duk_ret_t browserNothing(duk_context*) { return 0; }
-duk_ret_t browserUnsupported(duk_context* ctx) {
-  duk_push_current_function(ctx);
-  duk_get_prop_string(ctx, -1, "unsupported");
-  std::string name = duk_safe_to_string(ctx, -1);
-  return duk_error(ctx, DUK_ERR_ERROR, "Browser.%s is not supported by vkx3d yet", name.c_str());
-}
-
-// The node an SFNode object stands for (its __id), or an error.
-x3d::Node& nodeOf(duk_context* ctx, Heap& heap, duk_idx_t i, const char* what) {
-  if (duk_is_object(ctx, i)) {
-    duk_get_prop_string(ctx, i, "__id");
-    if (duk_is_number(ctx, -1)) {
-      duk_int_t id = duk_get_int(ctx, -1);
-      duk_pop(ctx);
-      if (id >= 0 && size_t(id) < heap.nodes.size()) return *heap.nodes[size_t(id)];
-    } else {
-      duk_pop(ctx);
-    }
-  }
-  (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "%s: expected a node (an SFNode field's value)", what);
-  std::abort();  // not reached: duk_error throws
-}
-
-// Browser.addRoute(fromNode, fromField, toNode, toField) and deleteRoute (19777-1, 7.2).
-duk_ret_t browserRoute(duk_context* ctx, bool add) {
-  ScriptCall& call = callOf(ctx);
-  const char* what = add ? "Browser.addRoute" : "Browser.deleteRoute";
-  x3d::Node& from = nodeOf(ctx, call.heap, 0, what);
-  std::string fromField = duk_require_string(ctx, 1);
-  x3d::Node& to = nodeOf(ctx, call.heap, 2, what);
-  std::string toField = duk_require_string(ctx, 3);
-  std::string why = call.events.route ? call.events.route(from, fromField, to, toField, add) : "no event runtime";
-  if (!why.empty()) return duk_error(ctx, DUK_ERR_TYPE_ERROR, "%s: %s", what, why.c_str());
-  return 0;
-}
-duk_ret_t browserAddRoute(duk_context* ctx) { return browserRoute(ctx, true); }
-duk_ret_t browserDeleteRoute(duk_context* ctx) { return browserRoute(ctx, false); }
-
-// Browser.createX3DFromString(text) and createVrmlFromString(text) (19777-1, 7.2): the nodes
-// of a scene in any encoding vkx3d reads; a fragment (nodes without the <X3D> or header
-// around them) is read as X3D 4. Its ROUTEs, TimeSensors and interpolators do not run.
-duk_ret_t browserCreate(duk_context* ctx, bool x3dScene) {
-  ScriptCall& call = callOf(ctx);
-  std::string text = duk_require_string(ctx, 0);
-  size_t start = text.find_first_not_of(" \t\r\n");
-  std::string_view body = start == std::string::npos ? std::string_view() : std::string_view(text).substr(start);
-  if (body.starts_with('<') && !body.starts_with("<?xml") && !body.starts_with("<X3D"))
-    text = "<X3D version='4.0'><Scene>" + text + "</Scene></X3D>";
-  else if (!body.starts_with('<') && !body.starts_with('{') && !body.starts_with('#'))
-    text = "#X3D V4.0 utf8\n" + text;
-  const char* what = x3dScene ? "Browser.createX3DFromString" : "Browser.createVrmlFromString";
-  x3d::ParseResult parsed = x3d::parseString(text, call.script.sourceLoc.file);
-  for (const x3d::Diagnostic& d : parsed.diagnostics.items)
-    call.runtime.report(call.script.sourceLoc, std::string(what) + ": " + d.message);
-  if (parsed.diagnostics.hasErrors()) return duk_error(ctx, DUK_ERR_SYNTAX_ERROR, "%s: the text is not a scene", what);
-  if (x3dScene) duk_push_object(ctx);
-  duk_push_array(ctx);
-  duk_uarridx_t n = 0;
-  for (const x3d::NodePtr& root : parsed.scene.roots) {
-    pushNode(ctx, call.heap, root);
-    duk_put_prop_index(ctx, -2, n++);
-  }
-  if (x3dScene) duk_put_prop_string(ctx, -2, "rootNodes");
-  return 1;
-}
-duk_ret_t browserCreateX3d(duk_context* ctx) { return browserCreate(ctx, true); }
-duk_ret_t browserCreateVrml(duk_context* ctx) { return browserCreate(ctx, false); }
-
-void defineBrowser(duk_context* ctx) {
-  duk_push_object(ctx);
-  struct Entry {
-    const char* name;
-    duk_c_function fn;
-    duk_idx_t args;
-  };
-  const Entry entries[] = {
-      {"print", browserPrintNoNewline, DUK_VARARGS}, {"println", browserPrintln, DUK_VARARGS},
-      {"getCurrentTime", browserTime, 0},          {"getCurrentFrameRate", browserFrameRate, 0},
-      {"getName", browserName, 0},                 {"getVersion", browserVersion, 0},
-      {"getCurrentSpeed", browserSpeed, 0},        {"setDescription", browserNothing, 1},
-      // X_ITE's options (Shading, Antialiased...): vkx3d takes them from its command line.
-      {"setBrowserOption", browserNothing, 2},     {"getBrowserOption", browserNothing, 1},
-  };
-  for (const Entry& e : entries) {
-    duk_push_c_function(ctx, e.fn, e.args);
-    duk_put_prop_string(ctx, -2, e.name);
-  }
-  duk_push_c_function(ctx, browserAddRoute, 4);
-  duk_put_prop_string(ctx, -2, "addRoute");
-  duk_push_c_function(ctx, browserDeleteRoute, 4);
-  duk_put_prop_string(ctx, -2, "deleteRoute");
-  duk_push_c_function(ctx, browserCreateX3d, 1);
-  duk_put_prop_string(ctx, -2, "createX3DFromString");
-  duk_push_c_function(ctx, browserCreateVrml, 1);
-  duk_put_prop_string(ctx, -2, "createVrmlFromString");
-  for (const char* name : {"createX3DFromURL", "createVrmlFromURL", "loadURL", "replaceWorld"}) {
-    duk_push_c_function(ctx, browserUnsupported, DUK_VARARGS);
-    duk_push_string(ctx, name);
-    duk_put_prop_string(ctx, -2, "unsupported");  // (a function's name cannot be set)
-    duk_put_prop_string(ctx, -2, name);
-  }
-  duk_put_global_string(ctx, "Browser");
-  // print() as VRML 97 browsers offer it, and console as X_ITE (a web page) does.
-  duk_push_c_function(ctx, browserPrintln, DUK_VARARGS);
-  duk_put_global_string(ctx, "print");
-  duk_push_object(ctx);
-  for (const char* name : {"log", "info", "warn", "error", "debug"}) {
-    duk_push_c_function(ctx, browserPrintln, DUK_VARARGS);
-    duk_put_prop_string(ctx, -2, name);
-  }
-  duk_put_global_string(ctx, "console");
-}
-
-// --- Nodes of SFNode fields ----------------------------------------------------------------
-x3d::Node& nodeArgument(duk_context* ctx, Heap& heap) {
-  duk_int_t id = duk_require_int(ctx, 0);
-  if (id < 0 || size_t(id) >= heap.nodes.size()) (void)duk_error(ctx, DUK_ERR_RANGE_ERROR, "no such node");
-  return *heap.nodes[size_t(id)];
-}
-
-duk_ret_t nodeName(duk_context* ctx) {
-  x3d::Node& node = nodeArgument(ctx, heapOf(ctx));
-  return duk_push_lstring(ctx, node.defName.data(), node.defName.size()), 1;
-}
-
-void setCacheable(duk_context* ctx, bool cacheable) {
-  duk_get_global_string(ctx, "__vkx3d");
-  duk_push_boolean(ctx, cacheable);
-  duk_put_prop_string(ctx, -2, "cacheable");
-  duk_pop(ctx);
-}
-
-// store.read(id, name): a field's value, or a slot's node(s).
-duk_ret_t nodeRead(duk_context* ctx) {
-  Heap& heap = heapOf(ctx);
-  x3d::Node& node = nodeArgument(ctx, heap);
-  std::string name = duk_require_string(ctx, 1);
-  const x3d::NodeType& type = *node.type;
-  for (const x3d::SlotBinding& slot : type.slots)
-    if (slot.name == name && slot.nodes) {
-      std::vector<x3d::NodePtr> children = slot.nodes(node);
-      setCacheable(ctx, false);
-      bool single = name != "children" && name != "addChildren" && children.size() <= 1;
-      if (single) {
-        if (children.empty()) duk_push_null(ctx);
-        else pushNode(ctx, heap, children[0]);
-        return 1;
-      }
-      duk_push_array(ctx);
-      for (size_t i = 0; i < children.size(); ++i) {
-        pushNode(ctx, heap, children[i]);
-        duk_put_prop_index(ctx, -2, duk_uarridx_t(i));
-      }
-      return 1;
-    }
-  const x3d::FieldBinding* field = x3d::findField(type, name);
-  if (!field || !field->get)
-    return duk_error(ctx, DUK_ERR_TYPE_ERROR, "<%s> has no field '%s' that vkx3d can read", std::string(node.typeName).c_str(),
-                     name.c_str());
-  pushValue(ctx, field->type, field->get(node));
-  setCacheable(ctx, duk_is_object(ctx, -1));
-  return 1;
-}
-
-// The nodes a script gives for a node field: null, an SFNode object, or an array of them.
-std::vector<x3d::NodePtr> nodesArgument(duk_context* ctx, Heap& heap, duk_idx_t i, const std::string& field) {
-  std::vector<x3d::NodePtr> out;
-  auto one = [&](duk_idx_t at) {
-    at = duk_normalize_index(ctx, at);
-    if (duk_is_null_or_undefined(ctx, at)) return;
-    duk_get_prop_string(ctx, at, "__id");
-    bool ok = duk_is_object(ctx, at) && duk_is_number(ctx, -1) && duk_get_int(ctx, -1) >= 0 &&
-              size_t(duk_get_int(ctx, -1)) < heap.nodes.size();
-    size_t id = ok ? size_t(duk_get_int(ctx, -1)) : 0;
-    duk_pop(ctx);
-    if (!ok) (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s': expected nodes", field.c_str());
-    out.push_back(heap.nodes[id]);
-  };
-  i = duk_normalize_index(ctx, i);
-  if (duk_is_object(ctx, i) && !duk_has_prop_string(ctx, i, "__id")) {
-    duk_get_prop_string(ctx, i, "length");
-    duk_size_t n = duk_is_number(ctx, -1) ? duk_size_t(duk_get_number(ctx, -1)) : 0;
-    duk_pop(ctx);
-    for (duk_size_t k = 0; k < n; ++k) {
-      duk_get_prop_index(ctx, i, duk_uarridx_t(k));
-      one(-1);
-      duk_pop(ctx);
-    }
-  } else {
-    one(i);
-  }
-  return out;
-}
-
-// Whether `from` is `target` or holds it, through node fields.
-bool reaches(const x3d::Node& from, const x3d::Node& target) {
-  std::vector<const x3d::Node*> stack{&from};
-  std::unordered_set<const x3d::Node*> seen;
-  while (!stack.empty()) {
-    const x3d::Node* n = stack.back();
-    stack.pop_back();
-    if (n == &target) return true;
-    if (!seen.insert(n).second || !n->type) continue;
-    for (const x3d::SlotBinding& slot : n->type->slots)
-      if (slot.nodes)
-        for (const x3d::NodePtr& c : slot.nodes(*n)) stack.push_back(c.get());
-  }
-  return false;
-}
-
-// A node field set by a script (children, appearance...; addChildren and removeChildren on
-// a grouping node); false when `name` is not one.
-bool writeSlot(duk_context* ctx, ScriptCall& call, x3d::Node& node, const std::string& name) {
-  std::string slotName = name == "addChildren" || name == "removeChildren" || name == "set_children" ? "children" : name;
-  const x3d::SlotBinding* slot = nullptr;
-  for (const x3d::SlotBinding& s : node.type->slots)
-    if (s.name == slotName) slot = &s;
-  if (!slot) return false;
-  if (!slot->assign || !slot->nodes || !slot->clear)
-    (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "vkx3d cannot set the node field '%s' of <%s>", name.c_str(),
-                    std::string(node.typeName).c_str());
-  std::vector<x3d::NodePtr> given = nodesArgument(ctx, call.heap, 2, name);
-  for (const x3d::NodePtr& child : given)
-    if (reaches(*child, node))
-      (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s' of <%s>: a node cannot hold itself (a cycle)", name.c_str(),
-                      std::string(node.typeName).c_str());
-  std::vector<x3d::NodePtr> now = slot->nodes(node);
-  std::vector<x3d::NodePtr> next;
-  if (name == "addChildren") {
-    next = now;
-    for (const x3d::NodePtr& c : given)
-      if (std::find(next.begin(), next.end(), c) == next.end()) next.push_back(c);
-  } else if (name == "removeChildren") {
-    for (const x3d::NodePtr& c : now)
-      if (std::find(given.begin(), given.end(), c) == given.end()) next.push_back(c);
-  } else {
-    next = given;
-  }
-  call.runtime.noteOriginalSlot(node, *slot);
-  call.heap.slotsBefore.try_emplace({&node, slot}, now);
-  slot->clear(node);
-  for (const x3d::NodePtr& c : next)
-    if (!slot->assign(node, c)) {
-      std::string refused(c->typeName);
-      slot->clear(node);
-      for (const x3d::NodePtr& back : now) slot->assign(node, back);
-      (void)duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s' of <%s> cannot hold a <%s>", name.c_str(),
-                      std::string(node.typeName).c_str(), refused.c_str());
-    }
-  call.heap.reshaped = true;
-  call.events.reshaped(node);
-  return true;
-}
-
-// store.write(id, name, value): an event into the node's field (directOutput).
-duk_ret_t nodeWrite(duk_context* ctx) {
-  ScriptCall& call = callOf(ctx);
-  x3d::Node& node = nodeArgument(ctx, call.heap);
-  std::string name = duk_require_string(ctx, 1);
-  if (writeSlot(ctx, call, node, name)) return 0;
-  const x3d::FieldBinding* field = x3d::findField(*node.type, name);
-  if (!field || !field->set)
-    return duk_error(ctx, DUK_ERR_TYPE_ERROR, "<%s> has no field '%s' that vkx3d can set", std::string(node.typeName).c_str(),
-                     name.c_str());
-  if (field->access != x3d::Access::InputOnly && field->access != x3d::Access::InputOutput)
-    return duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s' of <%s> cannot receive events", name.c_str(),
-                     std::string(node.typeName).c_str());
-  std::string why;
-  std::optional<x3d::FieldValue> value = readValue(ctx, 2, field->type, why);
-  if (!value) return duk_error(ctx, DUK_ERR_TYPE_ERROR, "field '%s' of <%s>: %s", name.c_str(), std::string(node.typeName).c_str(), why.c_str());
-  call.runtime.noteOriginal(node, *field);
-  call.events.deliver(node, *field, *value);
-  return 0;
-}
-
-void pushNode(duk_context* ctx, Heap& heap, const x3d::NodePtr& node) {
-  if (!node || !node->type) return duk_push_null(ctx);
-  auto [it, added] = heap.nodeIds.try_emplace(node.get(), int(heap.nodes.size()));
-  if (added) heap.nodes.push_back(node);
-  duk_get_global_string(ctx, "__vkx3d");
-  duk_get_prop_string(ctx, -1, "node");
-  duk_push_int(ctx, it->second);
-  duk_push_lstring(ctx, node->typeName.data(), node->typeName.size());
-  duk_push_array(ctx);
-  duk_uarridx_t n = 0;
-  for (const x3d::FieldBinding& f : node->type->fields) {
-    duk_push_lstring(ctx, f.name.data(), f.name.size());
-    duk_put_prop_index(ctx, -2, n++);
-  }
-  for (const x3d::SlotBinding& s : node->type->slots) {
-    duk_push_lstring(ctx, s.name.data(), s.name.size());
-    duk_put_prop_index(ctx, -2, n++);
-    if (s.name == "children")  // a grouping node's events (10.3.1)
-      for (const char* event : {"addChildren", "removeChildren"}) {
-        duk_push_string(ctx, event);
-        duk_put_prop_index(ctx, -2, n++);
-      }
-  }
-  duk_call(ctx, 3);  // inside a protected call: an error here is the script's
-  duk_remove(ctx, -2);
-}
-
-}  // namespace
-}  // namespace scene
-
-namespace scene {
 namespace {
+
+using script::defineBrowser;
+using script::nodeName;
+using script::nodeRead;
+using script::nodeWrite;
+using script::pushNode;
 
 // The line in the script's code where the error on the stack top was thrown: the innermost
 // frame of its stack trace in the script's file (an error thrown inside the prelude or a native
@@ -628,8 +242,8 @@ duk_ret_t collectOutputs(duk_context* ctx, void* udata) {
 
 }  // namespace
 
-ScriptRuntime::ScriptRuntime(std::vector<x3d::Script*> scripts, std::vector<x3d::NodePtr> roots, double step)
-    : scripts_(std::move(scripts)), roots_(std::move(roots)), step_(step) {
+ScriptRuntime::ScriptRuntime(std::vector<x3d::Script*> scripts, std::vector<x3d::NodePtr> roots)
+    : scripts_(std::move(scripts)), roots_(std::move(roots)) {
   for (size_t i = 0; i < scripts_.size(); ++i) index_[scripts_[i]] = i;
   printed = [](const std::string& text) { std::fputs(text.c_str(), stderr); };
 }

@@ -53,9 +53,9 @@ class ScriptRuntime {
         route;
   };
 
-  // The Scripts with code to run, in document order. `step` gives getCurrentFrameRate().
+  // The Scripts with code to run, in document order.
   // `roots`: the scene's (its roots and undrawn nodes), for the depth of what scripts build.
-  ScriptRuntime(std::vector<x3d::Script*> scripts, std::vector<x3d::NodePtr> roots, double step);
+  ScriptRuntime(std::vector<x3d::Script*> scripts, std::vector<x3d::NodePtr> roots);
   ~ScriptRuntime();
   ScriptRuntime(const ScriptRuntime&) = delete;
   ScriptRuntime& operator=(const ScriptRuntime&) = delete;
@@ -80,7 +80,7 @@ class ScriptRuntime {
   // Set before the first timestamp (the fuzz target lowers them).
   ScriptLimits limits;
 
-  struct Heap;  // script_runtime.cpp
+  struct Heap;  // script_heap.h
   // Keeps the value in the file of a field a script is about to set on another node.
   void noteOriginal(x3d::Node& node, const x3d::FieldBinding& field);
   void noteOriginalSlot(x3d::Node& node, const x3d::SlotBinding& slot);
@@ -96,7 +96,7 @@ class ScriptRuntime {
   std::vector<x3d::NodePtr> roots_;
   std::vector<std::unique_ptr<Heap>> heaps_;  // parallel to scripts_; empty until a timestamp
   std::map<const x3d::Node*, size_t> index_;
-  double step_, frameRate_ = 60.0;
+  double frameRate_ = 60.0;
   x3d::Diagnostics messages_;
   std::set<std::string> reported_;  // each message once
   // The value in the file of each field a script set on another node.
