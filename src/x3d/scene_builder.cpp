@@ -169,6 +169,15 @@ void SceneBuilder::resolveRoutes(Namespace& ns) {
       const Interface& iface = *inst->second;
       if (auto c = iface.connections.find(field); c != iface.connections.end()) return c->second;
       if (iface.decl && iface.decl->field(field)) return Ends{};  // declared, connected to nothing
+      // An inputOutput interface field is also set_x and x_changed (4.4.2.2).
+      std::string_view bare = field;
+      if (bare.starts_with("set_")) bare.remove_prefix(4);
+      else if (bare.ends_with("_changed")) bare.remove_suffix(8);
+      const ProtoField* declared = iface.decl && bare != field ? iface.decl->field(bare) : nullptr;
+      if (declared && (declared->access == "inputOutput" || declared->access == "exposedField")) {
+        if (auto c = iface.connections.find(std::string(bare)); c != iface.connections.end()) return c->second;
+        return Ends{};
+      }
     }
     if (auto d = ns.defs.find(node); d != ns.defs.end()) return Ends{{d->second, field}};
     found = false;
