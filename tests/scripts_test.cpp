@@ -154,6 +154,23 @@ TEST(Scripts, AnSFNodeFieldReadsAndSetsTheNodeAsEventsAndInPlaceChangesCount) {
   EXPECT_NEAR(l->def<x3d::Material>("M").diffuseColor.r, 0.0f, 1e-6f);
 }
 
+TEST(Scripts, NewSfNodeMakesTheFirstNodeOfItsTextInEitherEncoding) {
+  auto l = load(scripted(
+      "<field name='g' type='SFNode' accessType='initializeOnly'><Group USE='G'/></field>\n",
+      "function initialize() {\n"
+      "  var a = new SFNode('Transform { translation 1 2 3 }');\n"
+      "  var b = new SFNode(\"<Shape><Box size='2 2 2'/></Shape>\");\n"
+      "  Browser.println(a.getTypeName(), a.translation.y, b.getTypeName(), a instanceof SFNode, g instanceof SFNode);\n"
+      "  g.children = new MFNode(a, b);\n"
+      "  try { new SFNode(''); } catch (e) { Browser.println(e.message); }\n"
+      "}",
+      "<Group DEF='G'/>"));
+  animate(l->animation, 0.0);
+  EXPECT_NE(l->printed.find("Transform 2 Shape true true\n"), std::string::npos) << l->printed;
+  EXPECT_NE(l->printed.find("new SFNode: the text holds no node\n"), std::string::npos) << l->printed;
+  EXPECT_EQ(l->def<x3d::Group>("G").children.size(), 2u);
+}
+
 TEST(Scripts, TheSfAndMfObjectsHaveTheirMethods) {
   auto l = load(scripted(
       "<field name='out' type='MFFloat' accessType='outputOnly'/>\n",

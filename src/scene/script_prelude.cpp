@@ -205,7 +205,12 @@ const char* const kScriptPrelude = R"js(
       return mf(name, a);
     };
   });
-  global.SFNode = function () { throw new Error('new SFNode(text) is not supported by vkx3d yet'); };
+  // new SFNode(text) (19777-1, 7.5.3): the first node of the text, in any encoding vkx3d reads.
+  global.SFNode = function SFNode(text) {
+    var nodes = Browser.createVrmlFromString(String(text));
+    if (nodes.length === 0) throw new Error('new SFNode: the text holds no node');
+    return nodes[0];
+  };
 
   // What script_runtime.cpp reaches: the fields' values and which were assigned, and the
   // nodes of SFNode fields, whose fields are read and set through store.read and store.write
@@ -220,7 +225,7 @@ const char* const kScriptPrelude = R"js(
     });
   };
   store.node = function (id, typeName, names) {
-    var node = {};
+    var node = Object.create(global.SFNode.prototype);
     Object.defineProperty(node, '__id', { value: id });
     Object.defineProperty(node, 'getNodeName', { value: function () { return store.nodeName(id); } });
     Object.defineProperty(node, 'getTypeName', { value: function () { return typeName; } });
