@@ -283,6 +283,12 @@ const Measured kOwn[] = {
     {"script_styles.x3dv", "xite/script_styles@t2.2.png",         Phong,    0.022,  0.078,   0.042},
     {"script_styles.x3dv", "xite/script_styles-flat@t1.4.png",    Flat,     0.022,  0.082,   0.055},
     {"script_styles.x3dv", "xite/script_styles-flat@t2.2.png",    Flat,     0.023,  0.075,   0.071},
+    {"environment_sensors", "xite/environment_sensors@t1.png",    Phong,    0.009,  0.012,   0.142},
+    {"environment_sensors", "xite/environment_sensors@t3.png",    Phong,    0.042,  0.107,   0.064},
+    {"environment_sensors", "xite/environment_sensors@t5.png",    Phong,    0.009,  0.012,   0.092},
+    {"environment_sensors", "xite/environment_sensors-flat@t1.png", Flat,   0.010,  0.008,   0.102},
+    {"environment_sensors", "xite/environment_sensors-flat@t3.png", Flat,   0.044,  0.140,   0.154},
+    {"environment_sensors", "xite/environment_sensors-flat@t5.png", Flat,   0.008,  0.007,   0.125},
 };
 // clang-format on
 
@@ -553,7 +559,11 @@ TEST_P(Conformance, MatchesReference) {
   ASSERT_TRUE(expected) << "cannot read " << c.referencePath;
   auto parsed = x3d::parseFile(c.scenePath.string());
   ASSERT_TRUE(parsed.ok());
-  if (c.time) scene::animate(parsed.scene, *c.time, parsed.diagnostics);
+  if (c.time) {  // seen through the reference's viewport (a VisibilitySensor's view)
+    scene::Animation animation = scene::prepareAnimation(parsed.scene, parsed.diagnostics);
+    animation.viewport = {expected->width, expected->height};
+    scene::animate(animation, *c.time);
+  }
   auto drawList = scene::flatten(parsed.scene, {}, parsed.diagnostics);
   // Own scenes are written to draw without a single diagnostic, from the parser or from
   // flatten (which reports what it cannot draw as asked). A pending case warns for the

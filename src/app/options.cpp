@@ -443,6 +443,7 @@ scene::WorldSettings worldSettings(const Options& o) {
           .maxInstances = o.maxInstances,
           .time = o.time,
           .step = o.step,
+          .viewport = {o.width, o.height},
           .flattensAgain = !o.offscreen || o.frames > 1,
           .urls = o.root.empty() ? base::UrlResolver() : base::UrlResolver(o.root)};
 }

@@ -132,6 +132,15 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
         if (f.get && f.set) save(node, &f);
       continue;
     }
+    if (x3d::isEnvironmentSensor(node->kind)) {
+      a.environmentSensors.push_back(static_cast<x3d::EnvironmentSensor*>(node));
+      for (const x3d::FieldBinding& f : node->type->fields)  // their outputs are state
+        if (f.get && f.set) save(node, &f);
+      if (node->kind == x3d::NodeKind::TransformSensor)
+        if (const x3d::NodePtr& target = static_cast<x3d::TransformSensor*>(node)->targetObject)
+          a.sensorTargets.insert(target.get());
+      continue;
+    }
     if (!x3d::isEventUtility(node->kind) && !x3d::isFollower(node->kind)) continue;
     for (const x3d::FieldBinding& f : node->type->fields)
       if (f.get && f.set) save(node, &f);
@@ -210,6 +219,8 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
       stepBecause(r.loc, "a ROUTE into " + std::string(route.to->typeName) + "." + std::string(input));
     else if (to == x3d::NodeKind::TimeSensor)
       stepBecause(r.loc, "a ROUTE into TimeSensor." + std::string(input));
+    else if (x3d::isEnvironmentSensor(route.from->kind))
+      stepBecause(r.loc, "a ROUTE from " + std::string(route.from->typeName));
     // inputTrue and inputFalse send only for one value: what they drive holds the last one.
     else if (route.from->kind == x3d::NodeKind::BooleanFilter && route.fromField->name != "inputNegate")
       stepBecause(r.loc, "a ROUTE from BooleanFilter." + std::string(route.fromField->name));
@@ -218,6 +229,10 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
     std::vector<x3d::NodePtr> roots = scene.roots;
     roots.insert(roots.end(), scene.undrawn.begin(), scene.undrawn.end());
     a.scripts = std::make_unique<ScriptRuntime>(std::move(scripts), std::move(roots));
+  }
+  if (!a.environmentSensors.empty()) {
+    a.roots = scene.roots;
+    a.environmentRuns.assign(a.environmentSensors.size(), {});
   }
   a.runs.assign(a.sensors.size(), {});
   a.followerRuns.assign(a.followers.size(), {});
@@ -229,7 +244,8 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
 namespace detail {
 
 Animation::Snapshot take(const Animation& a) {
-  Animation::Snapshot s{.runs = a.runs, .followerRuns = a.followerRuns, .tick = a.tick};
+  Animation::Snapshot s{
+      .runs = a.runs, .followerRuns = a.followerRuns, .environmentRuns = a.environmentRuns, .tick = a.tick};
   s.fields.reserve(a.initial.size());
   for (const Animation::Saved& saved : a.initial) s.fields.push_back(saved.field->get(*saved.node));
   for (const x3d::TimeSensor* t : a.sensors)
@@ -250,6 +266,7 @@ void restore(Animation& a, const Animation::Snapshot& s) {
   for (size_t i = 0; i < a.sequencers.size(); ++i) a.sequencers[i]->index = s.indices[i];
   a.runs = s.runs;
   a.followerRuns = s.followerRuns;
+  a.environmentRuns = s.environmentRuns;
   a.tick = s.tick;
 }
 

@@ -7,7 +7,8 @@
 //
 // Stepped, for a scene with state that builds up over events (a Script, a follower, a BooleanToggle or
 // TimeTrigger that receives events, a sequencer's next or previous routed, a ROUTE into a
-// TimeSensor or from BooleanFilter's inputTrue or inputFalse, which send for one value only):
+// TimeSensor, from an environmental sensor, or from BooleanFilter's inputTrue or inputFalse,
+// which send for one value only):
 // the world runs from time 0 in steps of Animation::step (1/60 s by default), one cascade per
 // timestamp, each TimeSensor sending what changed since the last step as 8.4.1 says (isActive
 // at its start and end, fraction_changed and time while active, cycleTime at each cycle), then
@@ -40,6 +41,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "scene/environment_sensors.h"
 #include "scene/followers.h"
 #include "scene/script_runtime.h"
 #include "x3d/diagnostics.h"
@@ -91,12 +93,23 @@ struct Animation {
   std::vector<x3d::SequencerNode*> sequencers;  // their positions are state as well
   std::vector<x3d::Node*> followers;            // dampers and chasers, document order
   std::map<const x3d::Node*, size_t> followerIndex;
+  // The environmental sensors (environment_sensors.h), document order, and what they see from:
+  // the scene's roots, the TransformSensors' targets, the window's camera (none: the bound
+  // Viewpoint) and the picture's size.
+  std::vector<x3d::EnvironmentSensor*> environmentSensors;
+  std::vector<EnvironmentRun> environmentRuns;  // parallel to environmentSensors
+  std::vector<x3d::NodePtr> roots;
+  std::unordered_set<const x3d::Node*> sensorTargets;
+  std::optional<Camera> viewer;
+  Viewport viewport;
   // The Scripts with code, run in the stepped runtime (script_runtime.h); null: none.
   std::unique_ptr<ScriptRuntime> scripts;
   size_t fileRoutes = 0;  // routes[0, fileRoutes) are the file's; scripts add after them
-  // Something moves over time: a TimeSensor or a follower, with a ROUTE to carry it, or a
-  // Script (its prepareEvents() runs at every timestamp, and it may set nodes directly).
-  bool animates() const { return ((!sensors.empty() || !followers.empty()) && !routes.empty()) || scripts; }
+  // Something moves over time: a TimeSensor, a follower or an environmental sensor (the viewer
+  // moves), with a ROUTE to carry it, or a Script (its prepareEvents() runs at every timestamp, and it may set nodes directly).
+  bool animates() const {
+    return ((!sensors.empty() || !followers.empty() || !environmentSensors.empty()) && !routes.empty()) || scripts;
+  }
 
   // Stepped or closed form (above); `steppedBecause` names the first node or ROUTE that made
   // the scene stepped (empty: closed form).
@@ -109,6 +122,7 @@ struct Animation {
     std::vector<SensorRun> runs;
     std::vector<int64_t> indices;          // parallel to sequencers
     std::vector<FollowerRun> followerRuns;  // parallel to followers; empty buffers: not started
+    std::vector<EnvironmentRun> environmentRuns;
     int64_t tick = -1;                     // the last step run: time tick * step
   };
   // The stepped runtime's state: the file's (to start again from), the current, and the last

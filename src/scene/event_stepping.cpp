@@ -74,6 +74,17 @@ void runTimestamp(Animation& a, double now, double before, AnimateResult& result
     else stepFollower(*node, run, now, now - before, sent);
   }
   cascade.run();
+  // The environmental sensors, from where the viewer is now.
+  if (!a.environmentSensors.empty()) {
+    SensorPlaces places = placeSensors(a.roots, a.sensorTargets, a.viewer);
+    const Camera viewer = a.viewer.value_or(places.boundCamera.value_or(Camera{}));
+    for (size_t i = 0; i < a.environmentSensors.size(); ++i) {
+      x3d::EnvironmentSensor* sensor = a.environmentSensors[i];
+      stepEnvironmentSensor(*sensor, a.environmentRuns[i], places, viewer, a.viewport, now,
+                            [&](std::string_view output) { cascade.sendField(sensor, output); });
+      cascade.run();
+    }
+  }
   for (size_t i = 0; i < a.sensors.size(); ++i) {
     stepSensor(*a.sensors[i], a.runs[i], now, before, cascade);
     cascade.run();

@@ -17,15 +17,6 @@
 namespace scene {
 namespace {
 
-glm::mat4 rotation(const glm::vec4& axisAngle) {
-  glm::vec3 axis(axisAngle);
-  // Divided by its largest component first: the length of an axis like (1e30 0 0) overflows
-  // a float, and normalize() would make it NaN.
-  float largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
-  if (largest == 0.0f || axisAngle.w == 0.0f) return glm::mat4(1.0f);
-  return glm::rotate(glm::mat4(1.0f), axisAngle.w, glm::normalize(axis / largest));
-}
-
 bool isFinite(const glm::mat4& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
@@ -258,30 +249,23 @@ class Flattener {
 
   // The first Viewpoint is bound; all of them are listed for the window to step through.
   [[gnu::noinline]] void addViewpoint(const x3d::Viewpoint& v, const glm::mat4& worldFromLocal) {
-    glm::mat4 worldFromView =
-        worldFromLocal * glm::translate(glm::mat4(1.0f), v.position) * rotation(v.orientation);
-    if (!isFinite(worldFromView)) {
+    std::optional<Camera> camera = viewpointCamera(v, worldFromLocal);
+    if (!camera) {
       diag_.warning(v.loc, "Viewpoint position or orientation makes inf or NaN; using the "
                            "default viewpoint");
       return;
     }
-    Camera& camera = out_.viewpoints.emplace_back();
-    camera.worldFromView = worldFromView;
-    camera.fieldOfView = v.fieldOfView;
     if (v.kind == x3d::NodeKind::OrthoViewpoint) {
-      camera.orthographic = true;
       const std::vector<float>& box = static_cast<const x3d::OrthoViewpoint&>(v).orthoFieldOfView;
-      if (box.size() == 4 && box[2] > box[0] && box[3] > box[1])
-        camera.orthoBox = {box[0], box[1], box[2], box[3]};
-      else
+      if (box.size() != 4 || camera->orthoBox != glm::vec4(box[0], box[1], box[2], box[3]))
         diag_.warning(v.loc, "OrthoViewpoint fieldOfView needs minX minY maxX maxY with min < "
                              "max; using -1 -1 1 1");
-    } else if (!(v.fieldOfView > 0.0f && v.fieldOfView < x3d::kPi)) {
+    } else if (camera->fieldOfView != v.fieldOfView) {
       diag_.warning(v.loc, "Viewpoint fieldOfView " + std::to_string(v.fieldOfView) +
                                " is outside (0, pi); using pi/4");
-      camera.fieldOfView = x3d::kPi / 4;
     }
-    if (!viewpointBound_) out_.camera = camera;
+    out_.viewpoints.push_back(*camera);
+    if (!viewpointBound_) out_.camera = *camera;
     viewpointBound_ = true;
   }
 
@@ -455,10 +439,33 @@ class Flattener {
 
 }  // namespace
 
+glm::mat4 rotationMatrix(const glm::vec4& axisAngle) {
+  glm::vec3 axis(axisAngle);
+  // Divided by its largest component first: the length of an axis like (1e30 0 0) overflows
+  // a float, and normalize() would make it NaN.
+  float largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
+  if (largest == 0.0f || axisAngle.w == 0.0f) return glm::mat4(1.0f);
+  return glm::rotate(glm::mat4(1.0f), axisAngle.w, glm::normalize(axis / largest));
+}
+
+std::optional<Camera> viewpointCamera(const x3d::Viewpoint& v, const glm::mat4& worldFromLocal) {
+  glm::mat4 worldFromView = worldFromLocal * glm::translate(glm::mat4(1.0f), v.position) * rotationMatrix(v.orientation);
+  if (!isFinite(worldFromView)) return std::nullopt;
+  Camera camera{.worldFromView = worldFromView, .fieldOfView = v.fieldOfView};
+  if (v.kind == x3d::NodeKind::OrthoViewpoint) {
+    camera.orthographic = true;
+    const std::vector<float>& box = static_cast<const x3d::OrthoViewpoint&>(v).orthoFieldOfView;
+    if (box.size() == 4 && box[2] > box[0] && box[3] > box[1]) camera.orthoBox = {box[0], box[1], box[2], box[3]};
+  } else if (!(v.fieldOfView > 0.0f && v.fieldOfView < x3d::kPi)) {
+    camera.fieldOfView = x3d::kPi / 4;
+  }
+  return camera;
+}
+
 glm::mat4 transformMatrix(const x3d::Transform& t) {
   const glm::mat4 I(1.0f);
-  glm::mat4 scaleOrientation = rotation(t.scaleOrientation);
-  return glm::translate(I, t.translation) * glm::translate(I, t.center) * rotation(t.rotation) *
+  glm::mat4 scaleOrientation = rotationMatrix(t.scaleOrientation);
+  return glm::translate(I, t.translation) * glm::translate(I, t.center) * rotationMatrix(t.rotation) *
          scaleOrientation * glm::scale(I, t.scale) * glm::transpose(scaleOrientation) *
          glm::translate(I, -t.center);
 }

@@ -49,6 +49,14 @@ DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,
 // frame (DrawList::headlight), so it follows a moving camera without a new flatten.
 LightInstance headlightFor(const Camera& camera);
 
+// An SFRotation (axis, angle) as a matrix; identity for a zero axis or angle.
+glm::mat4 rotationMatrix(const glm::vec4& axisAngle);
+
+// The camera of a Viewpoint or OrthoViewpoint placed by worldFromLocal (23.4.5): a fieldOfView
+// outside (0, pi) becomes pi/4, an OrthoViewpoint box without min < max -1 -1 1 1; nullopt when
+// the position or orientation makes inf or NaN. flatten() warns about each.
+std::optional<Camera> viewpointCamera(const x3d::Viewpoint& viewpoint, const glm::mat4& worldFromLocal);
+
 // X3D Transform: T * C * R * SR * S * -SR * -C (10.4.4).
 glm::mat4 transformMatrix(const x3d::Transform& t);
 

@@ -45,6 +45,7 @@ void World::load(x3d::ParseResult parsed, const WorldSettings& settings, double 
   auto start = std::chrono::steady_clock::now();
   animation_ = prepareAnimation(scene_, diagnostics_);
   animation_.step = settings_.step;
+  animation_.viewport = settings_.viewport;
   AnimateResult first = animate(animation_, settings_.time);
   if (!first.warning.empty()) diagnostics_.warning({scene_.file, 0}, first.warning);
   for (x3d::Diagnostic& d : first.messages) diagnostics_.items.push_back(std::move(d));
@@ -91,6 +92,7 @@ WorldUpdate World::goTo(double t) {
 WorldUpdate World::viewFrom(const std::optional<Camera>& viewer) {
   if (!ok()) return {};
   viewer_ = viewer;
+  animation_.viewer = viewer;
   return flattenAgain(nullptr);
 }
 

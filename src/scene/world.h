@@ -29,6 +29,8 @@ struct WorldSettings {
   double time = 0.0;  // simulation time of the first flatten
   // The stepped event runtime's step in seconds (scene/animation.h), for scenes with state.
   double step = 1.0 / 60.0;
+  // The picture's size in pixels: the view a VisibilitySensor's box is seen in.
+  Viewport viewport;
   // Keep a copy of every mesh for later flattens (frames, a moving viewer). One still picture
   // flattens once, and a big mesh would cost twice its memory.
   bool flattensAgain = true;
@@ -65,8 +67,8 @@ class World {
   // The scene at simulation time t: the animation runs, and a DrawList is made again when a
   // field changed (meshes from the cache: only those whose geometry changed are rebuilt).
   WorldUpdate goTo(double t);
-  // Where LOD and Billboard see from (the window's moved camera; none: the bound Viewpoint):
-  // flattens again.
+  // Where LOD, Billboard and the environmental sensors see from (the window's moved camera;
+  // none: the bound Viewpoint): flattens again. The sensors see it from the next goTo().
   WorldUpdate viewFrom(const std::optional<Camera>& viewer);
   const std::optional<Camera>& viewer() const { return viewer_; }
   // Sets a field of the node named `defName` from its text in the file's encoding, as the

@@ -207,6 +207,9 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, Background>) return NodeKind::Background;
   else if constexpr (std::is_same_v<N, Fog>) return NodeKind::Fog;
   else if constexpr (std::is_same_v<N, TimeSensor>) return NodeKind::TimeSensor;
+  else if constexpr (std::is_same_v<N, ProximitySensor>) return NodeKind::ProximitySensor;
+  else if constexpr (std::is_same_v<N, TransformSensor>) return NodeKind::TransformSensor;
+  else if constexpr (std::is_same_v<N, VisibilitySensor>) return NodeKind::VisibilitySensor;
   else if constexpr (std::is_same_v<N, ScalarInterpolator>) return NodeKind::ScalarInterpolator;
   else if constexpr (std::is_same_v<N, PositionInterpolator>) return NodeKind::PositionInterpolator;
   else if constexpr (std::is_same_v<N, PositionInterpolator2D>) return NodeKind::PositionInterpolator2D;
@@ -306,6 +309,7 @@ inline std::vector<FieldBinding> transformFields() {
 // The tables of node_tables.cpp, which node_types.cpp joins with its own.
 std::vector<NodeType> animationTypes();
 std::vector<NodeType> eventUtilityTypes();
+std::vector<NodeType> environmentSensorTypes();
 std::vector<NodeType> scriptTypes();  // script_node.cpp
 std::vector<NodeType> followerTypes();
 std::vector<NodeType> textTypes();

@@ -83,6 +83,33 @@ std::vector<FieldBinding> sequencerFields() {
           inputOnly("next", &SequencerNode::next), inputOnly("previous", &SequencerNode::previous)};
 }
 
+// --- Environmental sensors (22.4) --------------------------------------------------------------
+template <class S>
+std::vector<FieldBinding> environmentSensorFields() {
+  return {field("enabled", &S::enabled), field("center", &S::center), field("size", &S::size),
+          outputOnly("isActive", &S::isActive), outputOnly("enterTime", &S::enterTime),
+          outputOnly("exitTime", &S::exitTime)};
+}
+
+std::vector<NodeType> environmentSensorTypes() {
+  using F = FieldType;
+  return {
+      {"ProximitySensor", "children", creator<ProximitySensor>(),
+       concat(environmentSensorFields<ProximitySensor>(),
+              {outputOnly("position_changed", &ProximitySensor::position_changed),
+               outputOnly("orientation_changed", &ProximitySensor::orientation_changed, F::SFRotation),
+               outputOnly("centerOfRotation_changed", &ProximitySensor::centerOfRotation_changed)}),
+       {}, {"description"}},
+      {"TransformSensor", "children", creator<TransformSensor>(),
+       concat(environmentSensorFields<TransformSensor>(),
+              {outputOnly("position_changed", &TransformSensor::position_changed),
+               outputOnly("orientation_changed", &TransformSensor::orientation_changed, F::SFRotation)}),
+       {singleNode("targetObject", &TransformSensor::targetObject)}, {"description"}},
+      {"VisibilitySensor", "children", creator<VisibilitySensor>(), environmentSensorFields<VisibilitySensor>(),
+       {}, {"description"}},
+  };
+}
+
 std::vector<NodeType> eventUtilityTypes() {
   using F = FieldType;
   return {
@@ -250,7 +277,7 @@ std::vector<NodeType> noPictureTypes() {
                                 "MetadataInteger", "MetadataSet", "MetadataString"})
     add(name, "metadata");
   for (std::string_view name :
-       {"TouchSensor", "ProximitySensor", "VisibilitySensor", "TransformSensor", "KeySensor",
+       {"TouchSensor", "KeySensor",
         "StringSensor", "PlaneSensor", "SphereSensor", "CylinderSensor", "Sound",
         "SpatialSound"})
     add(name, "children");

@@ -217,6 +217,7 @@ const NodeType* findNodeType(std::string_view name) {
     std::vector<NodeType> all = makeTypes();
     for (NodeType& t : animationTypes()) all.push_back(std::move(t));
     for (NodeType& t : eventUtilityTypes()) all.push_back(std::move(t));
+    for (NodeType& t : environmentSensorTypes()) all.push_back(std::move(t));
     for (NodeType& t : scriptTypes()) all.push_back(std::move(t));
     for (NodeType& t : followerTypes()) all.push_back(std::move(t));
     for (NodeType& t : textTypes()) all.push_back(std::move(t));

@@ -48,6 +48,8 @@ enum class NodeKind : uint8_t {
   ColorChaser, CoordinateChaser, OrientationChaser, PositionChaser, PositionChaser2D, ScalarChaser, TexCoordChaser2D,
   // scripting (x3d/script_node.h)
   Script,
+  // environmental sensors (22)
+  ProximitySensor, TransformSensor, VisibilitySensor,
 };
 
 constexpr bool isGrouping(NodeKind k) { return k >= NodeKind::Group && k <= NodeKind::CADPart; }
@@ -59,6 +61,9 @@ constexpr bool isComposedGeometry(NodeKind k) {
 constexpr bool isEventUtility(NodeKind k) { return k >= NodeKind::BooleanFilter && k <= NodeKind::IntegerSequencer; }
 constexpr bool isFollower(NodeKind k) { return k >= NodeKind::ColorDamper && k <= NodeKind::TexCoordChaser2D; }
 constexpr bool isDamper(NodeKind k) { return k >= NodeKind::ColorDamper && k <= NodeKind::TexCoordDamper2D; }
+constexpr bool isEnvironmentSensor(NodeKind k) {
+  return k >= NodeKind::ProximitySensor && k <= NodeKind::VisibilitySensor;
+}
 constexpr bool isViewpoint(NodeKind k) { return k == NodeKind::Viewpoint || k == NodeKind::OrthoViewpoint; }
 
 struct NodeType;  // node_types.h: the table entry of a node type
@@ -495,6 +500,27 @@ struct SequencerNode : Node {
   // resets it with the fields.
   int64_t index = -1;
 };
+// --- Environmental sensors (ISO/IEC 19775-1, 22) ----------------------------------------------
+// A box in the sensor's coordinate system; the event runtime (scene/environment_sensors.cpp)
+// sets the outputs as the viewer or a target moves through it.
+struct EnvironmentSensor : Node {
+  bool enabled = true;
+  glm::vec3 center{0.0f}, size{0.0f};
+  // outputs
+  bool isActive = false;
+  double enterTime = 0.0, exitTime = 0.0;
+};
+struct ProximitySensor : EnvironmentSensor {
+  glm::vec3 position_changed{0.0f}, centerOfRotation_changed{0.0f};
+  glm::vec4 orientation_changed{0, 0, 1, 0};
+};
+struct TransformSensor : EnvironmentSensor {
+  NodePtr targetObject;
+  glm::vec3 position_changed{0.0f};
+  glm::vec4 orientation_changed{0, 0, 1, 0};
+};
+struct VisibilitySensor : EnvironmentSensor {};
+
 struct BooleanSequencer : SequencerNode {
   bool value_changed = false;
 };

@@ -3,7 +3,7 @@
 # with ../shared/tools/xite:
 #   event_utilities@tT  render.mjs as it is: its --time pins X_ITE's clock at T, which is right
 #                       for a scene whose picture at T does not depend on earlier events;
-#   event_latch@tT, followers@tT, script_basics@tT, script_styles@tT
+#   event_latch@tT, followers@tT, script_basics@tT, script_styles@tT, environment_sensors@tT
 #                       a stepped render.mjs, patched here in a temporary copy: X_ITE's
 #                       clock starts at 0 and moves in frames of 1/60 s to T (then one frame at T
 #                       itself when T is between frames), as vkx3d's stepped runtime does; its
@@ -47,7 +47,8 @@ def jobs(scene, times, frames):  # a scene name, with its extension when it is n
             for shading, suffix in (("PHONG", ""), ("FLAT", "-flat")) for t in times]
 json.dump(jobs("event_utilities", (1.5, 3.5), {}), open(f"{work}/pinned.json", "w"))
 json.dump(jobs("event_latch", (0.5, 2.5), {"frames": 1}) + jobs("followers", (0.5, 1.7), {"frames": 1}) +
-          jobs("script_basics", (1.5, 2.5), {"frames": 1}) + jobs("script_styles.x3dv", (1.4, 2.2), {"frames": 1}),
+          jobs("script_basics", (1.5, 2.5), {"frames": 1}) + jobs("script_styles.x3dv", (1.4, 2.2), {"frames": 1}) +
+          jobs("environment_sensors", (1, 3, 5), {"frames": 1}),
           open(f"{work}/stepped.json", "w"))
 PY
 cd "$xite"
