@@ -44,7 +44,7 @@ set(VKX3D_SCENE_SOURCES
   src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp src/x3d/node_tables.cpp
   src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
   src/x3d/scene_builder_protos.cpp src/x3d/scene_builder_inline.cpp
-  src/x3d/script_node.cpp src/x3d/scene_builder_script.cpp
+  src/x3d/script_node.cpp src/x3d/scene_builder_script.cpp src/x3d/xml_writer.cpp
   src/scene/geometry.cpp src/scene/grouping.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
   src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
   src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp

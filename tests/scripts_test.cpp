@@ -171,6 +171,25 @@ TEST(Scripts, NewSfNodeMakesTheFirstNodeOfItsTextInEitherEncoding) {
   EXPECT_EQ(l->def<x3d::Group>("G").children.size(), 2u);
 }
 
+TEST(Scripts, TheCurrentSceneGivesItsRootNodesNamedNodesAndXml) {
+  auto l = load(scripted("",
+      "function initialize() {\n"
+      "  var s = Browser.currentScene;\n"
+      "  Browser.println(s.rootNodes.length, s.rootNodes[1].getTypeName(), s.getNamedNode('G').getNodeName());\n"
+      "  Browser.println(s.getNamedNode('G').toXMLString());\n"
+      "  Browser.println(s.toXMLString().indexOf(\"<Group DEF='G'>\") > 0, /scripts.x3d$/.test(s.worldURL));\n"
+      "  try { s.getNamedNode('nobody'); } catch (e) { Browser.println(e.message); }\n"
+      "}",
+      "<Group DEF='G'><Shape><Box size='1 2 3'/></Shape></Group>"));
+  animate(l->animation, 0.0);
+  // The roots: the clock, G, the Script.
+  EXPECT_NE(l->printed.find("3 Group G\n"), std::string::npos) << l->printed;
+  EXPECT_NE(l->printed.find("<Group DEF='G'>\n  <Shape>\n    <Box size='1 2 3'/>\n  </Shape>\n</Group>\n"),
+            std::string::npos) << l->printed;
+  EXPECT_NE(l->printed.find("true true\n"), std::string::npos) << l->printed;
+  EXPECT_NE(l->printed.find("getNamedNode: no node is named 'nobody'\n"), std::string::npos) << l->printed;
+}
+
 TEST(Scripts, TheSfAndMfObjectsHaveTheirMethods) {
   auto l = load(scripted(
       "<field name='out' type='MFFloat' accessType='outputOnly'/>\n",

@@ -225,11 +225,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
     else if (route.from->kind == x3d::NodeKind::BooleanFilter && route.fromField->name != "inputNegate")
       stepBecause(r.loc, "a ROUTE from BooleanFilter." + std::string(route.fromField->name));
   }
-  if (!scripts.empty()) {
-    std::vector<x3d::NodePtr> roots = scene.roots;
-    roots.insert(roots.end(), scene.undrawn.begin(), scene.undrawn.end());
-    a.scripts = std::make_unique<ScriptRuntime>(std::move(scripts), std::move(roots));
-  }
+  if (!scripts.empty()) a.scripts = std::make_unique<ScriptRuntime>(std::move(scripts), scene);
   if (!a.environmentSensors.empty()) {
     a.roots = scene.roots;
     a.environmentRuns.assign(a.environmentSensors.size(), {});

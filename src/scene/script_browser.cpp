@@ -4,6 +4,7 @@
 
 #include "scene/script_heap.h"
 #include "x3d/parser.h"
+#include "x3d/xml_writer.h"
 
 namespace scene::script {
 namespace {
@@ -78,6 +79,54 @@ duk_ret_t browserCreate(duk_context* ctx, bool x3dScene) {
   if (x3dScene) duk_put_prop_string(ctx, -2, "rootNodes");
   return 1;
 }
+// Browser.currentScene (19777-1, 7.8, X3DScene): the scene's root nodes, its nodes by DEF name
+// and its XML. The rest of the scene access API (protos, routes, addRootNode...) is not there.
+duk_ret_t sceneRootNodes(duk_context* ctx) {
+  ScriptCall& call = callOf(ctx);
+  duk_push_array(ctx);
+  duk_uarridx_t n = 0;
+  for (const x3d::NodePtr& root : call.runtime.scene().roots) {
+    pushNode(ctx, call.heap, root);
+    duk_put_prop_index(ctx, -2, n++);
+  }
+  return 1;
+}
+duk_ret_t sceneNamedNode(duk_context* ctx) {
+  ScriptCall& call = callOf(ctx);
+  std::string name = duk_require_string(ctx, 0);
+  const auto& defs = call.runtime.scene().defs;
+  auto it = defs.find(name);
+  if (it == defs.end()) return duk_error(ctx, DUK_ERR_ERROR, "getNamedNode: no node is named '%s'", name.c_str());
+  pushNode(ctx, call.heap, it->second);
+  return 1;
+}
+duk_ret_t sceneXml(duk_context* ctx) {
+  std::string xml = x3d::sceneToXml(callOf(ctx).runtime.scene());
+  return duk_push_lstring(ctx, xml.data(), xml.size()), 1;
+}
+duk_ret_t sceneUrl(duk_context* ctx) {
+  const std::string& file = callOf(ctx).runtime.scene().file;
+  return duk_push_lstring(ctx, file.data(), file.size()), 1;
+}
+
+void defineCurrentScene(duk_context* ctx) {
+  duk_push_object(ctx);
+  struct Getter {
+    const char* name;
+    duk_c_function fn;
+  };
+  for (const Getter& getter : {Getter{"rootNodes", sceneRootNodes}, Getter{"worldURL", sceneUrl}}) {
+    duk_push_string(ctx, getter.name);
+    duk_push_c_function(ctx, getter.fn, 0);
+    duk_def_prop(ctx, -3, DUK_DEFPROP_HAVE_GETTER | DUK_DEFPROP_SET_ENUMERABLE);
+  }
+  duk_push_c_function(ctx, sceneNamedNode, 1);
+  duk_put_prop_string(ctx, -2, "getNamedNode");
+  duk_push_c_function(ctx, sceneXml, 0);
+  duk_put_prop_string(ctx, -2, "toXMLString");
+  duk_put_prop_string(ctx, -2, "currentScene");
+}
+
 duk_ret_t browserCreateX3d(duk_context* ctx) { return browserCreate(ctx, true); }
 duk_ret_t browserCreateVrml(duk_context* ctx) { return browserCreate(ctx, false); }
 
@@ -110,6 +159,7 @@ void defineBrowser(duk_context* ctx) {
   duk_put_prop_string(ctx, -2, "createX3DFromString");
   duk_push_c_function(ctx, browserCreateVrml, 1);
   duk_put_prop_string(ctx, -2, "createVrmlFromString");
+  defineCurrentScene(ctx);
   for (const char* name : {"createX3DFromURL", "createVrmlFromURL", "loadURL", "replaceWorld"}) {
     duk_push_c_function(ctx, browserUnsupported, DUK_VARARGS);
     duk_push_string(ctx, name);

@@ -88,11 +88,12 @@ inline ScriptCall& callOf(duk_context* ctx) { return *heapOf(ctx).call; }
 void defineBrowser(duk_context* ctx);
 
 // script_nodes.cpp: an SFNode object for `node` (null for none), and the prelude's natives
-// store.read(id, name), store.write(id, name, value) and store.nodeName(id).
+// store.read(id, name), store.write(id, name, value), store.nodeName(id) and store.nodeXml(id).
 void pushNode(duk_context* ctx, Heap& heap, const x3d::NodePtr& node);
 duk_ret_t nodeRead(duk_context* ctx);
 duk_ret_t nodeWrite(duk_context* ctx);
 duk_ret_t nodeName(duk_context* ctx);
+duk_ret_t nodeXml(duk_context* ctx);  // store.nodeXml(id): SFNode.toXMLString()
 // The node an SFNode object stands for (its __id), or a TypeError naming `what`.
 x3d::Node& nodeOf(duk_context* ctx, Heap& heap, duk_idx_t i, const char* what);
 

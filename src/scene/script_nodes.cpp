@@ -8,6 +8,7 @@
 
 #include "scene/script_heap.h"
 #include "scene/script_values.h"
+#include "x3d/xml_writer.h"
 
 namespace scene::script {
 
@@ -31,6 +32,11 @@ x3d::Node& nodeArgument(duk_context* ctx, Heap& heap) {
   duk_int_t id = duk_require_int(ctx, 0);
   if (id < 0 || size_t(id) >= heap.nodes.size()) (void)duk_error(ctx, DUK_ERR_RANGE_ERROR, "no such node");
   return *heap.nodes[size_t(id)];
+}
+
+duk_ret_t nodeXml(duk_context* ctx) {
+  std::string xml = x3d::nodeToXml(nodeArgument(ctx, heapOf(ctx)));
+  return duk_push_lstring(ctx, xml.data(), xml.size()), 1;
 }
 
 duk_ret_t nodeName(duk_context* ctx) {

@@ -211,6 +211,7 @@ const char* const kScriptPrelude = R"js(
     if (nodes.length === 0) throw new Error('new SFNode: the text holds no node');
     return nodes[0];
   };
+  global.SFNode.prototype.toXMLString = function () { return store.nodeXml(this.__id); };
 
   // What script_runtime.cpp reaches: the fields' values and which were assigned, and the
   // nodes of SFNode fields, whose fields are read and set through store.read and store.write

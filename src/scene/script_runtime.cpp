@@ -89,6 +89,7 @@ namespace {
 
 using script::defineBrowser;
 using script::nodeName;
+using script::nodeXml;
 using script::nodeRead;
 using script::nodeWrite;
 using script::pushNode;
@@ -141,7 +142,8 @@ duk_ret_t runPrelude(duk_context* ctx, void*) {
   defineBrowser(ctx);
   duk_get_global_string(ctx, "__vkx3d");
   const duk_function_list_entry natives[] = {
-      {"read", nodeRead, 2}, {"write", nodeWrite, 3}, {"nodeName", nodeName, 1}, {nullptr, nullptr, 0}};
+      {"read", nodeRead, 2}, {"write", nodeWrite, 3}, {"nodeName", nodeName, 1}, {"nodeXml", nodeXml, 1},
+      {nullptr, nullptr, 0}};
   duk_put_function_list(ctx, -1, natives);
   duk_pop(ctx);
   return 0;
@@ -242,8 +244,9 @@ duk_ret_t collectOutputs(duk_context* ctx, void* udata) {
 
 }  // namespace
 
-ScriptRuntime::ScriptRuntime(std::vector<x3d::Script*> scripts, std::vector<x3d::NodePtr> roots)
-    : scripts_(std::move(scripts)), roots_(std::move(roots)) {
+ScriptRuntime::ScriptRuntime(std::vector<x3d::Script*> scripts, const x3d::Scene& scene)
+    : scripts_(std::move(scripts)), scene_(scene), roots_(scene.roots) {
+  roots_.insert(roots_.end(), scene.undrawn.begin(), scene.undrawn.end());
   for (size_t i = 0; i < scripts_.size(); ++i) index_[scripts_[i]] = i;
   printed = [](const std::string& text) { std::fputs(text.c_str(), stderr); };
 }

@@ -53,9 +53,9 @@ class ScriptRuntime {
         route;
   };
 
-  // The Scripts with code to run, in document order.
-  // `roots`: the scene's (its roots and undrawn nodes), for the depth of what scripts build.
-  ScriptRuntime(std::vector<x3d::Script*> scripts, std::vector<x3d::NodePtr> roots);
+  // The Scripts with code to run, in document order, and their scene (Browser.currentScene;
+  // its roots and undrawn nodes bound the depth of what scripts build).
+  ScriptRuntime(std::vector<x3d::Script*> scripts, const x3d::Scene& scene);
   ~ScriptRuntime();
   ScriptRuntime(const ScriptRuntime&) = delete;
   ScriptRuntime& operator=(const ScriptRuntime&) = delete;
@@ -86,6 +86,7 @@ class ScriptRuntime {
   void noteOriginalSlot(x3d::Node& node, const x3d::SlotBinding& slot);
   // A warning at `loc`, once per text.
   void report(const x3d::FileLoc& loc, const std::string& text);
+  const x3d::Scene& scene() const { return scene_; }
 
  private:
   bool makeHeap(size_t i, ScriptCall& call);
@@ -93,6 +94,7 @@ class ScriptRuntime {
   void callFunction(ScriptCall& call, const std::string& name, const x3d::ScriptField* argument);
   int graphDepth(int limit) const;
   std::vector<x3d::Script*> scripts_;
+  const x3d::Scene& scene_;
   std::vector<x3d::NodePtr> roots_;
   std::vector<std::unique_ptr<Heap>> heaps_;  // parallel to scripts_; empty until a timestamp
   std::map<const x3d::Node*, size_t> index_;
