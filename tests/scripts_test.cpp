@@ -190,6 +190,33 @@ TEST(Scripts, TheCurrentSceneGivesItsRootNodesNamedNodesAndXml) {
   EXPECT_NE(l->printed.find("getNamedNode: no node is named 'nobody'\n"), std::string::npos) << l->printed;
 }
 
+TEST(Scripts, MatricesComposeAndTakeApartTransformsAndImagesHoldTheirPixels) {
+  auto l = load(scripted("",
+      "function r(v) { return Math.round(v * 1e5) / 1e5; }\n"
+      "function initialize() {\n"
+      "  var m = new SFMatrix4f();\n"
+      "  m.setTransform(new SFVec3f(1, 2, 3), new SFRotation(0, 0, 1, Math.PI / 2), new SFVec3f(2, 2, 2));\n"
+      "  var p = m.multVecMatrix(new SFVec3f(1, 0, 0)), d = m.multDirMatrix(new SFVec3f(1, 0, 0));\n"
+      "  Browser.println('point', r(p.x), r(p.y), r(p.z), 'dir', r(d.x), r(d.y), r(d.z));\n"
+      "  var t = new SFVec3f(), q = new SFRotation(), s = new SFVec3f();\n"
+      "  m.getTransform(t, q, s);\n"
+      "  Browser.println('parts', t, r(q.z), r(q.angle), s);\n"
+      "  var i = m.multRight(m.inverse());\n"
+      "  Browser.println('identity', i.m.map(r).join(' '), m[12], m.row(3)[1], m.transpose()[3]);\n"
+      "  var two = new SFMatrix3f(1, 0, 0, 0, 1, 0, 5, 6, 1), v = two.multVecMatrix(new SFVec2f(1, 1));\n"
+      "  Browser.println('2d', v.x, v.y, new SFMatrix4f().equals(new SFMatrix4f()));\n"
+      "  var img = new SFImage(2, 1, 3, new MFInt32(0xFF0000, 0x00FF00));\n"
+      "  var mf = new MFMatrix4f(); mf[1][5] = 7;\n"
+      "  Browser.println('image', img, img.array.length, 'mf', mf.length, mf[0][5], mf[1][5]);\n"
+      "  try { new SFMatrix3f(0, 0, 0, 0, 0, 0, 0, 0, 0).inverse(); } catch (e) { Browser.println(e.message); }\n"
+      "}"));
+  animate(l->animation, 0.0);
+  for (const char* line : {"point 1 4 3 dir 0 2 0\n", "parts 1 2 3 1 1.5708 2 2 2\n",
+                           "identity 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1 1 2 1\n", "2d 6 7 true\n",
+                           "image 2 1 3 16711680 65280 2 mf 2 1 7\n", "the matrix has no inverse\n"})
+    EXPECT_NE(l->printed.find(line), std::string::npos) << line << " in:\n" << l->printed;
+}
+
 TEST(Scripts, TheSfAndMfObjectsHaveTheirMethods) {
   auto l = load(scripted(
       "<field name='out' type='MFFloat' accessType='outputOnly'/>\n",

@@ -140,6 +140,145 @@ const char* const kScriptPrelude = R"js(
     return fromQuat([ka * a[0] + kb * b[0], ka * a[1] + kb * b[1], ka * a[2] + kb * b[2], ka * a[3] + kb * b[3]]);
   };
 
+  // SFMatrix3f and SFMatrix4f (19777-1, 7.6.9-10): n x n numbers, row by row, indexed flat
+  // (m[0] ... m[15]) and as rows (m.row(i)[j]). X3D multiplies row vectors from the left, so
+  // a 4x4's translation is in its last row; multVecMatrix(v) is v * M, multMatrixVec(v) M * v.
+  function matrixType(n) {
+    function M() {
+      this.m = [];
+      for (var i = 0; i < n * n; ++i) this.m.push(arguments.length ? num(arguments[i], 0) : (i % (n + 1) === 0 ? 1 : 0));
+    }
+    for (var k = 0; k < n * n; ++k)
+      (function (k) {
+        Object.defineProperty(M.prototype, String(k), {
+          get: function () { return this.m[k]; },
+          set: function (v) { this.m[k] = Number(v); }
+        });
+      })(k);
+    function make(m) { var r = new M(); r.m = m; return r; }
+    M.prototype.row = function (i) { return this.m.slice(i * n, i * n + n); };
+    M.prototype.toString = function () { return this.m.join(' '); };
+    M.prototype.equals = function (o) {
+      if (!o || !o.m) return false;
+      for (var i = 0; i < n * n; ++i) if (o.m[i] !== this.m[i]) return false;
+      return true;
+    };
+    M.prototype.transpose = function () {
+      var r = [];
+      for (var i = 0; i < n; ++i) for (var j = 0; j < n; ++j) r.push(this.m[j * n + i]);
+      return make(r);
+    };
+    function product(a, b) {  // a * b
+      var r = [];
+      for (var i = 0; i < n; ++i)
+        for (var j = 0; j < n; ++j) {
+          var s = 0;
+          for (var k = 0; k < n; ++k) s += a[i * n + k] * b[k * n + j];
+          r.push(s);
+        }
+      return r;
+    }
+    M.prototype.multRight = function (o) { return make(product(this.m, o.m)); };  // this * o
+    M.prototype.multLeft = function (o) { return make(product(o.m, this.m)); };   // o * this
+    M.prototype.inverse = function () {  // Gauss-Jordan with partial pivoting
+      var a = this.m.slice(), r = new M().m;
+      for (var c = 0; c < n; ++c) {
+        var p = c;
+        for (var i = c + 1; i < n; ++i) if (Math.abs(a[i * n + c]) > Math.abs(a[p * n + c])) p = i;
+        if (a[p * n + c] === 0) throw new RangeError('the matrix has no inverse');
+        for (var j = 0; j < n; ++j) {
+          var t = a[c * n + j]; a[c * n + j] = a[p * n + j]; a[p * n + j] = t;
+          t = r[c * n + j]; r[c * n + j] = r[p * n + j]; r[p * n + j] = t;
+        }
+        var d = a[c * n + c];
+        for (j = 0; j < n; ++j) { a[c * n + j] /= d; r[c * n + j] /= d; }
+        for (i = 0; i < n; ++i) {
+          if (i === c) continue;
+          var f = a[i * n + c];
+          for (j = 0; j < n; ++j) { a[i * n + j] -= f * a[c * n + j]; r[i * n + j] -= f * r[c * n + j]; }
+        }
+      }
+      return make(r);
+    };
+    // A point (w 1) or a direction (w 0) through the matrix, as a row (v * M) or a column (M * v).
+    function apply(m, v, w, row, Vec) {
+      var x = [v.x, v.y, n === 4 ? v.z : w], out = [], k = n - 1;
+      if (n === 4) x.push(w);
+      for (var i = 0; i < n; ++i) {
+        var s = 0;
+        for (var j = 0; j < n; ++j) s += (row ? m[j * n + i] : m[i * n + j]) * x[j];
+        out.push(s);
+      }
+      var h = w && out[k] ? out[k] : 1;
+      return n === 4 ? new Vec(out[0] / h, out[1] / h, out[2] / h) : new Vec(out[0] / h, out[1] / h);
+    }
+    var Vec = n === 4 ? SFVec3f : SFVec2f;
+    M.prototype.multVecMatrix = function (v) { return apply(this.m, v, 1, true, Vec); };
+    M.prototype.multMatrixVec = function (v) { return apply(this.m, v, 1, false, Vec); };
+    M.prototype.multDirMatrix = function (v) { return apply(this.m, v, 0, true, Vec); };
+    M.prototype.multMatrixDir = function (v) { return apply(this.m, v, 0, false, Vec); };
+    return M;
+  }
+  var SFMatrix3f = matrixType(3), SFMatrix4f = matrixType(4);
+  function rotationRows(r) {  // the 3x3 of an SFRotation for row vectors
+    var x = r.getAxis().normalize(), c = Math.cos(r.angle), s = Math.sin(r.angle), t = 1 - c;
+    if (!x.norm()) return [1, 0, 0, 0, 1, 0, 0, 0, 1];
+    return [t * x.x * x.x + c, t * x.x * x.y + s * x.z, t * x.x * x.z - s * x.y,
+            t * x.x * x.y - s * x.z, t * x.y * x.y + c, t * x.y * x.z + s * x.x,
+            t * x.x * x.z + s * x.y, t * x.y * x.z - s * x.x, t * x.z * x.z + c];
+  }
+  function affine(r3, t) {  // a 4x4 of a 3x3 and a translation
+    return [r3[0], r3[1], r3[2], 0, r3[3], r3[4], r3[5], 0, r3[6], r3[7], r3[8], 0, t.x, t.y, t.z, 1];
+  }
+  // M = -C * -SR * S * SR * R * C * T for row vectors: X3D's Transform (10.4.4) read from the left.
+  SFMatrix4f.prototype.setTransform = function (translation, rotation, scale, scaleOrientation, center) {
+    var I = new SFMatrix4f(), zero = new SFVec3f();
+    function of(m) { var r = new SFMatrix4f(); r.m = m; return r; }
+    var T = of(affine([1, 0, 0, 0, 1, 0, 0, 0, 1], translation || zero));
+    var C = of(affine([1, 0, 0, 0, 1, 0, 0, 0, 1], center || zero));
+    var Cn = of(affine([1, 0, 0, 0, 1, 0, 0, 0, 1], (center || zero).negate()));
+    var R = rotation ? of(affine(rotationRows(rotation), zero)) : I;
+    var SR = scaleOrientation ? of(affine(rotationRows(scaleOrientation), zero)) : I;
+    var s = scale || new SFVec3f(1, 1, 1), S = of(affine([s.x, 0, 0, 0, s.y, 0, 0, 0, s.z], zero));
+    this.m = Cn.multRight(SR.transpose()).multRight(S).multRight(SR).multRight(R).multRight(C).multRight(T).m;
+  };
+  // The translation, rotation and scale of a matrix without shear, into the objects given.
+  SFMatrix4f.prototype.getTransform = function (translation, rotation, scale) {
+    var m = this.m, rows = [0, 1, 2].map(function (i) { return new SFVec3f(m[i * 4], m[i * 4 + 1], m[i * 4 + 2]); });
+    var k = [rows[0].norm(), rows[1].norm(), rows[2].norm()];
+    if (translation) { translation.x = m[12]; translation.y = m[13]; translation.z = m[14]; }
+    if (scale) { scale.x = k[0]; scale.y = k[1]; scale.z = k[2]; }
+    if (rotation) {
+      var u = rows.map(function (r, i) { return k[i] ? r.divide(k[i]) : r; });
+      // The quaternion of the row-vector rotation (its transpose is the column-vector one).
+      var a = [u[0].x, u[1].x, u[2].x, u[0].y, u[1].y, u[2].y, u[0].z, u[1].z, u[2].z], tr = a[0] + a[4] + a[8], q;
+      if (tr > 0) { var s = Math.sqrt(tr + 1) * 2; q = [(a[7] - a[5]) / s, (a[2] - a[6]) / s, (a[3] - a[1]) / s, s / 4]; }
+      else if (a[0] > a[4] && a[0] > a[8]) { s = Math.sqrt(1 + a[0] - a[4] - a[8]) * 2; q = [s / 4, (a[1] + a[3]) / s, (a[2] + a[6]) / s, (a[7] - a[5]) / s]; }
+      else if (a[4] > a[8]) { s = Math.sqrt(1 + a[4] - a[0] - a[8]) * 2; q = [(a[1] + a[3]) / s, s / 4, (a[5] + a[7]) / s, (a[2] - a[6]) / s]; }
+      else { s = Math.sqrt(1 + a[8] - a[0] - a[4]) * 2; q = [(a[2] + a[6]) / s, (a[5] + a[7]) / s, s / 4, (a[3] - a[1]) / s]; }
+      var r = fromQuat(q);
+      rotation.x = r.x; rotation.y = r.y; rotation.z = r.z; rotation.angle = r.angle;
+    }
+  };
+
+  // SFImage (19777-1, 7.6.8): width x height pixels of comp components, each pixel one number
+  // (0xRRGGBB for comp 3), in an MFInt32.
+  function SFImage(width, height, comp, array) {
+    this.width = num(width, 0); this.height = num(height, 0); this.comp = num(comp, 0);
+    var pixels = array ? Array.prototype.slice.call(array) : [];
+    while (pixels.length < this.width * this.height) pixels.push(0);
+    this.array = global.MFInt32(pixels);
+  }
+  SFImage.prototype.toString = function () {
+    return [this.width, this.height, this.comp].concat(Array.prototype.slice.call(this.array)).join(' ');
+  };
+  SFImage.prototype.equals = function (o) {
+    return !!o && o.width === this.width && o.height === this.height && o.comp === this.comp && this.array.equals(o.array);
+  };
+  global.SFMatrix3f = SFMatrix3f; global.SFMatrix4f = SFMatrix4f; global.SFImage = SFImage;
+  global.SFMatrix3d = SFMatrix3f; global.SFMatrix4d = SFMatrix4f;
+  global.VrmlMatrix = SFMatrix4f;  // the VRML 97 binding's name (ISO/IEC 14772-1, C.6.10)
+
   global.SFVec2f = SFVec2f; global.SFVec3f = SFVec3f; global.SFVec4f = SFVec4f;
   global.SFVec2d = SFVec2f; global.SFVec3d = SFVec3f; global.SFVec4d = SFVec4f;
   global.SFColor = SFColor; global.SFColorRGBA = SFColorRGBA; global.SFRotation = SFRotation;
@@ -161,8 +300,11 @@ const char* const kScriptPrelude = R"js(
     MFString: function () { return ''; }, MFNode: function () { return null; },
     MFVec2f: function () { return new SFVec2f(); }, MFVec3f: function () { return new SFVec3f(); },
     MFVec4f: function () { return new SFVec4f(); }, MFColor: function () { return new SFColor(); },
-    MFColorRGBA: function () { return new SFColorRGBA(); }, MFRotation: function () { return new SFRotation(); }
+    MFColorRGBA: function () { return new SFColorRGBA(); }, MFRotation: function () { return new SFRotation(); },
+    MFImage: function () { return new SFImage(); },
+    MFMatrix3f: function () { return new SFMatrix3f(); }, MFMatrix4f: function () { return new SFMatrix4f(); }
   };
+  elementDefault.MFMatrix3d = elementDefault.MFMatrix3f; elementDefault.MFMatrix4d = elementDefault.MFMatrix4f;
   elementDefault.MFVec2d = elementDefault.MFVec2f; elementDefault.MFVec3d = elementDefault.MFVec3f;
   elementDefault.MFVec4d = elementDefault.MFVec4f;
   var kMaxGrowth = 1 << 24;  // an index this far past the end is an error, not 16M elements
