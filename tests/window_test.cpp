@@ -239,6 +239,28 @@ TEST(Window, AnLodFollowsTheNavigatedCamera) {
   EXPECT_EQ(pixelAt(*y, 40, 30), glm::ivec3(0, 255, 0)) << "16 units away: the far level";
 }
 
+TEST(Window, AProximitySensorSeesTheNavigatedCamera) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  // The viewer starts in the sensor's box, so the cylinder shows its green side; zoomed out of
+  // the box, the sensor's isActive FALSE hides the side (its caps are edge-on).
+  std::string scene = writeFile("proximity.x3d", R"(<X3D><Scene><Viewpoint position='0 0 8'/>
+<ProximitySensor DEF='near' center='0 0 8' size='4 4 4'/>
+<Shape><Appearance><Material emissiveColor='0 1 0' diffuseColor='0 0 0'/></Appearance>
+  <Cylinder DEF='c' radius='2' height='4' side='false'/></Shape>
+<ROUTE fromNode='near' fromField='isActive' toNode='c' toField='side'/>
+</Scene></X3D>)");
+  auto inside = tempDir() / "inside.png", outside = tempDir() / "outside.png";
+  CommandResult a = window("-w 80 -h 60 --frames 4 --screenshot " + inside.string() + " " + scene);
+  CommandResult b = window("-w 80 -h 60 --frames 4 --script 'zoom -10' --screenshot " + outside.string() + " " + scene);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  auto x = image::readPng(inside.string()), y = image::readPng(outside.string());
+  ASSERT_TRUE(x && y);
+  EXPECT_EQ(pixelAt(*x, 40, 30), glm::ivec3(0, 255, 0));
+  EXPECT_EQ(pixelAt(*y, 40, 30), glm::ivec3(0, 0, 0)) << "out of the box: isActive FALSE";
+}
+
 TEST(Window, ABadScriptIsAUsageError) {
   CommandResult r = run(std::string(VKX3D_BINARY) + " --script 'spin 3' a.x3d");
   EXPECT_EQ(r.exitCode, 1);

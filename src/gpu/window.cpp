@@ -106,7 +106,8 @@ class Window {
   size_t viewpoint_ = 0;
   scene::ExamineTarget examine_;
   bool userCamera_ = false;   // navigated: the scene's (animated) camera no longer applies
-  bool viewDependent_ = false;  // the DrawList holds for one viewer (LOD, Billboard)
+  // The DrawList holds for one viewer (LOD, Billboard), or senses where it is (ProximitySensor).
+  bool viewDependent_ = false;
   std::optional<scene::Camera> flattenedFor_;  // that viewer; nullopt: the bound camera
   bool headlightSet_ = false; // H was pressed: the scene's headlight no longer applies
   bool needsDraw_ = true, targetCurrent_ = false, paused_ = false, quit_ = false;
@@ -203,6 +204,7 @@ void Window::release() {
 
 // LOD levels and Billboard rotations follow the camera: a view-dependent list is made again
 // whenever the navigated camera moved from the one it was made for (a still scene never is).
+// The World's environmental sensors see the camera handed over here too.
 void Window::followViewer() {
   if (!viewDependent_ || !settings_.reflattenFor) return;
   std::optional<scene::Camera> viewer;
@@ -213,7 +215,7 @@ void Window::followViewer() {
   flattenedFor_ = viewer;
   if (const scene::DrawList* next = settings_.reflattenFor(viewer, &rebuiltMeshes_)) {
     updateGpuScene(*device_, *pipelines_, scene_, *next, rebuiltMeshes_);
-    viewDependent_ = next->viewDependent;
+    viewDependent_ = next->viewDependent || next->sensesViewer;
     needsDraw_ = true;
     targetCurrent_ = false;
   }
@@ -225,7 +227,7 @@ void Window::setScene(const scene::DrawList& drawList, bool keepCamera) {
   destroyGpuScene(device, scene_);
   scene_ = createGpuScene(device, *pipelines_, drawList, settings_.sceneOptions);
   boundCamera_ = drawList.camera;
-  viewDependent_ = drawList.viewDependent;
+  viewDependent_ = drawList.viewDependent || drawList.sensesViewer;
   flattenedFor_.reset();
   viewpoints_ = drawList.viewpoints;
   viewpoint_ = std::min(viewpoint_, viewpoints_.empty() ? 0 : viewpoints_.size() - 1);
@@ -490,7 +492,7 @@ void Window::run() {
         if (!userCamera_) frame_.camera = next->camera;
         if (!headlightSet_) frame_.headlight = next->headlight;
         boundCamera_ = next->camera;
-        viewDependent_ = next->viewDependent;
+        viewDependent_ = next->viewDependent || next->sensesViewer;
         needsDraw_ = true;
         targetCurrent_ = false;
       }

@@ -258,6 +258,9 @@ struct DrawList {
   // An LOD or Billboard was met: the list holds for the viewer it was made for, and a moving
   // camera needs a new flatten (FlattenOptions::viewer). Static lists never do.
   bool viewDependent = false;
+  // A ProximitySensor or VisibilitySensor was met: what it senses follows the navigated camera,
+  // which the window hands to the World (FlattenOptions::viewer) as for a view-dependent list.
+  bool sensesViewer = false;
   Background background;
   Fog fog;
 };

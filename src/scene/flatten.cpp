@@ -168,6 +168,10 @@ class Flattener {
       case K::Viewpoint:
       case K::OrthoViewpoint:
         return addViewpoint(static_cast<const x3d::Viewpoint&>(node), worldFromLocal);
+      case K::ProximitySensor:
+      case K::VisibilitySensor:
+        out_.sensesViewer = true;
+        return;
       case K::NavigationInfo:
         if (!navigationInfo) navigationInfo = static_cast<const x3d::NavigationInfo*>(&node);
         return;
