@@ -12,7 +12,7 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc)
 PACKAGES := cmake ninja-build g++ make pkg-config \
             mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers glslang-tools spirv-tools \
-            libglm-dev libglfw3-dev libtinyxml2-dev libstb-dev libgtest-dev zlib1g-dev xvfb xauth \
+            libglm-dev libglfw3-dev libtinyxml2-dev libstb-dev libgtest-dev zlib1g-dev xvfb xauth xdotool \
             liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra nlohmann-json3-dev duktape-dev \
             python3-dev python3-venv
 

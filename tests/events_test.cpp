@@ -264,6 +264,17 @@ TEST(Followers, SetDestinationAndSetValueComeThroughRoutes) {
 
 // The same scene, time and step give the same state, whichever times were asked for before
 // (the steps are the multiples of the step, plus one timestamp at the time asked).
+TEST(TimeSensor, ARunThatEndedByItselfEndsAtFractionOneWhateverTheRounding) {
+  x3d::TimeSensor s;
+  s.cycleInterval = 0.2;
+  s.startTime = 44.0 / 60.0;  // (0.9333... - 0.7333...) / 0.2 is 1 + 2e-16
+  std::optional<TimeSensorState> state = timeSensorAt(s, 1.0);
+  ASSERT_TRUE(state);
+  EXPECT_FALSE(state->isActive);
+  EXPECT_EQ(state->fraction, 1.0f);
+  EXPECT_DOUBLE_EQ(state->cycleTime, s.startTime);
+}
+
 TEST(Stepping, TheStateAtATimeDoesNotDependOnTheTimesAskedBefore) {
   for (const char* scene : {"event_latch.x3d", "followers.x3d"})
   for (double t : {0.0, 1.0 / 60.0, 0.5, 1.5, 2.51, 3.3333, 9.87}) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "scene/animation.h"
+#include "scene/world.h"
 #include "test_support.h"
 #include "x3d/parser.h"
 
@@ -190,4 +191,81 @@ TEST(EnvironmentSensors, TheSceneOfScenesIsDeterministicWhateverWasAskedBefore) 
       EXPECT_TRUE(fresh.initial[i].field->get(*fresh.initial[i].node) == visited.initial[i].field->get(*visited.initial[i].node))
           << fresh.initial[i].field->name;
   }
+}
+
+// --- TouchSensor ---------------------------------------------------------------------------
+
+namespace {
+
+// A 2x2x2 box sensed by 'touch' at the middle of an 80x60 view from 0 0 10, a sphere on the
+// right sensed by 'inner' only (the lowest group's sensor wins), and a click's touchTime
+// starting a one-second slide.
+const char* kTouchScene = R"(<X3D version='4.0'><Scene><Viewpoint position='0 0 10'/>
+<Group><TouchSensor DEF='touch'/><Shape><Box/></Shape>
+  <Transform translation='3 0 0'><TouchSensor DEF='inner'/><Shape><Sphere/></Shape></Transform></Group>
+<TimeSensor DEF='clock' cycleInterval='1' startTime='-10'/>
+<PositionInterpolator DEF='path' key='0 1' keyValue='0 0 0  0 5 0'/>
+<Transform DEF='moved'/>
+<ROUTE fromNode='touch' fromField='touchTime' toNode='clock' toField='startTime'/>
+<ROUTE fromNode='clock' fromField='fraction_changed' toNode='path' toField='set_fraction'/>
+<ROUTE fromNode='path' fromField='value_changed' toNode='moved' toField='translation'/>
+</Scene></X3D>)";
+
+template <class T>
+T& named(World& w, const std::string& name) {
+  return static_cast<T&>(*w.scene().defs.at(name));
+}
+
+}  // namespace
+
+TEST(TouchSensor, AClickOverItsGeometrySendsIsActiveThenTouchTimeAndTheHitInItsCoordinates) {
+  WorldSettings settings;
+  settings.viewport = {80, 60};
+  auto world = World::loadString(kTouchScene, "touch.x3d", settings);
+  ASSERT_TRUE(world->ok()) << testing_support::allDiagnostics(world->diagnostics());
+  auto& touch = named<x3d::TouchSensor>(*world, "touch");
+  auto& inner = named<x3d::TouchSensor>(*world, "inner");
+  EXPECT_FALSE(world->pointer(2, 2, 80, 60, true, std::nullopt)) << "the background: nothing";
+  EXPECT_FALSE(world->pointer(2, 2, 80, 60, false, std::nullopt));
+  EXPECT_TRUE(world->pointer(40, 30, 80, 60, true, std::nullopt));
+  world->goTo(0.1);
+  EXPECT_TRUE(touch.isOver);
+  EXPECT_TRUE(touch.isActive);
+  EXPECT_NEAR(touch.hitPoint_changed.z, 1.0f, 1e-4f);
+  EXPECT_NEAR(touch.hitNormal_changed.z, 1.0f, 1e-4f);
+  EXPECT_EQ(touch.touchTime, 0.0);
+  world->pointer(40, 30, 80, 60, false, std::nullopt);
+  world->goTo(0.2);
+  EXPECT_FALSE(touch.isActive);
+  EXPECT_NEAR(touch.touchTime, 7.0 / 60.0, 1e-9) << "the first step after the release, at 0.1";
+  world->goTo(0.7);
+  const float slid = named<x3d::Transform>(*world, "moved").translation.y;
+  EXPECT_NEAR(slid, 5.0f * float(0.7 - 7.0 / 60.0), 1e-3f);
+  // Back in time and forward again: the inputs are replayed at the same timestamps.
+  world->goTo(0.05);
+  EXPECT_TRUE(touch.isActive) << "the press came at 0+, the release after 0.1";
+  world->goTo(0.7);
+  EXPECT_EQ(named<x3d::Transform>(*world, "moved").translation.y, slid);
+  // The sphere on the right (x 3 at 10: pixel 40 + 3 / (10 tan(pi/8)) * 30 = 61.7) is the inner
+  // group's: only its sensor is over it.
+  world->pointer(61, 30, 80, 60, false, std::nullopt);
+  world->goTo(0.8);
+  EXPECT_TRUE(inner.isOver);
+  EXPECT_FALSE(touch.isOver);
+  EXPECT_NEAR(glm::length(inner.hitPoint_changed), 1.0f, 0.05f) << "on the unit sphere, in its own coordinates";
+}
+
+TEST(TouchSensor, ADisabledSensorSendsNothingAndTheWindowsCameraPicks) {
+  WorldSettings settings;
+  auto world = World::loadString(kTouchScene, "touch.x3d", settings);
+  auto& touch = named<x3d::TouchSensor>(*world, "touch");
+  touch.enabled = false;
+  EXPECT_FALSE(world->pointer(400, 300, 800, 600, true, std::nullopt));
+  world->goTo(0.1);
+  EXPECT_FALSE(touch.isOver);
+  touch.enabled = true;
+  Camera aside;  // looking down -z from x 30: the box is out of view
+  aside.worldFromView[3] = glm::vec4(30, 0, 10, 1);
+  EXPECT_FALSE(world->pointer(400, 300, 800, 600, true, aside));
+  EXPECT_TRUE(world->pointer(400, 300, 800, 600, true, std::nullopt));
 }

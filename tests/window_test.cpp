@@ -55,6 +55,18 @@ std::vector<double> cpuTimes(const std::string& output) {
   return times;
 }
 
+// The box's touchTime starts a 0.2-second clock that turns it from red to green.
+const char* kTouchScene = R"(<X3D><Scene><Viewpoint position='0 0 8'/>
+<Group><TouchSensor DEF='touch'/>
+  <Shape><Appearance><Material DEF='m' emissiveColor='1 0 0' diffuseColor='0 0 0'/></Appearance><Box size='3 3 3'/></Shape>
+</Group>
+<TimeSensor DEF='clock' cycleInterval='0.2' startTime='-10'/>
+<ColorInterpolator DEF='turn' key='0 1' keyValue='1 0 0  0 1 0'/>
+<ROUTE fromNode='touch' fromField='touchTime' toNode='clock' toField='startTime'/>
+<ROUTE fromNode='clock' fromField='fraction_changed' toNode='turn' toField='set_fraction'/>
+<ROUTE fromNode='turn' fromField='value_changed' toNode='m' toField='emissiveColor'/>
+</Scene></X3D>)";
+
 #define REQUIRE_XVFB()                                                  \
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)         \
   SKIP_OR_FAIL("xvfb-run not installed (Debian: xvfb)")
@@ -261,6 +273,43 @@ TEST(Window, AProximitySensorSeesTheNavigatedCamera) {
   EXPECT_EQ(pixelAt(*y, 40, 30), glm::ivec3(0, 0, 0)) << "out of the box: isActive FALSE";
 }
 
+TEST(Window, AScriptedClickTouchesATouchSensor) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  std::string scene = writeFile("touch.x3d", kTouchScene);
+  auto clicked = tempDir() / "clicked.png", missed = tempDir() / "missed.png";
+  CommandResult a = window("-w 80 -h 60 --frames 2 --script 'click 40 30; wait 1' --screenshot " + clicked.string() + " " + scene);
+  CommandResult b = window("-w 80 -h 60 --frames 2 --script 'click 2 2; wait 1' --screenshot " + missed.string() + " " + scene);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  auto x = image::readPng(clicked.string()), y = image::readPng(missed.string());
+  ASSERT_TRUE(x && y);
+  EXPECT_EQ(pixelAt(*x, 40, 30), glm::ivec3(0, 255, 0)) << "clicked: the clock ran";
+  EXPECT_EQ(pixelAt(*y, 40, 30), glm::ivec3(255, 0, 0)) << "a click beside the box touches nothing";
+}
+
+// Real X input: xdotool (Debian) clicks the box in the window while it waits, as a user's
+// mouse would.
+TEST(Window, ARealClickTouchesATouchSensor) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  if (std::system("command -v xdotool > /dev/null 2>&1") != 0) SKIP_OR_FAIL("xdotool not installed (Debian: xdotool)");
+  const std::string scene = writeFile("touch.x3d", kTouchScene);
+  auto clicked = tempDir() / "really_clicked.png";
+  // The window waits 4 s for the click; xdotool waits for the window to map, moves the pointer
+  // to the box's middle and clicks (Xvfb has no window manager to activate the window with).
+  const std::string vkx3d = std::string(VKX3D_BINARY) + " --validation --device llvmpipe -w 80 -h 60 --frames 2 "
+                            "--script 'wait 4' --screenshot " + clicked.string() + " " + scene;
+  // (\\$: the inner shell's variables, not the outer one's.)
+  CommandResult r = run("xvfb-run -a sh -c \"" + vkx3d + " & pid=\\$!; "
+                        "xdotool search --sync --onlyvisible --all --pid \\$pid --name vkx3d mousemove --window %1 40 30 "
+                        "sleep 0.3 click 1 getmouselocation; wait \\$pid\"");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto x = image::readPng(clicked.string());
+  ASSERT_TRUE(x);
+  EXPECT_EQ(pixelAt(*x, 40, 30), glm::ivec3(0, 255, 0)) << "the real click started the clock\n" << r.output;
+}
+
 TEST(Window, ABadScriptIsAUsageError) {
   CommandResult r = run(std::string(VKX3D_BINARY) + " --script 'spin 3' a.x3d");
   EXPECT_EQ(r.exitCode, 1);
@@ -269,9 +318,10 @@ TEST(Window, ABadScriptIsAUsageError) {
 
 TEST(Script, ParsesEveryCommand) {
   std::string error;
-  auto script = gpu::parseScript("rotate 30 -10; pan 5 6 ;zoom -2; key PageUp; resize 400 300; reload; wait 0.5; cpu;", &error);
+  auto script = gpu::parseScript("rotate 30 -10; pan 5 6 ;zoom -2; key PageUp; resize 400 300; reload; wait 0.5; cpu;"
+                                 "click 12 34", &error);
   ASSERT_TRUE(script) << error;
-  ASSERT_EQ(script->size(), 8u);
+  ASSERT_EQ(script->size(), 9u);
   using K = gpu::ScriptCommand::Kind;
   EXPECT_EQ((*script)[0].kind, K::Rotate);
   EXPECT_EQ((*script)[0].a, 30.0f);
@@ -283,6 +333,8 @@ TEST(Script, ParsesEveryCommand) {
   EXPECT_EQ((*script)[5].kind, K::Reload);
   EXPECT_EQ((*script)[6].a, 0.5f);
   EXPECT_EQ((*script)[7].kind, K::Cpu);
+  EXPECT_EQ((*script)[8].kind, K::Click);
+  EXPECT_EQ((*script)[8].b, 34.0f);
 }
 
 TEST(Script, RejectsWhatItCannotDo) {
@@ -292,6 +344,7 @@ TEST(Script, RejectsWhatItCannotDo) {
   EXPECT_FALSE(gpu::parseScript("key x", &error));
   EXPECT_FALSE(gpu::parseScript("resize 0 10", &error));
   EXPECT_FALSE(gpu::parseScript("wait -1", &error));
+  EXPECT_FALSE(gpu::parseScript("click -1 5", &error));
   EXPECT_FALSE(gpu::parseScript("reload now", &error));
   EXPECT_NE(error.find("unexpected 'now'"), std::string::npos) << error;
 }

@@ -70,6 +70,10 @@ int runPreview(const Options& o, scene::World& first) {
     shown(update);
     return &current->drawList();
   };
+  settings.pointer = [&current](uint32_t x, uint32_t y, uint32_t width, uint32_t height, bool pressed,
+                                const std::optional<scene::Camera>& viewer) {
+    return current->pointer(x, y, width, height, pressed, viewer);
+  };
   // A reload may start or end an animation: the window asks, to sleep while the scene is still.
   settings.animated = [&current] { return current->animates(); };
   if (watch.active()) settings.fileChanged = [&watch] { return watch.changed(); };

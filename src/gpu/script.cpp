@@ -25,6 +25,7 @@ std::optional<std::vector<ScriptCommand>> parseScript(const std::string& text, s
     if (name == "rotate") c.kind = ScriptCommand::Kind::Rotate, numbers = 2;
     else if (name == "pan") c.kind = ScriptCommand::Kind::Pan, numbers = 2;
     else if (name == "zoom") c.kind = ScriptCommand::Kind::Zoom, numbers = 1;
+    else if (name == "click") c.kind = ScriptCommand::Kind::Click, numbers = 2;
     else if (name == "resize") c.kind = ScriptCommand::Kind::Resize, numbers = 2;
     else if (name == "wait") c.kind = ScriptCommand::Kind::Wait, numbers = 1;
     else if (name == "reload") c.kind = ScriptCommand::Kind::Reload;
@@ -36,7 +37,7 @@ std::optional<std::vector<ScriptCommand>> parseScript(const std::string& text, s
       if (std::find(kKeys.begin(), kKeys.end(), c.key) == kKeys.end())
         return fail("unknown key (1 2 3 h m space r s home pageup pagedown f1 q)");
     } else {
-      return fail("unknown command (rotate pan zoom key resize reload wait cpu)");
+      return fail("unknown command (rotate pan zoom click key resize reload wait cpu)");
     }
     float* values[2] = {&c.a, &c.b};
     for (int i = 0; i < numbers; ++i)
@@ -44,6 +45,7 @@ std::optional<std::vector<ScriptCommand>> parseScript(const std::string& text, s
     if (c.kind == ScriptCommand::Kind::Resize && (c.a < 1 || c.b < 1 || c.a > 16384 || c.b > 16384))
       return fail("the size must be from 1 to 16384");
     if (c.kind == ScriptCommand::Kind::Wait && c.a < 0) return fail("cannot wait a negative time");
+    if (c.kind == ScriptCommand::Kind::Click && (c.a < 0 || c.b < 0)) return fail("the pixel cannot be negative");
     std::string extra;
     if (in >> extra) return fail("unexpected '" + extra + "'");
     commands.push_back(c);

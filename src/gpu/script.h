@@ -3,6 +3,8 @@
 //   rotate YAW PITCH   degrees, as a left drag (positive: the camera swings right, up)
 //   pan DX DY          pixels, as a right drag (y down)
 //   zoom STEPS         wheel clicks (positive: closer)
+//   click X Y          the left button down and up at pixel (X, Y) of the picture (y down): a
+//                      TouchSensor over what is there is clicked, else nothing happens
 //   key NAME           a key press: 1 2 3 h m space r s home pageup pagedown f1 q
 //   resize W H         set the window size
 //   reload             as R
@@ -16,7 +18,7 @@
 namespace gpu {
 
 struct ScriptCommand {
-  enum class Kind { Rotate, Pan, Zoom, Key, Resize, Reload, Wait, Cpu } kind;
+  enum class Kind { Rotate, Pan, Zoom, Click, Key, Resize, Reload, Wait, Cpu } kind;
   float a = 0, b = 0;
   std::string key;  // Key: the lower-case name
 };

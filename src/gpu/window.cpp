@@ -80,6 +80,7 @@ class Window {
   void saveScreenshot(const std::string& path);
   void writeScreenshot(const std::string& path, const image::Image& picture, const char* source);
   void handleKey(const std::string& key);
+  void pointTouchSensors(const std::vector<Input::Click>& clicks);
   void reload();
   bool applyInput();
   void runCommand(const ScriptCommand& c);
@@ -108,6 +109,7 @@ class Window {
   bool userCamera_ = false;   // navigated: the scene's (animated) camera no longer applies
   // The DrawList holds for one viewer (LOD, Billboard), or senses where it is (ProximitySensor).
   bool viewDependent_ = false;
+  bool sensorDrag_ = false;  // the left button went down over a TouchSensor's geometry
   std::optional<scene::Camera> flattenedFor_;  // that viewer; nullopt: the bound camera
   bool headlightSet_ = false; // H was pressed: the scene's headlight no longer applies
   bool needsDraw_ = true, targetCurrent_ = false, paused_ = false, quit_ = false;
@@ -408,10 +410,31 @@ void Window::handleKey(const std::string& key) {
   }
 }
 
+// Hands the left button's presses and releases to the scene's TouchSensors, in the picture's
+// pixels and through the camera shown.
+void Window::pointTouchSensors(const std::vector<Input::Click>& clicks) {
+  if (!settings_.pointer) return;
+  int windowWidth = 1, windowHeight = 1;
+  glfwGetWindowSize(window_, &windowWidth, &windowHeight);
+  const uint32_t width = swapchain_.extent.width, height = swapchain_.extent.height;
+  std::optional<scene::Camera> viewer;
+  if (userCamera_) viewer = frame_.camera;
+  for (const Input::Click& c : clicks) {
+    double x = c.pixels ? c.x : c.x * width / std::max(windowWidth, 1);
+    double y = c.pixels ? c.y : c.y * height / std::max(windowHeight, 1);
+    if (x < 0 || y < 0 || x >= width || y >= height) continue;
+    bool over = settings_.pointer(uint32_t(x), uint32_t(y), width, height, c.pressed, viewer);
+    sensorDrag_ = c.pressed && over;
+  }
+}
+
 // Turns what the callbacks collected into camera moves and key actions; true when any.
 bool Window::applyInput() {
   Input& in = input_;
-  bool any = !in.keys.empty() || in.rotateX || in.rotateY || in.panX || in.panY || in.wheel || in.exposed;
+  bool any = !in.keys.empty() || in.rotateX || in.rotateY || in.panX || in.panY || in.wheel || in.exposed ||
+             !in.clicks.empty();
+  pointTouchSensors(in.clicks);
+  if (sensorDrag_) in.rotateX = in.rotateY = 0;  // the drag is the TouchSensor's
   float height = float(swapchain_.extent.height);
   float k = scene::examineRadiansPerPixel(height);
   if (in.rotateX || in.rotateY) {
@@ -446,6 +469,10 @@ void Window::runCommand(const ScriptCommand& c) {
       break;
     case ScriptCommand::Kind::Pan: input_.panX += c.a, input_.panY += c.b; break;
     case ScriptCommand::Kind::Zoom: input_.wheel += c.a; break;
+    case ScriptCommand::Kind::Click:
+      input_.clicks.push_back({c.a, c.b, true, true});
+      input_.clicks.push_back({c.a, c.b, false, true});
+      break;
     case ScriptCommand::Kind::Key: input_.keys.push_back(c.key); break;
     case ScriptCommand::Kind::Resize: glfwSetWindowSize(window_, int(c.a), int(c.b)); break;
     case ScriptCommand::Kind::Reload: reload(); break;
@@ -525,7 +552,7 @@ void Window::run() {
 
 const char* windowKeyHelp() {
   return R"(vkx3d window:
-  left drag          rotate about the centre of the scene
+  left drag          rotate about the centre of the scene (on a TouchSensor's geometry: touch it)
   wheel              zoom
   right/middle drag  pan
   Home               back to the bound Viewpoint

@@ -43,6 +43,13 @@ struct WindowSettings {
   // True while the scene has an animation to play (the animation may come or go with a
   // reload); empty: whenever `animate` is set.
   std::function<bool()> animated;
+  // The left button going down (pressed) or up at pixel (x, y) of the width x height picture,
+  // seen through `viewer` (the navigated camera; nullopt: the bound one), for the scene's
+  // TouchSensors. True when a TouchSensor senses what is there: that drag is the sensor's and
+  // does not turn the camera. Empty: clicks only navigate.
+  std::function<bool(uint32_t x, uint32_t y, uint32_t width, uint32_t height, bool pressed,
+                     const std::optional<scene::Camera>& viewer)>
+      pointer;
   // Reads the scene again (R, or when `fileChanged`): the new DrawList, or nullptr after
   // printing why not (the last good scene stays). The parsing stays out of gpu/.
   std::function<const scene::DrawList*()> reload;

@@ -40,6 +40,11 @@ void installCallbacks(GLFWwindow* window, Input* input) {
   });
   glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
     Input* input = static_cast<Input*>(glfwGetWindowUserPointer(w));
+    if (button == GLFW_MOUSE_BUTTON_LEFT && (action == GLFW_PRESS || action == GLFW_RELEASE)) {
+      double x, y;
+      glfwGetCursorPos(w, &x, &y);
+      input->clicks.push_back({x, y, action == GLFW_PRESS});
+    }
     if (action == GLFW_PRESS && input->dragButton < 0) {
       input->dragButton = button;
       glfwGetCursorPos(w, &input->lastX, &input->lastY);

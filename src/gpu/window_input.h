@@ -16,6 +16,13 @@ struct Input {
   double lastX = 0, lastY = 0;
   double rotateX = 0, rotateY = 0, panX = 0, panY = 0, wheel = 0;
   bool exposed = false;  // the window system asks for a redraw (expose, focus...)
+  // The left button going down or up, where (in window coordinates; `pixels`: in the
+  // picture's pixels, as a script's click gives them).
+  struct Click {
+    double x, y;
+    bool pressed, pixels = false;
+  };
+  std::vector<Click> clicks;
 };
 
 // Installs the callbacks; `input` must outlive the window.

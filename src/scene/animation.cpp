@@ -92,8 +92,11 @@ std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& s, double t, 
   const double cycles = (now - startTime) / cycleInterval;
   double whole = std::floor(cycles);
   double fraction = cycles - whole;
-  // 8.4.1: at the end of a cycle fraction_changed is 1, not 0.
-  if (fraction == 0.0 && now > startTime) fraction = 1.0, whole -= 1.0;
+  // 8.4.1: at the end of a cycle fraction_changed is 1, not 0. A run without loop that ended
+  // by itself ended at the end of its one cycle, whatever (now - startTime) / cycleInterval
+  // rounds to (a startTime of 0.7333 and an interval of 0.2 give 1 + 2e-16).
+  if (!state.isActive && !s.loop && end == startTime + cycleInterval) fraction = 1.0, whole = 0.0;
+  else if (fraction == 0.0 && now > startTime) fraction = 1.0, whole -= 1.0;
   state.fraction = static_cast<float>(fraction);
   state.time = now;
   state.elapsedTime = now - startTime;
@@ -139,6 +142,12 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
       if (node->kind == x3d::NodeKind::TransformSensor)
         if (const x3d::NodePtr& target = static_cast<x3d::TransformSensor*>(node)->targetObject)
           a.sensorTargets.insert(target.get());
+      continue;
+    }
+    if (node->kind == x3d::NodeKind::TouchSensor) {
+      a.touchSensors.push_back(static_cast<x3d::TouchSensor*>(node));
+      for (const x3d::FieldBinding& f : node->type->fields)
+        if (f.get && f.set) save(node, &f);
       continue;
     }
     if (!x3d::isEventUtility(node->kind) && !x3d::isFollower(node->kind)) continue;
@@ -219,7 +228,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
       stepBecause(r.loc, "a ROUTE into " + std::string(route.to->typeName) + "." + std::string(input));
     else if (to == x3d::NodeKind::TimeSensor)
       stepBecause(r.loc, "a ROUTE into TimeSensor." + std::string(input));
-    else if (x3d::isEnvironmentSensor(route.from->kind))
+    else if (x3d::isEnvironmentSensor(route.from->kind) || route.from->kind == x3d::NodeKind::TouchSensor)
       stepBecause(r.loc, "a ROUTE from " + std::string(route.from->typeName));
     // inputTrue and inputFalse send only for one value: what they drive holds the last one.
     else if (route.from->kind == x3d::NodeKind::BooleanFilter && route.fromField->name != "inputNegate")
@@ -241,7 +250,12 @@ namespace detail {
 
 Animation::Snapshot take(const Animation& a) {
   Animation::Snapshot s{
-      .runs = a.runs, .followerRuns = a.followerRuns, .environmentRuns = a.environmentRuns, .tick = a.tick};
+      .runs = a.runs,
+      .followerRuns = a.followerRuns,
+      .environmentRuns = a.environmentRuns,
+      .pointerDone = a.pointerDone,
+      .pointer = a.pointer,
+      .tick = a.tick};
   s.fields.reserve(a.initial.size());
   for (const Animation::Saved& saved : a.initial) s.fields.push_back(saved.field->get(*saved.node));
   for (const x3d::TimeSensor* t : a.sensors)
@@ -263,6 +277,8 @@ void restore(Animation& a, const Animation::Snapshot& s) {
   a.runs = s.runs;
   a.followerRuns = s.followerRuns;
   a.environmentRuns = s.environmentRuns;
+  a.pointerDone = s.pointerDone;
+  a.pointer = s.pointer;
   a.tick = s.tick;
 }
 

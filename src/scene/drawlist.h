@@ -12,6 +12,10 @@
 
 #include "x3d/diagnostics.h"
 
+namespace x3d {
+struct Node;
+}
+
 namespace scene {
 
 // A vertex with all its attributes, as Mesh::vertex() gives it.
@@ -185,6 +189,14 @@ struct Draw {
   AlphaMode alphaMode = AlphaMode::Auto;
   float alphaCutoff = 0.5f;
   bool transparent = false;                // blended after the opaque draws
+  int32_t pointing = -1;                   // into DrawList::pointingGroups; -1: none senses it
+};
+
+// The TouchSensors that sense a Shape (20.2.1): those of its nearest ancestor group that has
+// any, in the group's coordinate system (each instance of a USEd group is a group of its own).
+struct PointingGroup {
+  std::vector<const x3d::Node*> sensors;
+  glm::mat4 worldFromSensor{1.0f};
 };
 
 enum class LightType : uint32_t { Directional = 0, Point = 1, Spot = 2 };
@@ -247,6 +259,7 @@ struct DrawOrigin {
 struct DrawList {
   std::vector<Mesh> meshes;
   std::vector<Draw> draws;
+  std::vector<PointingGroup> pointingGroups;
   std::vector<DrawOrigin> origins;  // parallel to draws
   std::vector<LightInstance> lights;
   std::vector<Texture> textures;

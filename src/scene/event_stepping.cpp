@@ -74,6 +74,17 @@ void runTimestamp(Animation& a, double now, double before, AnimateResult& result
     else stepFollower(*node, run, now, now - before, sent);
   }
   cascade.run();
+  // The pointer's next input, if it came by now.
+  if (a.pointerDone < a.pointerInputs.size() && a.pointerInputs[a.pointerDone].time <= now + 1e-9) {
+    auto sensorOf = [&](const x3d::Node* node) -> x3d::TouchSensor* {
+      for (x3d::TouchSensor* s : a.touchSensors)
+        if (s == node) return s;
+      return nullptr;
+    };
+    deliverPointer(a.pointerInputs[a.pointerDone++], a.pointer, sensorOf, now,
+                   [&](x3d::TouchSensor& sensor, std::string_view output) { cascade.sendField(&sensor, output); });
+    cascade.run();
+  }
   // The environmental sensors, from where the viewer is now.
   if (!a.environmentSensors.empty()) {
     SensorPlaces places = placeSensors(a.roots, a.sensorTargets, a.viewer);

@@ -115,6 +115,23 @@ class Flattener {
   // siblings are visited, so a light's position among its siblings does not matter.
   void visitChildren(const std::vector<x3d::NodePtr>& children, const glm::mat4& worldFromLocal,
                      std::vector<uint32_t> scopedLights) {
+    // TouchSensors among the children sense the geometry below this group (20.2.1), unless a
+    // lower group has its own.
+    const int32_t outerPointing = pointing_;
+    for (const x3d::NodePtr& child : children) {
+      if (child->kind != x3d::NodeKind::TouchSensor) continue;
+      if (pointing_ == outerPointing) {
+        pointing_ = int32_t(out_.pointingGroups.size());
+        out_.pointingGroups.push_back({.worldFromSensor = worldFromLocal});
+      }
+      out_.pointingGroups[size_t(pointing_)].sensors.push_back(child.get());
+    }
+    visitLightsAndChildren(children, worldFromLocal, std::move(scopedLights));
+    pointing_ = outerPointing;
+  }
+
+  void visitLightsAndChildren(const std::vector<x3d::NodePtr>& children, const glm::mat4& worldFromLocal,
+                              std::vector<uint32_t> scopedLights) {
     for (const x3d::NodePtr& child : children) {
       if (!x3d::isLight(child->kind)) continue;
       const auto& light = static_cast<const x3d::LightNode&>(*child);
@@ -280,7 +297,8 @@ class Flattener {
     Draw draw{.mesh = meshFor(*shape.geometry, textured),
               .worldFromLocal = worldFromLocal,
               .solid = shape.geometry->solid,
-              .lights = scopedLights};
+              .lights = scopedLights,
+              .pointing = pointing_};
     const Mesh& mesh = out_.meshes[draw.mesh];
     if (mesh.vertices.empty()) return;
     if (!finiteInWorld(mesh.bounds, worldFromLocal)) {
@@ -427,6 +445,7 @@ class Flattener {
     return node.loc.file.empty() ? sceneFile_ : node.loc.file;
   }
   std::string sceneFile_;
+  int32_t pointing_ = -1;  // the pointing group of the Shapes visited now
   bool viewpointBound_ = false, backgroundBound_ = false, fogBound_ = false;
   std::unordered_map<const x3d::GeometryNode*, uint32_t> meshOfGeometry_;
   std::unordered_map<const x3d::ImageTexture*, int32_t> textureOfNode_;

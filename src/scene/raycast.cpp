@@ -8,8 +8,12 @@ namespace scene {
 
 std::optional<Hit> castRay(const DrawList& list, uint32_t width, uint32_t height, uint32_t x,
                            uint32_t y) {
-  glm::mat4 worldFromClip =
-      glm::inverse(clipFromView(list.camera, width, height) * glm::inverse(list.camera.worldFromView));
+  return castRay(list, list.camera, width, height, x, y);
+}
+
+std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
+                           uint32_t x, uint32_t y) {
+  glm::mat4 worldFromClip = glm::inverse(clipFromView(camera, width, height) * glm::inverse(camera.worldFromView));
   glm::vec2 ndc((x + 0.5f) / width * 2 - 1, (y + 0.5f) / height * 2 - 1);
   auto unproject = [&](float depth) {
     glm::vec4 p = worldFromClip * glm::vec4(ndc, depth, 1.0f);
@@ -17,7 +21,7 @@ std::optional<Hit> castRay(const DrawList& list, uint32_t width, uint32_t height
   };
   // An orthographic camera's rays are parallel: each starts on the near plane (depth 1, the
   // depth is reversed), not at the eye.
-  glm::vec3 origin = list.camera.orthographic ? unproject(1.0f) : list.camera.position();
+  glm::vec3 origin = camera.orthographic ? unproject(1.0f) : camera.position();
   glm::vec3 dir = glm::normalize(unproject(0.5f) - origin);
 
   std::optional<Hit> best;

@@ -26,5 +26,8 @@ struct Hit {
 // Triangles only: lines and points are not hit. Culled back faces (solid TRUE) are not hit.
 std::optional<Hit> castRay(const DrawList& drawList, uint32_t width, uint32_t height,
                            uint32_t x, uint32_t y);
+// The same through `camera` (the window's navigated one) instead of the list's.
+std::optional<Hit> castRay(const DrawList& drawList, const Camera& camera, uint32_t width, uint32_t height,
+                           uint32_t x, uint32_t y);
 
 }  // namespace scene

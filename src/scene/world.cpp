@@ -1,5 +1,6 @@
 #include "scene/world.h"
 
+#include <algorithm>
 #include <chrono>
 #include <numeric>
 #include <unordered_set>
@@ -46,6 +47,7 @@ void World::load(x3d::ParseResult parsed, const WorldSettings& settings, double 
   animation_ = prepareAnimation(scene_, diagnostics_);
   animation_.step = settings_.step;
   animation_.viewport = settings_.viewport;
+  time_ = settings_.time;
   AnimateResult first = animate(animation_, settings_.time);
   if (!first.warning.empty()) diagnostics_.warning({scene_.file, 0}, first.warning);
   for (x3d::Diagnostic& d : first.messages) diagnostics_.items.push_back(std::move(d));
@@ -83,10 +85,26 @@ WorldUpdate World::flattenAgain(const std::unordered_set<const x3d::Node*>* chan
 
 WorldUpdate World::goTo(double t) {
   if (!ok() || !animation_.animates()) return {};
+  time_ = t;
   AnimateResult changes = animate(animation_, t);
   for (x3d::Diagnostic& d : changes.messages) diagnostics_.items.push_back(std::move(d));
   if (changes.changed.empty()) return {};
   return flattenAgain(&changes.changed);
+}
+
+bool World::pointer(uint32_t x, uint32_t y, uint32_t width, uint32_t height, bool pressed,
+                    const std::optional<Camera>& camera) {
+  if (!ok() || animation_.touchSensors.empty()) return false;
+  PointerInput input = pick(drawList_, camera.value_or(drawList_.camera), width, height, x, y);
+  input.pressed = pressed;
+  // Just after the last time shown: the next timestamp delivers it, now and when the world is
+  // stepped again from 0.
+  input.time = std::max(time_ + 1e-6, animation_.pointerInputs.empty() ? 0.0 : animation_.pointerInputs.back().time);
+  const bool over = std::any_of(input.over.begin(), input.over.end(), [](const x3d::Node* n) {
+    return static_cast<const x3d::TouchSensor*>(n)->enabled;
+  });
+  animation_.pointerInputs.push_back(std::move(input));
+  return over;
 }
 
 WorldUpdate World::viewFrom(const std::optional<Camera>& viewer) {

@@ -71,6 +71,13 @@ class World {
   // none: the bound Viewpoint): flattens again. The sensors see it from the next goTo().
   WorldUpdate viewFrom(const std::optional<Camera>& viewer);
   const std::optional<Camera>& viewer() const { return viewer_; }
+  // The pointer at pixel (x, y) of a width x height view through `camera` (the window's
+  // navigated camera; none: the bound Viewpoint's), its button down or not: what is under it is
+  // picked now, and the TouchSensors see it at the next timestamp after the last goTo() (one
+  // input per timestamp, pointing_sensors.h). True when it is over geometry a TouchSensor
+  // senses, where the window lets the sensor have the drag instead of turning the camera.
+  bool pointer(uint32_t x, uint32_t y, uint32_t width, uint32_t height, bool pressed,
+               const std::optional<Camera>& camera);
   // Sets a field of the node named `defName` from its text in the file's encoding, as the
   // file could have set it, and flattens again. An unknown name, a field that cannot be set or
   // a bad value is an error, and the scene stays as it was.
@@ -100,6 +107,7 @@ class World {
   FlattenCache cache_;
   DrawList drawList_;
   std::optional<Camera> viewer_;
+  double time_ = 0.0;  // of the last goTo()
   double parseSeconds_ = 0, flattenSeconds_ = 0;
 };
 

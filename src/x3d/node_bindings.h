@@ -210,6 +210,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, ProximitySensor>) return NodeKind::ProximitySensor;
   else if constexpr (std::is_same_v<N, TransformSensor>) return NodeKind::TransformSensor;
   else if constexpr (std::is_same_v<N, VisibilitySensor>) return NodeKind::VisibilitySensor;
+  else if constexpr (std::is_same_v<N, TouchSensor>) return NodeKind::TouchSensor;
   else if constexpr (std::is_same_v<N, ScalarInterpolator>) return NodeKind::ScalarInterpolator;
   else if constexpr (std::is_same_v<N, PositionInterpolator>) return NodeKind::PositionInterpolator;
   else if constexpr (std::is_same_v<N, PositionInterpolator2D>) return NodeKind::PositionInterpolator2D;

@@ -107,6 +107,14 @@ std::vector<NodeType> environmentSensorTypes() {
        {singleNode("targetObject", &TransformSensor::targetObject)}, {"description"}},
       {"VisibilitySensor", "children", creator<VisibilitySensor>(), environmentSensorFields<VisibilitySensor>(),
        {}, {"description"}},
+      // 20.4.4 (a pointing device sensor, kept with these: both are stepped by the runtime)
+      {"TouchSensor", "children", creator<TouchSensor>(),
+       {field("enabled", &TouchSensor::enabled), outputOnly("isOver", &TouchSensor::isOver),
+        outputOnly("isActive", &TouchSensor::isActive), outputOnly("touchTime", &TouchSensor::touchTime),
+        outputOnly("hitPoint_changed", &TouchSensor::hitPoint_changed),
+        outputOnly("hitNormal_changed", &TouchSensor::hitNormal_changed),
+        outputOnly("hitTexCoord_changed", &TouchSensor::hitTexCoord_changed)},
+       {}, {"description"}},
   };
 }
 
@@ -264,8 +272,8 @@ std::vector<NodeType> groupingTypes() {
   };
 }
 
-// Nodes with nothing to draw: accepted without a word (7 Metadata; 20, 21 and 22 pointing,
-// key and environmental sensors; 16 Sound).
+// Nodes with nothing to draw: accepted without a word (7 Metadata; 20's drag sensors, 21's key
+// sensors; 16 Sound).
 std::vector<NodeType> noPictureTypes() {
   std::vector<NodeType> out;
   auto add = [&](std::string_view name, std::string_view container) {
@@ -277,7 +285,7 @@ std::vector<NodeType> noPictureTypes() {
                                 "MetadataInteger", "MetadataSet", "MetadataString"})
     add(name, "metadata");
   for (std::string_view name :
-       {"TouchSensor", "KeySensor",
+       {"KeySensor",
         "StringSensor", "PlaneSensor", "SphereSensor", "CylinderSensor", "Sound",
         "SpatialSound"})
     add(name, "children");

@@ -50,6 +50,8 @@ enum class NodeKind : uint8_t {
   Script,
   // environmental sensors (22)
   ProximitySensor, TransformSensor, VisibilitySensor,
+  // pointing device sensors (20)
+  TouchSensor,
 };
 
 constexpr bool isGrouping(NodeKind k) { return k >= NodeKind::Group && k <= NodeKind::CADPart; }
@@ -520,6 +522,17 @@ struct TransformSensor : EnvironmentSensor {
   glm::vec4 orientation_changed{0, 0, 1, 0};
 };
 struct VisibilitySensor : EnvironmentSensor {};
+
+// --- Pointing device sensors (ISO/IEC 19775-1, 20) ---------------------------------------------
+// It senses the geometry of its parent group's descendants (scene/pointing_sensors.h).
+struct TouchSensor : Node {
+  bool enabled = true;
+  // outputs
+  bool isOver = false, isActive = false;
+  double touchTime = 0.0;
+  glm::vec3 hitPoint_changed{0.0f}, hitNormal_changed{0, 0, 1};
+  glm::vec2 hitTexCoord_changed{0.0f};
+};
 
 struct BooleanSequencer : SequencerNode {
   bool value_changed = false;

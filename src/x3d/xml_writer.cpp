@@ -243,7 +243,7 @@ std::string sceneToXml(const Scene& scene) {
   for (const Route& r : scene.routes) {
     // The file's own ROUTEs: both ends named in its DEF namespace (not an Inline's file's or a
     // prototype body's, which the builder resolved in theirs) and written above (a node with
-    // no picture, a TouchSensor, is not in the graph).
+    // no picture, a KeySensor, is not in the graph).
     auto named = [&](const std::string& name, const NodePtr& node) {
       auto it = scene.defs.find(name);
       return it != scene.defs.end() && (!node || it->second == node) && w.written.count(it->second.get());

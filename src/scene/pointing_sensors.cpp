@@ -1,0 +1,72 @@
+#include "scene/pointing_sensors.h"
+
+#include <algorithm>
+
+#include "scene/raycast.h"
+
+namespace scene {
+namespace {
+
+bool holds(const std::vector<x3d::TouchSensor*>& list, const x3d::TouchSensor* s) {
+  return std::find(list.begin(), list.end(), s) != list.end();
+}
+
+}  // namespace
+
+PointerInput pick(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height, uint32_t x,
+                  uint32_t y) {
+  PointerInput input;
+  if (list.pointingGroups.empty() || x >= width || y >= height) return input;
+  std::optional<Hit> hit = castRay(list, camera, width, height, x, y);
+  if (!hit || list.draws[hit->draw].pointing < 0) return input;
+  const PointingGroup& group = list.pointingGroups[size_t(list.draws[hit->draw].pointing)];
+  input.over = group.sensors;
+  const glm::mat4 sensorFromWorld = glm::inverse(group.worldFromSensor);
+  input.hitPoint = glm::vec3(sensorFromWorld * glm::vec4(hit->position, 1.0f));
+  // Normals go by the inverse transpose: from world to the sensor's system, the transpose of
+  // worldFromSensor.
+  glm::vec3 n = glm::transpose(glm::mat3(group.worldFromSensor)) * hit->normal;
+  input.hitNormal = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
+  const glm::vec3& b = hit->barycentric;
+  input.hitTexCoord = b.x * hit->triangle[0].texCoord + b.y * hit->triangle[1].texCoord + b.z * hit->triangle[2].texCoord;
+  return input;
+}
+
+void deliverPointer(const PointerInput& input, PointerState& state,
+                    const std::function<x3d::TouchSensor*(const x3d::Node*)>& sensorOf, double now,
+                    const std::function<void(x3d::TouchSensor&, std::string_view)>& sent) {
+  std::vector<x3d::TouchSensor*> over;
+  for (const x3d::Node* node : input.over)
+    if (x3d::TouchSensor* s = sensorOf(node); s && s->enabled && !holds(over, s)) over.push_back(s);
+  for (x3d::TouchSensor* s : state.over)
+    if (!holds(over, s)) s->isOver = false, sent(*s, "isOver");
+  for (x3d::TouchSensor* s : over) {
+    if (!holds(state.over, s)) s->isOver = true, sent(*s, "isOver");
+    if (s->hitPoint_changed != input.hitPoint) s->hitPoint_changed = input.hitPoint, sent(*s, "hitPoint_changed");
+    if (s->hitNormal_changed != input.hitNormal) s->hitNormal_changed = input.hitNormal, sent(*s, "hitNormal_changed");
+    if (s->hitTexCoord_changed != input.hitTexCoord)
+      s->hitTexCoord_changed = input.hitTexCoord, sent(*s, "hitTexCoord_changed");
+  }
+  if (input.pressed && !state.pressed) {
+    state.active = over;
+    for (x3d::TouchSensor* s : over) s->isActive = true, sent(*s, "isActive");
+  } else if (!input.pressed && state.pressed) {
+    for (x3d::TouchSensor* s : state.active) {
+      s->isActive = false;
+      sent(*s, "isActive");
+      if (holds(over, s)) s->touchTime = now, sent(*s, "touchTime");
+    }
+    state.active.clear();
+  }
+  // A sensor disabled while active lets go.
+  std::erase_if(state.active, [&](x3d::TouchSensor* s) {
+    if (s->enabled) return false;
+    s->isActive = false;
+    sent(*s, "isActive");
+    return true;
+  });
+  state.over = std::move(over);
+  state.pressed = input.pressed;
+}
+
+}  // namespace scene
