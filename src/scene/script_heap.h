@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <map>
 #include <vector>
 
@@ -13,15 +14,31 @@
 
 namespace scene {
 
+// The CPU time of the calling thread, as a std::chrono clock: a script's time limit counts the
+// work it does, not the time it waits for a core on a loaded machine (two test processes on two
+// cores stopped scripts that finish in 0.4 s alone).
+struct ThreadCpuClock {
+  using duration = std::chrono::nanoseconds;
+  using rep = duration::rep;
+  using period = duration::period;
+  using time_point = std::chrono::time_point<ThreadCpuClock>;
+  static constexpr bool is_steady = true;
+  static time_point now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return time_point(duration(int64_t(t.tv_sec) * 1'000'000'000 + t.tv_nsec));
+  }
+};
+
 // One Script's engine: the heap, what it may spend, and the nodes its SFNode fields reach
 // (their ids in the heap are indices into `nodes`).
 struct ScriptRuntime::Heap {
   duk_context* ctx = nullptr;
   size_t bytes = 0;
   int64_t rounds = 0;     // interrupt rounds of this call (256 Ki instructions each)
-  // The wall-clock limit of this call, for work that runs few instructions (native calls on
+  // The time limit of this call (thread CPU time), for work that runs few instructions (native calls on
   // big strings and arrays): checked at each round and at allocations (checkClock).
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(), lastDeadline;
+  ThreadCpuClock::time_point deadline = ThreadCpuClock::time_point::max(), lastDeadline;
   int64_t windowRounds = 0;  // `rounds` when the current window of the time limit began
   uint32_t allocations = 0;
   ScriptLimits limits;
@@ -39,8 +56,8 @@ struct ScriptRuntime::Heap {
   // same point on every machine, fast or slow (ASan, TSan); one that runs few instructions
   // (native work) is stopped; any call at ten times the limit.
   bool pastDeadline() {
-    if (outOfTime || deadline == std::chrono::steady_clock::time_point::max()) return outOfTime;
-    const auto now = std::chrono::steady_clock::now();
+    if (outOfTime || deadline == ThreadCpuClock::time_point::max()) return outOfTime;
+    const auto now = ThreadCpuClock::now();
     if (now <= deadline) return false;
     const int64_t budget = std::max<int64_t>(1, limits.instructions / (256 * 1024));
     if ((rounds - windowRounds) * 20 >= budget && now < lastDeadline) {
@@ -56,7 +73,7 @@ struct ScriptRuntime::Heap {
   bool checkClock(size_t size) { return (++allocations & 63) == 0 || size >= 65536; }
   // A new call: its time limit from now.
   void startClock() {
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = ThreadCpuClock::now();
     deadline = now + std::chrono::seconds(limits.seconds);
     lastDeadline = now + std::chrono::seconds(10 * limits.seconds);
     windowRounds = 0;

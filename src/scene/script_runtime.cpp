@@ -331,7 +331,7 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
   // heap is not used again).
   const bool outOfTime = heap.outOfTime, outOfMemory = heap.outOfMemory;
   heap.outOfTime = heap.outOfMemory = false;
-  heap.deadline = std::chrono::steady_clock::time_point::max();
+  heap.deadline = ThreadCpuClock::time_point::max();
   heap.slack = kScriptErrorSlack;
   if (!ok) {
     x3d::FileLoc loc = call.script.sourceLoc;
@@ -385,7 +385,7 @@ bool ScriptRuntime::protectedCall(ScriptCall& call, const std::string& what, int
   }
   heap.slotsBefore.clear();
   heap.call = nullptr;
-  heap.deadline = std::chrono::steady_clock::time_point::max();
+  heap.deadline = ThreadCpuClock::time_point::max();
   return ok;
 }
 

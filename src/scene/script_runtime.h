@@ -30,7 +30,7 @@ struct ScriptCall;  // script_runtime.cpp: one call into a heap
 
 // What one call may spend, and one heap hold. The instruction budget (duktape counts in rounds
 // of 256 Ki) stops an endless loop at the same point on every machine; work that runs few
-// instructions (native calls on huge strings and arrays) is stopped by wall-clock time
+// instructions (native calls on huge strings and arrays) is stopped by the thread's CPU time
 // (ScriptRuntime::Heap::pastDeadline says when).
 struct ScriptLimits {
   int64_t instructions = 100 * 256 * 1024;  // 0.07-0.45 s here, by what the code does
