@@ -49,7 +49,7 @@ set(VKX3D_SCENE_SOURCES
   src/scene/elevation_grid.cpp src/scene/geometry2d.cpp src/scene/lines.cpp
   src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
   src/scene/animation.cpp src/scene/event_utilities.cpp src/scene/event_stepping.cpp src/scene/followers.cpp
-  src/scene/environment_sensors.cpp src/scene/pointing_sensors.cpp
+  src/scene/environment_sensors.cpp src/scene/pointing_sensors.cpp src/scene/drag_sensors.cpp src/scene/key_sensors.cpp
   src/scene/script_runtime.cpp src/scene/script_browser.cpp src/scene/script_nodes.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp)

@@ -379,6 +379,12 @@ TEST(Routes, BundledScenesAnimateWithoutWarnings) {
     Animation a = prepareAnimation(r.scene, d);
     EXPECT_TRUE(d.items.empty()) << all(d);
     if (!a.animates()) continue;
+    // Moved by the user's pointer or keys alone: nothing moves on its own.
+    if ((!a.pointingSensors.empty() || !a.keySensors.empty()) && a.sensors.empty() && a.followers.empty() &&
+        a.environmentSensors.empty()) {
+      EXPECT_TRUE(animate(a, 1.25).changed.empty()) << "nothing without input";
+      continue;
+    }
     ++animated;
     // Something moves between two moments a quarter of a second apart.
     animate(a, 1.0);

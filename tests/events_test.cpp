@@ -316,7 +316,8 @@ TEST(Stepping, AgreesWithTheClosedFormOnEveryStatelessScene) {
     if (!closed->animation.animates()) continue;
     if (closed->animation.stepped) {
       EXPECT_TRUE(path.filename() == "event_latch.x3d" || path.filename() == "followers.x3d" ||
-                  path.filename() == "script_basics.x3d" || path.filename() == "environment_sensors.x3d")
+                  path.filename() == "script_basics.x3d" || path.filename() == "environment_sensors.x3d" ||
+                  path.filename() == "drag_sensors.x3d" || path.filename() == "key_sensors.x3d")
           << closed->animation.steppedBecause;
       continue;
     }

@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "gpu/script.h"
+#include "gpu/window_input.h"
 #include "image/compare.h"
 #include "image/png.h"
 #include "test_support.h"
@@ -288,6 +289,87 @@ TEST(Window, AScriptedClickTouchesATouchSensor) {
   EXPECT_EQ(pixelAt(*y, 40, 30), glm::ivec3(255, 0, 0)) << "a click beside the box touches nothing";
 }
 
+// scenes/drag_sensors.x3d at 320x240: the red box's PlaneSensor and the green box's
+// SphereSensor take a drag that starts on them; a drag that starts on nothing turns the camera.
+TEST(Window, ScriptedDragsMoveTheDragSensorsShapesAndElsewhereTurnTheCamera) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  const std::string scene = VKX3D_SOURCE_DIR "/scenes/drag_sensors.x3d";
+  auto still = tempDir() / "drag_still.png", dragged = tempDir() / "dragged.png", turned = tempDir() / "drag_turned.png";
+  CommandResult a = window("-w 320 -h 240 --frames 2 --screenshot " + still.string() + " " + scene);
+  CommandResult b = window("-w 320 -h 240 --frames 2 --script 'drag 87 48 150 48; drag 116 149 146 149; wait 1' "
+                           "--screenshot " + dragged.string() + " " + scene);
+  CommandResult c = window("-w 320 -h 240 --frames 2 --script 'drag 20 220 60 220; wait 0.2' --screenshot " +
+                           turned.string() + " " + scene);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  ASSERT_EQ(c.exitCode, 0) << c.output;
+  auto x = image::readPng(still.string()), y = image::readPng(dragged.string()), z = image::readPng(turned.string());
+  ASSERT_TRUE(x && y && z);
+  const glm::ivec3 red(255, 0, 0), yellow(255, 255, 0), green(0, 255, 0), black(0, 0, 0);
+  EXPECT_EQ(pixelAt(*x, 87, 48), red);
+  EXPECT_EQ(pixelAt(*x, 147, 48), black);
+  EXPECT_EQ(pixelAt(*x, 116, 149), yellow) << "the green box's nose faces the viewer";
+  EXPECT_EQ(pixelAt(*y, 87, 48), black) << "the red box slid away...";
+  EXPECT_EQ(pixelAt(*y, 147, 48), red) << "...63 pixels to the right";
+  EXPECT_EQ(pixelAt(*y, 116, 149), green) << "the nose turned to the right";
+  EXPECT_EQ(pixelAt(*y, 230, 150), pixelAt(*x, 230, 150)) << "the camera stayed: the dial is where it was";
+  EXPECT_NE(pixelAt(*z, 230, 150), pixelAt(*x, 230, 150)) << "a drag from nothing turned the camera";
+}
+
+// Typing for a StringSensor: its isActive shows the green cylinder's side from the first
+// character to Enter. A scene with a key sensor has the character keys, so the 'h' typed does
+// not turn the headlight off (the grey box stays lit).
+TEST(Window, TypedKeysReachAStringSensorAndNotTheShortcuts) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  std::string scene = writeFile("typing.x3d", R"(<X3D><Scene><Viewpoint position='0 0 8'/>
+<StringSensor DEF='text'/>
+<Transform translation='-1.5 0 0'><Shape><Appearance><Material emissiveColor='0 1 0' diffuseColor='0 0 0'/></Appearance>
+  <Cylinder DEF='c' side='false' bottom='false' top='false'/></Shape></Transform>
+<Transform translation='1.5 0 0'><Shape><Appearance><Material diffuseColor='0.5 0.5 0.5'/></Appearance><Box/></Shape></Transform>
+<ROUTE fromNode='text' fromField='isActive' toNode='c' toField='side'/>
+</Scene></X3D>)");
+  auto typing = tempDir() / "typing.png", entered = tempDir() / "entered.png";
+  CommandResult a = window("-w 80 -h 60 --frames 2 --script 'type h i; wait 0.5' --screenshot " + typing.string() + " " + scene);
+  CommandResult b = window("-w 80 -h 60 --frames 2 --script 'type hi; key enter; wait 0.5' --screenshot " + entered.string() + " " + scene);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  auto x = image::readPng(typing.string()), y = image::readPng(entered.string());
+  ASSERT_TRUE(x && y);
+  EXPECT_EQ(pixelAt(*x, 25, 30), glm::ivec3(0, 255, 0)) << "typing: isActive TRUE";
+  EXPECT_EQ(pixelAt(*y, 25, 30), glm::ivec3(0, 0, 0)) << "Enter: isActive FALSE";
+  EXPECT_GT(pixelAt(*x, 55, 30).r, 60) << "the headlight is still on";
+}
+
+// An Anchor: a click on its red box opens the first of its urls that is a local file (the
+// missing one is passed over) and binds the Viewpoint its '#' names there; one whose urls are
+// all web urls says so and the scene stays.
+TEST(Window, AClickOnAnAnchorOpensItsFileAtItsViewpoint) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  writeFile("linked.x3d", R"(<X3D><Scene><Viewpoint DEF='near' position='0 0 1.2'/><Viewpoint DEF='far' position='0 0 40'/>
+<Shape><Appearance><Material emissiveColor='0 1 0' diffuseColor='0 0 0'/></Appearance><Box/></Shape></Scene></X3D>)");
+  const std::string box = "<Shape><Appearance><Material emissiveColor='1 0 0' diffuseColor='0 0 0'/></Appearance><Box/></Shape>";
+  std::string local = writeFile("anchor.x3d", "<X3D><Scene><Viewpoint position='0 0 10'/><Anchor url='\"missing.x3d\" "
+                                              "\"linked.x3d#far\"' description='on'>" + box + "</Anchor></Scene></X3D>");
+  std::string web = writeFile("anchor_web.x3d", "<X3D><Scene><Viewpoint position='0 0 10'/>"
+                                                "<Anchor url='\"https://example.org/a.x3d\"'>" + box + "</Anchor></Scene></X3D>");
+  auto followed = tempDir() / "anchor_followed.png", stayed = tempDir() / "anchor_stayed.png";
+  CommandResult a = window("-w 80 -h 60 --frames 2 --script 'click 40 30; wait 0.2' --screenshot " + followed.string() + " " + local);
+  CommandResult b = window("-w 80 -h 60 --frames 2 --script 'click 40 30; wait 0.2' --screenshot " + stayed.string() + " " + web);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  auto x = image::readPng(followed.string()), y = image::readPng(stayed.string());
+  ASSERT_TRUE(x && y);
+  EXPECT_EQ(pixelAt(*x, 40, 30), glm::ivec3(0, 255, 0)) << "linked.x3d\n" << a.output;
+  EXPECT_EQ(pixelAt(*x, 5, 5), glm::ivec3(0, 0, 0)) << "from 'far' (from 'near' the box fills the picture)";
+  EXPECT_NE(a.output.find("Anchor: opened"), std::string::npos) << a.output;
+  EXPECT_EQ(pixelAt(*y, 40, 30), glm::ivec3(255, 0, 0)) << "the scene stays";
+  EXPECT_NE(b.output.find("anchor_web.x3d:1: warning: Anchor: no url to open (https://example.org/a.x3d: not a local file)"),
+            std::string::npos) << b.output;
+}
+
 // Real X input: xdotool (Debian) clicks the box in the window while it waits, as a user's
 // mouse would.
 TEST(Window, ARealClickTouchesATouchSensor) {
@@ -319,9 +401,9 @@ TEST(Window, ABadScriptIsAUsageError) {
 TEST(Script, ParsesEveryCommand) {
   std::string error;
   auto script = gpu::parseScript("rotate 30 -10; pan 5 6 ;zoom -2; key PageUp; resize 400 300; reload; wait 0.5; cpu;"
-                                 "click 12 34", &error);
+                                 "click 12 34; drag 1 2 3 4", &error);
   ASSERT_TRUE(script) << error;
-  ASSERT_EQ(script->size(), 9u);
+  ASSERT_EQ(script->size(), 10u);
   using K = gpu::ScriptCommand::Kind;
   EXPECT_EQ((*script)[0].kind, K::Rotate);
   EXPECT_EQ((*script)[0].a, 30.0f);
@@ -335,6 +417,20 @@ TEST(Script, ParsesEveryCommand) {
   EXPECT_EQ((*script)[7].kind, K::Cpu);
   EXPECT_EQ((*script)[8].kind, K::Click);
   EXPECT_EQ((*script)[8].b, 34.0f);
+  EXPECT_EQ((*script)[9].kind, K::Drag);
+  EXPECT_EQ((*script)[9].d, 4.0f);
+  auto typed = gpu::parseScript("type  h\xC3\xA9 ;key enter", &error);
+  ASSERT_TRUE(typed) << error;
+  EXPECT_EQ((*typed)[0].kind, K::Type);
+  EXPECT_EQ((*typed)[0].text, " h\xC3\xA9 ") << "all after the one space that follows 'type'";
+  EXPECT_EQ((*typed)[1].key, "enter");
+  auto keys = gpu::sensorKeysTyping("h\xC3\xA9");
+  ASSERT_EQ(keys.size(), 4u) << "each character down and up";
+  EXPECT_EQ(keys[2].text, "\xC3\xA9");
+  EXPECT_TRUE(keys[2].pressed);
+  EXPECT_FALSE(keys[3].pressed);
+  EXPECT_EQ(gpu::sensorKeysOf("enter").at(0).text, "\n");
+  EXPECT_EQ(gpu::sensorKeysOf("pagedown").at(0).actionKey, scene::kPageDown);
 }
 
 TEST(Script, RejectsWhatItCannotDo) {
@@ -345,6 +441,11 @@ TEST(Script, RejectsWhatItCannotDo) {
   EXPECT_FALSE(gpu::parseScript("resize 0 10", &error));
   EXPECT_FALSE(gpu::parseScript("wait -1", &error));
   EXPECT_FALSE(gpu::parseScript("click -1 5", &error));
+  EXPECT_FALSE(gpu::parseScript("drag 1 2 3", &error));
+  EXPECT_NE(error.find("needs 4 number(s)"), std::string::npos) << error;
+  EXPECT_FALSE(gpu::parseScript("drag 1 2 3 -4", &error));
+  EXPECT_FALSE(gpu::parseScript("type", &error));
+  EXPECT_NE(error.find("needs the text"), std::string::npos) << error;
   EXPECT_FALSE(gpu::parseScript("reload now", &error));
   EXPECT_NE(error.find("unexpected 'now'"), std::string::npos) << error;
 }

@@ -17,6 +17,7 @@ void report(const x3d::Diagnostics& diagnostics, bool quiet) {
 
 int runPreview(const Options& o, scene::World& first) {
   scene::World* current = &first;
+  std::string shownFile = o.scene;  // an Anchor may open another
   std::unique_ptr<scene::World> loaded;  // the last good reload, if any
   FileWatch watch(o.scene);
   // A flatten after the first that fails (a limit exceeded) says so once; the window keeps
@@ -36,10 +37,10 @@ int runPreview(const Options& o, scene::World& first) {
   // The reload keeps the first load's settings (--max-triangles and the rest); a file that
   // no longer loads leaves the last good scene on screen.
   auto reload = [&]() -> const scene::DrawList* {
-    std::unique_ptr<scene::World> next = scene::World::loadFile(o.scene, current->settings());
+    std::unique_ptr<scene::World> next = scene::World::loadFile(shownFile, current->settings());
     report(next->diagnostics(), o.quiet);
     if (!next->ok()) {
-      std::cerr << "vkx3d: error: reloading " << o.scene << " failed; the last good scene stays\n";
+      std::cerr << "vkx3d: error: reloading " << shownFile << " failed; the last good scene stays\n";
       return nullptr;
     }
     // LOD and Billboard keep following the navigated camera, as they did before the reload.
@@ -70,6 +71,31 @@ int runPreview(const Options& o, scene::World& first) {
     shown(update);
     return &current->drawList();
   };
+  // An Anchor's file replaces the scene (its own settings as the first load's); one that does
+  // not load leaves the scene shown.
+  settings.followLink = [&](std::string* viewpoint) -> const scene::DrawList* {
+    std::optional<scene::World::Link> link = current->takeLink();
+    if (!link) return nullptr;
+    if (!link->error.empty()) {
+      std::cerr << link->error << "\n";
+      return nullptr;
+    }
+    *viewpoint = link->viewpoint;
+    if (link->file.empty()) return nullptr;
+    std::unique_ptr<scene::World> next = scene::World::loadFile(link->file, current->settings());
+    report(next->diagnostics(), o.quiet);
+    if (!next->ok()) {
+      std::cerr << "vkx3d: error: the Anchor's " << link->file << " does not load; the scene stays\n";
+      viewpoint->clear();
+      return nullptr;
+    }
+    if (!o.quiet) std::cout << "vkx3d: Anchor: opened " << link->file << std::endl;
+    shownFile = link->file;
+    loaded = std::move(next);
+    current = loaded.get();
+    return &current->drawList();
+  };
+  settings.keyboard = [&current](const scene::KeyInput& key) { return current->key(key); };
   settings.pointer = [&current](uint32_t x, uint32_t y, uint32_t width, uint32_t height, bool pressed,
                                 const std::optional<scene::Camera>& viewer) {
     return current->pointer(x, y, width, height, pressed, viewer);

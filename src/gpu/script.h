@@ -5,7 +5,13 @@
 //   zoom STEPS         wheel clicks (positive: closer)
 //   click X Y          the left button down and up at pixel (X, Y) of the picture (y down): a
 //                      TouchSensor over what is there is clicked, else nothing happens
-//   key NAME           a key press: 1 2 3 h m space r s home pageup pagedown f1 q
+//   drag X1 Y1 X2 Y2   the left button down at (X1, Y1), moved in 8 steps to (X2, Y2) and up
+//                      there: a drag sensor over the start follows it, else the camera turns
+//                      as with a left drag
+//   key NAME           a key press: 1 2 3 h m space r s home pageup pagedown f1 q enter
+//                      backspace (the scene's KeySensors and StringSensors see it too)
+//   type TEXT          each character of TEXT (to the end of the command) pressed and released,
+//                      for the scene's KeySensors and StringSensors only
 //   resize W H         set the window size
 //   reload             as R
 //   wait SECONDS       let the window run on its own that long (idle when still)
@@ -18,9 +24,10 @@
 namespace gpu {
 
 struct ScriptCommand {
-  enum class Kind { Rotate, Pan, Zoom, Click, Key, Resize, Reload, Wait, Cpu } kind;
-  float a = 0, b = 0;
-  std::string key;  // Key: the lower-case name
+  enum class Kind { Rotate, Pan, Zoom, Click, Drag, Key, Type, Resize, Reload, Wait, Cpu } kind;
+  float a = 0, b = 0, c = 0, d = 0;
+  std::string key;   // Key: the lower-case name
+  std::string text;  // Type: the characters, UTF-8
 };
 
 // nullopt with `error` set when a command is unknown or its numbers are missing or malformed.

@@ -80,7 +80,8 @@ class Window {
   void saveScreenshot(const std::string& path);
   void writeScreenshot(const std::string& path, const image::Image& picture, const char* source);
   void handleKey(const std::string& key);
-  void pointTouchSensors(const std::vector<Input::Click>& clicks);
+  bool pointSensors(const std::vector<Input::PointerEvent>& events);
+  void followLink();
   void reload();
   bool applyInput();
   void runCommand(const ScriptCommand& c);
@@ -104,12 +105,14 @@ class Window {
   FrameParams frame_;
   scene::Camera boundCamera_;                 // the scene's own camera (Home)
   std::vector<scene::Camera> viewpoints_;
+  std::vector<std::string> viewpointNames_;  // their DEF names
   size_t viewpoint_ = 0;
   scene::ExamineTarget examine_;
   bool userCamera_ = false;   // navigated: the scene's (animated) camera no longer applies
   // The DrawList holds for one viewer (LOD, Billboard), or senses where it is (ProximitySensor).
   bool viewDependent_ = false;
-  bool sensorDrag_ = false;  // the left button went down over a TouchSensor's geometry
+  bool sensorDrag_ = false;  // the left button went down over a pointing sensor's geometry
+  bool leftDown_ = false;    // the left button is down
   std::optional<scene::Camera> flattenedFor_;  // that viewer; nullopt: the bound camera
   bool headlightSet_ = false; // H was pressed: the scene's headlight no longer applies
   bool needsDraw_ = true, targetCurrent_ = false, paused_ = false, quit_ = false;
@@ -232,6 +235,7 @@ void Window::setScene(const scene::DrawList& drawList, bool keepCamera) {
   viewDependent_ = drawList.viewDependent || drawList.sensesViewer;
   flattenedFor_.reset();
   viewpoints_ = drawList.viewpoints;
+  viewpointNames_ = drawList.viewpointNames;
   viewpoint_ = std::min(viewpoint_, viewpoints_.empty() ? 0 : viewpoints_.size() - 1);
   examine_ = scene::examineTarget(drawList);
   if (!keepCamera || !userCamera_) frame_.camera = drawList.camera;
@@ -405,36 +409,73 @@ void Window::handleKey(const std::string& key) {
   } else if (key == "f1") {
     std::cout << windowKeyHelp() << std::flush;
     needsDraw_ = false;
-  } else if (key == "q") {
+  } else if (key == "q" || key == "escape") {
     quit_ = true;
   }
 }
 
-// Hands the left button's presses and releases to the scene's TouchSensors, in the picture's
-// pixels and through the camera shown.
-void Window::pointTouchSensors(const std::vector<Input::Click>& clicks) {
-  if (!settings_.pointer) return;
+// Hands the left button's presses and releases and the pointer's moves to the scene's pointing
+// device sensors, in the picture's pixels and through the camera shown. True when the left
+// drag in them is a sensor's.
+bool Window::pointSensors(const std::vector<Input::PointerEvent>& events) {
+  if (!settings_.pointer) return false;
+  bool sensors = sensorDrag_;
+  using Kind = Input::PointerEvent::Kind;
   int windowWidth = 1, windowHeight = 1;
   glfwGetWindowSize(window_, &windowWidth, &windowHeight);
   const uint32_t width = swapchain_.extent.width, height = swapchain_.extent.height;
   std::optional<scene::Camera> viewer;
   if (userCamera_) viewer = frame_.camera;
-  for (const Input::Click& c : clicks) {
-    double x = c.pixels ? c.x : c.x * width / std::max(windowWidth, 1);
-    double y = c.pixels ? c.y : c.y * height / std::max(windowHeight, 1);
+  for (const Input::PointerEvent& e : events) {
+    if (e.kind != Kind::Move) leftDown_ = e.kind == Kind::Press;
+    double x = e.pixels ? e.x : e.x * width / std::max(windowWidth, 1);
+    double y = e.pixels ? e.y : e.y * height / std::max(windowHeight, 1);
     if (x < 0 || y < 0 || x >= width || y >= height) continue;
-    bool over = settings_.pointer(uint32_t(x), uint32_t(y), width, height, c.pressed, viewer);
-    sensorDrag_ = c.pressed && over;
+    bool over = settings_.pointer(uint32_t(x), uint32_t(y), width, height, leftDown_, viewer);
+    if (e.kind == Kind::Press) sensorDrag_ = over, sensors = sensors || over;
+    if (e.kind == Kind::Release) sensorDrag_ = false;
   }
+  return sensors;
+}
+
+// An Anchor clicked: its scene replaces this one (the camera its own), and its Viewpoint, if it
+// names one, is bound.
+void Window::followLink() {
+  if (!settings_.followLink) return;
+  std::string viewpoint;
+  if (const scene::DrawList* next = settings_.followLink(&viewpoint)) {
+    userCamera_ = false;
+    viewpoint_ = 0;
+    setScene(*next, false);
+  }
+  if (viewpoint.empty()) return;
+  // The DrawList the window shows lists its Viewpoints' names with them.
+  for (size_t i = 0; i < viewpointNames_.size() && i < viewpoints_.size(); ++i)
+    if (viewpointNames_[i] == viewpoint) {
+      viewpoint_ = i;
+      frame_.camera = viewpoints_[i];
+      userCamera_ = true;
+      needsDraw_ = true;
+      return;
+    }
+  std::cerr << "vkx3d: warning: Anchor: no Viewpoint named '" << viewpoint << "'" << std::endl;
 }
 
 // Turns what the callbacks collected into camera moves and key actions; true when any.
 bool Window::applyInput() {
   Input& in = input_;
-  bool any = !in.keys.empty() || in.rotateX || in.rotateY || in.panX || in.panY || in.wheel || in.exposed ||
-             !in.clicks.empty();
-  pointTouchSensors(in.clicks);
-  if (sensorDrag_) in.rotateX = in.rotateY = 0;  // the drag is the TouchSensor's
+  // A move alone changes nothing to draw: what the sensors make of it comes with the animation.
+  const bool buttons = std::any_of(in.pointer.begin(), in.pointer.end(),
+                                   [](const Input::PointerEvent& e) { return e.kind != Input::PointerEvent::Kind::Move; });
+  // Keys for the scene's sensors first: a scene that listens has the character keys.
+  bool sceneHasKeys = false;
+  if (settings_.keyboard)
+    for (const scene::KeyInput& k : in.sensorKeys) sceneHasKeys = settings_.keyboard(k) || sceneHasKeys;
+  if (sceneHasKeys)
+    std::erase_if(in.keys, [](const std::string& key) { return key.size() == 1 || key == "space"; });
+  bool any = !in.keys.empty() || !in.sensorKeys.empty() || in.rotateX || in.rotateY || in.panX || in.panY || in.wheel || in.exposed || buttons;
+  if (pointSensors(in.pointer)) in.rotateX = in.rotateY = 0;  // the drag is the sensor's
+  if (buttons) followLink();
   float height = float(swapchain_.extent.height);
   float k = scene::examineRadiansPerPixel(height);
   if (in.rotateX || in.rotateY) {
@@ -453,7 +494,8 @@ bool Window::applyInput() {
     userCamera_ = true;
   }
   std::vector<std::string> keys = std::move(in.keys);
-  in = {.dragButton = in.dragButton, .lastX = in.lastX, .lastY = in.lastY};
+  in = {.lastKey = in.lastKey, .typed = std::move(in.typed), .dragButton = in.dragButton, .lastX = in.lastX,
+        .lastY = in.lastY};
   if (any) needsDraw_ = true;
   for (const std::string& key : keys) handleKey(key);
   return any;
@@ -470,10 +512,29 @@ void Window::runCommand(const ScriptCommand& c) {
     case ScriptCommand::Kind::Pan: input_.panX += c.a, input_.panY += c.b; break;
     case ScriptCommand::Kind::Zoom: input_.wheel += c.a; break;
     case ScriptCommand::Kind::Click:
-      input_.clicks.push_back({c.a, c.b, true, true});
-      input_.clicks.push_back({c.a, c.b, false, true});
+      input_.pointer.push_back({Input::PointerEvent::Kind::Press, c.a, c.b, true});
+      input_.pointer.push_back({Input::PointerEvent::Kind::Release, c.a, c.b, true});
       break;
-    case ScriptCommand::Kind::Key: input_.keys.push_back(c.key); break;
+    case ScriptCommand::Kind::Drag: {
+      // Pressed at the start, moved there in steps a user's hand would make, released at the end.
+      using Kind = Input::PointerEvent::Kind;
+      input_.pointer.push_back({Kind::Press, c.a, c.b, true});
+      constexpr int kSteps = 8;
+      for (int i = 1; i <= kSteps; ++i) {
+        const float t = float(i) / kSteps;
+        input_.pointer.push_back({Kind::Move, c.a + t * (c.c - c.a), c.b + t * (c.d - c.b), true});
+      }
+      input_.pointer.push_back({Kind::Release, c.c, c.d, true});
+      input_.rotateX += c.c - c.a, input_.rotateY += c.d - c.b;  // unless a sensor has it
+      break;
+    }
+    case ScriptCommand::Kind::Key:
+      input_.keys.push_back(c.key);
+      for (const scene::KeyInput& k : sensorKeysOf(c.key)) input_.sensorKeys.push_back(k);
+      break;
+    case ScriptCommand::Kind::Type:
+      for (const scene::KeyInput& k : sensorKeysTyping(c.text)) input_.sensorKeys.push_back(k);
+      break;
     case ScriptCommand::Kind::Resize: glfwSetWindowSize(window_, int(c.a), int(c.b)); break;
     case ScriptCommand::Kind::Reload: reload(); break;
     case ScriptCommand::Kind::Wait:
@@ -552,7 +613,7 @@ void Window::run() {
 
 const char* windowKeyHelp() {
   return R"(vkx3d window:
-  left drag          rotate about the centre of the scene (on a TouchSensor's geometry: touch it)
+  left drag          rotate about the centre of the scene (on a sensor's geometry: the sensor's)
   wheel              zoom
   right/middle drag  pan
   Home               back to the bound Viewpoint

@@ -12,6 +12,7 @@
 #include "gpu/renderer.h"
 #include "gpu/script.h"
 #include "scene/drawlist.h"
+#include "scene/key_sensors.h"
 
 namespace gpu {
 
@@ -43,13 +44,23 @@ struct WindowSettings {
   // True while the scene has an animation to play (the animation may come or go with a
   // reload); empty: whenever `animate` is set.
   std::function<bool()> animated;
-  // The left button going down (pressed) or up at pixel (x, y) of the width x height picture,
-  // seen through `viewer` (the navigated camera; nullopt: the bound one), for the scene's
-  // TouchSensors. True when a TouchSensor senses what is there: that drag is the sensor's and
-  // does not turn the camera. Empty: clicks only navigate.
+  // The pointer at pixel (x, y) of the width x height picture with the left button down
+  // (pressed) or up, seen through `viewer` (the navigated camera; nullopt: the bound one), for
+  // the scene's pointing device sensors: at each press, release and move. True when a sensor
+  // senses what is there: a drag from there is the sensor's and does not turn the camera.
+  // Empty: the pointer only navigates.
   std::function<bool(uint32_t x, uint32_t y, uint32_t width, uint32_t height, bool pressed,
                      const std::optional<scene::Camera>& viewer)>
       pointer;
+  // After a click: the scene an Anchor opened (nullptr: none), and in `viewpoint` the DEF name
+  // of the Viewpoint to bind (empty: the scene's own), in it or in the scene shown. Empty: an
+  // Anchor opens nothing.
+  std::function<const scene::DrawList*(std::string* viewpoint)> followLink;
+  // A key down or up with its character, for the scene's KeySensors and StringSensors. True
+  // when the scene has one enabled: it has the character keys (1 2 3 h m space r s q do not
+  // act on the window; Escape, F1 and the paging keys still do). Empty: keys only act on the
+  // window.
+  std::function<bool(const scene::KeyInput& key)> keyboard;
   // Reads the scene again (R, or when `fileChanged`): the new DrawList, or nullptr after
   // printing why not (the last good scene stays). The parsing stays out of gpu/.
   std::function<const scene::DrawList*()> reload;

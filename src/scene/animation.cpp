@@ -144,8 +144,14 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
           a.sensorTargets.insert(target.get());
       continue;
     }
-    if (node->kind == x3d::NodeKind::TouchSensor) {
-      a.touchSensors.push_back(static_cast<x3d::TouchSensor*>(node));
+    if (x3d::isKeyDeviceSensor(node->kind)) {
+      a.keySensors.push_back(node);
+      for (const x3d::FieldBinding& f : node->type->fields)
+        if (f.get && f.set) save(node, &f);
+      continue;
+    }
+    if (x3d::isPointingSensor(node->kind)) {
+      a.pointingSensors.push_back(static_cast<x3d::PointingSensor*>(node));
       for (const x3d::FieldBinding& f : node->type->fields)
         if (f.get && f.set) save(node, &f);
       continue;
@@ -228,7 +234,8 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
       stepBecause(r.loc, "a ROUTE into " + std::string(route.to->typeName) + "." + std::string(input));
     else if (to == x3d::NodeKind::TimeSensor)
       stepBecause(r.loc, "a ROUTE into TimeSensor." + std::string(input));
-    else if (x3d::isEnvironmentSensor(route.from->kind) || route.from->kind == x3d::NodeKind::TouchSensor)
+    else if (x3d::isEnvironmentSensor(route.from->kind) || x3d::isPointingSensor(route.from->kind) ||
+             x3d::isKeyDeviceSensor(route.from->kind))
       stepBecause(r.loc, "a ROUTE from " + std::string(route.from->typeName));
     // inputTrue and inputFalse send only for one value: what they drive holds the last one.
     else if (route.from->kind == x3d::NodeKind::BooleanFilter && route.fromField->name != "inputNegate")
@@ -255,6 +262,8 @@ Animation::Snapshot take(const Animation& a) {
       .environmentRuns = a.environmentRuns,
       .pointerDone = a.pointerDone,
       .pointer = a.pointer,
+      .keyDone = a.keyDone,
+      .keys = a.keys,
       .tick = a.tick};
   s.fields.reserve(a.initial.size());
   for (const Animation::Saved& saved : a.initial) s.fields.push_back(saved.field->get(*saved.node));
@@ -279,6 +288,8 @@ void restore(Animation& a, const Animation::Snapshot& s) {
   a.environmentRuns = s.environmentRuns;
   a.pointerDone = s.pointerDone;
   a.pointer = s.pointer;
+  a.keyDone = s.keyDone;
+  a.keys = s.keys;
   a.tick = s.tick;
 }
 

@@ -7,7 +7,7 @@
 //
 // Stepped, for a scene with state that builds up over events (a Script, a follower, a BooleanToggle or
 // TimeTrigger that receives events, a sequencer's next or previous routed, a ROUTE into a
-// TimeSensor, from an environmental sensor or a TouchSensor, or from BooleanFilter's inputTrue or inputFalse,
+// TimeSensor, from an environmental or pointing device sensor, or from BooleanFilter's inputTrue or inputFalse,
 // which send for one value only):
 // the world runs from time 0 in steps of Animation::step (1/60 s by default), one cascade per
 // timestamp, each TimeSensor sending what changed since the last step as 8.4.1 says (isActive
@@ -43,6 +43,7 @@
 
 #include "scene/environment_sensors.h"
 #include "scene/followers.h"
+#include "scene/key_sensors.h"
 #include "scene/pointing_sensors.h"
 #include "scene/script_runtime.h"
 #include "x3d/diagnostics.h"
@@ -103,19 +104,26 @@ struct Animation {
   std::unordered_set<const x3d::Node*> sensorTargets;
   std::optional<Camera> viewer;
   Viewport viewport;
-  // The TouchSensors, and the pointer's inputs in time order (World::pointer logs them), of
+  // The pointing device sensors, and the pointer's inputs in time order (World::pointer logs them), of
   // which the first `pointerDone` were delivered (pointing_sensors.h).
-  std::vector<x3d::TouchSensor*> touchSensors;
+  std::vector<x3d::PointingSensor*> pointingSensors;
   std::vector<PointerInput> pointerInputs;
   size_t pointerDone = 0;
   PointerState pointer;
+  // The KeySensors and StringSensors, and the keys' inputs in time order (World::key), of which
+  // the first `keyDone` were delivered (key_sensors.h).
+  std::vector<x3d::Node*> keySensors;
+  std::vector<KeyInput> keyInputs;
+  size_t keyDone = 0;
+  KeyState keys;
   // The Scripts with code, run in the stepped runtime (script_runtime.h); null: none.
   std::unique_ptr<ScriptRuntime> scripts;
   size_t fileRoutes = 0;  // routes[0, fileRoutes) are the file's; scripts add after them
   // Something moves over time: a TimeSensor, a follower or an environmental sensor (the viewer
   // moves), with a ROUTE to carry it, or a Script (its prepareEvents() runs at every timestamp, and it may set nodes directly).
   bool animates() const {
-    return ((!sensors.empty() || !followers.empty() || !environmentSensors.empty() || !touchSensors.empty()) &&
+    return ((!sensors.empty() || !followers.empty() || !environmentSensors.empty() || !pointingSensors.empty() ||
+             !keySensors.empty()) &&
             !routes.empty()) ||
            scripts;
   }
@@ -134,6 +142,8 @@ struct Animation {
     std::vector<EnvironmentRun> environmentRuns;
     size_t pointerDone = 0;
     PointerState pointer;
+    size_t keyDone = 0;
+    KeyState keys;
     int64_t tick = -1;                     // the last step run: time tick * step
   };
   // The stepped runtime's state: the file's (to start again from), the current, and the last

@@ -192,7 +192,7 @@ struct Draw {
   int32_t pointing = -1;                   // into DrawList::pointingGroups; -1: none senses it
 };
 
-// The TouchSensors that sense a Shape (20.2.1): those of its nearest ancestor group that has
+// The pointing device sensors (and Anchors) that sense a Shape (20.2.1): those of its nearest ancestor group that has
 // any, in the group's coordinate system (each instance of a USEd group is a group of its own).
 struct PointingGroup {
   std::vector<const x3d::Node*> sensors;
@@ -267,6 +267,7 @@ struct DrawList {
   // Every Viewpoint's camera in document order (the first is `camera`), for the window's
   // PageUp/PageDown. Empty without Viewpoint nodes.
   std::vector<Camera> viewpoints;
+  std::vector<std::string> viewpointNames;  // their DEF names, parallel
   bool headlight = true;  // NavigationInfo.headlight: a viewer-space light, added per frame
   // An LOD or Billboard was met: the list holds for the viewer it was made for, and a moving
   // camera needs a new flatten (FlattenOptions::viewer). Static lists never do.

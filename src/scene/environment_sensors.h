@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "scene/drawlist.h"
-#include "x3d/nodes.h"
+#include "x3d/nodes_sensors.h"
 
 namespace scene {
 

@@ -76,13 +76,19 @@ void runTimestamp(Animation& a, double now, double before, AnimateResult& result
   cascade.run();
   // The pointer's next input, if it came by now.
   if (a.pointerDone < a.pointerInputs.size() && a.pointerInputs[a.pointerDone].time <= now + 1e-9) {
-    auto sensorOf = [&](const x3d::Node* node) -> x3d::TouchSensor* {
-      for (x3d::TouchSensor* s : a.touchSensors)
+    auto sensorOf = [&](const x3d::Node* node) -> x3d::PointingSensor* {
+      for (x3d::PointingSensor* s : a.pointingSensors)
         if (s == node) return s;
       return nullptr;
     };
     deliverPointer(a.pointerInputs[a.pointerDone++], a.pointer, sensorOf, now,
-                   [&](x3d::TouchSensor& sensor, std::string_view output) { cascade.sendField(&sensor, output); });
+                   [&](x3d::PointingSensor& sensor, std::string_view output) { cascade.sendField(&sensor, output); });
+    cascade.run();
+  }
+  // The keyboard's next input, if it came by now.
+  if (a.keyDone < a.keyInputs.size() && a.keyInputs[a.keyDone].time <= now + 1e-9) {
+    deliverKey(a.keyInputs[a.keyDone++], a.keys, a.keySensors,
+               [&](x3d::Node& sensor, std::string_view output) { cascade.sendField(&sensor, output); });
     cascade.run();
   }
   // The environmental sensors, from where the viewer is now.

@@ -115,11 +115,11 @@ class Flattener {
   // siblings are visited, so a light's position among its siblings does not matter.
   void visitChildren(const std::vector<x3d::NodePtr>& children, const glm::mat4& worldFromLocal,
                      std::vector<uint32_t> scopedLights) {
-    // TouchSensors among the children sense the geometry below this group (20.2.1), unless a
+    // Pointing device sensors among the children sense the geometry below this group (20.2.1), unless a
     // lower group has its own.
     const int32_t outerPointing = pointing_;
     for (const x3d::NodePtr& child : children) {
-      if (child->kind != x3d::NodeKind::TouchSensor) continue;
+      if (!x3d::isPointingSensor(child->kind)) continue;
       if (pointing_ == outerPointing) {
         pointing_ = int32_t(out_.pointingGroups.size());
         out_.pointingGroups.push_back({.worldFromSensor = worldFromLocal});
@@ -177,7 +177,17 @@ class Flattener {
         return visitChildren(bb.children, worldFromLocal * billboardRotation(bb, worldFromLocal, viewer_),
                              scopedLights);
       }
-      case K::Group: case K::StaticGroup: case K::Collision: case K::Anchor: case K::Inline:
+      case K::Anchor: {
+        // An Anchor senses its children as a TouchSensor would (20.2.1), unless a lower group
+        // has a sensor of its own.
+        const int32_t outerPointing = pointing_;
+        pointing_ = int32_t(out_.pointingGroups.size());
+        out_.pointingGroups.push_back({.sensors = {&node}, .worldFromSensor = worldFromLocal});
+        visitChildren(static_cast<const x3d::GroupingNode&>(node).children, worldFromLocal, scopedLights);
+        pointing_ = outerPointing;
+        return;
+      }
+      case K::Group: case K::StaticGroup: case K::Collision: case K::Inline:
       case K::CADAssembly: case K::CADFace: case K::CADLayer:
         return visitChildren(static_cast<const x3d::GroupingNode&>(node).children, worldFromLocal, scopedLights);
       case K::Shape:
@@ -286,6 +296,7 @@ class Flattener {
                                " is outside (0, pi); using pi/4");
     }
     out_.viewpoints.push_back(*camera);
+    out_.viewpointNames.push_back(v.defName);
     if (!viewpointBound_) out_.camera = *camera;
     viewpointBound_ = true;
   }

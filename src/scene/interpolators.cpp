@@ -176,11 +176,14 @@ glm::vec4 slerpRotation(const glm::vec4& a, const glm::vec4& b, float t) {
     float s = std::sin(theta);
     q = qa * (std::sin((1 - t) * theta) / s) + qb * (std::sin(t * theta) / s);
   }
+  // No rotation: any axis will do; a's keeps the output steady.
+  return axisAngleOf(q, glm::vec3(a));
+}
+
+glm::vec4 axisAngleOf(const glm::quat& q, const glm::vec3& restingAxis) {
   float angle = 2.0f * std::acos(std::clamp(q.w, -1.0f, 1.0f));
   float sinHalf = std::sqrt(std::max(0.0f, 1.0f - q.w * q.w));
-  // No rotation: any axis will do; a's keeps the output steady.
-  if (sinHalf < 1e-6f)
-    return {glm::length(glm::vec3(a)) > 0.0f ? glm::vec3(a) : glm::vec3(0, 0, 1), 0.0f};
+  if (sinHalf < 1e-6f) return {glm::length(restingAxis) > 0.0f ? restingAxis : glm::vec3(0, 0, 1), 0.0f};
   return {glm::vec3(q.x, q.y, q.z) / sinHalf, angle};
 }
 

@@ -22,6 +22,8 @@ KeySpan findSpan(const std::vector<float>& key, size_t count, float f);
 
 // An axis-angle rotation as a unit quaternion (a zero axis: no rotation).
 glm::quat quatOf(const glm::vec4& axisAngle);
+// A unit quaternion as axis-angle; no rotation keeps `restingAxis` (0 0 1 when zero).
+glm::vec4 axisAngleOf(const glm::quat& q, const glm::vec3& restingAxis);
 // Axis-angle rotations along the shorter arc (quaternion slerp; q and -q are one rotation).
 glm::vec4 slerpRotation(const glm::vec4& a, const glm::vec4& b, float t);
 // Unit vectors along their great circle; the result is unit length.

@@ -7,8 +7,17 @@
 namespace scene {
 namespace {
 
-bool holds(const std::vector<x3d::TouchSensor*>& list, const x3d::TouchSensor* s) {
+bool holds(const std::vector<x3d::PointingSensor*>& list, const x3d::PointingSensor* s) {
   return std::find(list.begin(), list.end(), s) != list.end();
+}
+
+// A TouchSensor's hit outputs, when they change.
+void sendHit(x3d::TouchSensor& s, const PointerInput& input,
+             const std::function<void(x3d::PointingSensor&, std::string_view)>& sent) {
+  if (s.hitPoint_changed != input.hitPoint) s.hitPoint_changed = input.hitPoint, sent(s, "hitPoint_changed");
+  if (s.hitNormal_changed != input.hitNormal) s.hitNormal_changed = input.hitNormal, sent(s, "hitNormal_changed");
+  if (s.hitTexCoord_changed != input.hitTexCoord)
+    s.hitTexCoord_changed = input.hitTexCoord, sent(s, "hitTexCoord_changed");
 }
 
 }  // namespace
@@ -17,10 +26,13 @@ PointerInput pick(const DrawList& list, const Camera& camera, uint32_t width, ui
                   uint32_t y) {
   PointerInput input;
   if (list.pointingGroups.empty() || x >= width || y >= height) return input;
+  const Ray ray = pixelRay(camera, width, height, float(x), float(y));
+  input.rayOrigin = ray.origin, input.rayDirection = ray.direction;
   std::optional<Hit> hit = castRay(list, camera, width, height, x, y);
   if (!hit || list.draws[hit->draw].pointing < 0) return input;
   const PointingGroup& group = list.pointingGroups[size_t(list.draws[hit->draw].pointing)];
   input.over = group.sensors;
+  input.worldFromSensor = group.worldFromSensor;
   const glm::mat4 sensorFromWorld = glm::inverse(group.worldFromSensor);
   input.hitPoint = glm::vec3(sensorFromWorld * glm::vec4(hit->position, 1.0f));
   // Normals go by the inverse transpose: from world to the sensor's system, the transpose of
@@ -33,36 +45,46 @@ PointerInput pick(const DrawList& list, const Camera& camera, uint32_t width, ui
 }
 
 void deliverPointer(const PointerInput& input, PointerState& state,
-                    const std::function<x3d::TouchSensor*(const x3d::Node*)>& sensorOf, double now,
-                    const std::function<void(x3d::TouchSensor&, std::string_view)>& sent) {
-  std::vector<x3d::TouchSensor*> over;
+                    const std::function<x3d::PointingSensor*(const x3d::Node*)>& sensorOf, double now,
+                    const std::function<void(x3d::PointingSensor&, std::string_view)>& sent) {
+  std::vector<x3d::PointingSensor*> over;
   for (const x3d::Node* node : input.over)
-    if (x3d::TouchSensor* s = sensorOf(node); s && s->enabled && !holds(over, s)) over.push_back(s);
-  for (x3d::TouchSensor* s : state.over)
+    if (x3d::PointingSensor* s = sensorOf(node); s && s->enabled && !holds(over, s)) over.push_back(s);
+  for (x3d::PointingSensor* s : state.over)
     if (!holds(over, s)) s->isOver = false, sent(*s, "isOver");
-  for (x3d::TouchSensor* s : over) {
+  for (x3d::PointingSensor* s : over) {
     if (!holds(state.over, s)) s->isOver = true, sent(*s, "isOver");
-    if (s->hitPoint_changed != input.hitPoint) s->hitPoint_changed = input.hitPoint, sent(*s, "hitPoint_changed");
-    if (s->hitNormal_changed != input.hitNormal) s->hitNormal_changed = input.hitNormal, sent(*s, "hitNormal_changed");
-    if (s->hitTexCoord_changed != input.hitTexCoord)
-      s->hitTexCoord_changed = input.hitTexCoord, sent(*s, "hitTexCoord_changed");
+    if (s->kind == x3d::NodeKind::TouchSensor) sendHit(static_cast<x3d::TouchSensor&>(*s), input, sent);
   }
   if (input.pressed && !state.pressed) {
     state.active = over;
-    for (x3d::TouchSensor* s : over) s->isActive = true, sent(*s, "isActive");
-  } else if (!input.pressed && state.pressed) {
-    for (x3d::TouchSensor* s : state.active) {
+    for (x3d::PointingSensor* s : over) {
+      s->isActive = true;
+      sent(*s, "isActive");
+      if (x3d::isDragSensor(s->kind))
+        state.drags.push_back(startDrag(static_cast<x3d::DragSensor&>(*s), input.worldFromSensor, input.hitPoint,
+                                        input.rayDirection));
+    }
+  } else if (input.pressed) {
+    for (DragTrack& drag : state.drags)
+      trackDrag(drag, input.rayOrigin, input.rayDirection, [&](std::string_view output) { sent(*drag.sensor, output); });
+  } else if (state.pressed) {
+    for (x3d::PointingSensor* s : state.active) {
       s->isActive = false;
       sent(*s, "isActive");
-      if (holds(over, s)) s->touchTime = now, sent(*s, "touchTime");
+      if (s->kind == x3d::NodeKind::TouchSensor && holds(over, s))
+        static_cast<x3d::TouchSensor&>(*s).touchTime = now, sent(*s, "touchTime");
     }
+    for (DragTrack& drag : state.drags) endDrag(drag, [&](std::string_view output) { sent(*drag.sensor, output); });
     state.active.clear();
+    state.drags.clear();
   }
   // A sensor disabled while active lets go.
-  std::erase_if(state.active, [&](x3d::TouchSensor* s) {
+  std::erase_if(state.active, [&](x3d::PointingSensor* s) {
     if (s->enabled) return false;
     s->isActive = false;
     sent(*s, "isActive");
+    std::erase_if(state.drags, [&](const DragTrack& d) { return d.sensor == s; });
     return true;
   });
   state.over = std::move(over);

@@ -11,8 +11,7 @@ std::optional<Hit> castRay(const DrawList& list, uint32_t width, uint32_t height
   return castRay(list, list.camera, width, height, x, y);
 }
 
-std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
-                           uint32_t x, uint32_t y) {
+Ray pixelRay(const Camera& camera, uint32_t width, uint32_t height, float x, float y) {
   glm::mat4 worldFromClip = glm::inverse(clipFromView(camera, width, height) * glm::inverse(camera.worldFromView));
   glm::vec2 ndc((x + 0.5f) / width * 2 - 1, (y + 0.5f) / height * 2 - 1);
   auto unproject = [&](float depth) {
@@ -22,7 +21,12 @@ std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t 
   // An orthographic camera's rays are parallel: each starts on the near plane (depth 1, the
   // depth is reversed), not at the eye.
   glm::vec3 origin = camera.orthographic ? unproject(1.0f) : camera.position();
-  glm::vec3 dir = glm::normalize(unproject(0.5f) - origin);
+  return {origin, glm::normalize(unproject(0.5f) - origin)};
+}
+
+std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
+                           uint32_t x, uint32_t y) {
+  const auto [origin, dir] = pixelRay(camera, width, height, float(x), float(y));
 
   std::optional<Hit> best;
   float bestT = INFINITY;

@@ -23,6 +23,13 @@ struct Hit {
   bool backFace = false;   // seen from behind (only for solid FALSE draws)
 };
 
+// The camera ray through the centre of pixel (x, y) of a width x height view (y down), in
+// world coordinates; `direction` is unit length.
+struct Ray {
+  glm::vec3 origin, direction;
+};
+Ray pixelRay(const Camera& camera, uint32_t width, uint32_t height, float x, float y);
+
 // Triangles only: lines and points are not hit. Culled back faces (solid TRUE) are not hit.
 std::optional<Hit> castRay(const DrawList& drawList, uint32_t width, uint32_t height,
                            uint32_t x, uint32_t y);

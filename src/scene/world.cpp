@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <numeric>
 #include <unordered_set>
 
 #include "x3d/fields.h"
+#include "x3d/nodes_grouping.h"
 #include "x3d/node_types.h"
 
 namespace scene {
@@ -92,19 +94,59 @@ WorldUpdate World::goTo(double t) {
   return flattenAgain(&changes.changed);
 }
 
+namespace {
+
+// The link of an Anchor's first url that can be opened here.
+World::Link linkOf(const x3d::Anchor& anchor, const base::UrlResolver& urls) {
+  std::string why;
+  for (const std::string& url : anchor.url) {
+    const size_t hash = url.find('#');
+    const std::string file = url.substr(0, hash), viewpoint = hash == std::string::npos ? "" : url.substr(hash + 1);
+    if (file.empty()) return {.viewpoint = viewpoint};
+    const base::ResolvedUrl resolved = urls.resolve(file, anchor.loc.file);
+    if (resolved.ok() && std::filesystem::is_regular_file(resolved.path)) return {.file = resolved.path, .viewpoint = viewpoint};
+    why += (why.empty() ? "" : "; ") + url + ": " + (resolved.ok() ? "no such file" : resolved.why(urls.rootShown()));
+  }
+  const x3d::Diagnostic warning{anchor.loc, x3d::Severity::Warning,
+                                "Anchor: no url to open (" + (why.empty() ? "none given" : why) + ")"};
+  return {.error = warning.format()};
+}
+
+}  // namespace
+
 bool World::pointer(uint32_t x, uint32_t y, uint32_t width, uint32_t height, bool pressed,
                     const std::optional<Camera>& camera) {
-  if (!ok() || animation_.touchSensors.empty()) return false;
+  if (!ok() || drawList_.pointingGroups.empty()) return false;
   PointerInput input = pick(drawList_, camera.value_or(drawList_.camera), width, height, x, y);
   input.pressed = pressed;
+  // An Anchor is followed on a release over the one the press was over.
+  const auto anchorAt = std::find_if(input.over.begin(), input.over.end(),
+                                     [](const x3d::Node* n) { return n->kind == x3d::NodeKind::Anchor; });
+  const x3d::Node* anchor = anchorAt == input.over.end() ? nullptr : *anchorAt;
+  if (pressed && !pointerDown_) pressedAnchor_ = anchor;
+  if (!pressed && pointerDown_ && anchor && anchor == pressedAnchor_)
+    link_ = linkOf(static_cast<const x3d::Anchor&>(*anchor), settings_.urls);
+  if (!pressed) pressedAnchor_ = nullptr;
+  pointerDown_ = pressed;
+  if (animation_.pointingSensors.empty()) return anchor != nullptr;
   // Just after the last time shown: the next timestamp delivers it, now and when the world is
   // stepped again from 0.
   input.time = std::max(time_ + 1e-6, animation_.pointerInputs.empty() ? 0.0 : animation_.pointerInputs.back().time);
-  const bool over = std::any_of(input.over.begin(), input.over.end(), [](const x3d::Node* n) {
-    return static_cast<const x3d::TouchSensor*>(n)->enabled;
+  const bool over = anchor || std::any_of(input.over.begin(), input.over.end(), [](const x3d::Node* n) {
+    return x3d::isPointingSensor(n->kind) && static_cast<const x3d::PointingSensor*>(n)->enabled;
   });
   animation_.pointerInputs.push_back(std::move(input));
   return over;
+}
+
+bool World::key(KeyInput input) {
+  if (!ok() || animation_.keySensors.empty()) return false;
+  input.time = std::max(time_ + 1e-6, animation_.keyInputs.empty() ? 0.0 : animation_.keyInputs.back().time);
+  animation_.keyInputs.push_back(std::move(input));
+  return std::any_of(animation_.keySensors.begin(), animation_.keySensors.end(), [](const x3d::Node* n) {
+    return n->kind == x3d::NodeKind::KeySensor ? static_cast<const x3d::KeySensor*>(n)->enabled
+                                               : static_cast<const x3d::StringSensor*>(n)->enabled;
+  });
 }
 
 WorldUpdate World::viewFrom(const std::optional<Camera>& viewer) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -73,11 +74,22 @@ class World {
   const std::optional<Camera>& viewer() const { return viewer_; }
   // The pointer at pixel (x, y) of a width x height view through `camera` (the window's
   // navigated camera; none: the bound Viewpoint's), its button down or not: what is under it is
-  // picked now, and the TouchSensors see it at the next timestamp after the last goTo() (one
-  // input per timestamp, pointing_sensors.h). True when it is over geometry a TouchSensor
-  // senses, where the window lets the sensor have the drag instead of turning the camera.
+  // picked now, and the pointing device sensors see it at the next timestamp after the last
+  // goTo() (one input per timestamp, pointing_sensors.h). True when it is over geometry a
+  // sensor senses, where the window lets the sensor have the drag instead of turning the camera.
   bool pointer(uint32_t x, uint32_t y, uint32_t width, uint32_t height, bool pressed,
                const std::optional<Camera>& camera);
+  // What a click on an Anchor's children asks for (9.4.1): its first url that is a local file
+  // that exists (relative to the Anchor's file; `file` empty: this scene) and the Viewpoint
+  // after '#' to bind; or `error` when none of its urls can be opened. Taken once.
+  struct Link {
+    std::string file, viewpoint, error;
+  };
+  std::optional<Link> takeLink() { return std::exchange(link_, std::nullopt); }
+  // A key going down or up, for the scene's KeySensors and StringSensors: they see it at the
+  // next timestamp after the last goTo(), as the pointer's inputs. True when the scene has an
+  // enabled one, where the window leaves the character keys to the scene.
+  bool key(KeyInput input);
   // Sets a field of the node named `defName` from its text in the file's encoding, as the
   // file could have set it, and flattens again. An unknown name, a field that cannot be set or
   // a bad value is an error, and the scene stays as it was.
@@ -107,6 +119,9 @@ class World {
   FlattenCache cache_;
   DrawList drawList_;
   std::optional<Camera> viewer_;
+  const x3d::Node* pressedAnchor_ = nullptr;  // the Anchor the left button went down over
+  bool pointerDown_ = false;
+  std::optional<Link> link_;
   double time_ = 0.0;  // of the last goTo()
   double parseSeconds_ = 0, flattenSeconds_ = 0;
 };

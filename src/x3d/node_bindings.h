@@ -11,6 +11,7 @@
 #include "x3d/fields.h"
 #include "x3d/node_types.h"
 #include "x3d/nodes_grouping.h"
+#include "x3d/nodes_sensors.h"
 #include "x3d/script_node.h"
 
 namespace x3d::node_tables {
@@ -211,6 +212,11 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, TransformSensor>) return NodeKind::TransformSensor;
   else if constexpr (std::is_same_v<N, VisibilitySensor>) return NodeKind::VisibilitySensor;
   else if constexpr (std::is_same_v<N, TouchSensor>) return NodeKind::TouchSensor;
+  else if constexpr (std::is_same_v<N, PlaneSensor>) return NodeKind::PlaneSensor;
+  else if constexpr (std::is_same_v<N, CylinderSensor>) return NodeKind::CylinderSensor;
+  else if constexpr (std::is_same_v<N, SphereSensor>) return NodeKind::SphereSensor;
+  else if constexpr (std::is_same_v<N, KeySensor>) return NodeKind::KeySensor;
+  else if constexpr (std::is_same_v<N, StringSensor>) return NodeKind::StringSensor;
   else if constexpr (std::is_same_v<N, ScalarInterpolator>) return NodeKind::ScalarInterpolator;
   else if constexpr (std::is_same_v<N, PositionInterpolator>) return NodeKind::PositionInterpolator;
   else if constexpr (std::is_same_v<N, PositionInterpolator2D>) return NodeKind::PositionInterpolator2D;

@@ -91,6 +91,17 @@ std::vector<FieldBinding> environmentSensorFields() {
           outputOnly("exitTime", &S::exitTime)};
 }
 
+// --- Pointing device sensors (20.3) ------------------------------------------------------------
+template <class S>
+std::vector<FieldBinding> pointingSensorFields() {
+  return {field("enabled", &S::enabled), outputOnly("isOver", &S::isOver), outputOnly("isActive", &S::isActive)};
+}
+template <class S>
+std::vector<FieldBinding> dragSensorFields() {
+  return concat(pointingSensorFields<S>(), {field("autoOffset", &S::autoOffset),
+                                            outputOnly("trackPoint_changed", &S::trackPoint_changed)});
+}
+
 std::vector<NodeType> environmentSensorTypes() {
   using F = FieldType;
   return {
@@ -107,13 +118,45 @@ std::vector<NodeType> environmentSensorTypes() {
        {singleNode("targetObject", &TransformSensor::targetObject)}, {"description"}},
       {"VisibilitySensor", "children", creator<VisibilitySensor>(), environmentSensorFields<VisibilitySensor>(),
        {}, {"description"}},
-      // 20.4.4 (a pointing device sensor, kept with these: both are stepped by the runtime)
+      // 20.4 (pointing device sensors, kept with these: both are stepped by the runtime)
       {"TouchSensor", "children", creator<TouchSensor>(),
-       {field("enabled", &TouchSensor::enabled), outputOnly("isOver", &TouchSensor::isOver),
-        outputOnly("isActive", &TouchSensor::isActive), outputOnly("touchTime", &TouchSensor::touchTime),
-        outputOnly("hitPoint_changed", &TouchSensor::hitPoint_changed),
-        outputOnly("hitNormal_changed", &TouchSensor::hitNormal_changed),
-        outputOnly("hitTexCoord_changed", &TouchSensor::hitTexCoord_changed)},
+       concat(pointingSensorFields<TouchSensor>(),
+              {outputOnly("touchTime", &TouchSensor::touchTime),
+               outputOnly("hitPoint_changed", &TouchSensor::hitPoint_changed),
+               outputOnly("hitNormal_changed", &TouchSensor::hitNormal_changed),
+               outputOnly("hitTexCoord_changed", &TouchSensor::hitTexCoord_changed)}),
+       {}, {"description"}},
+      {"PlaneSensor", "children", creator<PlaneSensor>(),
+       concat(dragSensorFields<PlaneSensor>(),
+              {field("axisRotation", &PlaneSensor::axisRotation, F::SFRotation),
+               field("minPosition", &PlaneSensor::minPosition), field("maxPosition", &PlaneSensor::maxPosition),
+               field("offset", &PlaneSensor::offset),
+               outputOnly("translation_changed", &PlaneSensor::translation_changed)}),
+       {}, {"description"}},
+      {"CylinderSensor", "children", creator<CylinderSensor>(),
+       concat(dragSensorFields<CylinderSensor>(),
+              {field("axisRotation", &CylinderSensor::axisRotation, F::SFRotation),
+               field("diskAngle", &CylinderSensor::diskAngle), field("minAngle", &CylinderSensor::minAngle),
+               field("maxAngle", &CylinderSensor::maxAngle), field("offset", &CylinderSensor::offset),
+               outputOnly("rotation_changed", &CylinderSensor::rotation_changed, F::SFRotation)}),
+       {}, {"description"}},
+      // 21.4 (key device sensors)
+      {"KeySensor", "children", creator<KeySensor>(),
+       {field("enabled", &KeySensor::enabled), outputOnly("isActive", &KeySensor::isActive),
+        outputOnly("actionKeyPress", &KeySensor::actionKeyPress),
+        outputOnly("actionKeyRelease", &KeySensor::actionKeyRelease), outputOnly("altKey", &KeySensor::altKey),
+        outputOnly("controlKey", &KeySensor::controlKey), outputOnly("shiftKey", &KeySensor::shiftKey),
+        outputOnly("keyPress", &KeySensor::keyPress), outputOnly("keyRelease", &KeySensor::keyRelease)},
+       {}, {"description"}},
+      {"StringSensor", "children", creator<StringSensor>(),
+       {field("enabled", &StringSensor::enabled), field("deletionAllowed", &StringSensor::deletionAllowed),
+        outputOnly("isActive", &StringSensor::isActive), outputOnly("enteredText", &StringSensor::enteredText),
+        outputOnly("finalText", &StringSensor::finalText)},
+       {}, {"description"}},
+      {"SphereSensor", "children", creator<SphereSensor>(),
+       concat(dragSensorFields<SphereSensor>(),
+              {field("offset", &SphereSensor::offset, F::SFRotation),
+               outputOnly("rotation_changed", &SphereSensor::rotation_changed, F::SFRotation)}),
        {}, {"description"}},
   };
 }
@@ -245,8 +288,10 @@ std::vector<NodeType> groupingTypes() {
   return {
       {"Collision", "children", creator<Collision>(), {},
        {childrenSlot(), singleNode("proxy", &Collision::proxy)}, with({"enabled"})},
-      {"Anchor", "children", creator<Anchor>(), {}, {childrenSlot()},
-       with({"url", "description", "parameter", "autoRefresh", "autoRefreshTimeLimit", "load"})},
+      {"Anchor", "children", creator<Anchor>(),
+       {field("url", &Anchor::url), field("description", &Anchor::description),
+        field("parameter", &Anchor::parameter)},
+       {childrenSlot()}, with({"autoRefresh", "autoRefreshTimeLimit", "load"})},
       {"StaticGroup", "children", creator<StaticGroup>(), {}, {childrenSlot()}, kBounds},
       {"Switch", "children", creator<Switch>(), {field("whichChoice", &Switch::whichChoice)},
        {childrenSlot(), childrenSlotNamed("choice")}, kBounds},
@@ -272,8 +317,7 @@ std::vector<NodeType> groupingTypes() {
   };
 }
 
-// Nodes with nothing to draw: accepted without a word (7 Metadata; 20's drag sensors, 21's key
-// sensors; 16 Sound).
+// Nodes with nothing to draw: accepted without a word (7 Metadata; 16 Sound).
 std::vector<NodeType> noPictureTypes() {
   std::vector<NodeType> out;
   auto add = [&](std::string_view name, std::string_view container) {
@@ -285,9 +329,7 @@ std::vector<NodeType> noPictureTypes() {
                                 "MetadataInteger", "MetadataSet", "MetadataString"})
     add(name, "metadata");
   for (std::string_view name :
-       {"KeySensor",
-        "StringSensor", "PlaneSensor", "SphereSensor", "CylinderSensor", "Sound",
-        "SpatialSound"})
+       {"Sound", "SpatialSound"})
     add(name, "children");
   add("AudioClip", "source");
   return out;

@@ -50,8 +50,10 @@ enum class NodeKind : uint8_t {
   Script,
   // environmental sensors (22)
   ProximitySensor, TransformSensor, VisibilitySensor,
-  // pointing device sensors (20)
-  TouchSensor,
+  // pointing device sensors (20): TouchSensor, then the drag sensors
+  TouchSensor, PlaneSensor, CylinderSensor, SphereSensor,
+  // key device sensors (21)
+  KeySensor, StringSensor,
 };
 
 constexpr bool isGrouping(NodeKind k) { return k >= NodeKind::Group && k <= NodeKind::CADPart; }
@@ -66,6 +68,9 @@ constexpr bool isDamper(NodeKind k) { return k >= NodeKind::ColorDamper && k <= 
 constexpr bool isEnvironmentSensor(NodeKind k) {
   return k >= NodeKind::ProximitySensor && k <= NodeKind::VisibilitySensor;
 }
+constexpr bool isPointingSensor(NodeKind k) { return k >= NodeKind::TouchSensor && k <= NodeKind::SphereSensor; }
+constexpr bool isDragSensor(NodeKind k) { return k >= NodeKind::PlaneSensor && k <= NodeKind::SphereSensor; }
+constexpr bool isKeyDeviceSensor(NodeKind k) { return k == NodeKind::KeySensor || k == NodeKind::StringSensor; }
 constexpr bool isViewpoint(NodeKind k) { return k == NodeKind::Viewpoint || k == NodeKind::OrthoViewpoint; }
 
 struct NodeType;  // node_types.h: the table entry of a node type
@@ -502,38 +507,6 @@ struct SequencerNode : Node {
   // resets it with the fields.
   int64_t index = -1;
 };
-// --- Environmental sensors (ISO/IEC 19775-1, 22) ----------------------------------------------
-// A box in the sensor's coordinate system; the event runtime (scene/environment_sensors.cpp)
-// sets the outputs as the viewer or a target moves through it.
-struct EnvironmentSensor : Node {
-  bool enabled = true;
-  glm::vec3 center{0.0f}, size{0.0f};
-  // outputs
-  bool isActive = false;
-  double enterTime = 0.0, exitTime = 0.0;
-};
-struct ProximitySensor : EnvironmentSensor {
-  glm::vec3 position_changed{0.0f}, centerOfRotation_changed{0.0f};
-  glm::vec4 orientation_changed{0, 0, 1, 0};
-};
-struct TransformSensor : EnvironmentSensor {
-  NodePtr targetObject;
-  glm::vec3 position_changed{0.0f};
-  glm::vec4 orientation_changed{0, 0, 1, 0};
-};
-struct VisibilitySensor : EnvironmentSensor {};
-
-// --- Pointing device sensors (ISO/IEC 19775-1, 20) ---------------------------------------------
-// It senses the geometry of its parent group's descendants (scene/pointing_sensors.h).
-struct TouchSensor : Node {
-  bool enabled = true;
-  // outputs
-  bool isOver = false, isActive = false;
-  double touchTime = 0.0;
-  glm::vec3 hitPoint_changed{0.0f}, hitNormal_changed{0, 0, 1};
-  glm::vec2 hitTexCoord_changed{0.0f};
-};
-
 struct BooleanSequencer : SequencerNode {
   bool value_changed = false;
 };

@@ -9,7 +9,12 @@ namespace x3d {
 struct Collision : GroupingNode {
   NodePtr proxy;
 };
-struct Anchor : GroupingNode {};       // 9.4.1: a link; the picture is its children
+// 9.4.1: a link; the picture is its children. A click on them (the window) opens the first url
+// that is a local file, or binds a Viewpoint ("#name", "file.x3d#name").
+struct Anchor : GroupingNode {
+  std::vector<std::string> url, parameter;
+  std::string description;
+};
 struct StaticGroup : GroupingNode {};  // 10.4.3: a Group whose children never change
 
 // Switch (10.4.4): draws children[whichChoice]; -1 or out of range draws nothing.

@@ -40,6 +40,7 @@ const NamedFields kLengths[] = {
     {"FontStyle", {"size"}},
     {"Text", {"length", "maxExtent"}},
     {"LOD", {"center", "range"}},
+    {"PlaneSensor", {"minPosition", "maxPosition", "offset"}},
     {"PositionInterpolator", {"keyValue"}},
     {"CoordinateInterpolator", {"keyValue"}},
 };
@@ -55,6 +56,7 @@ const NamedFields kAngles[] = {
     {"Arc2D", {"startAngle", "endAngle"}},
     {"ArcClose2D", {"startAngle", "endAngle"}},
     {"TextureTransform", {"rotation"}},
+    {"CylinderSensor", {"diskAngle", "minAngle", "maxAngle", "offset"}},
 };
 
 bool listed(const NamedFields* table, size_t n, std::string_view node, std::string_view field) {
