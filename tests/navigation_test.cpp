@@ -4,7 +4,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scene/camera.h"
+#include "scene/flatten.h"
 #include "scene/navigation.h"
+#include "x3d/parser.h"
 #include "test_support.h"
 
 namespace {
@@ -98,4 +100,70 @@ TEST(Navigation, PanMovesTheCentreWithTheCursor) {
   float x = (p.x / p.w * 0.5f + 0.5f) * w, y = (p.y / p.w * 0.5f + 0.5f) * h;  // Vulkan: y down
   EXPECT_NEAR(x, w / 2 + 30, 1e-2f);
   EXPECT_NEAR(y, h / 2 + 20, 1e-2f);
+}
+
+// --- WALK, FLY, LOOKAT (NavigationInfo type) ------------------------------------------------
+
+namespace {
+
+scene::Camera standingAt(const glm::vec3& p) {
+  scene::Camera c;
+  c.worldFromView[3] = glm::vec4(p, 1.0f);
+  return c;
+}
+
+}  // namespace
+
+TEST(Navigation, TheFirstKnownTypeOfTheListIsTaken) {
+  using N = scene::NavigationType;
+  EXPECT_EQ(scene::navigationType({"HELICOPTER", "WALK", "FLY"}), N::Walk);
+  EXPECT_EQ(scene::navigationType({"FLY"}), N::Fly);
+  EXPECT_EQ(scene::navigationType({"LOOKAT", "EXAMINE"}), N::LookAt);
+  EXPECT_EQ(scene::navigationType({"ANY"}), N::Examine);
+  EXPECT_EQ(scene::navigationType({"NONE"}), N::None);
+  EXPECT_EQ(scene::navigationType({}), N::Examine);
+}
+
+TEST(Navigation, WalkTurnsRightWhereItStandsAndGoesForwardLevel) {
+  scene::Camera c = standingAt({0, 1.6f, 10});
+  scene::walk(c, false, kPi / 2, 0, 0);
+  expectNear(c.position(), {0, 1.6f, 10});
+  expectNear(forwardOf(c), {1, 0, 0});
+  // Looking up, a step forward stays on the ground's level.
+  scene::walk(c, false, 0, 0.3f, 2);
+  expectNear(c.position(), {2, 1.6f, 10});
+  EXPECT_NEAR(forwardOf(c).y, std::sin(0.3f), 1e-4f);
+  EXPECT_NEAR(glm::vec3(c.worldFromView[0]).y, 0.0f, 1e-5f) << "no roll";
+  // The head stays upright: the pitch stops at 85 degrees.
+  scene::walk(c, false, 0, 3, 0);
+  EXPECT_NEAR(forwardOf(c).y, std::sin(85 * kPi / 180), 1e-4f);
+}
+
+TEST(Navigation, FlyGoesWhereItLooks) {
+  scene::Camera c = standingAt({0, 0, 10});
+  scene::walk(c, true, 0, 0.3f, 2);
+  expectNear(c.position(), {0, 2 * std::sin(0.3f), 10 - 2 * std::cos(0.3f)});
+  scene::walk(c, true, 0, -0.3f, -2);
+  expectNear(c.position(), {0, 2 * std::sin(0.3f), 10 - 2 * std::cos(0.3f) + 2});
+}
+
+TEST(Navigation, LookAtFramesTheBoxFromWhereTheCameraSawIt) {
+  scene::Camera c = standingAt({0, 0, 10});
+  scene::Bounds box;
+  box.add({4, -1, -1});
+  box.add({6, 1, 1});
+  const float fov = kPi / 4;
+  scene::lookAt(c, box, fov);
+  const glm::vec3 towards = glm::normalize(glm::vec3(5, 0, -10));
+  expectNear(forwardOf(c), towards);
+  const float distance = std::sqrt(3.0f) / std::sin(fov / 2);
+  expectNear(c.position(), glm::vec3(5, 0, 0) - towards * distance, 1e-3f);
+  EXPECT_NEAR(glm::dot(glm::vec3(c.worldFromView[1]), glm::vec3(0, 1, 0)), 1.0f, 1e-5f) << "still upright";
+}
+
+TEST(Navigation, TheBoundNavigationInfoGivesTheTypeAndSpeed) {
+  auto r = x3d::parseString("<X3D><Scene><NavigationInfo type='\"FLY\" \"ANY\"' speed='2.5'/><NavigationInfo type='\"WALK\"'/></Scene></X3D>");
+  scene::DrawList list = scene::flatten(r.scene, scene::FlattenOptions{}, r.diagnostics);
+  EXPECT_EQ(list.navigation, scene::NavigationType::Fly) << "the first NavigationInfo";
+  EXPECT_EQ(list.navigationSpeed, 2.5f);
 }

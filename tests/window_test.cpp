@@ -370,6 +370,35 @@ TEST(Window, AClickOnAnAnchorOpensItsFileAtItsViewpoint) {
             std::string::npos) << b.output;
 }
 
+// NavigationInfo WALK at speed 5: a left drag 20 pixels up walks 20 * 0.05 * 5 = 5 m towards
+// the box, which grows; LOOKAT: a click on the small box off to the upper right frames it.
+TEST(Window, WalkGoesForwardOnADragAndLookAtFramesWhatIsClicked) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  const std::string red = "<Shape><Appearance><Material emissiveColor='1 0 0' diffuseColor='0 0 0'/></Appearance><Box/></Shape>";
+  std::string walking = writeFile("walk.x3d", "<X3D><Scene><NavigationInfo type='\"WALK\"' speed='5'/>"
+                                              "<Viewpoint position='0 0 10'/>" + red + "</Scene></X3D>");
+  std::string looking = writeFile("lookat.x3d", "<X3D><Scene><NavigationInfo type='\"LOOKAT\" \"ANY\"'/>"
+                                                "<Viewpoint position='0 0 10'/><Transform translation='3 2 0'><Shape>"
+                                                "<Appearance><Material emissiveColor='0 1 0' diffuseColor='0 0 0'/></Appearance>"
+                                                "<Box size='1 1 1'/></Shape></Transform></Scene></X3D>");
+  auto still = tempDir() / "walk_still.png", walked = tempDir() / "walked.png", looked = tempDir() / "looked.png";
+  CommandResult a = window("-w 80 -h 60 --frames 2 --screenshot " + still.string() + " " + walking);
+  CommandResult b = window("-w 80 -h 60 --frames 2 --script 'drag 40 50 40 30' --screenshot " + walked.string() + " " + walking);
+  CommandResult c = window("-w 80 -h 60 --frames 2 --script 'click 61 15' --screenshot " + looked.string() + " " + looking);
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  ASSERT_EQ(c.exitCode, 0) << c.output;
+  auto x = image::readPng(still.string()), y = image::readPng(walked.string()), z = image::readPng(looked.string());
+  ASSERT_TRUE(x && y && z);
+  EXPECT_EQ(pixelAt(*x, 40, 30), glm::ivec3(255, 0, 0));
+  EXPECT_EQ(pixelAt(*x, 52, 30), glm::ivec3(0, 0, 0)) << "8 pixels each side of the middle from 10 m";
+  EXPECT_EQ(pixelAt(*y, 52, 30), glm::ivec3(255, 0, 0)) << "18 pixels each side from 5 m";
+  EXPECT_EQ(pixelAt(*y, 60, 30), glm::ivec3(0, 0, 0)) << "not nearer";
+  EXPECT_EQ(pixelAt(*z, 40, 30), glm::ivec3(0, 255, 0)) << "the clicked box in the middle";
+  EXPECT_EQ(pixelAt(*z, 55, 20), glm::ivec3(0, 255, 0)) << "and filling much of the view";
+}
+
 // Real X input: xdotool (Debian) clicks the box in the window while it waits, as a user's
 // mouse would.
 TEST(Window, ARealClickTouchesATouchSensor) {

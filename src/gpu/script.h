@@ -1,6 +1,7 @@
 // Scripted window input (--script), for tests and bug reports: what a user would do, one
 // command before each frame, separated by ';':
-//   rotate YAW PITCH   degrees, as a left drag (positive: the camera swings right, up)
+//   rotate YAW PITCH   degrees, as an EXAMINE left drag whatever the NavigationInfo type
+//                      (positive: the camera swings right, up)
 //   pan DX DY          pixels, as a right drag (y down)
 //   zoom STEPS         wheel clicks (positive: closer)
 //   click X Y          the left button down and up at pixel (X, Y) of the picture (y down): a

@@ -21,6 +21,7 @@
 #include "image/png.h"
 #include "scene/camera.h"
 #include "scene/navigation.h"
+#include "scene/raycast.h"
 
 namespace gpu {
 namespace {
@@ -82,6 +83,9 @@ class Window {
   void handleKey(const std::string& key);
   bool pointSensors(const std::vector<Input::PointerEvent>& events);
   void followLink();
+  void lookAtClicked(const std::vector<Input::PointerEvent>& events);
+  std::optional<glm::vec2> pictureXY(const Input::PointerEvent& e) const;
+  void navigate(Input& in);
   void reload();
   bool applyInput();
   void runCommand(const ScriptCommand& c);
@@ -106,8 +110,11 @@ class Window {
   scene::Camera boundCamera_;                 // the scene's own camera (Home)
   std::vector<scene::Camera> viewpoints_;
   std::vector<std::string> viewpointNames_;  // their DEF names
+  const scene::DrawList* shown_ = nullptr;   // the list drawn now (the World owns it), for LOOKAT's picks
   size_t viewpoint_ = 0;
   scene::ExamineTarget examine_;
+  scene::NavigationType navigation_ = scene::NavigationType::Examine;
+  float navigationSpeed_ = 1.0f;
   bool userCamera_ = false;   // navigated: the scene's (animated) camera no longer applies
   // The DrawList holds for one viewer (LOD, Billboard), or senses where it is (ProximitySensor).
   bool viewDependent_ = false;
@@ -236,8 +243,11 @@ void Window::setScene(const scene::DrawList& drawList, bool keepCamera) {
   flattenedFor_.reset();
   viewpoints_ = drawList.viewpoints;
   viewpointNames_ = drawList.viewpointNames;
+  shown_ = &drawList;
   viewpoint_ = std::min(viewpoint_, viewpoints_.empty() ? 0 : viewpoints_.size() - 1);
   examine_ = scene::examineTarget(drawList);
+  navigation_ = drawList.navigation;
+  navigationSpeed_ = drawList.navigationSpeed;
   if (!keepCamera || !userCamera_) frame_.camera = drawList.camera;
   if (!headlightSet_) frame_.headlight = drawList.headlight;
   needsDraw_ = true;
@@ -414,6 +424,17 @@ void Window::handleKey(const std::string& key) {
   }
 }
 
+// Where a pointer event is in the picture's pixels; none outside it.
+std::optional<glm::vec2> Window::pictureXY(const Input::PointerEvent& e) const {
+  int windowWidth = 1, windowHeight = 1;
+  glfwGetWindowSize(window_, &windowWidth, &windowHeight);
+  const uint32_t width = swapchain_.extent.width, height = swapchain_.extent.height;
+  double x = e.pixels ? e.x : e.x * width / std::max(windowWidth, 1);
+  double y = e.pixels ? e.y : e.y * height / std::max(windowHeight, 1);
+  if (x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
+  return glm::vec2(float(x), float(y));
+}
+
 // Hands the left button's presses and releases and the pointer's moves to the scene's pointing
 // device sensors, in the picture's pixels and through the camera shown. True when the left
 // drag in them is a sensor's.
@@ -421,17 +442,14 @@ bool Window::pointSensors(const std::vector<Input::PointerEvent>& events) {
   if (!settings_.pointer) return false;
   bool sensors = sensorDrag_;
   using Kind = Input::PointerEvent::Kind;
-  int windowWidth = 1, windowHeight = 1;
-  glfwGetWindowSize(window_, &windowWidth, &windowHeight);
   const uint32_t width = swapchain_.extent.width, height = swapchain_.extent.height;
   std::optional<scene::Camera> viewer;
   if (userCamera_) viewer = frame_.camera;
   for (const Input::PointerEvent& e : events) {
     if (e.kind != Kind::Move) leftDown_ = e.kind == Kind::Press;
-    double x = e.pixels ? e.x : e.x * width / std::max(windowWidth, 1);
-    double y = e.pixels ? e.y : e.y * height / std::max(windowHeight, 1);
-    if (x < 0 || y < 0 || x >= width || y >= height) continue;
-    bool over = settings_.pointer(uint32_t(x), uint32_t(y), width, height, leftDown_, viewer);
+    const std::optional<glm::vec2> at = pictureXY(e);
+    if (!at) continue;
+    bool over = settings_.pointer(uint32_t(at->x), uint32_t(at->y), width, height, leftDown_, viewer);
     if (e.kind == Kind::Press) sensorDrag_ = over, sensors = sensors || over;
     if (e.kind == Kind::Release) sensorDrag_ = false;
   }
@@ -475,9 +493,53 @@ bool Window::applyInput() {
     std::erase_if(in.keys, [](const std::string& key) { return key.size() == 1 || key == "space"; });
   bool any = !in.keys.empty() || !in.sensorKeys.empty() || in.rotateX || in.rotateY || in.panX || in.panY || in.wheel || in.exposed || buttons;
   if (pointSensors(in.pointer)) in.rotateX = in.rotateY = 0;  // the drag is the sensor's
+  else if (navigation_ == scene::NavigationType::LookAt) lookAtClicked(in.pointer);
   if (buttons) followLink();
+  navigate(in);
+  std::vector<std::string> keys = std::move(in.keys);
+  in = {.lastKey = in.lastKey, .typed = std::move(in.typed), .dragButton = in.dragButton, .lastX = in.lastX,
+        .lastY = in.lastY};
+  if (any) needsDraw_ = true;
+  for (const std::string& key : keys) handleKey(key);
+  return any;
+}
+
+// LOOKAT: a click (the left button down and up at one place) on a shape frames it.
+void Window::lookAtClicked(const std::vector<Input::PointerEvent>& events) {
+  using Kind = Input::PointerEvent::Kind;
+  for (size_t i = 1; i < events.size(); ++i) {
+    const Input::PointerEvent &down = events[i - 1], &up = events[i];
+    if (down.kind != Kind::Press || up.kind != Kind::Release || down.x != up.x || down.y != up.y || !shown_) continue;
+    const std::optional<glm::vec2> at = pictureXY(up);
+    if (!at) continue;
+    const uint32_t width = swapchain_.extent.width, height = swapchain_.extent.height;
+    std::optional<scene::Hit> hit = scene::castRay(*shown_, frame_.camera, width, height, uint32_t(at->x), uint32_t(at->y));
+    if (!hit) continue;
+    const scene::Bounds box = scene::drawBounds(*shown_, hit->draw);
+    scene::lookAt(frame_.camera, box, scene::verticalFieldOfView(frame_.camera.fieldOfView, width, height));
+    examine_.center = box.center();
+    userCamera_ = true;
+  }
+}
+
+// The mouse's drags and wheel as the NavigationInfo type says: EXAMINE and LOOKAT turn about
+// the centre, WALK and FLY turn where the camera stands and move it, NONE does nothing.
+void Window::navigate(Input& in) {
+  using N = scene::NavigationType;
+  if (navigation_ == N::None) return;
   float height = float(swapchain_.extent.height);
   float k = scene::examineRadiansPerPixel(height);
+  if (navigation_ == N::Walk || navigation_ == N::Fly) {
+    // Left drag: right and left turn, up and down go forward and back; right drag: look
+    // around; the wheel: a step forward or back per click.
+    const bool fly = navigation_ == N::Fly;
+    const float metres = scene::walkMetresPerPixel(navigationSpeed_);
+    if (in.rotateX || in.rotateY) scene::walk(frame_.camera, fly, float(in.rotateX) * k, 0, float(-in.rotateY) * metres);
+    if (in.panX || in.panY) scene::walk(frame_.camera, fly, float(in.panX) * k, float(-in.panY) * k, 0);
+    if (in.wheel) scene::walk(frame_.camera, fly, 0, 0, float(in.wheel) * 10 * metres);
+    if (in.rotateX || in.rotateY || in.panX || in.panY || in.wheel) userCamera_ = true;
+    return;
+  }
   if (in.rotateX || in.rotateY) {
     // The scene follows the drag, so the camera swings the other way horizontally.
     scene::examineRotate(frame_.camera, examine_, float(-in.rotateX) * k, float(in.rotateY) * k);
@@ -493,12 +555,6 @@ bool Window::applyInput() {
     scene::examineZoom(frame_.camera, examine_, float(in.wheel));
     userCamera_ = true;
   }
-  std::vector<std::string> keys = std::move(in.keys);
-  in = {.lastKey = in.lastKey, .typed = std::move(in.typed), .dragButton = in.dragButton, .lastX = in.lastX,
-        .lastY = in.lastY};
-  if (any) needsDraw_ = true;
-  for (const std::string& key : keys) handleKey(key);
-  return any;
 }
 
 void Window::runCommand(const ScriptCommand& c) {

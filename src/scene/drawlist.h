@@ -217,6 +217,9 @@ struct LightInstance {
 };
 
 // Without a Viewpoint node the camera is X3D's default Viewpoint: at (0, 0, 10) looking down -Z.
+// NavigationInfo type (23.4.4): the first of its list that vkx3d has; ANY is EXAMINE.
+enum class NavigationType { Examine, Walk, Fly, LookAt, None };
+
 struct Camera {
   glm::mat4 worldFromView{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
                           glm::vec4(0, 0, 10, 1)};
@@ -269,6 +272,9 @@ struct DrawList {
   std::vector<Camera> viewpoints;
   std::vector<std::string> viewpointNames;  // their DEF names, parallel
   bool headlight = true;  // NavigationInfo.headlight: a viewer-space light, added per frame
+  // NavigationInfo type and speed: how the window's mouse moves the camera (navigation.h).
+  NavigationType navigation = NavigationType::Examine;
+  float navigationSpeed = 1.0f;
   // An LOD or Billboard was met: the list holds for the viewer it was made for, and a moving
   // camera needs a new flatten (FlattenOptions::viewer). Static lists never do.
   bool viewDependent = false;

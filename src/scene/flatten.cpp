@@ -9,6 +9,7 @@
 #include "scene/geometry.h"
 #include "scene/grouping.h"
 #include "scene/materials.h"
+#include "scene/navigation.h"
 #include "scene/text.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
@@ -546,6 +547,10 @@ DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,
 
   out.headlight = options.headlight.value_or(
       flattener->navigationInfo ? flattener->navigationInfo->headlight : true);
+  if (const x3d::NavigationInfo* info = flattener->navigationInfo) {
+    out.navigation = navigationType(info->type);
+    out.navigationSpeed = info->speed;
+  }
   for (Draw& draw : out.draws)
     draw.lights.insert(draw.lights.end(), flattener->globalLights.begin(),
                        flattener->globalLights.end());

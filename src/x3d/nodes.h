@@ -375,6 +375,8 @@ struct OrthoViewpoint : Viewpoint {
 };
 struct NavigationInfo : Node {
   bool headlight = true;
+  std::vector<std::string> type{"EXAMINE", "ANY"};
+  float speed = 1.0f;  // metres per second (WALK, FLY)
 };
 
 struct LightNode : Node {
