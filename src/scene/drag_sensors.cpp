@@ -38,6 +38,7 @@ std::optional<glm::vec3> ontoCylinder(const glm::vec3& o, const glm::vec3& d, fl
   }
   glm::vec3 q = o + (-b / (2 * a)) * d;
   const float out = std::hypot(q.x, q.z);
+  if (out < 1e-9f) return std::nullopt;  // a miss cannot pass through the axis; kept safe
   return glm::vec3(q.x * r / out, q.y, q.z * r / out);
 }
 
@@ -53,6 +54,7 @@ std::optional<glm::vec3> ontoSphere(const glm::vec3& o, const glm::vec3& d, floa
     return o + t * d;
   }
   const glm::vec3 q = o - b * d;
+  if (glm::length(q) < 1e-9f) return std::nullopt;
   return glm::normalize(q) * r;
 }
 
