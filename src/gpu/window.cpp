@@ -491,7 +491,7 @@ bool Window::applyInput() {
     for (const scene::KeyInput& k : in.sensorKeys) sceneHasKeys = settings_.keyboard(k) || sceneHasKeys;
   if (sceneHasKeys)
     std::erase_if(in.keys, [](const std::string& key) { return key.size() == 1 || key == "space"; });
-  bool any = !in.keys.empty() || !in.sensorKeys.empty() || in.rotateX || in.rotateY || in.panX || in.panY || in.wheel || in.exposed || buttons;
+  bool any = !in.keys.empty() || sceneHasKeys || in.rotateX || in.rotateY || in.panX || in.panY || in.wheel || in.exposed || buttons;
   if (pointSensors(in.pointer)) in.rotateX = in.rotateY = 0;  // the drag is the sensor's
   else if (navigation_ == scene::NavigationType::LookAt) lookAtClicked(in.pointer);
   if (buttons) followLink();
