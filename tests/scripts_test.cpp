@@ -407,6 +407,48 @@ TEST(Scripts, BrowserAddRouteAndDeleteRouteJoinTheNodesOfSfNodeFields) {
   EXPECT_FLOAT_EQ(t.translation.x, 0.0f);
 }
 
+// An SFNode of a prototype instance has the prototype's fields (Connectors.x3d of X_ITE's
+// tests reads, routes and sets them): each reaches the body fields it is IS-connected to.
+TEST(Scripts, AnSfNodeOfAPrototypeInstanceReadsSetsAndRoutesItsInterfaceFields) {
+  auto l = load(
+      "<ProtoDeclare name='Box'><ProtoInterface>"
+      "<field name='place' type='SFVec3f' accessType='inputOutput' value='1 2 3'/>"
+      "<field name='size' type='SFVec3f' accessType='inputOutput' value='1 1 1'/>"
+      "<field name='scale' type='SFVec3f' accessType='inputOutput' value='1 1 1'/></ProtoInterface>"
+      "<ProtoBody><Transform><IS><connect nodeField='translation' protoField='place'/>"
+      "<connect nodeField='scale' protoField='scale'/></IS>"
+      "<Shape><Box><IS><connect nodeField='size' protoField='size'/></IS></Box></Shape></Transform></ProtoBody></ProtoDeclare>\n" +
+      scripted("<field name='box' type='SFNode' accessType='initializeOnly'><ProtoInstance USE='B' name='Box'/></field>"
+               "<field name='self' type='SFNode' accessType='initializeOnly'><Script USE='S'/></field>"
+               "<field name='set_place' type='SFVec3f' accessType='inputOnly'/>"
+               "<field name='seen' type='SFVec3f' accessType='outputOnly'/>\n",
+               "function initialize() {\n"
+               "  seen = new SFVec3f(box.place.y, 1, 1);\n"
+               "  box.size = new SFVec3f(4, 5, 6);\n"
+               "  box.scale = new SFVec3f(box.scale.x + 1, 1, 1);\n"
+               "  Browser.addRoute(box, 'place_changed', self, 'set_place');\n"
+               "}\n"
+               "function set_place(p) { seen = new SFVec3f(p.x, 1, 1); }",
+               "<ProtoInstance DEF='B' name='Box'/><Transform DEF='seen'/>"
+               "<PositionInterpolator DEF='P' key='0 1' keyValue='0 0 0 10 0 0'/>"
+               "<ROUTE fromNode='clock' fromField='fraction_changed' toNode='P' toField='set_fraction'/>"
+               "<ROUTE fromNode='P' fromField='value_changed' toNode='B' toField='set_place'/>"
+               "<ROUTE fromNode='S' fromField='seen' toNode='seen' toField='set_scale'/>"));
+  auto& moved = l->def<x3d::Transform>("B");
+  auto* box = dynamic_cast<x3d::Box*>(as<x3d::Shape>(*moved.children.at(0)).geometry.get());
+  ASSERT_NE(box, nullptr);
+  auto& seen = l->def<x3d::Transform>("seen");
+  AnimateResult r = animate(l->animation, 0.0);
+  EXPECT_TRUE(r.messages.empty()) << all(r.messages);
+  EXPECT_FLOAT_EQ(seen.scale.x, 2.0f) << "box.place read the Transform's translation";
+  EXPECT_EQ(box->size, glm::vec3(4, 5, 6)) << "box.size set the Box's size";
+  EXPECT_EQ(moved.scale, glm::vec3(2, 1, 1)) << "a field of the same name as the body node's is that field";
+  r = animate(l->animation, 0.5);  // the interpolator moves the instance; its place_changed goes on the script's ROUTE
+  EXPECT_TRUE(r.messages.empty()) << all(r.messages);
+  EXPECT_FLOAT_EQ(moved.translation.x, 5.0f);
+  EXPECT_FLOAT_EQ(seen.scale.x, 5.0f) << "box.place_changed reached set_place";
+}
+
 TEST(Scripts, ABadRouteFromAScriptIsAWarning) {
   auto l = load(scripted(
       "<field name='t' type='SFNode' accessType='initializeOnly'><Transform USE='T'/></field>\n",

@@ -41,12 +41,22 @@ duk_ret_t browserUnsupported(duk_context* ctx) {
 duk_ret_t browserRoute(duk_context* ctx, bool add) {
   ScriptCall& call = callOf(ctx);
   const char* what = add ? "Browser.addRoute" : "Browser.deleteRoute";
-  x3d::Node& from = nodeOf(ctx, call.heap, 0, what);
-  std::string fromField = duk_require_string(ctx, 1);
-  x3d::Node& to = nodeOf(ctx, call.heap, 2, what);
-  std::string toField = duk_require_string(ctx, 3);
-  std::string why = call.events.route ? call.events.route(from, fromField, to, toField, add) : "no event runtime";
-  if (!why.empty()) return duk_error(ctx, DUK_ERR_TYPE_ERROR, "%s: %s", what, why.c_str());
+  if (!call.events.route) return duk_error(ctx, DUK_ERR_TYPE_ERROR, "%s: no event runtime", what);
+  // An end that is a prototype instance's interface field is the body fields it is connected
+  // to: one ROUTE from the first, or to each.
+  auto ends = [&](duk_idx_t node, duk_idx_t field) {
+    x3d::Node& n = nodeOf(ctx, call.heap, node, what);
+    std::string name = duk_require_string(ctx, field);
+    std::vector<std::pair<x3d::Node*, std::string>> out;
+    for (auto& [target, targetField] : instanceTargets(n, name)) out.emplace_back(target.get(), targetField);
+    if (out.empty()) out.emplace_back(&n, name);
+    return out;
+  };
+  auto from = ends(0, 1), to = ends(2, 3);
+  for (auto& [toNode, toField] : to) {
+    std::string why = call.events.route(*from.front().first, from.front().second, *toNode, toField, add);
+    if (!why.empty()) return duk_error(ctx, DUK_ERR_TYPE_ERROR, "%s: %s", what, why.c_str());
+  }
   return 0;
 }
 duk_ret_t browserAddRoute(duk_context* ctx) { return browserRoute(ctx, true); }

@@ -113,6 +113,9 @@ duk_ret_t nodeName(duk_context* ctx);
 duk_ret_t nodeXml(duk_context* ctx);  // store.nodeXml(id): SFNode.toXMLString()
 // The node an SFNode object stands for (its __id), or a TypeError naming `what`.
 x3d::Node& nodeOf(duk_context* ctx, Heap& heap, duk_idx_t i, const char* what);
+// The body node fields a prototype instance's interface field is connected to (IS), when
+// `node` stands for an instance that has a field `name` (or its set_/_changed form).
+std::vector<std::pair<x3d::NodePtr, std::string>> instanceTargets(const x3d::Node& node, std::string_view name);
 
 }  // namespace script
 }  // namespace scene

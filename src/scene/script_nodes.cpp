@@ -51,11 +51,35 @@ void setCacheable(duk_context* ctx, bool cacheable) {
   duk_pop(ctx);
 }
 
-// store.read(id, name): a field's value, or a slot's node(s).
-duk_ret_t nodeRead(duk_context* ctx) {
-  Heap& heap = heapOf(ctx);
-  x3d::Node& node = nodeArgument(ctx, heap);
-  std::string name = duk_require_string(ctx, 1);
+// Interface fields connected to interface fields of instances inside the body, deeper than
+// this, are not followed (the builder refuses deeper nesting anyway).
+constexpr int kMaxInstanceDepth = 64;
+
+// What a prototype instance's interface field `name` (or its set_/_changed form, for an
+// inputOutput field) is connected to in the instance's body; none when `node` stands for no
+// instance or the instance has no such field.
+std::vector<std::pair<x3d::NodePtr, std::string>> instanceTargets(const x3d::Node& node, std::string_view name) {
+  std::vector<std::pair<x3d::NodePtr, std::string>> out;
+  if (!node.instanceFields) return out;
+  std::string_view bare = name;
+  if (bare.starts_with("set_")) bare.remove_prefix(4);
+  else if (bare.ends_with("_changed")) bare.remove_suffix(8);
+  for (const x3d::InstanceField& f : *node.instanceFields) {
+    bool inputOutput = f.access == "inputOutput" || f.access == "exposedField";
+    if (f.name != name && !(inputOutput && f.name == bare)) continue;
+    for (const auto& [weak, field] : f.targets)
+      if (x3d::NodePtr target = weak.lock(); target && target->type) out.emplace_back(std::move(target), field);
+    break;
+  }
+  return out;
+}
+
+// A field of `node` read for the script: a value, or a node field's node(s).
+duk_ret_t readField(duk_context* ctx, Heap& heap, x3d::Node& node, const std::string& name, int depth = 0) {
+  // (An interface field IS-connected to the same field of the node itself is that field.)
+  if (auto targets = instanceTargets(node, name); !targets.empty() && depth < kMaxInstanceDepth)
+    if (const auto& [target, field] = targets.front(); target.get() != &node || field != name)
+      return readField(ctx, heap, *target, field, depth + 1);
   const x3d::NodeType& type = *node.type;
   for (const x3d::SlotBinding& slot : type.slots)
     if (slot.name == name && slot.nodes) {
@@ -81,6 +105,13 @@ duk_ret_t nodeRead(duk_context* ctx) {
   pushValue(ctx, field->type, field->get(node));
   setCacheable(ctx, duk_is_object(ctx, -1));
   return 1;
+}
+
+// store.read(id, name): a field's value, or a slot's node(s).
+duk_ret_t nodeRead(duk_context* ctx) {
+  Heap& heap = heapOf(ctx);
+  x3d::Node& node = nodeArgument(ctx, heap);
+  return readField(ctx, heap, node, duk_require_string(ctx, 1));
 }
 
 // The nodes a script gives for a node field: null, an SFNode object, or an array of them.
@@ -173,11 +204,16 @@ bool writeSlot(duk_context* ctx, ScriptCall& call, x3d::Node& node, const std::s
   return true;
 }
 
-// store.write(id, name, value): an event into the node's field (directOutput).
-duk_ret_t nodeWrite(duk_context* ctx) {
-  ScriptCall& call = callOf(ctx);
-  x3d::Node& node = nodeArgument(ctx, call.heap);
-  std::string name = duk_require_string(ctx, 1);
+// An event from the script into a field of `node` (directOutput); into each body field an
+// instance's interface field is connected to.
+duk_ret_t writeField(duk_context* ctx, ScriptCall& call, x3d::Node& node, const std::string& name, int depth = 0) {
+  if (auto targets = instanceTargets(node, name); !targets.empty() && depth < kMaxInstanceDepth) {
+    for (const auto& [target, field] : targets) {
+      bool itself = target.get() == &node && field == name;  // the node's own field, not followed again
+      writeField(ctx, call, *target, field, itself ? kMaxInstanceDepth : depth + 1);
+    }
+    return 0;
+  }
   if (writeSlot(ctx, call, node, name)) return 0;
   const x3d::FieldBinding* field = x3d::findField(*node.type, name);
   if (!field || !field->set)
@@ -194,6 +230,13 @@ duk_ret_t nodeWrite(duk_context* ctx) {
   return 0;
 }
 
+// store.write(id, name, value)
+duk_ret_t nodeWrite(duk_context* ctx) {
+  ScriptCall& call = callOf(ctx);
+  x3d::Node& node = nodeArgument(ctx, call.heap);
+  return writeField(ctx, call, node, duk_require_string(ctx, 1));
+}
+
 void pushNode(duk_context* ctx, Heap& heap, const x3d::NodePtr& node) {
   if (!node || !node->type) return duk_push_null(ctx);
   auto [it, added] = heap.nodeIds.try_emplace(node.get(), int(heap.nodes.size()));
@@ -202,24 +245,29 @@ void pushNode(duk_context* ctx, Heap& heap, const x3d::NodePtr& node) {
   duk_get_prop_string(ctx, -1, "node");
   duk_push_int(ctx, it->second);
   duk_push_lstring(ctx, node->typeName.data(), node->typeName.size());
-  duk_push_array(ctx);
-  duk_uarridx_t n = 0;
-  for (const x3d::FieldBinding& f : node->type->fields) {
-    duk_push_lstring(ctx, f.name.data(), f.name.size());
-    duk_put_prop_index(ctx, -2, n++);
-  }
+  // Its field names, once each: an instance's interface fields before its body node's own.
+  // An interface field connected to nothing in the body holds no value vkx3d keeps: not there.
+  std::vector<std::string_view> names;
+  std::unordered_set<std::string_view> named;
+  auto add = [&](std::string_view name) {
+    if (named.insert(name).second) names.push_back(name);
+  };
+  if (node->instanceFields)
+    for (const x3d::InstanceField& f : *node->instanceFields)
+      if (!instanceTargets(*node, f.name).empty()) add(f.name);
+  for (const x3d::FieldBinding& f : node->type->fields) add(f.name);
   for (const x3d::SlotBinding& s : node->type->slots) {
-    duk_push_lstring(ctx, s.name.data(), s.name.size());
-    duk_put_prop_index(ctx, -2, n++);
+    add(s.name);
     if (s.name == "children")  // a grouping node's events (10.3.1)
-      for (const char* event : {"addChildren", "removeChildren"}) {
-        duk_push_string(ctx, event);
-        duk_put_prop_index(ctx, -2, n++);
-      }
+      for (const char* event : {"addChildren", "removeChildren"}) add(event);
+  }
+  duk_push_array(ctx);
+  for (size_t i = 0; i < names.size(); ++i) {
+    duk_push_lstring(ctx, names[i].data(), names[i].size());
+    duk_put_prop_index(ctx, -2, duk_uarridx_t(i));
   }
   duk_call(ctx, 3);  // inside a protected call: an error here is the script's
   duk_remove(ctx, -2);
 }
-
 
 }  // namespace scene::script

@@ -74,6 +74,17 @@ constexpr bool isKeyDeviceSensor(NodeKind k) { return k == NodeKind::KeySensor |
 constexpr bool isViewpoint(NodeKind k) { return k == NodeKind::Viewpoint || k == NodeKind::OrthoViewpoint; }
 
 struct NodeType;  // node_types.h: the table entry of a node type
+struct Node;
+
+// One interface field of a prototype instance (19775-1, 4.4.4) and the body node fields it is
+// IS-connected to. The node that stands for the instance (its ProtoBody's first node) keeps
+// them, so that a script's SFNode of the instance reads, sets and routes the instance's own
+// fields, as browsers let it. Weak: a body node may be the instance node itself.
+struct InstanceField {
+  std::string name;
+  std::string access;  // as declared: inputOutput, initializeOnly... (or VRML 97's names)
+  std::vector<std::pair<std::weak_ptr<Node>, std::string>> targets;
+};
 
 struct Node {
   virtual ~Node() = default;
@@ -85,6 +96,8 @@ struct Node {
   // The X3D version of the file it was written in, as major * 10 + minor (40: X3D 4.0, 33:
   // 3.3, 20: VRML 97), for the rules that differ between versions (README, "Versions").
   int version = 40;
+  // Set on the node that stands for a prototype instance: the instance's interface fields.
+  std::shared_ptr<const std::vector<InstanceField>> instanceFields;
 };
 using NodePtr = std::shared_ptr<Node>;
 

@@ -225,7 +225,8 @@ NodePtr SceneBuilder::resolveUse(const syntax::Element& e, const char* use) {
     warn(e, "USE '" + std::string(use) + "' is a <" + std::string(it->second->typeName) +
                 ">, not a <" + e.name + ">");
   for (const syntax::Attribute& a : e.attributes)
-    if (!isStructuralAttribute(a.name))
+    // A ProtoInstance's name is the prototype's, which a USE may repeat.
+    if (!isStructuralAttribute(a.name) && !(std::string_view(e.name) == "ProtoInstance" && std::string_view(a.name) == "name"))
       warn(e, "field '" + std::string(a.name) + "' on a USE node is ignored");
   return it->second;
 }

@@ -156,6 +156,7 @@ class SceneBuilder {
   std::vector<ProtoField> interfaceFields(const syntax::Element& parent);
   NodePtr parseProtoInstance(const syntax::Element& e);
   NodePtr instantiate(const syntax::Element& e, const ProtoDecl& decl, ProtoContext& context);
+  void keepInstanceFields(Node& first, const ProtoDecl& decl, const Interface& iface);
   void applyIs(const syntax::Element& e, const NodeType& type, const NodePtr& node);
   void applyConnects(const syntax::Element& is, const NodeType& type, const NodePtr& node);
   const ProtoMap* externProtos(const std::string& path);

@@ -181,6 +181,7 @@ NodePtr SceneBuilder::parseProtoInstance(const syntax::Element& e) {
   NodePtr first = instantiate(e, decl, context);
   if (!first) return nullptr;
   const Interface& iface = *context.interface;
+  keepInstanceFields(*first, decl, iface);
   if (ns_->proto)
     for (const auto& [mine, outer] : forwarded) {
       auto& to = ns_->proto->interface->connections[outer];
@@ -194,6 +195,22 @@ NodePtr SceneBuilder::parseProtoInstance(const syntax::Element& e) {
     ns_->instances[def] = context.held;
   }
   return first;
+}
+
+// The instance's interface fields on the node that stands for it, for scripts. A body whose
+// first node is itself an instance stands for both: the outer instance's fields come first.
+void SceneBuilder::keepInstanceFields(Node& first, const ProtoDecl& decl, const Interface& iface) {
+  auto fields = std::make_shared<std::vector<InstanceField>>();
+  for (const ProtoField& f : decl.fields) {
+    InstanceField kept{.name = f.name, .access = f.access};
+    if (auto c = iface.connections.find(f.name); c != iface.connections.end())
+      for (const Connection& to : c->second) kept.targets.emplace_back(to.node, to.field);
+    fields->push_back(std::move(kept));
+  }
+  if (first.instanceFields)
+    for (const InstanceField& inner : *first.instanceFields)
+      if (!decl.field(inner.name)) fields->push_back(inner);
+  first.instanceFields = std::move(fields);
 }
 
 NodePtr SceneBuilder::instantiate(const syntax::Element& e, const ProtoDecl& decl, ProtoContext& context) {
