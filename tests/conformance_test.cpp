@@ -31,6 +31,7 @@
 #include "image/png.h"
 #include "scene/animation.h"
 #include "scene/flatten.h"
+#include "conformance_limits.h"
 #include "test_support.h"
 #include "x3d/parser.h"
 
@@ -289,26 +290,17 @@ const Measured kOwn[] = {
     {"environment_sensors", "xite/environment_sensors-flat@t1.png", Flat,   0.010,  0.008,   0.102},
     {"environment_sensors", "xite/environment_sensors-flat@t3.png", Flat,   0.044,  0.140,   0.154},
     {"environment_sensors", "xite/environment_sensors-flat@t5.png", Flat,   0.008,  0.007,   0.125},
+    // The window-driven scenes before any input (after it: the window test's
+    // DraggedTypedAndClickedScenesMatchXiteAfterTheSameInput).
+    {"drag_sensors",      "xite/drag_sensors-still.png",          Phong,    0.023,  0.099,   0.283},
+    {"drag_sensors",      "xite/drag_sensors-still-flat.png",     Flat,     0.024,  0.099,   0.283},
+    {"key_sensors",       "xite/key_sensors-still.png",           Phong,    0.064,  0.094,   0.184},
+    {"key_sensors",       "xite/key_sensors-still-flat.png",      Flat,     0.064,  0.094,   0.184},
+    {"anchor",            "xite/anchor-still.png",                Phong,    0.004,  0.012,   0.020},
+    {"anchor",            "xite/anchor-still-flat.png",           Flat,     0.004,  0.016,   0.023},
 };
 // clang-format on
 
-// Global limits (the reference README: two independent implementations land at MAE 0.0-0.1
-// and <= 0.1% over 16; a wrong term is several levels over whole faces).
-constexpr double kMaxMae = 1.0;
-constexpr double kMaxShare = 0.01;
-constexpr double kMaxShareRound = 0.02;  // tessellation moves round silhouettes
-constexpr double kMaxBias = 0.5;
-// Castle's Gouraud lights its own sphere tessellation (30x20) per vertex: the highlights
-// inside the silhouette move with the vertices.
-constexpr double kMaxBiasGouraudRound = 1.0;
-// Per-case limits are 3x the measured value, but never below these floors (lavapipe's output
-// moves by a few levels between CPUs, see DESIGN.md).
-constexpr double kCaseFactor = 3.0;
-constexpr double kFloorMae = 0.1;
-constexpr double kFloorShare = 0.001;
-constexpr double kFloorBias = 0.15;
-// Below this much interior the bias is an average over too few pixels to mean anything.
-constexpr double kMinInteriorForBias = 0.01;
 
 struct Case {
   std::string scene;
@@ -470,9 +462,6 @@ bool hasRoundPrimitives(const std::filesystem::path& scene) {
   return std::regex_search(readText(scene), round);
 }
 
-struct Limits {
-  double mae, share, bias;
-};
 
 // Text compared with another renderer's fonts differs in every glyph: the limits are about 1.5x
 // what X_ITE's fonts against DejaVu cost on scenes/text.x3d (MAE 10.8, 8.6% over 16). The
@@ -492,26 +481,7 @@ Limits globalLimits(const Case& c, bool round) {
 }
 
 Limits caseLimits(const Limits& global, const Measured& m) {
-  auto limit = [](double globalLimit, double measured, double floor) {
-    return std::min(globalLimit, std::max(floor, kCaseFactor * measured));
-  };
-  return {limit(global.mae, m.mae, kFloorMae),
-          limit(global.share, m.sharePercent / 100.0, kFloorShare),
-          limit(global.bias, m.bias, kFloorBias)};
-}
-
-// Empty when `d` is within `limits`, else what is over.
-std::string overLimits(const image::Difference& d, const Limits& limits) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(3);
-  if (d.meanAbsoluteError > limits.mae)
-    out << " MAE " << d.meanAbsoluteError << " > " << limits.mae << ";";
-  if (d.shareOver > limits.share)
-    out << " share>16 " << d.shareOver * 100 << "% > " << limits.share * 100 << "%;";
-  if (d.interiorShare >= kMinInteriorForBias && d.maxAbsBias() > limits.bias)
-    out << " |bias| " << d.maxAbsBias() << " (R " << d.bias[0] << " G " << d.bias[1] << " B "
-        << d.bias[2] << ") > " << limits.bias << ";";
-  return out.str();
+  return caseLimits(global, m.mae, m.sharePercent, m.bias);
 }
 
 // The table line that records `d` for this case.

@@ -10,11 +10,21 @@ using namespace scene;
 
 namespace {
 
+// One sensor of each kind: only one key device sensor is enabled at a time (21.2), so each
+// test's scene has the ones it drives, last.
 const char* kKeys = R"(<X3D version='4.0'><Scene>
-<KeySensor DEF='keys'/><StringSensor DEF='text'/><StringSensor DEF='strict' deletionAllowed='false'/>
-<BooleanToggle DEF='flip'/><BooleanToggle DEF='typing'/>
+<KeySensor DEF='keys'/><BooleanToggle DEF='flip'/>
 <ROUTE fromNode='keys' fromField='isActive' toNode='flip' toField='set_boolean'/>
+</Scene></X3D>)";
+const char* kText = R"(<X3D version='4.0'><Scene>
+<StringSensor DEF='text'/><BooleanToggle DEF='typing'/>
 <ROUTE fromNode='text' fromField='isActive' toNode='typing' toField='set_boolean'/>
+</Scene></X3D>)";
+const char* kThree = R"(<X3D version='4.0'><Scene>
+<KeySensor DEF='keys'/><StringSensor DEF='text'/><StringSensor DEF='strict' deletionAllowed='false'/>
+<BooleanFilter DEF='not'/><BooleanToggle DEF='off'/>
+<ROUTE fromNode='strict' fromField='enabled_changed' toNode='not' toField='set_boolean'/>
+<ROUTE fromNode='not' fromField='inputNegate' toNode='off' toField='set_boolean'/>
 </Scene></X3D>)";
 
 template <class T>
@@ -25,8 +35,8 @@ T& named(World& w, const std::string& name) {
 struct Typing {
   std::unique_ptr<World> world;
   double time = 0;
-  Typing() {
-    world = World::loadString(kKeys, "keys.x3d", WorldSettings{});
+  explicit Typing(const char* scene = kKeys) {
+    world = World::loadString(scene, "keys.x3d", WorldSettings{});
     EXPECT_TRUE(world->ok() && world->diagnostics().items.empty())
         << testing_support::allDiagnostics(world->diagnostics());
   }
@@ -84,15 +94,13 @@ TEST(KeySensor, ARoutedIsActiveCountsThePresses) {
 }
 
 TEST(StringSensor, CollectsTheCharactersUntilEnterWithBackspace) {
-  Typing t;
+  Typing t(kText);
   auto& text = named<x3d::StringSensor>(*t.world, "text");
-  auto& strict = named<x3d::StringSensor>(*t.world, "strict");
   EXPECT_FALSE(text.isActive);
   t.type("h");
   EXPECT_TRUE(text.isActive);
   for (const char* c : {"e", "l", "x", "\b", "l", "\xC3\xB6", "\b", "o"}) t.type(c);
   EXPECT_EQ(text.enteredText, "hello") << "Backspace takes the last character, a two-byte one included";
-  EXPECT_EQ(strict.enteredText, "helxl\xC3\xB6o") << "deletionAllowed FALSE ignores Backspace";
   EXPECT_TRUE(named<x3d::BooleanToggle>(*t.world, "typing").toggle) << "isActive TRUE was sent";
   t.type("\n");
   EXPECT_EQ(text.finalText, "hello");
@@ -102,8 +110,34 @@ TEST(StringSensor, CollectsTheCharactersUntilEnterWithBackspace) {
   EXPECT_EQ(text.finalText, "hello");
   text.enabled = false;
   t.type("z");
-  EXPECT_EQ(text.enteredText, "w");
-  EXPECT_EQ(strict.enteredText, "wz");
+  EXPECT_EQ(text.enteredText, "w") << "a disabled sensor takes no keys";
+}
+
+// 21.2: enabling a key device sensor sends enabled FALSE to any other that is enabled. Of the
+// file's three, the last is the one; one enabled later (as a ROUTE or script would) takes over
+// at the next key; stepping back to 0 gives the file's state again.
+TEST(StringSensor, OnlyOneKeyDeviceSensorIsEnabledAndOneEnabledLaterTakesOver) {
+  Typing t(kThree);
+  auto& keys = named<x3d::KeySensor>(*t.world, "keys");
+  auto& text = named<x3d::StringSensor>(*t.world, "text");
+  auto& strict = named<x3d::StringSensor>(*t.world, "strict");
+  EXPECT_FALSE(keys.enabled);
+  EXPECT_FALSE(text.enabled);
+  EXPECT_TRUE(strict.enabled);
+  for (const char* c : {"a", "x", "\b"}) t.type(c);
+  EXPECT_EQ(strict.enteredText, "ax") << "deletionAllowed FALSE ignores Backspace";
+  EXPECT_EQ(text.enteredText, "");
+  EXPECT_EQ(keys.keyPress, "");
+  text.enabled = true;
+  t.type("b");
+  EXPECT_EQ(text.enteredText, "b");
+  EXPECT_FALSE(strict.enabled);
+  EXPECT_FALSE(strict.isActive) << "the sensor that was typed into is no longer active";
+  EXPECT_EQ(strict.enteredText, "ax");
+  EXPECT_TRUE(named<x3d::BooleanToggle>(*t.world, "off").toggle) << "enabled_changed FALSE was sent";
+  t.world->goTo(0.0);
+  EXPECT_TRUE(strict.enabled);
+  EXPECT_FALSE(text.enabled);
 }
 
 TEST(KeySensor, ASceneWithoutKeySensorsTakesNoKeys) {

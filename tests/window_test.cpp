@@ -12,6 +12,7 @@
 #include "gpu/window_input.h"
 #include "image/compare.h"
 #include "image/png.h"
+#include "conformance_limits.h"
 #include "test_support.h"
 
 using namespace testing_support;
@@ -315,6 +316,53 @@ TEST(Window, ScriptedDragsMoveTheDragSensorsShapesAndElsewhereTurnTheCamera) {
   EXPECT_EQ(pixelAt(*y, 116, 149), green) << "the nose turned to the right";
   EXPECT_EQ(pixelAt(*y, 230, 150), pixelAt(*x, 230, 150)) << "the camera stayed: the dial is where it was";
   EXPECT_NE(pixelAt(*z, 230, 150), pixelAt(*x, 230, 150)) << "a drag from nothing turned the camera";
+}
+
+// The scenes that only input changes, against X_ITE given the same input
+// (tests/refs/xite/make_event_refs.sh): the window's screenshot after the script, held to the
+// conformance limits (conformance_limits.h: 3x what each case measured, below the global ones).
+TEST(Window, DraggedTypedAndClickedScenesMatchXiteAfterTheSameInput) {
+  REQUIRE_DEVICE(device);
+  REQUIRE_XVFB();
+  struct InputCase {
+    const char* scene;
+    const char* reference;  // under tests/refs/xite
+    const char* shading;
+    int width, height;
+    const char* script;
+    double mae, sharePercent, bias;  // measured on lavapipe when the line was last edited
+  };
+  const char* drags = "drag 87 48 150 48; drag 116 149 146 149; drag 200 147 250 147; wait 0.5";
+  const char* typing = "type hello; key enter; type ok; wait 0.5";
+  const InputCase cases[] = {
+      {"drag_sensors", "drag_sensors-input.png", "phong", 320, 240, drags, 0.100, 0.358, 0.054},
+      {"drag_sensors", "drag_sensors-input-flat.png", "flat", 320, 240, drags, 0.111, 0.358, 0.056},
+      {"key_sensors", "key_sensors-input.png", "phong", 400, 300, typing, 0.061, 0.112, 0.002},
+      {"key_sensors", "key_sensors-input-flat.png", "flat", 400, 300, typing, 0.061, 0.112, 0.002},
+      {"anchor", "anchor_side-input.png", "phong", 320, 240, "click 225 120; wait 0.5", 0.073, 0.216, 0.000},
+      {"anchor", "anchor_side-input-flat.png", "flat", 320, 240, "click 225 120; wait 0.5", 0.073, 0.216, 0.000},
+      {"anchor", "anchor_linked-input.png", "phong", 320, 240, "click 100 130; wait 0.5", 0.034, 0.111, 0.242},
+      {"anchor", "anchor_linked-input-flat.png", "flat", 320, 240, "click 100 130; wait 0.5", 0.034, 0.111, 0.242},
+  };
+  const Limits global{kMaxMae, kMaxShareRound, kMaxBias};  // round: the dial; text: the same DejaVu
+  for (const InputCase& c : cases) {
+    SCOPED_TRACE(c.reference);
+    auto shot = tempDir() / (std::string("input-") + c.reference);
+    CommandResult r = window("--shading " + std::string(c.shading) + " -w " + std::to_string(c.width) + " -h " +
+                             std::to_string(c.height) + " --frames 2 --script '" + c.script + "' --screenshot " +
+                             shot.string() + " " VKX3D_SOURCE_DIR "/scenes/" + c.scene + ".x3d");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    auto actual = image::readPng(shot.string());
+    auto expected = image::readPng(VKX3D_SOURCE_DIR "/tests/refs/xite/" + std::string(c.reference));
+    ASSERT_TRUE(actual && expected);
+    ASSERT_EQ(actual->width, expected->width);
+    ASSERT_EQ(actual->height, expected->height);
+    image::Difference d = image::compare(*actual, *expected);
+    std::string over = overLimits(d, caseLimits(global, c.mae, c.sharePercent, c.bias));
+    EXPECT_TRUE(over.empty()) << over << " now: MAE " << d.meanAbsoluteError << ", " << d.shareOver * 100
+                              << "% over 16, |bias| " << d.maxAbsBias() << "; images in "
+                              << writeFailureImages(std::string("input-") + c.reference, *actual, *expected);
+  }
 }
 
 // Typing for a StringSensor: its isActive shows the green cylinder's side from the first

@@ -248,6 +248,7 @@ Animation prepareAnimation(x3d::Scene& scene, x3d::Diagnostics& diag) {
   }
   a.runs.assign(a.sensors.size(), {});
   a.followerRuns.assign(a.followers.size(), {});
+  a.keys = enableOneKeySensor(a.keySensors);
   a.fileRoutes = a.routes.size();
   a.fileState = detail::take(a);
   return a;

@@ -53,13 +53,52 @@ void stringSensor(x3d::StringSensor& s, const KeyInput& in, const SendTo& sent) 
   }
 }
 
+bool& enabledOf(x3d::Node& node) {
+  // Only the two key device sensor kinds are in the list (animation.cpp).
+  return node.kind == x3d::NodeKind::KeySensor ? static_cast<x3d::KeySensor&>(node).enabled
+                                               : static_cast<x3d::StringSensor&>(node).enabled;
+}
+
+bool& isActiveOf(x3d::Node& node) {
+  return node.kind == x3d::NodeKind::KeySensor ? static_cast<x3d::KeySensor&>(node).isActive
+                                               : static_cast<x3d::StringSensor&>(node).isActive;
+}
+
+std::vector<char> enabledStates(const std::vector<x3d::Node*>& sensors) {
+  std::vector<char> states;
+  for (x3d::Node* node : sensors) states.push_back(enabledOf(*node));
+  return states;
+}
+
 }  // namespace
+
+KeyState enableOneKeySensor(const std::vector<x3d::Node*>& sensors) {
+  bool later = false;
+  for (auto it = sensors.rbegin(); it != sensors.rend(); ++it) {
+    bool& enabled = enabledOf(**it);
+    if (enabled && later) enabled = false;
+    later = later || enabled;
+  }
+  return KeyState{.enabled = enabledStates(sensors)};
+}
 
 void deliverKey(const KeyInput& input, KeyState& state, const std::vector<x3d::Node*>& sensors,
                 const std::function<void(x3d::Node&, std::string_view)>& sent) {
   const int before = state.held;
   state.held = input.pressed ? before + 1 : std::max(0, before - 1);
   const bool firstDown = input.pressed && before == 0, lastUp = !input.pressed && before == 1;
+  // A sensor enabled since the last key takes over (the last such in document order): the
+  // others that are enabled are sent enabled FALSE, and isActive FALSE if they were active.
+  x3d::Node* taking = nullptr;
+  for (size_t i = 0; i < sensors.size(); ++i)
+    if (enabledOf(*sensors[i]) && (i >= state.enabled.size() || !state.enabled[i])) taking = sensors[i];
+  if (taking)
+    for (x3d::Node* node : sensors)
+      if (node != taking && enabledOf(*node)) {
+        set(*node, enabledOf(*node), false, "enabled", sent);
+        if (isActiveOf(*node)) set(*node, isActiveOf(*node), false, "isActive", sent);
+      }
+  state.enabled = enabledStates(sensors);
   for (x3d::Node* node : sensors) {
     if (node->kind == x3d::NodeKind::KeySensor) {
       auto& s = static_cast<x3d::KeySensor&>(*node);

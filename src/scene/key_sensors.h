@@ -1,7 +1,12 @@
 // KeySensor and StringSensor (ISO/IEC 19775-1, 21.4) in the stepped event runtime
 // (animation.h). Key inputs are logged with their time as the pointer's are
-// (pointing_sensors.h) and delivered one per timestamp to every enabled sensor, so that the
-// same keys give the same events when the world is stepped again from 0.
+// (pointing_sensors.h) and delivered one per timestamp, so that the same keys give the same
+// events when the world is stepped again from 0.
+//
+// One key device sensor at a time (21.2): enabling one sends enabled FALSE to any other that
+// is enabled. Of the file's, the last enabled one in document order is the one
+// (enableOneKeySensor, as the file's sensors are enabled one after the other as it loads); one
+// a ROUTE or script enables later takes over at the next key (deliverKey).
 //
 // KeySensor: isActive TRUE at a press while no other key is down, FALSE at the release of the
 // last key down; a character key sends keyPress and keyRelease (the character), an action
@@ -39,7 +44,11 @@ struct KeyInput {
 // What the sensors last saw.
 struct KeyState {
   int held = 0;  // keys down
+  std::vector<char> enabled;  // each sensor's `enabled` at the last key (or the start)
 };
+
+// The file's state: all but the last enabled sensor disabled. Returns the state to start from.
+KeyState enableOneKeySensor(const std::vector<x3d::Node*>& sensors);
 
 // One input at a timestamp; `sent(sensor, output)` for each output that sends an event.
 void deliverKey(const KeyInput& input, KeyState& state, const std::vector<x3d::Node*>& sensors,
