@@ -52,6 +52,7 @@ set(VKX3D_SCENE_SOURCES
   src/scene/environment_sensors.cpp src/scene/pointing_sensors.cpp src/scene/drag_sensors.cpp src/scene/key_sensors.cpp
   src/scene/script_runtime.cpp src/scene/script_browser.cpp src/scene/script_nodes.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
+  src/scene/tone_mapping.cpp
   src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp)
 
 # VKX3D_TSAN: ThreadSanitizer over everything (`make test-tsan`, build dir build-tsan); the
@@ -105,7 +106,7 @@ find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 # Shaders: GLSL -> SPIR-V -> C header (uint32_t array) in the build tree, at build time.
 set(SHADER_HEADERS_DIR ${CMAKE_BINARY_DIR}/shaders)
 set(SHADER_INCLUDES shaders/shared.h shaders/bindings.glsl shaders/lighting.glsl
-    shaders/physical.glsl)
+    shaders/physical.glsl shaders/tone_mapping.glsl)
 set(SHADER_HEADERS)
 foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag)
   string(REPLACE "." "_" name ${shader})

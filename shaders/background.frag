@@ -1,6 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
+#include "tone_mapping.glsl"
 
 // X3D 24.4.1: skyColor[0] at the zenith, skyColor[i] at skyAngle[i-1], the last one down to
 // the nadir; groundColor[0] at the nadir, groundColor[i] at groundAngle[i-1] up from it, and
@@ -30,5 +31,5 @@ void main() {
     if (fromNadir <= entries[background.skyCount + g - 1u].a)
       color = gradient(background.skyCount, g, fromNadir);
   }
-  outColor = vec4(color, 1.0);
+  outColor = vec4(toneMapped(color, background.toneMapping, background.exposure), 1.0);
 }

@@ -15,6 +15,7 @@ layout(constant_id = 8) const bool HAS_FOG = true;
 layout(constant_id = 9) const bool HAS_ALPHA_MODE = true;
 layout(constant_id = 10) const bool HAS_VERTEX_COLOR = true;
 layout(constant_id = 11) const bool HAS_POSITION = true;
+layout(constant_id = 12) const bool HAS_TONE_MAPPING = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };

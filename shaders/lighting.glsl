@@ -82,7 +82,14 @@ Lit lightSurface(GpuDraw draw, vec3 P, vec3 N, vec3 emissive) {
   return lit;
 }
 
-vec3 litColor(Lit lit, vec3 OD) { return clamp(lit.rest + lit.diffuseFactor * OD, 0.0, 1.0); }
+// Clamped as the equation is (lighting.h); tone mapped, not: X_ITE maps the sum as it is,
+// highlights past 1 included. (Gouraud's vertices clamp without tone mapping, so the full
+// shader, which has the feature, asks whether this render maps.)
+vec3 litColor(Lit lit, vec3 OD) {
+  vec3 c = lit.rest + lit.diffuseFactor * OD;
+  bool mapped = HAS_TONE_MAPPING && (frame.toneMapping != TONE_MAPPING_NONE || frame.eyeWorld.w != 1.0);
+  return mapped ? c : clamp(c, 0.0, 1.0);
+}
 
 // A texture of the draw's set at its TextureTransform-mapped coordinate.
 vec4 sampleMapped(sampler2D tex, GpuDraw draw, vec2 texCoord) {

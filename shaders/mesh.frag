@@ -3,6 +3,10 @@
 #include "bindings.glsl"
 #include "lighting.glsl"
 #include "physical.glsl"
+#include "tone_mapping.glsl"
+
+// frame.eyeWorld.w is the exposure.
+vec3 toneMapped(vec3 c) { return HAS_TONE_MAPPING ? toneMapped(c, frame.toneMapping, frame.eyeWorld.w) : c; }
 
 layout(location = 0) in vec3 inWorldPosition;
 layout(location = 1) in vec3 inWorldNormal;
@@ -46,13 +50,13 @@ void main() {
     // is applied in linear colour before the encoding, as X_ITE does.
     vec3 linear = physicalColor(draw, base.rgb, emissiveColor(draw, inTexCoord),
                                 P, N, inTexCoord);
-    outColor = vec4(physicalOutput(applyFog(linear, P)), base.a);
+    outColor = vec4(physicalOutput(toneMapped(applyFog(linear, P))), base.a);
     return;
   }
   if (HAS_PHYSICAL &&
       (draw.flags & (DRAW_POINTS_LINES | DRAW_LIT)) == (DRAW_POINTS_LINES | DRAW_LIT) &&
       draw.model == MODEL_PHYSICAL) {
-    outColor = vec4(physicalOutput(applyFog(color, P)), base.a);
+    outColor = vec4(physicalOutput(toneMapped(applyFog(color, P))), base.a);
     return;
   }
   if (lit && SHADING == SHADING_GOURAUD) {
@@ -65,5 +69,5 @@ void main() {
     color = litColor(lightSurface(draw, P, N, emissiveColor(draw, inTexCoord)),
                      base.rgb);
   }
-  outColor = vec4(applyFog(color, P), base.a);
+  outColor = vec4(toneMapped(applyFog(color, P)), base.a);
 }

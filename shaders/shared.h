@@ -51,8 +51,17 @@ using uint = uint32_t;
 // inWorldPosition: the eye vector of a specular colour, point and spot lights, fog, normal
 // textures and PhysicalMaterial need the fragment's position.
 #define FEATURE_POSITION 1024u
-#define FEATURE_COUNT 11
-#define FEATURES_ALL 2047u
+// --tone-mapping or --exposure (a render option, not the scene's: gpu/renderer.cpp adds it).
+#define FEATURE_TONE_MAPPING 2048u
+#define FEATURE_COUNT 12
+#define FEATURES_ALL 4095u
+
+// GpuFrame::toneMapping (tone_mapping.glsl), as X_ITE's ToneMapping option names them.
+#define TONE_MAPPING_NONE 0u
+#define TONE_MAPPING_ACES_NARKOWICZ 1u
+#define TONE_MAPPING_ACES_HILL 2u
+#define TONE_MAPPING_ACES_HILL_EXPOSURE_BOOST 3u
+#define TONE_MAPPING_KHR_PBR_NEUTRAL 4u
 
 // GpuDraw::model: which lighting equation (X3D 4 17.2.2).
 #define MODEL_PHONG 0u     // Material
@@ -67,10 +76,10 @@ using uint = uint32_t;
 // or headlight costs no upload.
 struct GpuFrame {
   mat4 clipFromWorld;
-  vec4 eyeWorld;   // xyz: camera position in world space
+  vec4 eyeWorld;   // xyz: camera position in world space, w: the exposure (--exposure)
   vec4 headlight;  // xyz: the direction it travels in world space, w: 1 on, 0 off
   vec4 fog;        // rgb: fog colour, a: visibilityRange in world units
-  uint pad0;       // (the draw comes from the instance buffer: bindings.glsl)
+  uint toneMapping;  // TONE_MAPPING_* (the draw comes from the instance buffer: bindings.glsl)
   uint fogType;    // FOG_*
   uint viewportWidth;  // pixels: lines are widened in screen space
   uint viewportHeight;
@@ -81,8 +90,8 @@ struct GpuBackgroundFrame {
   mat4 backgroundFromClip;  // clip -> directions in the Background's coordinate system
   uint skyCount;            // skyColor entries, then groundColor entries, in the buffer
   uint groundCount;
-  uint pad0;
-  uint pad1;
+  uint toneMapping;  // TONE_MAPPING_*: X_ITE tone maps its background as it does shapes
+  float exposure;
 };
 
 struct GpuLight {

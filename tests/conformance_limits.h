@@ -8,6 +8,7 @@
 #include <string>
 
 #include "image/compare.h"
+#include "test_support.h"
 
 namespace testing_support {
 
@@ -52,6 +53,22 @@ inline std::string overLimits(const image::Difference& d, const Limits& limits) 
   if (d.interiorShare >= kMinInteriorForBias && d.maxAbsBias() > limits.bias)
     out << " |bias| " << d.maxAbsBias() << " (R " << d.bias[0] << " G " << d.bias[1] << " B "
         << d.bias[2] << ") > " << limits.bias << ";";
+  return out.str();
+}
+
+// Empty when `actual` is within `limits` of `expected`; else what is over, the numbers now, and
+// the folder where NAME-actual.png and NAME-diff.png were written.
+inline std::string imageOverLimits(const image::Image& actual, const image::Image& expected, const Limits& limits,
+                                   const std::string& name) {
+  if (actual.width != expected.width || actual.height != expected.height)
+    return "the sizes differ: " + std::to_string(actual.width) + "x" + std::to_string(actual.height) + " against " +
+           std::to_string(expected.width) + "x" + std::to_string(expected.height);
+  image::Difference d = image::compare(actual, expected);
+  std::string over = overLimits(d, limits);
+  if (over.empty()) return over;
+  std::ostringstream out;
+  out << over << " now: MAE " << d.meanAbsoluteError << ", " << d.shareOver * 100 << "% over 16, |bias| "
+      << d.maxAbsBias() << "; images in " << writeFailureImages(name, actual, expected);
   return out.str();
 }
 

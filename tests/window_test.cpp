@@ -355,13 +355,9 @@ TEST(Window, DraggedTypedAndClickedScenesMatchXiteAfterTheSameInput) {
     auto actual = image::readPng(shot.string());
     auto expected = image::readPng(VKX3D_SOURCE_DIR "/tests/refs/xite/" + std::string(c.reference));
     ASSERT_TRUE(actual && expected);
-    ASSERT_EQ(actual->width, expected->width);
-    ASSERT_EQ(actual->height, expected->height);
-    image::Difference d = image::compare(*actual, *expected);
-    std::string over = overLimits(d, caseLimits(global, c.mae, c.sharePercent, c.bias));
-    EXPECT_TRUE(over.empty()) << over << " now: MAE " << d.meanAbsoluteError << ", " << d.shareOver * 100
-                              << "% over 16, |bias| " << d.maxAbsBias() << "; images in "
-                              << writeFailureImages(std::string("input-") + c.reference, *actual, *expected);
+    EXPECT_EQ(imageOverLimits(*actual, *expected, caseLimits(global, c.mae, c.sharePercent, c.bias),
+                              std::string("input-") + c.reference),
+              "");
   }
 }
 

@@ -8,6 +8,11 @@ namespace vkx3d {
 // interpolated; Phong: normals interpolated, lit per fragment (DESIGN.md, shading modes).
 enum class Shading { Flat = 0, Gouraud = 1, Phong = 2 };
 
+// Tone mapping, as X_ITE's ToneMapping option (--tone-mapping): each lit fragment's colour
+// times the exposure (--exposure), then the operator. None with exposure 1 is the picture
+// without either.
+enum class ToneMapping { None = 0, AcesNarkowicz = 1, AcesHill = 2, AcesHillExposureBoost = 3, KhrPbrNeutral = 4 };
+
 enum class TextureFilter {
   Trilinear,  // box-filtered mipmaps, bilinear within a level, linear between levels
   // What the reference images' WebGL (ANGLE on SwiftShader) does with X_ITE's default

@@ -123,6 +123,8 @@ struct RenderOptions {
   uint32_t msaa = 4;  // 1, 2, 4 or 8; lowered to what the device offers (see notes())
   TextureFilter textureFilter = TextureFilter::Trilinear;
   std::optional<bool> headlight;  // overrides the World's (NavigationInfo, LoadOptions) when set
+  ToneMapping toneMapping = ToneMapping::None;  // as --tone-mapping (render_modes.h)
+  float exposure = 1.0f;                        // as --exposure
   // RGBA instead of RGB: alpha is 0 where no surface was drawn (the Background's colour stays
   // in R, G and B, which are the same as without alpha), the coverage at edges, and
   // transparent surfaces blended over.

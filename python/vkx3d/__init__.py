@@ -33,13 +33,16 @@ DeviceError.__doc__ = ("No usable Vulkan device, or Vulkan failed (never a bad s
 
 __all__ = [
     "render", "load", "loads", "diff", "read_png", "write_png", "Scene", "Renderer", "Diagnostic",
-    "SceneError", "SceneWarning", "DeviceError", "SHADINGS", "TEXTURE_FILTERS",
+    "SceneError", "SceneWarning", "DeviceError", "SHADINGS", "TEXTURE_FILTERS", "TONE_MAPPINGS",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
 
 SHADINGS: Tuple[str, ...] = ("flat", "gouraud", "phong")  # the library's Shading, in order
 TEXTURE_FILTERS: Tuple[str, ...] = ("trilinear", "reference")  # its TextureFilter, in order
+# Its ToneMapping, in order (X_ITE's ToneMapping option, lower case, as --tone-mapping).
+TONE_MAPPINGS: Tuple[str, ...] = ("none", "aces_narkowicz", "aces_hill", "aces_hill_exposure_boost",
+                                  "khr_pbr_neutral")
 _MSAA = (1, 2, 4, 8)
 _DEFAULT_LIMITS = {"max_triangles": 50_000_000, "max_instances": 2_000_000}
 
@@ -134,20 +137,27 @@ class _RenderKeywords:
     headlight: Optional[bool]
     alpha: bool
     depth: bool
+    tone_mapping: int
+    exposure: float
 
     @staticmethod
     def check(width: Any = 800, height: Any = 600, shading: Any = "phong", msaa: Any = 4,
               headlight: Any = None, texture_filter: Any = "trilinear", alpha: Any = False,
-              depth: Any = False) -> "_RenderKeywords":
+              depth: Any = False, tone_mapping: Any = "none", exposure: Any = 1.0) -> "_RenderKeywords":
         if msaa not in _MSAA or isinstance(msaa, bool):
             raise ValueError(f"msaa must be 1, 2, 4 or 8, not {msaa!r}")
         for name, flag in (("alpha", alpha), ("depth", depth)):
             if not isinstance(flag, (bool, np.bool_)):
                 raise ValueError(f"{name} must be True or False, not {flag!r}")
+        if (isinstance(exposure, bool) or not isinstance(exposure, (int, float, np.number))
+                or not 0 <= float(exposure) <= 1000):
+            raise ValueError(f"exposure must be a number from 0 to 1000, not {exposure!r}")
         return _RenderKeywords(_positive_int("width", width), _positive_int("height", height),
                                _choice("shading", shading, SHADINGS), int(msaa),
                                _choice("texture_filter", texture_filter, TEXTURE_FILTERS),
-                               _optional_bool("headlight", headlight), bool(alpha), bool(depth))
+                               _optional_bool("headlight", headlight), bool(alpha), bool(depth),
+                               _choice("tone_mapping", tone_mapping, TONE_MAPPINGS),
+                               float(exposure))
 
 
 # --- Scene ---------------------------------------------------------------------------------
@@ -276,12 +286,14 @@ class Scene:
 
     def render(self, width: int = 800, height: int = 600, shading: str = "phong",
                time: Optional[float] = None, msaa: int = 4, headlight: Optional[bool] = None,
-               texture_filter: str = "trilinear", alpha: bool = False, depth: bool = False
+               texture_filter: str = "trilinear", alpha: bool = False, depth: bool = False,
+               tone_mapping: str = "none", exposure: float = 1.0
                ) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
         """Renders with the shared default ``Renderer``; the keywords are ``vkx3d.render``'s."""
         return _default_renderer().render(self, width=width, height=height, shading=shading,
                                           time=time, msaa=msaa, headlight=headlight,
-                                          texture_filter=texture_filter, alpha=alpha, depth=depth)
+                                          texture_filter=texture_filter, alpha=alpha, depth=depth,
+                                          tone_mapping=tone_mapping, exposure=exposure)
 
     def probe(self, x: int, y: int, width: int = 800, height: int = 600,
               shading: str = "phong", **keywords: Any) -> dict:
@@ -289,6 +301,8 @@ class Scene:
         the same keys as one element of ``vkx3d --probe-json``."""
         if keywords.pop("depth", False):
             raise ValueError("probe renders the picture only: depth is not one of its keywords")
+        if keywords.get("tone_mapping", "none") != "none" or keywords.get("exposure", 1.0) != 1.0:
+            raise ValueError("probe explains pictures without tone mapping: leave out tone_mapping and exposure")
         kw = _RenderKeywords.check(width=width, height=height, shading=shading, **keywords)
         if not (0 <= x < kw.width and 0 <= y < kw.height):
             raise ValueError(f"pixel ({x}, {y}) is outside the {kw.width}x{kw.height} picture")
@@ -412,11 +426,12 @@ class Renderer:
     def render(self, scene: Union[PathLike, Scene], width: int = 800, height: int = 600,
                shading: str = "phong", time: Optional[float] = None, msaa: int = 4,
                headlight: Optional[bool] = None, texture_filter: str = "trilinear",
-               alpha: bool = False, depth: bool = False
+               alpha: bool = False, depth: bool = False, tone_mapping: str = "none",
+               exposure: float = 1.0
                ) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
         """``vkx3d.render`` on this Renderer's device."""
         kw = _RenderKeywords.check(width, height, shading, msaa, headlight, texture_filter,
-                                   alpha, depth)
+                                   alpha, depth, tone_mapping, exposure)
         if isinstance(scene, Scene):
             if time is not None and _time(time) != scene.time:
                 scene.at(time)
@@ -424,7 +439,8 @@ class Renderer:
             scene = load(scene, time=0.0 if time is None else time)
         with self._lock:
             return self._live().render(scene._world, kw.width, kw.height, kw.shading, kw.msaa,
-                                       kw.texture_filter, kw.headlight, kw.alpha, kw.depth)
+                                       kw.texture_filter, kw.headlight, kw.alpha, kw.depth,
+                                       kw.tone_mapping, kw.exposure)
 
 
 _default: Optional[Renderer] = None
@@ -442,7 +458,8 @@ def _default_renderer() -> Renderer:
 def render(scene: Union[PathLike, Scene], width: int = 800, height: int = 600,
            shading: str = "phong", time: Optional[float] = None, msaa: int = 4,
            headlight: Optional[bool] = None, texture_filter: str = "trilinear",
-           alpha: bool = False, depth: bool = False
+           alpha: bool = False, depth: bool = False, tone_mapping: str = "none",
+           exposure: float = 1.0
            ) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
     """Renders a scene (a path or a ``Scene``) to a ``(height, width, 3)`` uint8 array, rows top
     to bottom: the pixels ``vkx3d --offscreen`` writes with the same options.
@@ -453,11 +470,14 @@ def render(scene: Union[PathLike, Scene], width: int = 800, height: int = 600,
     "trilinear" or "reference" (X_ITE's); ``alpha``: a 4th channel, 0 where no surface was
     drawn (R, G, B unchanged); ``depth``: also return a float32 ``(height, width)`` array of
     distances along the view direction in scene units, ``numpy.inf`` where nothing was drawn
-    (the nearest opaque surface: transparent ones write no depth). Uses one shared Renderer.
+    (the nearest opaque surface: transparent ones write no depth); ``tone_mapping``: one of
+    ``TONE_MAPPINGS`` and ``exposure``: as ``--tone-mapping`` and ``--exposure`` (X_ITE's
+    ToneMapping and Exposure options). Uses one shared Renderer.
     """
     return _default_renderer().render(scene, width=width, height=height, shading=shading,
                                       time=time, msaa=msaa, headlight=headlight,
-                                      texture_filter=texture_filter, alpha=alpha, depth=depth)
+                                      texture_filter=texture_filter, alpha=alpha, depth=depth,
+                                      tone_mapping=tone_mapping, exposure=exposure)
 
 
 # --- diff ----------------------------------------------------------------------------------

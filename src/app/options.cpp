@@ -2,6 +2,7 @@
 
 #include "image/png.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -19,7 +20,7 @@ bool parseSize(const std::string& text, uint32_t& out) {
   return true;
 }
 
-bool parseSeconds(const std::string& text, double& out) {
+bool parseNumber(const std::string& text, double& out) {
   double value = 0;
   auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(value)) return false;
@@ -139,6 +140,32 @@ const std::vector<OptionSpec>& optionTable() {
          if (v != "on" && v != "off") return needsOneOf(option, "on or off", v);
          return o.headlight = v == "on", std::string();
        }},
+      {{"--tone-mapping"}, "OP",
+       "none (default) | aces_narkowicz | aces_hill | aces_hill_exposure_boost\n"
+       "| khr_pbr_neutral: lit colours tone mapped as X_ITE's ToneMapping\n"
+       "option does (the background is not)",
+       true,
+       [](O& o, S option, S v) {
+         using T = vkx3d::ToneMapping;
+         static const std::pair<const char*, T> names[] = {
+             {"none", T::None}, {"aces_narkowicz", T::AcesNarkowicz}, {"aces_hill", T::AcesHill},
+             {"aces_hill_exposure_boost", T::AcesHillExposureBoost}, {"khr_pbr_neutral", T::KhrPbrNeutral}};
+         std::string lower(v);
+         for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+         for (const auto& [name, op] : names)
+           if (lower == name) return o.toneMapping = op, std::string();
+         return needsOneOf(option, "none, aces_narkowicz, aces_hill, aces_hill_exposure_boost or khr_pbr_neutral", v);
+       }},
+      {{"--exposure"}, "E",
+       "lit colours times E before the tone mapping (default 1), as X_ITE's\n"
+       "Exposure option",
+       true,
+       [](O& o, S, S v) {
+         double e = 0;
+         if (!parseNumber(v, e) || !(e >= 0 && e <= 1000))
+           return "--exposure must be a number from 0 to 1000, got '" + v + "'";
+         return o.exposure = float(e), std::string();
+       }},
       {{"--texture-filter"}, "trilinear|reference",
        "trilinear (default), or what X_ITE's WebGL does (for comparisons)", true,
        [](O& o, S option, S v) {
@@ -169,7 +196,7 @@ const std::vector<OptionSpec>& optionTable() {
        "window plays the animation from T",
        true,
        [](O& o, S, S v) {
-         return parseSeconds(v, o.time) ? "" : "--time must be a number of seconds, got '" + v + "'";
+         return parseNumber(v, o.time) ? "" : "--time must be a number of seconds, got '" + v + "'";
        }},
       {{"--frames"}, "N",
        "offscreen: render N frames, 1/F s apart, to OUT: a pattern\n"
@@ -197,13 +224,13 @@ const std::vector<OptionSpec>& optionTable() {
        "the time in steps of SECONDS (default 1/60; 0.0001 to 1)",
        true,
        [](O& o, S, S v) {
-         if (!parseSeconds(v, o.step) || !(o.step >= 0.0001 && o.step <= 1.0))
+         if (!parseNumber(v, o.step) || !(o.step >= 0.0001 && o.step <= 1.0))
            return "--step must be from 0.0001 to 1 seconds, got '" + v + "'";
          return std::string();
        }},
       {{"--fps"}, "F", "frames per second of a sequence (default 30)", true,
        [](O& o, S, S v) {
-         if (!parseSeconds(v, o.fps) || !(o.fps > 0 && o.fps <= 10000))
+         if (!parseNumber(v, o.fps) || !(o.fps > 0 && o.fps <= 10000))
            return "--fps must be a number above 0 (at most 10000), got '" + v + "'";
          return std::string();
        }},
@@ -353,6 +380,9 @@ std::string checkScene(const Options& o) {
                   std::to_string(o.width) + "x" + std::to_string(o.height) + " image");
   if ((!o.probes.empty() || o.probeJson || o.shadingAll) && !o.offscreen)
     return fail(std::string(o.shadingAll ? "--shading all" : "--probe") + " needs --offscreen");
+  // The probe's equation is the picture's before tone mapping; it does not explain one after.
+  if (!o.probes.empty() && (o.toneMapping != vkx3d::ToneMapping::None || o.exposure != 1.0f))
+    return fail("--probe explains pictures without tone mapping: leave out --tone-mapping and --exposure");
   if (o.probeJson && o.probes.empty()) return fail("--probe-json needs at least one --probe X,Y");
   if (o.offscreen && !isVideoOutput(o.output) && image::formatForPath(o.output) == image::FileFormat::Unknown)
     return fail("the output's extension picks its format: .png, .jpg or .jpeg (or - for a PNG on "

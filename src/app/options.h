@@ -28,6 +28,8 @@ struct Options {
   vkx3d::Shading shading = vkx3d::Shading::Phong;
   uint32_t msaa = 4;
   std::optional<bool> headlight;  // --headlight on|off overrides NavigationInfo
+  vkx3d::ToneMapping toneMapping = vkx3d::ToneMapping::None;  // --tone-mapping
+  float exposure = 1.0f;                                      // --exposure
   vkx3d::TextureFilter textureFilter = vkx3d::TextureFilter::Trilinear;
   std::string device;             // substring of the Vulkan device name
   std::string root;  // --root: the folder every file a scene names must lie in; empty: anywhere
@@ -62,8 +64,9 @@ struct ParsedOptions {
 
 ParsedOptions parseOptions(int argc, const char* const* argv);
 // One line of a batch LIST, already split into words: SCENE OUT and the options that make sense
-// per scene (size, shading, msaa, headlight, texture filter, time, frames, fps, limits), applied
-// on top of `base` (the command line's). Anything else is an error naming the option.
+// per scene (size, shading, msaa, headlight, texture filter, tone mapping, exposure, time,
+// frames, fps, limits), applied on top of `base` (the command line's). Anything else is an
+// error naming the option.
 ParsedOptions parseBatchLine(const Options& base, const std::vector<std::string>& words);
 // What every flatten of the scene uses: the headlight override, the limits, the time of the
 // first picture, and whether later frames (a sequence, the window) flatten it again.

@@ -54,6 +54,8 @@ int runPreview(const Options& o, scene::World& first) {
                                .width = o.width,
                                .height = o.height,
                                .shading = o.shading,
+                               .toneMapping = o.toneMapping,
+                               .exposure = o.exposure,
                                .msaa = o.msaa,
                                .deviceName = o.device,
                                .validation = o.validation,

@@ -55,7 +55,9 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
                                .height = o.height,
                                .shading = o.shading,
                                .samples = device.supportedSamples(o.msaa),
-                               .textureFilter = o.textureFilter};
+                               .textureFilter = o.textureFilter,
+                               .toneMapping = o.toneMapping,
+                               .exposure = o.exposure};
   const auto start = Clock::now();
   auto phase = Clock::now();
   gpu::GpuScene gpuScene =
@@ -89,7 +91,9 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
         settings.shading = shading;
         image::Image picture = context.render(gpuScene, {.camera = drawList->camera,
                                                          .headlight = drawList->headlight,
-                                                         .shading = shading},
+                                                         .shading = shading,
+                                                         .toneMapping = o.toneMapping,
+                                                         .exposure = o.exposure},
                                               settings);
         const gpu::OffscreenContext::RenderTimes& t = context.lastTimes();
         times.pipelines += t.pipelines;

@@ -77,7 +77,9 @@ image::Image OffscreenContext::render(const scene::DrawList& drawList,
   try {
     image::Image out = render(scene, {.camera = drawList.camera,
                                       .headlight = drawList.headlight,
-                                      .shading = settings.shading},
+                                      .shading = settings.shading,
+                                      .toneMapping = settings.toneMapping,
+                                      .exposure = settings.exposure},
                               settings);
     destroyGpuScene(device_, scene);
     return out;

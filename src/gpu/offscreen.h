@@ -18,6 +18,8 @@ struct RenderSettings {
   Shading shading = Shading::Phong;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;  // must be supported (see Device)
   TextureFilter textureFilter = TextureFilter::Trilinear;
+  ToneMapping toneMapping = ToneMapping::None;  // with `exposure`: FrameParams
+  float exposure = 1.0f;
   bool keepDepth = false;  // read the depth buffer back too (renderRaw)
 };
 

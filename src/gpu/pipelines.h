@@ -16,6 +16,7 @@
 namespace gpu {
 
 using vkx3d::Shading;  // base/render_modes.h
+using vkx3d::ToneMapping;
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // no sRGB: X3D colours as is
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;

@@ -6,6 +6,7 @@
 
 #include "scene/camera.h"
 #include "scene/flatten.h"
+#include "scene/tone_mapping.h"
 #include "shared.h"
 
 namespace gpu {
@@ -55,14 +56,16 @@ bool plainBackground(const scene::Background& b) {
 
 void drawBackground(VkCommandBuffer cmd, Pipelines& pipelines, const GpuScene& scene,
                     const glm::mat4& clipFromView, const scene::Camera& camera,
-                    VkSampleCountFlagBits samples) {
+                    VkSampleCountFlagBits samples, ToneMapping toneMapping, float exposure) {
   // Directions only: the view's rotation, no translation (the sphere is at infinity).
   glm::mat3 viewFromWorld = glm::transpose(glm::mat3(camera.worldFromView));
   glm::mat4 clipFromBackground =
       clipFromView * glm::mat4(viewFromWorld * scene.background.worldFromBackground);
   GpuBackgroundFrame frame{.backgroundFromClip = glm::inverse(clipFromBackground),
                            .skyCount = static_cast<uint32_t>(scene.background.skyColor.size()),
-                           .groundCount = static_cast<uint32_t>(scene.background.groundColor.size())};
+                           .groundCount = static_cast<uint32_t>(scene.background.groundColor.size()),
+                           .toneMapping = static_cast<uint32_t>(toneMapping),
+                           .exposure = exposure};
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                     pipelines.get({.kind = PipelineKey::Kind::Background, .samples = samples}));
   vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
@@ -103,10 +106,11 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
       glFromVulkan * scene::clipFromView(params.camera, target.extent.width, target.extent.height);
   const glm::mat4 viewFromWorld = glm::inverse(params.camera.worldFromView);
   GpuFrame frame{.clipFromWorld = clipFromView * viewFromWorld,
-                 .eyeWorld = glm::vec4(params.camera.position(), 1.0f),
+                 .eyeWorld = glm::vec4(params.camera.position(), params.exposure),
                  .headlight = glm::vec4(scene::headlightFor(params.camera).direction,
                                         params.headlight ? 1.0f : 0.0f),
                  .fog = glm::vec4(scene.fog.color, scene.fog.visibilityRange),
+                 .toneMapping = static_cast<uint32_t>(params.toneMapping),
                  .fogType = static_cast<uint32_t>(scene.fog.type),
                  .viewportWidth = target.extent.width,
                  .viewportHeight = target.extent.height};
@@ -132,7 +136,8 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 
   const scene::Background& bg = scene.background;
-  glm::vec3 clear = bg.skyColor.empty() ? glm::vec3(0.0f) : bg.skyColor[0];  // X3D default: black
+  const glm::vec3 sky = bg.skyColor.empty() ? glm::vec3(0.0f) : bg.skyColor[0];  // X3D default: black
+  const glm::vec3 clear = scene::toneMapped(sky, params.toneMapping, params.exposure);
   VkRenderingAttachmentInfo color{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
       .imageView = msaa ? target.multisampled.view : target.resolved.view,
@@ -172,7 +177,8 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 0, 1,
                           &scene.sceneSet, 0, nullptr);
   if (!plainBackground(bg))
-    drawBackground(cmd, pipelines, scene, clipFromView, params.camera, target.samples);
+    drawBackground(cmd, pipelines, scene, clipFromView, params.camera, target.samples, params.toneMapping,
+                   params.exposure);
 
   VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &scene.vertices.buffer, &offset);
@@ -182,6 +188,9 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                      0, sizeof(frame), &frame);
   VkPipeline bound = VK_NULL_HANDLE;
   uint32_t boundTexture = UINT32_MAX;
+  // Tone mapping is the render's, not the scene's: its shader feature is added here.
+  const uint32_t features =
+      scene.features | (params.toneMapping != ToneMapping::None || params.exposure != 1.0f ? FEATURE_TONE_MAPPING : 0u);
   VkCullModeFlags boundCull = VK_CULL_MODE_FLAG_BITS_MAX_ENUM;
   VkFrontFace boundFront = VK_FRONT_FACE_MAX_ENUM;
   for (uint32_t i : drawOrder(scene, viewFromWorld)) {
@@ -191,7 +200,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                                          .topology = call.topology,
                                          .blended = call.transparent,
                                          .samples = target.samples,
-                                         .features = scene.features});
+                                         .features = features});
     if (pipeline != bound) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
       bound = pipeline;

@@ -37,6 +37,8 @@ struct FrameParams {
   Shading shading = Shading::Phong;
   // Clear alpha to 0 instead of 1 - Background.transparency (the colours stay the same).
   bool transparentBackground = false;
+  ToneMapping toneMapping = ToneMapping::None;  // shaders/tone_mapping.glsl
+  float exposure = 1.0f;
 };
 
 // Records clearing and drawing `target`. Pipelines are made on first use (hence not const).

@@ -176,7 +176,11 @@ void Window::init(const scene::DrawList& drawList, std::atomic<uint32_t>* messag
   if (std::string note = samplesNote(device, settings.msaa); !note.empty() && !settings.quiet)
     std::cerr << "vkx3d: warning: " << note << "\n";
   pipelines_ = std::make_unique<Pipelines>(device);
-  frame_ = {.camera = drawList.camera, .headlight = drawList.headlight, .shading = settings.shading};
+  frame_ = {.camera = drawList.camera,
+            .headlight = drawList.headlight,
+            .shading = settings.shading,
+            .toneMapping = settings.toneMapping,
+            .exposure = settings.exposure};
   setScene(drawList, false);
   int w, h;
   glfwGetFramebufferSize(window_, &w, &h);

@@ -20,6 +20,8 @@ struct WindowSettings {
   std::string title;  // the file, shown with the shading mode and the frame time
   uint32_t width = 800, height = 600;
   Shading shading = Shading::Phong;
+  ToneMapping toneMapping = ToneMapping::None;
+  float exposure = 1.0f;
   uint32_t msaa = 4;
   std::string deviceName;
   bool validation = false;

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import vkx3d
-from conftest import run_cli
+from conftest import REPO, run_cli
 from scenes import SPHERE, TURNING, quad_at
 
 SIZE = (200, 150)  # width, height
@@ -188,3 +188,20 @@ def test_bad_keywords_raise_value_error(renderer, keywords, message):
 def test_an_image_too_large_for_the_device_is_a_device_error(renderer):
     with pytest.raises(vkx3d.DeviceError, match="outside 1.."):
         renderer.render(vkx3d.loads(TURNING), width=1 << 20, height=4)
+
+
+def test_tone_mapping_and_exposure_are_the_command_lines(renderer, cli, tmp_path):
+    scene = vkx3d.load(REPO / "scenes" / "tone_mapping.x3d")
+    for name in vkx3d.TONE_MAPPINGS:
+        expected = cli_picture(cli, tmp_path, REPO / "scenes" / "tone_mapping.x3d", name,
+                               "--tone-mapping", name, "--exposure", "1.5")
+        got = renderer.render(scene, width=SIZE[0], height=SIZE[1], tone_mapping=name, exposure=1.5)
+        assert np.array_equal(got, expected), name
+    assert not np.array_equal(renderer.render(scene, width=SIZE[0], height=SIZE[1], exposure=1.5),
+                              renderer.render(scene, width=SIZE[0], height=SIZE[1]))
+    with pytest.raises(ValueError, match="tone_mapping must be one of none, aces_narkowicz"):
+        renderer.render(scene, tone_mapping="filmic")
+    with pytest.raises(ValueError, match="exposure must be a number from 0 to 1000"):
+        renderer.render(scene, exposure=-1)
+    with pytest.raises(ValueError, match="probe explains pictures without tone mapping"):
+        scene.probe(10, 10, tone_mapping="aces_hill")
