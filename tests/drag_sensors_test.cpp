@@ -28,10 +28,7 @@ glm::vec2 onPlane(float px, float py, float zPlane) {
   return {((px + 0.5f) / kWidth * 2 - 1) * half * kWidth / kHeight, -((py + 0.5f) / kHeight * 2 - 1) * half};
 }
 
-template <class T>
-T& named(World& w, const std::string& name) {
-  return static_cast<T&>(*w.scene().defs.at(name));
-}
+using testing_support::named;
 
 struct Dragging {
   std::unique_ptr<World> world;

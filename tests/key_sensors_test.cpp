@@ -27,10 +27,7 @@ const char* kThree = R"(<X3D version='4.0'><Scene>
 <ROUTE fromNode='not' fromField='inputNegate' toNode='off' toField='set_boolean'/>
 </Scene></X3D>)";
 
-template <class T>
-T& named(World& w, const std::string& name) {
-  return static_cast<T&>(*w.scene().defs.at(name));
-}
+using testing_support::named;
 
 struct Typing {
   std::unique_ptr<World> world;

@@ -211,10 +211,7 @@ const char* kTouchScene = R"(<X3D version='4.0'><Scene><Viewpoint position='0 0 
 <ROUTE fromNode='path' fromField='value_changed' toNode='moved' toField='translation'/>
 </Scene></X3D>)";
 
-template <class T>
-T& named(World& w, const std::string& name) {
-  return static_cast<T&>(*w.scene().defs.at(name));
-}
+using testing_support::named;
 
 }  // namespace
 

@@ -18,9 +18,16 @@
 #include "scene/drawlist.h"
 #include "scene/flatten.h"
 #include "scene/raycast.h"
+#include "scene/world.h"
 #include "x3d/parser.h"
 
 namespace testing_support {
+
+// The node a World's scene DEFs as `name`, as the type the test knows it has.
+template <class T>
+T& named(scene::World& w, const std::string& name) {
+  return static_cast<T&>(*w.scene().defs.at(name));
+}
 
 // CI sets CI=true: there a missing device or missing references is a failure, not a skip.
 bool inCI();
