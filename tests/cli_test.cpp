@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -267,4 +268,50 @@ TEST(Cli, VideoFramesArePipedToFfmpeg) {
   EXPECT_EQ(r.exitCode, 0) << r.output;
   ASSERT_TRUE(std::filesystem::exists(video));
   EXPECT_EQ(std::filesystem::file_size(video), 3u * 40 * 30 * 3) << "three rgb24 frames";
+}
+
+// --background transparent: no Background, and RGBA PNGs whose alpha is 0 where no surface is
+// and a translucent surface's own where one is, with colours not mixed with any background.
+TEST(Cli, ATransparentBackgroundWritesAlphaAndUnmixedColours) {
+  REQUIRE_DEVICE(device);
+  std::string scene = writeFile("transparent.x3d", R"(<X3D version='4.0'><Scene>
+<Background skyColor='0 0 1'/><Viewpoint position='0 0 10'/>
+<Transform translation='-2 0 0'><Shape><Appearance><Material diffuseColor='1 0 0'/></Appearance><Box/></Shape></Transform>
+<Transform translation='2 0 0'><Shape><Appearance>
+  <Material diffuseColor='0 0 0' emissiveColor='0 1 0' transparency='0.5'/></Appearance><Box/></Shape></Transform>
+</Scene></X3D>)");
+  auto clear = tempDir() / "clear.png", plain = tempDir() / "plain.png";
+  CommandResult a = cli("--offscreen --device llvmpipe -w 80 -h 60 --background transparent " + scene + " " + clear.string());
+  CommandResult b = cli("--offscreen --device llvmpipe -w 80 -h 60 " + scene + " " + plain.string());
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  std::string why;
+  auto rgba = image::readTexels(clear.string(), &why);
+  auto opaque = image::readTexels(plain.string(), &why);
+  ASSERT_TRUE(rgba && opaque) << why;
+  EXPECT_EQ(rgba->channels, 4u);
+  EXPECT_EQ(opaque->channels, 3u) << "without the option: RGB, as before";
+  auto at = [](const image::Texels& t, uint32_t x, uint32_t y) {
+    const uint8_t* p = &t.rgba[(size_t(y) * t.width + x) * 4];
+    return std::array<int, 4>{p[0], p[1], p[2], p[3]};
+  };
+  EXPECT_EQ(at(*rgba, 2, 2), (std::array<int, 4>{0, 0, 0, 0})) << "no surface, no sky";
+  EXPECT_EQ(at(*opaque, 2, 2), (std::array<int, 4>{0, 0, 255, 255}));
+  EXPECT_EQ(at(*rgba, 20, 30), at(*opaque, 20, 30)) << "an opaque surface is the same, alpha 255";
+  std::array<int, 4> glass = at(*rgba, 60, 30);
+  EXPECT_EQ(glass[0], 0);
+  EXPECT_EQ(glass[1], 255) << "the translucent green is not mixed with the sky";
+  EXPECT_EQ(glass[2], 0);
+  EXPECT_NEAR(glass[3], 128, 1) << "its alpha is 1 - transparency";
+  EXPECT_NEAR(at(*opaque, 60, 30)[2], 128, 1) << "(over the sky the plain picture mixes in its blue)";
+  CommandResult jpeg = cli("--offscreen --background transparent " + scene + " " + (tempDir() / "a.jpg").string());
+  EXPECT_EQ(jpeg.exitCode, 1);
+  EXPECT_NE(jpeg.output.find("--background transparent writes PNGs"), std::string::npos) << jpeg.output;
+  // A sequence's frames carry alpha too.
+  CommandResult seq = cli("--offscreen --device llvmpipe -w 80 -h 60 --frames 2 --background transparent " + scene + " " +
+                          (tempDir() / "clear_%d.png").string());
+  ASSERT_EQ(seq.exitCode, 0) << seq.output;
+  auto frame = image::readTexels((tempDir() / "clear_1.png").string(), &why);
+  ASSERT_TRUE(frame) << why;
+  EXPECT_EQ(frame->channels, 4u);
 }

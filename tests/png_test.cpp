@@ -166,3 +166,29 @@ TEST(Png, WritePngWritesWhatReadPngReads) {
   EXPECT_TRUE(back->rgb == img.rgb);
   EXPECT_FALSE(image::writePng("/nonexistent-dir/x.png", img));
 }
+
+// A picture with alpha is an RGBA PNG (colour type 6) that decodes to its colours and alpha,
+// with every filter (Sub and Paeth reach 4 bytes back, not 3) and in strips.
+TEST(Png, APictureWithAlphaIsAnRgbaPng) {
+  image::Image img = pattern(61, 37, 3);
+  img.alpha.resize(size_t(61) * 37);
+  for (size_t i = 0; i < img.alpha.size(); ++i) img.alpha[i] = uint8_t(i * 7);
+  auto dir = testing_support::testTempDir("vkx3d_png_test");
+  for (int filter : {0, 1, 2, 4})
+    for (unsigned threads : {1u, 3u}) {
+      std::vector<uint8_t> png = image::encodePng(img, {.filter = filter, .threads = threads});
+      ASSERT_GT(png.size(), 26u);
+      EXPECT_EQ(png[25], 6) << "IHDR colour type RGBA";
+      auto path = dir / ("alpha_" + std::to_string(filter) + "_" + std::to_string(threads) + ".png");
+      std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+      std::string why;
+      auto back = image::readTexels(path.string(), &why);
+      ASSERT_TRUE(back) << why;
+      ASSERT_EQ(back->channels, 4u);
+      bool same = true;
+      for (size_t i = 0; i < img.alpha.size(); ++i)
+        same = same && back->rgba[i * 4] == img.rgb[i * 3] && back->rgba[i * 4 + 1] == img.rgb[i * 3 + 1] &&
+               back->rgba[i * 4 + 2] == img.rgb[i * 3 + 2] && back->rgba[i * 4 + 3] == img.alpha[i];
+      EXPECT_TRUE(same) << "filter " << filter << " threads " << threads;
+    }
+}

@@ -156,6 +156,15 @@ const std::vector<OptionSpec>& optionTable() {
            if (lower == name) return o.toneMapping = op, std::string();
          return needsOneOf(option, "none, aces_narkowicz, aces_hill, aces_hill_exposure_boost or khr_pbr_neutral", v);
        }},
+      {{"--background"}, "scene|transparent",
+       "scene (default): the scene's Background; transparent: none, and\n"
+       "PNGs with alpha (0 where no surface is, the coverage at edges,\n"
+       "translucent surfaces' own), their colours not mixed with any background",
+       true,
+       [](O& o, S option, S v) {
+         if (v != "scene" && v != "transparent") return needsOneOf(option, "scene or transparent", v);
+         return o.transparentBackground = v == "transparent", std::string();
+       }},
       {{"--exposure"}, "E",
        "lit colours times E before the tone mapping (default 1), as X_ITE's\n"
        "Exposure option",
@@ -380,6 +389,10 @@ std::string checkScene(const Options& o) {
                   std::to_string(o.width) + "x" + std::to_string(o.height) + " image");
   if ((!o.probes.empty() || o.probeJson || o.shadingAll) && !o.offscreen)
     return fail(std::string(o.shadingAll ? "--shading all" : "--probe") + " needs --offscreen");
+  if (o.transparentBackground && (!o.offscreen || o.shadingAll || isVideoOutput(o.output) ||
+                                  image::formatForPath(o.output) == image::FileFormat::Jpeg))
+    return fail("--background transparent writes PNGs: it needs --offscreen and a .png output (not JPEG, video or "
+                "--shading all)");
   // The probe's equation is the picture's before tone mapping; it does not explain one after.
   if (!o.probes.empty() && (o.toneMapping != vkx3d::ToneMapping::None || o.exposure != 1.0f))
     return fail("--probe explains pictures without tone mapping: leave out --tone-mapping and --exposure");

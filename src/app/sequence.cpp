@@ -57,7 +57,8 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
                                .samples = device.supportedSamples(o.msaa),
                                .textureFilter = o.textureFilter,
                                .toneMapping = o.toneMapping,
-                               .exposure = o.exposure};
+                               .exposure = o.exposure,
+                               .keepAlpha = o.transparentBackground};
   const auto start = Clock::now();
   auto phase = Clock::now();
   gpu::GpuScene gpuScene =
@@ -92,6 +93,7 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
         image::Image picture = context.render(gpuScene, {.camera = drawList->camera,
                                                          .headlight = drawList->headlight,
                                                          .shading = shading,
+                                                         .noBackground = o.transparentBackground,
                                                          .toneMapping = o.toneMapping,
                                                          .exposure = o.exposure},
                                               settings);

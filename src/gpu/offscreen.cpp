@@ -1,5 +1,6 @@
 #include "gpu/offscreen.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -25,10 +26,23 @@ void recordDepthReadback(VkCommandBuffer cmd, const RenderTarget& target, const 
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-image::Image imageFromReadback(const Buffer& readback, VkExtent2D extent) {
-  image::Image out{extent.width, extent.height,
-                   std::vector<uint8_t>(size_t(extent.width) * extent.height * 3)};
-  copyUpright({.extent = extent, .rgba = static_cast<const uint8_t*>(readback.mapped)}, 3, out.rgb.data());
+image::Image imageFromReadback(const Buffer& readback, VkExtent2D extent, bool keepAlpha = false) {
+  const size_t pixels = size_t(extent.width) * extent.height;
+  const Readback read{.extent = extent, .rgba = static_cast<const uint8_t*>(readback.mapped)};
+  image::Image out{extent.width, extent.height, std::vector<uint8_t>(pixels * 3)};
+  if (!keepAlpha) {
+    copyUpright(read, 3, out.rgb.data());
+    return out;
+  }
+  std::vector<uint8_t> rgba(pixels * 4);
+  copyUpright(read, 4, rgba.data());
+  out.alpha.resize(pixels);
+  for (size_t i = 0; i < pixels; ++i) {
+    const uint8_t a = rgba[i * 4 + 3];
+    out.alpha[i] = a;
+    for (int c = 0; c < 3; ++c)  // premultiplied -> straight; nothing drawn stays black
+      out.rgb[i * 3 + c] = a ? uint8_t(std::min(255, (rgba[i * 4 + c] * 255 + a / 2) / a)) : 0;
+  }
   return out;
 }
 
@@ -78,6 +92,7 @@ image::Image OffscreenContext::render(const scene::DrawList& drawList,
     image::Image out = render(scene, {.camera = drawList.camera,
                                       .headlight = drawList.headlight,
                                       .shading = settings.shading,
+                                      .noBackground = settings.keepAlpha,
                                       .toneMapping = settings.toneMapping,
                                       .exposure = settings.exposure},
                               settings);
@@ -92,7 +107,8 @@ image::Image OffscreenContext::render(const scene::DrawList& drawList,
 image::Image OffscreenContext::render(const GpuScene& scene, const FrameParams& frame,
                                       const RenderSettings& settings) {
   image::Image out;
-  renderRaw(scene, frame, settings, [&](const Readback&) { out = imageFromReadback(readback_, target_.extent); });
+  renderRaw(scene, frame, settings,
+            [&](const Readback&) { out = imageFromReadback(readback_, target_.extent, settings.keepAlpha); });
   return out;
 }
 

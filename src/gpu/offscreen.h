@@ -21,6 +21,9 @@ struct RenderSettings {
   ToneMapping toneMapping = ToneMapping::None;  // with `exposure`: FrameParams
   float exposure = 1.0f;
   bool keepDepth = false;  // read the depth buffer back too (renderRaw)
+  // render(): the picture with its alpha, its colours divided by it (FrameParams::noBackground
+  // leaves them premultiplied), as a PNG with a transparent background stores them.
+  bool keepAlpha = false;
 };
 
 // What a render read back, in the target's bottom-up rows: RGBA8, and with keepDepth the

@@ -137,7 +137,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
 
   const scene::Background& bg = scene.background;
   const glm::vec3 sky = bg.skyColor.empty() ? glm::vec3(0.0f) : bg.skyColor[0];  // X3D default: black
-  const glm::vec3 clear = scene::toneMapped(sky, params.toneMapping, params.exposure);
+  const glm::vec3 clear = params.noBackground ? glm::vec3(0.0f) : scene::toneMapped(sky, params.toneMapping, params.exposure);
   VkRenderingAttachmentInfo color{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
       .imageView = msaa ? target.multisampled.view : target.resolved.view,
@@ -148,7 +148,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
       .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
       .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
       .clearValue = {.color = {{clear.r, clear.g, clear.b,
-                                params.transparentBackground ? 0.0f : 1.0f - bg.transparency}}}};
+                                params.transparentBackground || params.noBackground ? 0.0f : 1.0f - bg.transparency}}}};
   // A kept depth buffer: sample 0 of each pixel (a depth that some surface really has there,
   // where an average would invent one between a surface and the far plane).
   const bool resolveDepth = msaa && target.keepsDepth;
@@ -176,7 +176,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 0, 1,
                           &scene.sceneSet, 0, nullptr);
-  if (!plainBackground(bg))
+  if (!plainBackground(bg) && !params.noBackground)
     drawBackground(cmd, pipelines, scene, clipFromView, params.camera, target.samples, params.toneMapping,
                    params.exposure);
 

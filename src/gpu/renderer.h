@@ -37,6 +37,9 @@ struct FrameParams {
   Shading shading = Shading::Phong;
   // Clear alpha to 0 instead of 1 - Background.transparency (the colours stay the same).
   bool transparentBackground = false;
+  // No background at all (--background transparent): cleared to (0, 0, 0, 0) and no
+  // background pass, so the colours read back are premultiplied by the alpha.
+  bool noBackground = false;
   ToneMapping toneMapping = ToneMapping::None;  // shaders/tone_mapping.glsl
   float exposure = 1.0f;
 };

@@ -33,16 +33,23 @@ uint8_t paeth(int a, int b, int c) {
   return uint8_t(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
 }
 
+// The pixels as the PNG stores them: RGB, or RGBA when the picture has alpha.
+struct Samples {
+  const uint8_t* data;
+  size_t stride;  // bytes per row
+  size_t bpp;     // bytes per pixel: 3 or 4
+};
+
 // Row y filtered into `out` (1 + stride bytes: the filter type, then the bytes).
-void filterRow(const Image& img, uint32_t y, int filter, uint8_t* out) {
-  const size_t stride = size_t(img.width) * 3;
-  const uint8_t* row = img.rgb.data() + y * stride;
+void filterRow(const Samples& px, uint32_t y, int filter, uint8_t* out) {
+  const size_t stride = px.stride, bpp = px.bpp;
+  const uint8_t* row = px.data + y * stride;
   const uint8_t* up = y > 0 ? row - stride : nullptr;
   out[0] = uint8_t(filter);
   uint8_t* dst = out + 1;
   switch (filter) {
     case 1:
-      for (size_t i = 0; i < stride; ++i) dst[i] = uint8_t(row[i] - (i >= 3 ? row[i - 3] : 0));
+      for (size_t i = 0; i < stride; ++i) dst[i] = uint8_t(row[i] - (i >= bpp ? row[i - bpp] : 0));
       break;
     case 2:
       if (up)
@@ -52,7 +59,7 @@ void filterRow(const Image& img, uint32_t y, int filter, uint8_t* out) {
       break;
     case 4:
       for (size_t i = 0; i < stride; ++i) {
-        int a = i >= 3 ? row[i - 3] : 0, b = up ? up[i] : 0, c = up && i >= 3 ? up[i - 3] : 0;
+        int a = i >= bpp ? row[i - bpp] : 0, b = up ? up[i] : 0, c = up && i >= bpp ? up[i - bpp] : 0;
         dst[i] = uint8_t(row[i] - paeth(a, b, c));
       }
       break;
@@ -65,11 +72,11 @@ void filterRow(const Image& img, uint32_t y, int filter, uint8_t* out) {
 // Rows [begin, end) filtered and deflated; the last strip finishes the stream, the others end
 // byte-aligned and not final, so the strips concatenate. Returns the adler32 of the filtered
 // bytes, for combining.
-uLong deflateStrip(const Image& img, uint32_t begin, uint32_t end, bool last,
+uLong deflateStrip(const Samples& px, uint32_t begin, uint32_t end, bool last,
                    const PngEncodeOptions& o, std::vector<uint8_t>& out) {
-  const size_t rowBytes = size_t(img.width) * 3 + 1;
+  const size_t rowBytes = px.stride + 1;
   std::vector<uint8_t> filtered(rowBytes * (end - begin));
-  for (uint32_t y = begin; y < end; ++y) filterRow(img, y, o.filter, filtered.data() + (y - begin) * rowBytes);
+  for (uint32_t y = begin; y < end; ++y) filterRow(px, y, o.filter, filtered.data() + (y - begin) * rowBytes);
   uLong adler = adler32(1L, filtered.data(), uInt(filtered.size()));
   deflateRuns(filtered.data(), filtered.size(), last, out);
   return adler;
@@ -78,7 +85,17 @@ uLong deflateStrip(const Image& img, uint32_t begin, uint32_t end, bool last,
 }  // namespace
 
 std::vector<uint8_t> encodePng(const Image& img, const PngEncodeOptions& o) {
-  const size_t rowBytes = size_t(img.width) * 3 + 1;
+  const bool alpha = !img.alpha.empty();
+  std::vector<uint8_t> rgba;  // RGB and alpha interleaved, for a picture with alpha
+  if (alpha) {
+    rgba.resize(size_t(img.width) * img.height * 4);
+    for (size_t i = 0, n = size_t(img.width) * img.height; i < n; ++i) {
+      std::memcpy(&rgba[i * 4], &img.rgb[i * 3], 3);
+      rgba[i * 4 + 3] = img.alpha[i];
+    }
+  }
+  const Samples px{alpha ? rgba.data() : img.rgb.data(), size_t(img.width) * (alpha ? 4 : 3), alpha ? 4u : 3u};
+  const size_t rowBytes = px.stride + 1;
   const size_t rawBytes = rowBytes * img.height;
   // A strip per thread, none smaller than about 256 KiB: a small picture is one strip.
   unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -89,7 +106,7 @@ std::vector<uint8_t> encodePng(const Image& img, const PngEncodeOptions& o) {
   std::vector<uint32_t> first(threads + 1);
   for (unsigned s = 0; s <= threads; ++s) first[s] = uint32_t(uint64_t(img.height) * s / threads);
   auto run = [&](unsigned s) {
-    adlers[s] = deflateStrip(img, first[s], first[s + 1], s + 1 == threads, o, strips[s]);
+    adlers[s] = deflateStrip(px, first[s], first[s + 1], s + 1 == threads, o, strips[s]);
   };
   // A strip per thread; each keeps its own failure (base/parallel.h), so no two threads
   // write the same exception_ptr.
@@ -108,7 +125,7 @@ std::vector<uint8_t> encodePng(const Image& img, const PngEncodeOptions& o) {
   const uint8_t header[13] = {uint8_t(img.width >> 24),  uint8_t(img.width >> 16),  uint8_t(img.width >> 8),
                               uint8_t(img.width),        uint8_t(img.height >> 24), uint8_t(img.height >> 16),
                               uint8_t(img.height >> 8),  uint8_t(img.height),
-                              8, 2, 0, 0, 0};  // 8 bits, RGB, deflate, adaptive filters, no interlace
+                              8, uint8_t(alpha ? 6 : 2), 0, 0, 0};  // 8 bits, RGB(A), deflate, adaptive filters, no interlace
   putChunk(png, "IHDR", header, sizeof header);
   // The IDAT chunk is put together in place: the strips are its data's bulk.
   put32(png, uint32_t(compressed));

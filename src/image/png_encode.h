@@ -16,7 +16,7 @@ struct PngEncodeOptions {
   unsigned threads = 0;  // 0: as many as the picture's size warrants, at most the cores
 };
 
-// The whole PNG file (RGB, 8 bits per channel) in memory.
+// The whole PNG file (RGB, or RGBA when the image has alpha; 8 bits per channel) in memory.
 std::vector<uint8_t> encodePng(const Image& image, const PngEncodeOptions& options = {});
 
 }  // namespace image
