@@ -53,6 +53,7 @@ set(VKX3D_SCENE_SOURCES
   src/scene/script_runtime.cpp src/scene/script_browser.cpp src/scene/script_nodes.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/tone_mapping.cpp
+  src/scene/shadows.cpp
   src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp)
 
 # VKX3D_TSAN: ThreadSanitizer over everything (`make test-tsan`, build dir build-tsan); the
@@ -108,7 +109,7 @@ set(SHADER_HEADERS_DIR ${CMAKE_BINARY_DIR}/shaders)
 set(SHADER_INCLUDES shaders/shared.h shaders/bindings.glsl shaders/lighting.glsl
     shaders/physical.glsl shaders/tone_mapping.glsl)
 set(SHADER_HEADERS)
-foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag)
+foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag shadow.vert)
   string(REPLACE "." "_" name ${shader})
   set(src ${CMAKE_SOURCE_DIR}/shaders/${shader})
   set(out ${SHADER_HEADERS_DIR}/${name}.h)
@@ -152,6 +153,7 @@ add_library(vkx3d_gpu STATIC
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
   src/gpu/shader_features.cpp
+  src/gpu/shadow_maps.cpp
   src/gpu/gpu_scene.cpp
   src/gpu/gpu_vertex.cpp
   src/gpu/renderer.cpp

@@ -16,6 +16,7 @@ layout(constant_id = 9) const bool HAS_ALPHA_MODE = true;
 layout(constant_id = 10) const bool HAS_VERTEX_COLOR = true;
 layout(constant_id = 11) const bool HAS_POSITION = true;
 layout(constant_id = 12) const bool HAS_TONE_MAPPING = true;
+layout(constant_id = 13) const bool HAS_SHADOWS = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };
@@ -23,6 +24,8 @@ layout(std430, set = 0, binding = 2) readonly buffer LightIndexBlock { uint ligh
 // Instanced draws: instance slot -> draw. A draw call of N instances of one mesh starts at
 // firstInstance, and gl_InstanceIndex (which includes it in Vulkan) picks each one's draw.
 layout(std430, set = 0, binding = 6) readonly buffer InstanceBlock { uint instanceDraws[]; };
+// One depth layer per light with shadows (GpuLight::shadowMap), drawn by the shadow pass.
+layout(set = 0, binding = 7) uniform sampler2DArray shadowMaps;
 // The draw's texture set (gpu_scene.cpp); a white texel in each binding a draw does not use.
 layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // Appearance/diffuse/base
 layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;

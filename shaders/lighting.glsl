@@ -45,6 +45,26 @@ struct Lit {
   vec3 rest;           // OE + SUM atten * spot * IL * specular
 };
 
+// How much of the light a shadow caster keeps from P: shadowIntensity times the share of
+// X_ITE's 3x3 texels around P's place in the light's map (its PCF filtering) that hold a caster
+// nearer to the light than P, less the bias. Outside the map nothing is shadowed.
+float shadowAmount(GpuLight light, vec3 P) {
+  if (!HAS_SHADOWS || light.shadowMap == NO_SHADOW_MAP) return 0.0;
+  vec4 c = light.shadowFromWorld * vec4(P, 1.0);
+  c.z -= light.shadowBias;  // before the divide, as X_ITE does it
+  c.xyz /= c.w;
+  if (any(greaterThan(abs(c.xy - 0.5), vec2(0.5)))) return 0.0;
+  const float texel = 1.0 / float(SHADOW_MAP_SIZE);
+  float blocked = 0.0;
+  for (int y = -1; y <= 1; ++y)
+    for (int x = -1; x <= 1; ++x) {
+      vec3 at = vec3(c.xy + vec2(x, y) * texel, float(light.shadowMap));
+      float depth = textureLod(shadowMaps, at, 0.0).r;
+      blocked += depth < 1.0 && depth <= c.z ? 1.0 : 0.0;  // 1: the map's clear value, nothing
+    }
+  return light.shadowIntensity * blocked / 9.0;
+}
+
 // V is only used (and only valid) when the draw has a specular colour: Material's default
 // specularColor is black, and then the highlight term is exactly zero, so its halfway vector
 // and power (most of a fragment's work with one light) are skipped.
@@ -55,17 +75,21 @@ void addLight(inout Lit lit, GpuDraw draw, GpuLight light, vec3 P, vec3 N, vec3 
   float Ii = light.color.a;
   float Oa = clamp(draw.emissive.a, 0.0, 1.0);
   vec3 IL = attenuation(light, P) * spotFactor(light, L) * light.color.rgb;
-  lit.diffuseFactor += IL * (light.params.x * Oa + Ii * max(dot(N, L), 0.0));
+  float NdotL = dot(N, L);
+  // A shadow takes the light's diffuse and specular terms where it faces the light (X_ITE);
+  // the ambient term stays.
+  float lightLeft = NdotL > 0.0 ? 1.0 - shadowAmount(light, P) : 1.0;
+  lit.diffuseFactor += IL * (light.params.x * Oa + Ii * max(NdotL, 0.0) * lightLeft);
   if (specular) {
     float shininess = clamp(draw.specular.a, 0.0, 1.0);
-    lit.rest += IL * Ii * draw.specular.rgb * specularPower(dot(N, halfway(L, V)), shininess);
+    lit.rest += IL * Ii * lightLeft * draw.specular.rgb * specularPower(dot(N, halfway(L, V)), shininess);
   }
 }
 
 // X3D 23.4.4: directional, intensity 1, colour 1 1 1, no ambient, along the view.
 GpuLight headlightLight() {
   return GpuLight(vec4(1.0), vec4(0.0), vec4(frame.headlight.xyz, 0.0), vec4(1.0, 0.0, 0.0, 0.0),
-                  vec4(0.0, 0.0, 0.0, 1.0), LIGHT_DIRECTIONAL, 0u, 0u, 0u);
+                  vec4(0.0, 0.0, 0.0, 1.0), LIGHT_DIRECTIONAL, NO_SHADOW_MAP, 0.0, 0.0, mat4(1.0));
 }
 
 // P: world position, N: unit world normal, emissive: OE (the emissive texture applied).

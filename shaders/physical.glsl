@@ -67,7 +67,7 @@ vec3 physicalLight(GpuLight light, vec3 base, float metallic, float a, vec3 P, v
   vec3 specular = I * NdotL * visibilityGGX(NdotL, NdotV, a) * distributionGGX(NdotH, a);
   vec3 dielectric = mix(diffuse, specular, fresnelSchlick(vec3(0.04), VdotH));
   vec3 metal = fresnelSchlick(base, VdotH) * specular;
-  return mix(dielectric, metal, metallic);
+  return mix(dielectric, metal, metallic) * (1.0 - shadowAmount(light, P));  // X_ITE: all of it
 }
 
 // Linear colour at P (world) with unit normal N: emissive plus every light's contribution.

@@ -31,6 +31,7 @@ using uint = uint32_t;
 #define DRAW_ALPHA_OPAQUE 128u    // alphaMode OPAQUE: alpha 1
 #define DRAW_ALPHA_MASK 256u      // alphaMode MASK: discard below alphaCutoff, else alpha 1
 #define DRAW_NORMAL_TEXTURE 512u  // binding 3: tangent-space normals (per fragment only)
+#define DRAW_CASTS_SHADOW 1024u   // Shape.castShadow: drawn into the shadow maps (shadow.vert)
 
 // Shader features a scene may need (gpu/shader_features.h): each is a specialization constant
 // of the mesh shaders (bindings.glsl), so a pipeline made for scenes without one has none of
@@ -53,8 +54,14 @@ using uint = uint32_t;
 #define FEATURE_POSITION 1024u
 // --tone-mapping or --exposure (a render option, not the scene's: gpu/renderer.cpp adds it).
 #define FEATURE_TONE_MAPPING 2048u
-#define FEATURE_COUNT 12
-#define FEATURES_ALL 4095u
+#define FEATURE_SHADOWS 4096u  // a light with shadows lights a draw (scene/shadows.h)
+#define FEATURE_COUNT 13
+#define FEATURES_ALL 8191u
+
+// GpuLight::shadowMap of a light without one.
+#define NO_SHADOW_MAP 0xffffffffu
+// Texels on a side of each shadow map (scene::kShadowMapSize, X_ITE's default).
+#define SHADOW_MAP_SIZE 1024
 
 // GpuFrame::toneMapping (tone_mapping.glsl), as X_ITE's ToneMapping option names them.
 #define TONE_MAPPING_NONE 0u
@@ -94,6 +101,15 @@ struct GpuBackgroundFrame {
   float exposure;
 };
 
+// The shadow pass (shadow.vert) reads the same push-constant range with this layout.
+struct GpuShadowFrame {
+  mat4 clipFromWorld;  // the light's map (Vulkan clip space: depth 0 near, 1 far)
+  uint light;          // into the light buffer: draws it does not reach cast nothing here
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+
 struct GpuLight {
   vec4 color;        // rgb: colour, a: intensity
   vec4 location;     // xyz: world location (point, spot)
@@ -101,9 +117,10 @@ struct GpuLight {
   vec4 attenuation;  // xyz: a1 a2 a3, w: radius (both in the light's own space)
   vec4 params;       // x: ambientIntensity, y: beamWidth, z: cutOffAngle, w: lightFromWorldScale
   uint type;         // LIGHT_*
-  uint pad0;
-  uint pad1;
-  uint pad2;
+  uint shadowMap;    // its layer of the shadow maps, or NO_SHADOW_MAP
+  float shadowIntensity;
+  float shadowBias;  // subtracted from the point's map depth before the divide by w (X_ITE)
+  mat4 shadowFromWorld;  // world -> the map's texture coordinates and depth (before / w)
 };
 
 // A vertex as the GPU reads it: 36 bytes where scene::Vertex has 60 (a million-triangle mesh
@@ -146,7 +163,8 @@ struct GpuDraw {
 #ifdef __cplusplus
 static_assert(sizeof(GpuFrame) == 128);
 static_assert(sizeof(GpuBackgroundFrame) <= sizeof(GpuFrame));
-static_assert(sizeof(GpuLight) == 96);
+static_assert(sizeof(GpuShadowFrame) <= sizeof(GpuFrame));
+static_assert(sizeof(GpuLight) == 160);
 static_assert(sizeof(GpuDraw) == 256 && offsetof(GpuDraw, firstLight) == 208);
 static_assert(sizeof(GpuVertex) == GPU_VERTEX_UINTS * 4 && offsetof(GpuVertex, color) == 20 &&
               offsetof(GpuVertex, texCoord) == 28);  // as lines.vert reads it

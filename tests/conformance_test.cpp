@@ -247,6 +247,10 @@ const Measured kOwn[] = {
     // geometry without normals; with normals (PHONG) X_ITE generates per-vertex tangents, which
     // vkx3d does not (measured there: MAE 5.9, 10% of pixels over 16).
     {"normal_texture",    "xite/normal_texture-flat.png",         Flat,     0.097,  0.108,   0.039},
+    // Shadow maps of a DirectionalLight and a SpotLight (make_shadow_refs.sh). Without the
+    // shadows the PHONG case measured MAE 2.40, 3.0% over 16, bias 2.73.
+    {"shadows",           "xite/shadows.png",                     Phong,    0.070,  0.068,   0.113},
+    {"shadows",           "xite/shadows-flat.png",                Flat,     0.071,  0.073,   0.113},
     // The other encodings and what comes with them (a scene name with its extension).
     {"classic_protos.x3dv", "xite/classic_protos.png",            Phong,    0.059,  0.163,   0.189},
     {"classic_protos.x3dv", "xite/classic_protos-flat.png",       Flat,     0.061,  0.160,   0.212},

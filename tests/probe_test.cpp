@@ -103,7 +103,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Params{"crease_angle.x3d", gpu::Shading::Gouraud},
                       Params{"physical_material.x3d", gpu::Shading::Phong},
                       Params{"physical_material.x3d", gpu::Shading::Gouraud},
-                      Params{"unlit_material.x3d", gpu::Shading::Phong}),
+                      Params{"unlit_material.x3d", gpu::Shading::Phong},
+                      Params{"shadows.x3d", gpu::Shading::Phong},
+                      Params{"shadows.x3d", gpu::Shading::Gouraud},
+                      Params{"shadows.x3d", gpu::Shading::Flat}),
     paramName);
 
 // Where a texture is magnified the GPU reads level 0 bilinearly, as the probe does: a quad that
@@ -172,6 +175,43 @@ TEST(Probe, SaysWhatItHitsAndWhenItHitsNothing) {
 
 // JSON has no NaN or Infinity: such a value is null, and "not_finite" says which and what it
 // was. nlohmann::json::parse is strict, so a bare NaN token would throw here.
+// A shadowed pixel: which light, blocked by what, and how much it takes (scenes/shadows.x3d:
+// the floor behind the crate, in the DirectionalLight's half-dark shadow and the SpotLight's
+// full one, cast by the ball).
+TEST(Probe, ExplainsAShadowedPixel) {
+  REQUIRE_SCENE("shadows.x3d");
+  scene::DrawList list = drawListOfFile("shadows.x3d");
+  image::Image blank{kWidth, kHeight, std::vector<uint8_t>(kWidth * kHeight * 3, 0)};
+  probe::Result r = probe::probe(list, blank, gpu::Shading::Phong, 130, 80);
+  ASSERT_TRUE(r.hit);
+  EXPECT_EQ(r.origin.def, "Floor");
+  const probe::ModeResult& phong = r.mode(gpu::Shading::Phong);
+  ASSERT_EQ(phong.lights.size(), 2u);
+  const probe::LightTerm& sun = phong.lights[0];
+  const probe::LightTerm& spot = phong.lights[1];
+  ASSERT_TRUE(sun.castsShadows && sun.blocker && spot.blocker);
+  EXPECT_EQ(sun.blocker->def, "Crate");
+  EXPECT_EQ(spot.blocker->def, "Ball");
+  EXPECT_TRUE(sun.shadowed && spot.shadowed);
+  EXPECT_EQ(sun.coverage, 1.0f);
+  // shadowIntensity 0.5 leaves half the DirectionalLight's diffuse term; 1 leaves none of the
+  // SpotLight's. 0.7 * OD * N.L unshadowed.
+  EXPECT_NEAR(sun.diffuse.r, 0.5f * 0.7f * 0.8f * sun.NdotL, 1e-4f);
+  EXPECT_EQ(spot.diffuse, glm::vec3(0.0f));
+  std::string text = probe::formatText(r, "shadows.x3d");
+  EXPECT_NE(text.find("shadow: blocked by Shape DEF 'Crate' (Box) at"), std::string::npos) << text;
+  EXPECT_NE(text.find("9 of the 9 map texels around it shadow it: shadowIntensity 0.5 takes 50%"),
+            std::string::npos) << text;
+  std::string json = probe::formatJson({r});
+  EXPECT_NE(json.find("\"blocked_by\": {\"def\": \"Crate\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"shadowed\": true, \"coverage\": 1}"), std::string::npos) << json;
+  // In the open, each light with shadows says that nothing blocks it.
+  probe::Result open = probe::probe(list, blank, gpu::Shading::Phong, 60, 120);
+  ASSERT_TRUE(open.hit);
+  EXPECT_NE(probe::formatText(open, "shadows.x3d").find("shadow: none (shadows TRUE; nothing lies between"),
+            std::string::npos) << probe::formatText(open, "shadows.x3d");
+}
+
 TEST(Probe, JsonStaysJsonWhenAValueIsNotFinite) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();

@@ -66,6 +66,9 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   if (d.normalTexture >= 0) g.flags |= DRAW_NORMAL_TEXTURE;
   if (d.alphaMode == scene::AlphaMode::Opaque) g.flags |= DRAW_ALPHA_OPAQUE;
   if (d.alphaMode == scene::AlphaMode::Mask) g.flags |= DRAW_ALPHA_MASK;
+  // A backMaterial twin's faces are its front twin's: the front draw casts for both.
+  if (d.castShadow && !d.backFacesOnly && mesh.topology == scene::Topology::Triangles)
+    g.flags |= DRAW_CASTS_SHADOW;
   if (texture || d.emissiveTexture >= 0 || d.metallicRoughnessTexture >= 0 ||
       d.normalTexture >= 0) {
     // (s, t, 1) -> (s', t'): rows of the affine part, translation in w.
@@ -82,7 +85,11 @@ GpuLight gpuLight(const scene::LightInstance& l) {
           .direction = glm::vec4(l.direction, 0.0f),
           .attenuation = glm::vec4(l.attenuation, l.radius),
           .params = {l.ambientIntensity, l.beamWidth, l.cutOffAngle, l.lightFromWorldScale},
-          .type = static_cast<uint32_t>(l.type)};
+          .type = static_cast<uint32_t>(l.type),
+          .shadowMap = NO_SHADOW_MAP,  // placeShadowMaps() gives it one
+          .shadowIntensity = l.shadowIntensity,
+          .shadowBias = l.shadowBias,
+          .shadowFromWorld = glm::mat4(1.0f)};
 }
 
 // Sky entries then ground entries: rgb and the angle each colour sits at (see background.frag).
@@ -170,12 +177,11 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   constexpr uint32_t kBindings = std::tuple_size_v<TextureSetKey>;
   std::array<VkDescriptorPoolSize, 2> sizes{
       {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
-       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings}}};
+       // + the shadow maps in the scene set
+       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings + 1}}};
   VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                       .maxSets = 1 + textureSets,
-                                      // A scene with no draws has no texture sets, and a
-                                      // pool size may not be 0 (VUID-...-00302).
-                                      .poolSizeCount = textureSets > 0 ? 2u : 1u,
+                                      .poolSizeCount = 2u,
                                       .pPoolSizes = sizes.data()};
   VK_CHECK(vkCreateDescriptorPool(device.device, &poolInfo, nullptr, &s.pool));
 
@@ -207,6 +213,14 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                       .descriptorCount = 1,
                       .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                       .pBufferInfo = &buffers[i]});
+  VkDescriptorImageInfo shadowMaps{s.shadowMaps.sampler, s.shadowMaps.depth.view,
+                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                    .dstSet = s.sceneSet,
+                    .dstBinding = 7,
+                    .descriptorCount = 1,
+                    .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                    .pImageInfo = &shadowMaps});
   for (uint32_t set = 0; set < textureSets; ++set)
     for (uint32_t binding = 0; binding < kBindings; ++binding) {
       const GpuTexture& t = s.textures[s.textureSetKeys[set][binding]];
@@ -235,13 +249,14 @@ struct SceneData {
   std::vector<uint32_t> instances;
   std::vector<DrawCall> calls;
   std::vector<TextureSetKey> textureSets;  // distinct, in first-use order
+  std::vector<ShadowMap> shadowMaps;
 };
 
 bool sameState(const DrawCall& a, const DrawCall& b) {
   return a.firstIndex == b.firstIndex && a.indexCount == b.indexCount &&
          a.vertexOffset == b.vertexOffset && a.topology == b.topology && a.cullMode == b.cullMode &&
          a.frontFace == b.frontFace && a.transparent == b.transparent &&
-         a.textureSet == b.textureSet;
+         a.textureSet == b.textureSet;  // castsShadow: shadow.vert asks each instance
 }
 
 // The instance slots: opaque draws in scene order, then transparent ones. A run of opaque draws
@@ -255,9 +270,10 @@ void groupInstances(std::vector<DrawCall> perDraw, SceneData& d) {
       call.firstInstance = static_cast<uint32_t>(d.instances.size());
       call.instanceCount = 1;
       d.instances.push_back(call.draw);
-      if (!transparent && !d.calls.empty() && sameState(d.calls.back(), call))
+      if (!transparent && !d.calls.empty() && sameState(d.calls.back(), call)) {
         ++d.calls.back().instanceCount;
-      else
+        d.calls.back().castsShadow |= call.castsShadow;
+      } else
         d.calls.push_back(call);
     }
 }
@@ -304,10 +320,12 @@ SceneData sceneData(const scene::DrawList& list) {
                        .frontFace = mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE,
                        .transparent = draw.transparent,
                        .textureSet = textureSet,
+                       .castsShadow = (d.draws.back().flags & DRAW_CASTS_SHADOW) != 0u,
                        .worldCenter = glm::vec3(draw.worldFromLocal * glm::vec4(mesh.bounds.center(), 1.0f))});
   }
   groupInstances(std::move(perDraw), d);
   for (const scene::LightInstance& l : list.lights) d.lights.push_back(gpuLight(l));
+  d.shadowMaps = placeShadowMaps(list, d.lights);
   d.background = backgroundEntries(list.background);
   return d;
 }
@@ -333,6 +351,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   s.calls = std::move(d.calls);
   s.meshes = std::move(d.meshes);
   s.textureSetKeys = std::move(d.textureSets);
+  s.shadowMaps = createShadowMaps(device, std::move(d.shadowMaps));
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   // Also storage buffers: lines.vert pulls its vertices from them.
@@ -380,7 +399,7 @@ bool sameLayout(const GpuScene& s, const SceneData& d, const scene::DrawList& li
   if (s.meshes.size() != d.meshes.size() || s.drawData.size() != d.draws.size() ||
       s.lightData.size() != d.lights.size() || s.lightIndexData.size() != d.lightIndices.size() ||
       s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 1 ||
-      s.textureSetKeys != d.textureSets)
+      s.textureSetKeys != d.textureSets || s.shadowMaps.maps.size() != d.shadowMaps.size())
     return false;
   for (size_t i = 0; i < d.meshes.size(); ++i)
     if (s.meshes[i].vertexCount != d.meshes[i].vertexCount ||
@@ -435,6 +454,7 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   for (const BufferUpload& u : uploads) update.bytes += u.size;
   uploadBuffers(device, uploads);
   s.calls = std::move(d.calls);
+  s.shadowMaps.maps = std::move(d.shadowMaps);  // where the lights look now
   s.background = list.background;
   s.fog = list.fog;
   s.features = shaderFeatures(list);
@@ -447,6 +467,7 @@ void destroyGpuScene(const Device& device, GpuScene& s) {
     if (t.sampler) vkDestroySampler(device.device, t.sampler, nullptr);
   }
   if (s.pool) vkDestroyDescriptorPool(device.device, s.pool, nullptr);
+  destroyShadowMaps(device, s.shadowMaps);
   for (Buffer* b : {&s.vertices, &s.indices, &s.draws, &s.lights, &s.lightIndices,
                     &s.backgroundColors, &s.instances})
     destroyBuffer(device, *b);

@@ -12,6 +12,7 @@
 #include "gpu/device.h"
 #include "gpu/pipelines.h"
 #include "gpu/resources.h"
+#include "gpu/shadow_maps.h"
 #include "image/mipmaps.h"
 #include "scene/drawlist.h"
 #include "shared.h"
@@ -33,6 +34,7 @@ struct DrawCall {
   VkFrontFace frontFace;
   bool transparent;
   uint32_t textureSet;      // into GpuScene::textureSets
+  bool castsShadow;         // some instance has castShadow TRUE (shadow.vert sorts out which)
   glm::vec3 worldCenter;    // the centre of its bounds, for back-to-front sorting
 };
 
@@ -69,6 +71,7 @@ struct GpuScene {
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet sceneSet = VK_NULL_HANDLE;
   std::vector<DrawCall> calls;
+  ShadowMaps shadowMaps;
   scene::Background background;
   scene::Fog fog;
   uint32_t features = FEATURES_ALL;  // the shader features its draws need (shader_features.h)

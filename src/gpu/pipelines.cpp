@@ -17,6 +17,7 @@
 #include "mesh_frag.h"
 #include "mesh_variants.h"
 #include "mesh_vert.h"
+#include "shadow_vert.h"
 #include "shared.h"
 
 namespace gpu {
@@ -82,10 +83,12 @@ std::filesystem::path pipelineCacheFile(const VkPhysicalDeviceProperties& props)
 
 Pipelines::Pipelines(const Device& device) : device_(device) {
   try {
-    std::array<VkDescriptorSetLayoutBinding, 7> scene{};
+    // Storage buffers 0-6 (bindings.glsl), then the shadow maps.
+    std::array<VkDescriptorSetLayoutBinding, 8> scene{};
     for (uint32_t i = 0; i < scene.size(); ++i)
       scene[i] = {.binding = i,
-                  .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                  .descriptorType = i == 7 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
+                                           : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                   .descriptorCount = 1,
                   .stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT};
     VkDescriptorSetLayoutCreateInfo sceneInfo{
@@ -177,7 +180,8 @@ void Pipelines::release() {
 }
 
 VkPipeline Pipelines::get(PipelineKey key) {
-  if (key.kind == PipelineKey::Kind::Background || !specialized_) key.features = FEATURES_ALL;
+  if (key.kind == PipelineKey::Kind::Shadow) key = {.kind = PipelineKey::Kind::Shadow};  // one
+  else if (key.kind == PipelineKey::Kind::Background || !specialized_) key.features = FEATURES_ALL;
   // Keys that get the same precompiled shaders share one pipeline.
   else if (const MeshShaderVariant* v = meshVariant(key.shading, key.features)) key.features = v->features;
   auto it = pipelines_.find(key);
@@ -189,7 +193,70 @@ VkPipeline Pipelines::get(PipelineKey key) {
   return pipeline;
 }
 
+// Depth only, no culling (dynamic), the position attribute only, depth as OpenGL's (less, 1
+// cleared): shadow_maps.h.
+VkPipeline Pipelines::createShadow() {
+  VkShaderModule vert = createShaderModule(device_.device, shadow_vert_spv, sizeof(shadow_vert_spv));
+  VkPipelineShaderStageCreateInfo stage{.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                                        .stage = VK_SHADER_STAGE_VERTEX_BIT,
+                                        .module = vert,
+                                        .pName = "main"};
+  VkVertexInputBindingDescription binding{.binding = 0,
+                                          .stride = sizeof(GpuVertex),
+                                          .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription position{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)};
+  VkPipelineVertexInputStateCreateInfo vertexInput{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
+      .vertexBindingDescriptionCount = 1,
+      .pVertexBindingDescriptions = &binding,
+      .vertexAttributeDescriptionCount = 1,
+      .pVertexAttributeDescriptions = &position};
+  VkPipelineInputAssemblyStateCreateInfo inputAssembly{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
+      .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+  VkPipelineViewportStateCreateInfo viewport{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
+  VkPipelineRasterizationStateCreateInfo raster{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+      .polygonMode = VK_POLYGON_MODE_FILL,
+      .lineWidth = 1.0f};
+  VkPipelineMultisampleStateCreateInfo multisample{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
+      .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+  VkPipelineDepthStencilStateCreateInfo depth{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
+      .depthTestEnable = VK_TRUE,
+      .depthWriteEnable = VK_TRUE,
+      .depthCompareOp = VK_COMPARE_OP_LESS};
+  std::array<VkDynamicState, 4> dynamicStates{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                              VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE};
+  VkPipelineDynamicStateCreateInfo dynamic{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+      .dynamicStateCount = static_cast<uint32_t>(dynamicStates.size()),
+      .pDynamicStates = dynamicStates.data()};
+  VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+                                          .depthAttachmentFormat = kDepthFormat};
+  VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+                                    .pNext = &rendering,
+                                    .stageCount = 1,
+                                    .pStages = &stage,
+                                    .pVertexInputState = &vertexInput,
+                                    .pInputAssemblyState = &inputAssembly,
+                                    .pViewportState = &viewport,
+                                    .pRasterizationState = &raster,
+                                    .pMultisampleState = &multisample,
+                                    .pDepthStencilState = &depth,
+                                    .pDynamicState = &dynamic,
+                                    .layout = layout};
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkResult result = vkCreateGraphicsPipelines(device_.device, cache_, 1, &info, nullptr, &pipeline);
+  vkDestroyShaderModule(device_.device, vert, nullptr);
+  VK_CHECK(result);
+  return pipeline;
+}
+
 VkPipeline Pipelines::create(const PipelineKey& key) {
+  if (key.kind == PipelineKey::Kind::Shadow) return createShadow();
   const bool background = key.kind == PipelineKey::Kind::Background;
   // Lines are drawn as triangles by lines.vert, which pulls its own vertices.
   const bool lines = !background && key.topology == scene::Topology::Lines;

@@ -22,7 +22,9 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // no sRGB: X3D col
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 struct PipelineKey {
-  enum class Kind { Mesh, Background } kind = Kind::Mesh;
+  // Shadow: depth only, into a shadow map (shadow_maps.h); shading, topology, blending, samples
+  // and features are ignored.
+  enum class Kind { Mesh, Background, Shadow } kind = Kind::Mesh;
   Shading shading = Shading::Phong;
   scene::Topology topology = scene::Topology::Triangles;
   bool blended = false;  // transparent: alpha blending, no depth writes
@@ -53,12 +55,13 @@ class Pipelines {
   // Seconds spent making pipelines so far (for --stats; a cache hit costs nothing here).
   double creationSeconds() const { return creationSeconds_; }
 
-  VkDescriptorSetLayout sceneSetLayout = VK_NULL_HANDLE;    // set 0: draws, lights, background
+  VkDescriptorSetLayout sceneSetLayout = VK_NULL_HANDLE;    // set 0: draws, lights, background, shadow maps
   VkDescriptorSetLayout textureSetLayout = VK_NULL_HANDLE;  // set 1: one sampled texture
   VkPipelineLayout layout = VK_NULL_HANDLE;                 // + the 128-byte frame block
 
  private:
   VkPipeline create(const PipelineKey& key);
+  VkPipeline createShadow();
   void release();
 
   const Device& device_;

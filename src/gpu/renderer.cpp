@@ -115,6 +115,8 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                  .viewportWidth = target.extent.width,
                  .viewportHeight = target.extent.height};
 
+  recordShadowMaps(cmd, pipelines, scene);
+
   const bool msaa = target.samples != VK_SAMPLE_COUNT_1_BIT;
   const VkPipelineStageFlags2 colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   const VkPipelineStageFlags2 depthStage =

@@ -172,14 +172,15 @@ void destroyBuffer(const Device& device, Buffer& b) {
 }
 
 Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkSampleCountFlagBits samples, uint32_t mipLevels) {
+                  VkImageUsageFlags usage, VkSampleCountFlagBits samples, uint32_t mipLevels,
+                  uint32_t layers) {
   Image img{.format = format};
   VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
                          .imageType = VK_IMAGE_TYPE_2D,
                          .format = format,
                          .extent = {extent.width, extent.height, 1},
                          .mipLevels = mipLevels,
-                         .arrayLayers = 1,
+                         .arrayLayers = std::max(layers, 1u),
                          .samples = samples,
                          .tiling = VK_IMAGE_TILING_OPTIMAL,
                          .usage = usage,
@@ -195,10 +196,10 @@ Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
     VkImageViewCreateInfo viewInfo{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
         .image = img.image,
-        .viewType = VK_IMAGE_VIEW_TYPE_2D,
+        .viewType = layers > 0 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
         .format = format,
         .subresourceRange = {depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT, 0,
-                             mipLevels, 0, 1}};
+                             mipLevels, 0, std::max(layers, 1u)}};
     VK_CHECK(vkCreateImageView(device.device, &viewInfo, nullptr, &img.view));
   } catch (...) {
     destroyImage(device, img);
@@ -241,7 +242,8 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                                 .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                 .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                 .image = image,
-                                .subresourceRange = {aspect, baseMip, mipCount, 0, 1}};
+                                .subresourceRange = {aspect, baseMip, mipCount, 0,
+                                                     VK_REMAINING_ARRAY_LAYERS}};
   VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
                        .imageMemoryBarrierCount = 1,
                        .pImageMemoryBarriers = &barrier};

@@ -57,8 +57,10 @@ struct Image {
   VkFormat format = VK_FORMAT_UNDEFINED;
 };
 
+// layers > 0: an array of that many layers, with a 2D_ARRAY view of them all.
 Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkSampleCountFlagBits samples, uint32_t mipLevels = 1);
+                  VkImageUsageFlags usage, VkSampleCountFlagBits samples, uint32_t mipLevels = 1,
+                  uint32_t layers = 0);
 void destroyImage(const Device& device, Image& image);
 
 // A layout transition with synchronization2 stage/access masks.

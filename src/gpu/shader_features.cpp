@@ -1,5 +1,6 @@
 #include "gpu/shader_features.h"
 
+#include "scene/shadows.h"
 #include "shared.h"
 
 namespace gpu {
@@ -15,6 +16,8 @@ uint32_t shaderFeatures(const scene::DrawList& list) {
     if (d.metallicRoughnessTexture >= 0) features |= FEATURE_METALLIC_ROUGHNESS_TEXTURE;
     if (d.normalTexture >= 0) features |= FEATURE_NORMAL_TEXTURE;
     if (!d.lights.empty()) features |= FEATURE_LIGHTS;
+    for (uint32_t l : d.lights)
+      if (scene::castsShadows(list.lights[l])) features |= FEATURE_SHADOWS | FEATURE_POSITION;
     if (d.alphaMode != scene::AlphaMode::Auto) features |= FEATURE_ALPHA_MODE;
     if (d.mesh < list.meshes.size() && list.meshes[d.mesh].hasColor)
       features |= FEATURE_VERTEX_COLOR;

@@ -189,6 +189,7 @@ struct Draw {
   AlphaMode alphaMode = AlphaMode::Auto;
   float alphaCutoff = 0.5f;
   bool transparent = false;                // blended after the opaque draws
+  bool castShadow = true;                  // Shape.castShadow: in the lights' shadow maps
   int32_t pointing = -1;                   // into DrawList::pointingGroups; -1: none senses it
 };
 
@@ -214,6 +215,10 @@ struct LightInstance {
   float beamWidth = 1.570796f;
   float cutOffAngle = 0.785398f;
   float lightFromWorldScale = 1.0f;  // world distances times this = light-space distances
+  // X3D 4 shadows: how much of the light a shadow caster blocks, 0 (shadows FALSE: none) to 1,
+  // and the shadow map's depth offset (scene/shadows.h).
+  float shadowIntensity = 0.0f;
+  float shadowBias = 0.005f;
 };
 
 // Without a Viewpoint node the camera is X3D's default Viewpoint: at (0, 0, 10) looking down -Z.

@@ -107,6 +107,12 @@ class Flattener {
       }
     }
     light.lightFromWorldScale = lightFromWorldScale(worldFromLocal);
+    // As X_ITE clamps them; shadows FALSE is intensity 0.
+    light.shadowIntensity = node.shadows ? std::clamp(node.shadowIntensity, 0.0f, 1.0f) : 0.0f;
+    light.shadowBias = std::clamp(node.shadowBias, 0.0f, 1.0f);
+    if (light.type == LightType::Point && light.shadowIntensity > 0.0f && warnedInfinite_.insert(&node).second)
+      diag_.warning(node.loc, "<PointLight> shadows are not drawn yet (DirectionalLight and "
+                              "SpotLight shadows are); it lights as if shadows were FALSE");
     out_.lights.push_back(light);
     return static_cast<uint32_t>(out_.lights.size() - 1);
   }
@@ -310,6 +316,7 @@ class Flattener {
               .worldFromLocal = worldFromLocal,
               .solid = shape.geometry->solid,
               .lights = scopedLights,
+              .castShadow = shape.castShadow,
               .pointing = pointing_};
     const Mesh& mesh = out_.meshes[draw.mesh];
     if (mesh.vertices.empty()) return;

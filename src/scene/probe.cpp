@@ -7,6 +7,7 @@
 
 #include "scene/flatten.h"
 #include "scene/lighting.h"
+#include "scene/shadows.h"
 
 namespace probe {
 
@@ -31,9 +32,30 @@ std::vector<std::pair<int, scene::LightInstance>> lightsOf(const scene::DrawList
   return out;
 }
 
-// lighting.h's shade(), one light at a time (the same helpers, so the sum is shade()'s).
-std::vector<LightTerm> terms(const scene::MaterialParams& m, glm::vec3 OD, glm::vec3 P, glm::vec3 N,
-                             glm::vec3 eye,
+// What blocks a light with shadows from P, and the terms it leaves (lighting.glsl shadowAmount:
+// Material loses diffuse and specular where N.L > 0, PhysicalMaterial all of its light).
+void addShadow(LightTerm& t, const scene::DrawList& list, glm::vec3 P, bool physical) {
+  if (t.index < 0) return;
+  std::optional<scene::ShadowAtPoint> at = scene::shadowAt(list, uint32_t(t.index), P);
+  if (!at) return;
+  t.castsShadows = true;
+  t.shadowIntensity = list.lights[size_t(t.index)].shadowIntensity;
+  t.coverage = at->coverage;
+  if (const auto& b = at->blocker) {
+    t.blocker = b->draw < list.origins.size() ? list.origins[b->draw] : scene::DrawOrigin{};
+    t.blockerDistance = b->distance;
+    t.shadowed = b->shadows;
+  }
+  if (physical || t.NdotL > 0) {
+    t.diffuse *= 1.0f - t.shadowIntensity * t.coverage;
+    t.specular *= 1.0f - t.shadowIntensity * t.coverage;
+  }
+}
+
+// lighting.h's shade(), one light at a time (the same helpers, so the sum is shade()'s), with
+// the shadows of the lights that have them.
+std::vector<LightTerm> terms(const scene::DrawList& list, const scene::MaterialParams& m, glm::vec3 OD,
+                             glm::vec3 P, glm::vec3 N, glm::vec3 eye,
                              const std::vector<std::pair<int, scene::LightInstance>>& lights) {
   glm::vec3 V = glm::normalize(eye - P);
   float Oa = std::clamp(m.ambientIntensity, 0.0f, 1.0f);
@@ -52,6 +74,7 @@ std::vector<LightTerm> terms(const scene::MaterialParams& m, glm::vec3 OD, glm::
     t.diffuse = scale * light.intensity * OD * std::max(glm::dot(N, L), 0.0f);
     t.specular = scale * light.intensity * m.specularColor *
                  scene::specularPower(glm::dot(N, H), shininess);
+    addShadow(t, list, P, false);
     out.push_back(t);
   }
   return out;
@@ -154,7 +177,8 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
                                .direction = light.direction, .NdotL = p.NdotL, .NdotH = p.NdotH,
                                .attenuation = p.falloff, .spot = 1.0f,
                                .diffuse = p.diffuse, .specular = p.specular});
-        linear += p.diffuse + p.specular;
+        addShadow(mode.lights.back(), list, hit.position, true);
+        linear += mode.lights.back().diffuse + mode.lights.back().specular;
       }
       // Fog in linear colour, then X_ITE's gamma 1/2.2.
       mode.color = scene::encodeGamma(fogged(list.fog, linear, hit.position, eye));
@@ -233,7 +257,7 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
         // the factors of OD (the terms for OD = 1) and the fragment applies its texel.
         glm::vec3 OD = r.textured ? glm::vec3(1.0f)
                        : mesh.hasColor ? glm::vec3(v.color) : draw.material->diffuseColor;
-        std::vector<LightTerm> at = terms(*draw.material, OD, P, N, eye, lights);
+        std::vector<LightTerm> at = terms(list, *draw.material, OD, P, N, eye, lights);
         if (!r.textured) color += b[k] * sumOf(*draw.material, at);
         m.normals.push_back(N);
         if (m.lights.empty()) {
@@ -250,6 +274,10 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
             m.lights[i].spot = at[i].spot;
             m.lights[i].NdotL = at[i].NdotL;
             m.lights[i].NdotH = at[i].NdotH;
+            m.lights[i].blocker = at[i].blocker;
+            m.lights[i].blockerDistance = at[i].blockerDistance;
+            m.lights[i].shadowed = at[i].shadowed;
+            m.lights[i].coverage = at[i].coverage;
           }
         }
       }
@@ -261,7 +289,7 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
     } else {
       glm::vec3 N = side * (s == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal);
       m.normals.push_back(N);
-      m.lights = terms(*draw.material, fragmentOD, hit.position, N, eye, lights);
+      m.lights = terms(list, *draw.material, fragmentOD, hit.position, N, eye, lights);
       m.color = sumOf(*draw.material, m.lights);
     }
     m.color = fogged(list.fog, m.color, hit.position, eye);
@@ -320,6 +348,33 @@ std::string jsonString(const std::string& s) {
     } else out += c;
   }
   return out + "\"";
+}
+
+// "      shadow ..." for a light with shadows: what blocks it, or that nothing does.
+std::string shadowLine(const LightTerm& t, const std::string& sceneFile) {
+  if (!t.castsShadows) return "";
+  std::ostringstream out;
+  out << "      shadow: ";
+  if (!t.blocker) {
+    out << "none (shadows TRUE; nothing lies between the point and the light)";
+  } else {
+    const scene::DrawOrigin& o = *t.blocker;
+    out << "blocked by " << (o.def.empty() ? "a Shape" : "Shape DEF '" + o.def + "'") << " ("
+        << o.nodeType << ") at " << (o.loc.file.empty() ? sceneFile : o.loc.file) << ":" << o.loc.line
+        << ", " << t.blockerDistance << " from the point"
+        << (t.shadowed ? "" : ", but within shadowBias of it in the light's map");
+  }
+  if (t.coverage > 0.0f) {
+    char share[160];
+    std::snprintf(share, sizeof share,
+                  "; %d of the 9 map texels around it shadow it: shadowIntensity %.3g takes %.0f%% "
+                  "of diffuse and specular",
+                  int(std::lround(t.coverage * 9)), t.shadowIntensity, t.shadowIntensity * t.coverage * 100.0f);
+    out << share;
+  } else if (t.blocker) {
+    out << ": lit";
+  }
+  return out.str() + "\n";
 }
 
 std::string lightLabel(const LightTerm& t) {
@@ -381,7 +436,7 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
     for (const LightTerm& t : shown.lights)
       out << "    " << lightLabel(t) << ": N.L " << t.NdotL << " N.H " << t.NdotH << " atten "
           << t.attenuation << "\n      diffuse " << vec(t.diffuse) << " specular "
-          << vec(t.specular) << "\n";
+          << vec(t.specular) << "\n" << shadowLine(t, sceneFile);
     out << "  emissive  " << vec(r.emissive) << "\n";
   } else if (r.lit && r.material->model == scene::MaterialModel::Phong) {
     out << "  lights (" << modeName(r.renderedMode)
@@ -396,7 +451,7 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
                                                       : " at " + vec(t.location))
           << ": N.L " << t.NdotL << " N.H " << t.NdotH << " atten " << t.attenuation << " spot " << t.spot
           << "\n      ambient " << vec(t.ambient) << " diffuse " << vec(t.diffuse) << " specular "
-          << vec(t.specular) << "\n";
+          << vec(t.specular) << "\n" << shadowLine(t, sceneFile);
     out << "  emissive  " << vec(r.emissive) << "\n";
   }
   out << "  equation  ";
@@ -471,7 +526,20 @@ std::string formatJson(const std::vector<Result>& results) {
               << ", \"spot\": " << n.number(light + "spot", t.spot)
               << ", \"ambient\": " << n.vec(light + "ambient", t.ambient)
               << ", \"diffuse\": " << n.vec(light + "diffuse", t.diffuse)
-              << ", \"specular\": " << n.vec(light + "specular", t.specular) << "}";
+              << ", \"specular\": " << n.vec(light + "specular", t.specular);
+          if (t.castsShadows) {
+            out << ", \"shadow\": {\"intensity\": " << n.number(light + "shadow.intensity", t.shadowIntensity)
+                << ", \"blocked_by\": ";
+            if (t.blocker)
+              out << "{\"def\": " << jsonString(t.blocker->def) << ", \"node\": " << jsonString(t.blocker->nodeType)
+                  << ", \"file\": " << jsonString(t.blocker->loc.file) << ", \"line\": " << t.blocker->loc.line
+                  << ", \"distance\": " << n.number(light + "shadow.blocked_by.distance", t.blockerDistance) << "}";
+            else
+              out << "null";
+            out << ", \"shadowed\": " << (t.shadowed ? "true" : "false")
+                << ", \"coverage\": " << n.number(light + "shadow.coverage", t.coverage) << "}";
+          }
+          out << "}";
         }
         out << "]}";
       }

@@ -24,6 +24,16 @@ struct LightTerm {
   float NdotL = 0, NdotH = 0;
   float attenuation = 1, spot = 1;
   glm::vec3 ambient{0}, diffuse{0}, specular{0};
+  // A light with shadows TRUE (scene::shadowAt): the shadow caster its map holds on the way
+  // from the point to the light, and the share of the 3x3 map texels around the point that
+  // shadow it (X_ITE's filter); shadowIntensity times that share is taken from the diffuse and
+  // specular terms above.
+  bool castsShadows = false;
+  float shadowIntensity = 0;
+  std::optional<scene::DrawOrigin> blocker;  // none: nothing in between
+  float blockerDistance = 0;                 // from the point, world units
+  bool shadowed = false;                     // the blocker lies beyond the bias
+  float coverage = 0;                        // 0 to 1: the texels that shadow the point
   glm::vec3 total() const { return ambient + diffuse + specular; }
 };
 

@@ -298,7 +298,9 @@ inline std::vector<SlotBinding> pointOrLineSetSlots() {
 inline std::vector<FieldBinding> lightFields() {
   return {field("ambientIntensity", &LightNode::ambientIntensity), field("color", &LightNode::color, FieldType::SFColor),
           field("intensity", &LightNode::intensity), field("on", &LightNode::on),
-          field("global", &LightNode::global)};
+          field("global", &LightNode::global), field("shadows", &LightNode::shadows),
+          field("shadowIntensity", &LightNode::shadowIntensity),
+          field("shadowBias", &LightNode::shadowBias)};
 }
 
 inline std::vector<FieldBinding> positionalLightFields() {

@@ -16,7 +16,7 @@ std::vector<NodeType> makeTypes() {
       {"Group", "children", creator<Group>(), {}, {childrenSlot()}, kBoundsFields},
       {"Transform", "children", creator<Transform>(), transformFields(), {childrenSlot()},
        kBoundsFields},
-      {"Shape", "children", creator<Shape>(), {},
+      {"Shape", "children", creator<Shape>(), {field("castShadow", &Shape::castShadow)},
        {singleNode("appearance", &Shape::appearance), singleNode("geometry", &Shape::geometry)},
        kBoundsFields},
       {"Appearance", "appearance", creator<Appearance>(),

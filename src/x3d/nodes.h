@@ -370,6 +370,7 @@ struct Text : GeometryNode {
 };
 
 struct Shape : Node {
+  bool castShadow = true;  // X3D 4: seen by the shadow maps of lights with shadows TRUE
   std::shared_ptr<Appearance> appearance;
   std::shared_ptr<GeometryNode> geometry;
 };
@@ -398,6 +399,10 @@ struct LightNode : Node {
   float intensity = 1.0f;
   bool on = true;
   bool global = false;
+  // X3D 4 X3DLightNode: shadows cast by Shapes with castShadow TRUE that this light reaches.
+  bool shadows = false;
+  float shadowIntensity = 1.0f;  // 0: none visible, 1: the light fully blocked
+  float shadowBias = 0.005f;     // offset of the shadow map's depths (X_ITE: in [0, 1] depth)
 };
 struct DirectionalLight : LightNode {
   glm::vec3 direction{0, 0, -1};
