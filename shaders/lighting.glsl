@@ -48,8 +48,55 @@ struct Lit {
 // How much of the light a shadow caster keeps from P: shadowIntensity times the share of
 // X_ITE's 3x3 texels around P's place in the light's map (its PCF filtering) that hold a caster
 // nearer to the light than P, less the bias. Outside the map nothing is shadowed.
+// 1 where the map holds a caster (not the clear value 1) nearer than `depth`.
+float shadowTap(GpuLight light, vec2 st, float depth) {
+  float held = textureLod(shadowMaps, vec3(st, float(light.shadowMap)), 0.0).r;
+  return held < 1.0 && held <= depth ? 1.0 : 0.0;
+}
+
+// X_ITE's compact cube layout of a PointLight's map (scene::pointShadowTexCoord): where the
+// direction v from the light is, inset by two `texel` from each face's edge.
+vec2 pointShadowTexCoord(vec3 v, float texel) {
+  vec3 a = abs(v);
+  float toCube = 1.0 / max(a.x, max(a.y, a.z));
+  a *= toCube;
+  v *= toCube * (1.0 - 2.0 * texel);
+  vec2 planar = v.xy;
+  float almostOne = 1.0 - 1.5 * texel;
+  if (a.z >= almostOne) {
+    if (v.z > 0.0) planar.x = 4.0 - v.x;
+  } else if (a.x >= almostOne) {
+    planar.x = v.z * sign(v.x) + 2.0 * sign(v.x);
+  } else if (a.y >= almostOne) {
+    planar.x = (v.x + 0.5 + sign(v.y)) * 2.0;
+    planar.y = v.z * sign(v.y) - 2.0;
+  }
+  return vec2(0.125, 0.25) * planar + vec2(0.375, 0.75);
+}
+
+// A PointLight: the point's depth in the 90-degree view along the axis it is farthest along
+// (near 0.125, far 10000), less the bias before the divide; 9 taps at X_ITE's offsets of the
+// direction (42 of its half texels along each axis).
+float pointShadowAmount(GpuLight light, vec3 P) {
+  vec3 v = (light.shadowFromWorld * vec4(P, 1.0)).xyz;
+  float d = max(abs(v.x), max(abs(v.y), abs(v.z)));
+  const float n = 0.125, f = 10000.0;
+  float clipZ = (f + n) / (f - n) * d - 2.0 * f * n / (f - n);
+  float depth = (0.5 * clipZ + 0.5 * d - light.shadowBias) / d;
+  const float texel = 1.0 / (2.0 * float(SHADOW_MAP_SIZE));
+  const float o = 42.0 * texel;
+  float blocked = 0.0;
+  for (int z = -1; z <= 1; z += 2)
+    for (int y = -1; y <= 1; y += 2)
+      for (int x = -1; x <= 1; x += 2)
+        blocked += shadowTap(light, pointShadowTexCoord(v + vec3(x, y, z) * o, texel), depth);
+  blocked += shadowTap(light, pointShadowTexCoord(v, texel), depth);
+  return light.shadowIntensity * blocked / 9.0;
+}
+
 float shadowAmount(GpuLight light, vec3 P) {
   if (!HAS_SHADOWS || light.shadowMap == NO_SHADOW_MAP) return 0.0;
+  if (light.type == LIGHT_POINT) return pointShadowAmount(light, P);
   vec4 c = light.shadowFromWorld * vec4(P, 1.0);
   c.z -= light.shadowBias;  // before the divide, as X_ITE does it
   c.xyz /= c.w;
@@ -57,11 +104,7 @@ float shadowAmount(GpuLight light, vec3 P) {
   const float texel = 1.0 / float(SHADOW_MAP_SIZE);
   float blocked = 0.0;
   for (int y = -1; y <= 1; ++y)
-    for (int x = -1; x <= 1; ++x) {
-      vec3 at = vec3(c.xy + vec2(x, y) * texel, float(light.shadowMap));
-      float depth = textureLod(shadowMaps, at, 0.0).r;
-      blocked += depth < 1.0 && depth <= c.z ? 1.0 : 0.0;  // 1: the map's clear value, nothing
-    }
+    for (int x = -1; x <= 1; ++x) blocked += shadowTap(light, c.xy + vec2(x, y) * texel, c.z);
   return light.shadowIntensity * blocked / 9.0;
 }
 

@@ -120,7 +120,9 @@ struct GpuLight {
   uint shadowMap;    // its layer of the shadow maps, or NO_SHADOW_MAP
   float shadowIntensity;
   float shadowBias;  // subtracted from the point's map depth before the divide by w (X_ITE)
-  mat4 shadowFromWorld;  // world -> the map's texture coordinates and depth (before / w)
+  // world -> the map's texture coordinates and depth (before / w); a PointLight's: world -> the
+  // vector from the light (scene/shadows.h)
+  mat4 shadowFromWorld;
 };
 
 // A vertex as the GPU reads it: 36 bytes where scene::Vertex has 60 (a million-triangle mesh

@@ -201,13 +201,18 @@ TEST(Batch, StatsPrintEveryPhasePerSceneAndInTotal) {
   }
   ASSERT_EQ(byScope.size(), 2u) << r.output;  // the scene (twice, same path) and total
   for (const char* phase : {"parse", "flatten", "device", "pipelines", "upload", "first-frame",
-                            "later-frames", "readback", "png"}) {
+                            "later-frames", "readback", "png", "gpu-shadow-maps", "gpu-main-pass"}) {
     EXPECT_TRUE(byScope[a].count(phase)) << phase;
     EXPECT_TRUE(byScope["total"].count(phase)) << phase;
   }
   EXPECT_GT(byScope["total"]["device"], 0.0);
   EXPECT_GT(byScope["total"]["first-frame"], 0.0);
   EXPECT_GT(byScope["total"]["wall"], byScope["total"]["first-frame"]);
+  // Timestamps: the main pass takes time on the GPU (lavapipe has them; a queue without
+  // them reports 0).
+  if (device->timestampBits > 0) {
+    EXPECT_GT(byScope["total"]["gpu-main-pass"], 0.0) << r.output;
+  }
 
   CommandResult single = cli("--offscreen --quiet --stats " + kDevice + "--size 16x16 " + a + " " +
                                (dir / "3.png").string());

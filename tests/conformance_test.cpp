@@ -251,6 +251,9 @@ const Measured kOwn[] = {
     // shadows the PHONG case measured MAE 2.40, 3.0% over 16, bias 2.73.
     {"shadows",           "xite/shadows.png",                     Phong,    0.070,  0.068,   0.113},
     {"shadows",           "xite/shadows-flat.png",                Flat,     0.071,  0.073,   0.113},
+    // A PointLight's six views (without the shadows: MAE 4.68, 7.6% over 16, bias 4.81).
+    {"shadows_point",     "xite/shadows_point.png",               Phong,    0.116,  0.043,   0.056},
+    {"shadows_point",     "xite/shadows_point-flat.png",          Flat,     0.116,  0.045,   0.055},
     // The other encodings and what comes with them (a scene name with its extension).
     {"classic_protos.x3dv", "xite/classic_protos.png",            Phong,    0.059,  0.163,   0.189},
     {"classic_protos.x3dv", "xite/classic_protos-flat.png",       Flat,     0.061,  0.160,   0.212},

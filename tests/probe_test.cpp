@@ -106,7 +106,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Params{"unlit_material.x3d", gpu::Shading::Phong},
                       Params{"shadows.x3d", gpu::Shading::Phong},
                       Params{"shadows.x3d", gpu::Shading::Gouraud},
-                      Params{"shadows.x3d", gpu::Shading::Flat}),
+                      Params{"shadows.x3d", gpu::Shading::Flat},
+                      Params{"shadows_point.x3d", gpu::Shading::Phong},
+                      Params{"shadows_point.x3d", gpu::Shading::Flat}),
     paramName);
 
 // Where a texture is magnified the GPU reads level 0 bilinearly, as the probe does: a quad that

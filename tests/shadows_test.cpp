@@ -94,21 +94,47 @@ TEST(Shadows, FieldsAreClampedAsXiteClampsThem) {
   EXPECT_FLOAT_EQ(f.list.lights[1].shadowBias, 0.02f);
 }
 
-TEST(Shadows, PointLightShadowsAreNotDrawnAndSaySo) {
-  Flattened f = flattenXml("<PointLight location='0 3 0' shadows='true'/>" + box({0, 0, 0}, {1, 1, 1}));
+// A PointLight's six views and its lookup (X_ITE's compact cube layout) agree: the place and
+// depth the lookup reads for a direction are where and how deep the face that sees it drew it.
+TEST(Shadows, APointLightsLookupReadsWhereItsSixViewsDraw) {
+  Flattened f = flattenXml("<PointLight location='1 2 3' shadows='true'/>" + box({0, 0, 0}, {1, 1, 1}));
   ASSERT_EQ(f.list.lights.size(), 1u);
-  EXPECT_FALSE(scene::castsShadows(f.list.lights[0]));
-  EXPECT_NE(allDiagnostics(f.parsed.diagnostics).find("<PointLight> shadows are not drawn yet"),
-            std::string::npos)
-      << allDiagnostics(f.parsed.diagnostics);
+  std::optional<scene::ShadowMapPlan> plan = scene::planShadowMap(f.list, 0);
+  ASSERT_TRUE(plan);
+  ASSERT_EQ(plan->views.size(), 6u);
+  const float texel = 1.0f / (2.0f * scene::kShadowMapSize);
+  int checked = 0;
+  for (float a = 0.05f; a < 6.28f; a += 0.37f)
+    for (float b = -1.4f; b < 1.5f; b += 0.23f) {
+      const glm::vec3 v = 3.0f * glm::vec3(std::cos(b) * std::cos(a), std::sin(b), std::cos(b) * std::sin(a));
+      const glm::vec2 st = scene::pointShadowTexCoord(v, texel);
+      int seen = 0;
+      for (const scene::ShadowView& view : plan->views) {
+        glm::vec4 c = view.clipFromWorld * glm::vec4(glm::vec3(1, 2, 3) + v, 1.0f);
+        if (c.w <= 0.0f) continue;
+        glm::vec3 ndc = glm::vec3(c) / c.w;
+        // Clear of the faces' edges, where the lookup's inset moves it to the neighbour.
+        if (std::abs(ndc.x) > 0.98f || std::abs(ndc.y) > 0.98f) continue;
+        ++seen;
+        const glm::vec4 vp = view.viewport;
+        glm::vec2 drawn = glm::vec2(vp) + (glm::vec2(ndc) * 0.5f + 0.5f) * glm::vec2(vp.z, vp.w);
+        EXPECT_LT(glm::length(drawn - st), 2.0f / scene::kShadowMapSize)
+            << "v " << v.x << " " << v.y << " " << v.z << ": read at " << st.x << " " << st.y
+            << ", drawn at " << drawn.x << " " << drawn.y;
+        EXPECT_NEAR(0.5f * ndc.z + 0.5f, scene::pointShadowDepth(v), 1e-6f);
+      }
+      if (seen) ++checked;
+      EXPECT_LE(seen, 1);
+    }
+  EXPECT_GT(checked, 200);  // of 221 directions, on every face (the rest lie on an edge)
 }
 
 TEST(Shadows, TheRayCastNamesWhatBlocksALightAndHonoursTheBias) {
-  // A floor, a box above it, a plate 0.001 above the floor (within the bias), a box that
+  // A floor, a box above it, a plate 0.002 above the floor (within the bias), a box that
   // casts no shadow.
   const std::string floor = box({0, -0.05f, 0}, {20, 0.1f, 20});
   Flattened f = flattenXml(std::string(kSun) + floor + box({0, 2, 0}, {1, 1, 1}) +
-                           box({5, 0.0015f, 0}, {1, 0.001f, 1}) +
+                           box({5, 0.0025f, 0}, {1, 0.001f, 1}) +
                            box({-5, 2, 0}, {1, 1, 1}, "castShadow='false'"));
   ASSERT_EQ(f.list.draws.size(), 4u);
   auto below = scene::shadowAt(f.list, 0, {0, 0, 0});

@@ -100,6 +100,8 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
         const gpu::OffscreenContext::RenderTimes& t = context.lastTimes();
         times.pipelines += t.pipelines;
         times.readback += t.readback;
+        times.gpuShadowMaps += t.gpuShadowMaps;
+        times.gpuMainPass += t.gpuMainPass;
         inRender += t.pipelines + t.readback;
         return picture;
       };

@@ -12,6 +12,8 @@ PhaseTimes& PhaseTimes::operator+=(const PhaseTimes& o) {
   laterFrames += o.laterFrames;
   readback += o.readback;
   png += o.png;
+  gpuShadowMaps += o.gpuShadowMaps;
+  gpuMainPass += o.gpuMainPass;
   return *this;
 }
 
@@ -33,6 +35,8 @@ void printPhaseTimes(std::ostream& out, const PhaseTimes& t, const std::string& 
   printLine(out, "later-frames", t.laterFrames, scope);
   printLine(out, "readback", t.readback, scope);
   printLine(out, "png", t.png, scope);
+  printLine(out, "gpu-shadow-maps", t.gpuShadowMaps, scope);
+  printLine(out, "gpu-main-pass", t.gpuMainPass, scope);
 }
 
 void printWallTime(std::ostream& out, double seconds) { printLine(out, "wall", seconds, "total"); }

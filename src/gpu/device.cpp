@@ -178,6 +178,13 @@ void Device::init(const DeviceOptions& options) {
   properties = candidates.front().second;
   vkGetPhysicalDeviceMemoryProperties(physical, &memory);
   queueFamily = static_cast<uint32_t>(graphicsQueueFamily(instance, physical, options));
+  {
+    uint32_t count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, families.data());
+    timestampBits = families[queueFamily].timestampValidBits;
+  }
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,

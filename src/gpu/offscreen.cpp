@@ -62,9 +62,17 @@ void copyUpright(const Readback& read, uint32_t channels, uint8_t* out) {
   }
 }
 
-OffscreenContext::OffscreenContext(const Device& device) : device_(device), pipelines_(device) {}
+OffscreenContext::OffscreenContext(const Device& device) : device_(device), pipelines_(device) {
+  if (device_.timestampBits > 0) {
+    VkQueryPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+                               .queryType = VK_QUERY_TYPE_TIMESTAMP,
+                               .queryCount = kPassTimestamps};
+    VK_CHECK(vkCreateQueryPool(device_.device, &info, nullptr, &timestamps_));
+  }
+}
 
 OffscreenContext::~OffscreenContext() {
+  if (timestamps_) vkDestroyQueryPool(device_.device, timestamps_, nullptr);
   destroyBuffer(device_, readback_);
   destroyBuffer(device_, depthReadback_);
   destroyRenderTarget(device_, target_);
@@ -123,7 +131,7 @@ void OffscreenContext::renderRaw(const GpuScene& scene, const FrameParams& frame
   const double pipelinesBefore = pipelines_.creationSeconds();
   prepareTarget(settings);
   device_.submitAndWait([&](VkCommandBuffer cmd) {
-    record(cmd, target_, pipelines_, scene, frame);
+    record(cmd, target_, pipelines_, scene, frame, timestamps_);
     recordReadback(cmd, target_, readback_);
     if (target_.keepsDepth) recordDepthReadback(cmd, target_, depthReadback_);
   });
@@ -134,6 +142,16 @@ void OffscreenContext::renderRaw(const GpuScene& scene, const FrameParams& frame
   lastTimes_.pipelines = pipelines_.creationSeconds() - pipelinesBefore;
   lastTimes_.frame = seconds(start, drawn) - lastTimes_.pipelines;
   lastTimes_.readback = seconds(drawn, Clock::now());
+  if (timestamps_) {
+    std::array<uint64_t, kPassTimestamps> ticks{};
+    if (vkGetQueryPoolResults(device_.device, timestamps_, 0, kPassTimestamps, sizeof(ticks), ticks.data(),
+                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) == VK_SUCCESS) {
+      const double tick = device_.properties.limits.timestampPeriod * 1e-9;  // seconds
+      const uint64_t mask = device_.timestampBits >= 64 ? ~0ull : (1ull << device_.timestampBits) - 1;
+      lastTimes_.gpuShadowMaps = double((ticks[1] - ticks[0]) & mask) * tick;
+      lastTimes_.gpuMainPass = double((ticks[2] - ticks[1]) & mask) * tick;
+    }
+  }
 }
 
 image::Image readTarget(const Device& device, const RenderTarget& target) {

@@ -62,6 +62,9 @@ class OffscreenContext {
     double pipelines = 0;  // pipelines made while recording (first use)
     double frame = 0;      // recording, submitting and waiting for the GPU, minus `pipelines`
     double readback = 0;   // the mapped RGBA rows to the RGB image
+    // On the GPU, by timestamps (0 where the queue has none): the shadow pass (shadow_maps.h)
+    // and the main pass (background, opaque and transparent draws, the MSAA resolve).
+    double gpuShadowMaps = 0, gpuMainPass = 0;
   };
   const RenderTimes& lastTimes() const { return lastTimes_; }
 
@@ -73,6 +76,7 @@ class OffscreenContext {
   RenderTarget target_;
   Buffer readback_;
   Buffer depthReadback_;  // with keepDepth
+  VkQueryPool timestamps_ = VK_NULL_HANDLE;  // kPassTimestamps, where the queue has them
   RenderTimes lastTimes_;
 };
 

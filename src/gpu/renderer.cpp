@@ -94,7 +94,7 @@ std::vector<uint32_t> drawOrder(const GpuScene& scene, const glm::mat4& viewFrom
 }  // namespace
 
 void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipelines,
-            const GpuScene& scene, const FrameParams& params) {
+            const GpuScene& scene, const FrameParams& params, VkQueryPool timestamps) {
   // The picture is drawn upside down, with OpenGL's bottom-left window origin, and turned
   // upright when it is read back or shown (RenderTarget). Rasterization is the same either
   // way except for where the MSAA samples sit in each pixel: the standard 4x pattern is not
@@ -115,7 +115,13 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                  .viewportWidth = target.extent.width,
                  .viewportHeight = target.extent.height};
 
+  auto stamp = [&](uint32_t query) {
+    if (timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps, query);
+  };
+  if (timestamps) vkCmdResetQueryPool(cmd, timestamps, 0, kPassTimestamps);
+  stamp(0);
   recordShadowMaps(cmd, pipelines, scene);
+  stamp(1);
 
   const bool msaa = target.samples != VK_SAMPLE_COUNT_1_BIT;
   const VkPipelineStageFlags2 colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -225,6 +231,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                        call.vertexOffset, call.firstInstance);
   }
   vkCmdEndRendering(cmd);
+  stamp(2);
 
   imageBarrier(cmd, target.resolved.image, VK_IMAGE_ASPECT_COLOR_BIT,
                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

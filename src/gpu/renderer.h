@@ -44,8 +44,12 @@ struct FrameParams {
   float exposure = 1.0f;
 };
 
+// With a pool of kPassTimestamps queries, record() resets it and writes a GPU timestamp before
+// the shadow pass, after it, and after the main pass (--stats: gpu-shadow-maps, gpu-main-pass).
+inline constexpr uint32_t kPassTimestamps = 3;
+
 // Records clearing and drawing `target`. Pipelines are made on first use (hence not const).
 void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipelines,
-            const GpuScene& scene, const FrameParams& frame);
+            const GpuScene& scene, const FrameParams& frame, VkQueryPool timestamps = VK_NULL_HANDLE);
 
 }  // namespace gpu

@@ -14,11 +14,14 @@ std::vector<ShadowMap> placeShadowMaps(const scene::DrawList& list, std::vector<
                                glm::vec4(0, 0, 0.5f, 0), glm::vec4(0, 0, 0.5f, 1));
   std::vector<ShadowMap> maps;
   for (uint32_t i = 0; i < list.lights.size(); ++i) {
-    std::optional<glm::mat4> clip = scene::shadowClipFromWorld(list, i);
-    if (!clip) continue;
+    std::optional<scene::ShadowMapPlan> plan = scene::planShadowMap(list, i);
+    if (!plan) continue;
     lights[i].shadowMap = static_cast<uint32_t>(maps.size());
-    lights[i].shadowFromWorld = scene::shadowMapFromClip() * *clip;
-    maps.push_back({.light = i, .clipFromWorld = vulkanFromGl * *clip});
+    lights[i].shadowFromWorld = plan->lookupFromWorld;
+    ShadowMap map{.light = i};
+    for (const scene::ShadowView& v : plan->views)
+      map.views.push_back({vulkanFromGl * v.clipFromWorld, v.viewport});
+    maps.push_back(std::move(map));
   }
   return maps;
 }
@@ -87,10 +90,6 @@ void recordShadowMaps(VkCommandBuffer cmd, Pipelines& pipelines, const GpuScene&
                               .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &rendering);
     if (layer < s.maps.size()) {
-      VkViewport viewport{0, 0, float(size), float(size), 0, 1};
-      VkRect2D scissor{{0, 0}, {size, size}};
-      vkCmdSetViewport(cmd, 0, 1, &viewport);
-      vkCmdSetScissor(cmd, 0, 1, &scissor);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                         pipelines.get({.kind = PipelineKey::Kind::Shadow}));
       vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
@@ -100,13 +99,22 @@ void recordShadowMaps(VkCommandBuffer cmd, Pipelines& pipelines, const GpuScene&
       VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(cmd, 0, 1, &scene.vertices.buffer, &offset);
       vkCmdBindIndexBuffer(cmd, scene.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-      GpuShadowFrame frame{.clipFromWorld = s.maps[layer].clipFromWorld, .light = s.maps[layer].light};
-      vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                         0, sizeof(frame), &frame);
-      for (const DrawCall& call : scene.calls)
-        if (call.topology == scene::Topology::Triangles && call.indexCount > 0 && call.castsShadow)
-          vkCmdDrawIndexed(cmd, call.indexCount, call.instanceCount, call.firstIndex,
-                           call.vertexOffset, call.firstInstance);
+      for (const ShadowMap::View& view : s.maps[layer].views) {
+        // Rows as OpenGL's: the view's bottom (NDC y -1) is the viewport's first row, as in
+        // X_ITE's map, where the lookup expects it.
+        const glm::vec4 vp = view.viewport * float(size);
+        VkViewport viewport{vp.x, vp.y, vp.z, vp.w, 0, 1};
+        VkRect2D scissor{{int32_t(vp.x), int32_t(vp.y)}, {uint32_t(vp.z), uint32_t(vp.w)}};
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        GpuShadowFrame frame{.clipFromWorld = view.clipFromWorld, .light = s.maps[layer].light};
+        vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                           0, sizeof(frame), &frame);
+        for (const DrawCall& call : scene.calls)
+          if (call.topology == scene::Topology::Triangles && call.indexCount > 0 && call.castsShadow)
+            vkCmdDrawIndexed(cmd, call.indexCount, call.instanceCount, call.firstIndex,
+                             call.vertexOffset, call.firstInstance);
+      }
     }
     vkCmdEndRendering(cmd);
   }

@@ -1,5 +1,6 @@
 // The shadow pass: one depth layer of SHADOW_MAP_SIZE squared texels per light that casts
-// shadows (scene/shadows.h says where each looks), drawn before every frame's main pass and
+// shadows (scene/shadows.h says where each looks: one view, or six for a PointLight, in parts
+// of its layer), drawn before every frame's main pass and
 // sampled by lighting.glsl through the scene set (binding 7). A scene without such lights has
 // one 1x1 layer, cleared, so the binding is always valid.
 #pragma once
@@ -17,8 +18,12 @@ namespace gpu {
 struct GpuScene;
 
 struct ShadowMap {
+  struct View {
+    glm::mat4 clipFromWorld;  // Vulkan clip space
+    glm::vec4 viewport;       // in [0, 1] of the map (scene::ShadowView)
+  };
   uint32_t light;           // into the light buffer
-  glm::mat4 clipFromWorld;  // Vulkan clip space of the light's view
+  std::vector<View> views;  // one, or a PointLight's six
 };
 
 struct ShadowMaps {

@@ -110,9 +110,6 @@ class Flattener {
     // As X_ITE clamps them; shadows FALSE is intensity 0.
     light.shadowIntensity = node.shadows ? std::clamp(node.shadowIntensity, 0.0f, 1.0f) : 0.0f;
     light.shadowBias = std::clamp(node.shadowBias, 0.0f, 1.0f);
-    if (light.type == LightType::Point && light.shadowIntensity > 0.0f && warnedInfinite_.insert(&node).second)
-      diag_.warning(node.loc, "<PointLight> shadows are not drawn yet (DirectionalLight and "
-                              "SpotLight shadows are); it lights as if shadows were FALSE");
     out_.lights.push_back(light);
     return static_cast<uint32_t>(out_.lights.size() - 1);
   }

@@ -15,7 +15,6 @@ namespace scene {
 inline constexpr uint32_t kShadowMapSize = 1024;
 
 // Whether the renderer draws shadows for this light: shadows TRUE with an intensity above 0.
-// PointLight shadows are not drawn yet (flatten warns).
 bool castsShadows(const LightInstance& light);
 
 // What a light's shadow map sees: OpenGL clip space (depth -1 near to 1 far) from world space.
@@ -28,6 +27,31 @@ std::optional<glm::mat4> shadowClipFromWorld(const DrawList& list, uint32_t ligh
 
 // Clip space to the map's texture coordinates and depth, each in [0, 1] (X_ITE's bias matrix).
 glm::mat4 shadowMapFromClip();
+
+// One drawing into a light's map: what it sees (OpenGL clip space) and where in the map it
+// lands (x, y, width, height, in [0, 1] of the map's side; y counts texel rows).
+struct ShadowView {
+  glm::mat4 clipFromWorld;
+  glm::vec4 viewport{0, 0, 1, 1};
+};
+// How a light's map is drawn and read. DirectionalLight and SpotLight: one view
+// (shadowClipFromWorld), read at shadowMapFromClip() * clip. PointLight: X_ITE's six 90-degree
+// views from its location (near 0.125, far 10000), the four sideways ones in the top half of
+// the map at a quarter of its width each, down and up in the bottom half; read with
+// pointShadowTexCoord() and pointShadowDepth() of the vector from the light.
+struct ShadowMapPlan {
+  std::vector<ShadowView> views;
+  glm::mat4 lookupFromWorld;  // map coordinates (directional, spot), the vector from the light (point)
+};
+// None: no caster the light reaches (a SpotLight: in front of it), or shadows FALSE.
+std::optional<ShadowMapPlan> planShadowMap(const DrawList& list, uint32_t light);
+
+// Where a PointLight's map holds the direction `fromLight`: X_ITE's compact cube layout, with
+// its inset of two `texel` (1 / (2 * kShadowMapSize) as X_ITE passes it) from each face's edge.
+glm::vec2 pointShadowTexCoord(glm::vec3 fromLight, float texel);
+// The map depth in [0, 1] of a point at `fromLight` (its 90-degree view along the axis it is
+// farthest along).
+float pointShadowDepth(glm::vec3 fromLight);
 
 // The light's shadow map at `point`, as lighting.glsl reads it, computed by ray casts over
 // the casters' triangles instead of a drawn map: each texel is the caster nearest the light
