@@ -99,6 +99,10 @@ struct GpuBackgroundFrame {
   uint groundCount;
   uint toneMapping;  // TONE_MAPPING_*: X_ITE tone maps its background as it does shapes
   float exposure;
+  uint faces;        // bit i: the panorama's face i has a texture (background.frag)
+  uint samples;      // the target's MSAA samples
+  uint pad1;
+  uint pad2;
 };
 
 // The shadow pass (shadow.vert) reads the same push-constant range with this layout.

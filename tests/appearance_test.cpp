@@ -18,6 +18,8 @@ using namespace testing_support;
 
 namespace {
 
+namespace fs = std::filesystem;
+
 // A folder of its own per test (ctest runs tests in parallel).
 std::filesystem::path tempDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -147,6 +149,30 @@ TEST(Background, AnglesRoundedUpToTheLimitAreTheLimit) {
   EXPECT_EQ(past.parsed.diagnostics.items.size(), 1u);
 }
 
+// The panorama's urls are resolved and decoded as ImageTexture's are; a face that cannot be
+// loaded is left out (the sky shows there) with one warning that names its field.
+TEST(Background, FaceUrlsAreLoadedAndAMissingOneNamesItsField) {
+  const fs::path dir = tempDir();
+  fs::copy_file(VKX3D_SOURCE_DIR "/scenes/textures/sky_front.png", dir / "front.png",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(VKX3D_SOURCE_DIR "/scenes/textures/sky_top.png", dir / "top.png",
+                fs::copy_options::overwrite_existing);
+  Flattened f = flattenFile(dir / "s.x3d",
+      "<Background frontUrl='\"front.png\"' topUrl='\"nowhere.png\" \"top.png\"' "
+      "leftUrl='\"missing.png\"'/>");
+  const scene::Background& b = f.list.background;
+  ASSERT_GE(b.faceTextures[0], 0);
+  ASSERT_GE(b.faceTextures[4], 0) << "the second url of the list";
+  EXPECT_EQ(b.faceTextures[2], -1);
+  for (int face : {1, 3, 5}) EXPECT_EQ(b.faceTextures[size_t(face)], -1) << face;
+  EXPECT_EQ(f.list.textures[size_t(b.faceTextures[0])].width, 128u);
+  EXPECT_FALSE(f.list.textures[size_t(b.faceTextures[0])].repeatS) << "clamped at the edges";
+  EXPECT_TRUE(f.list.textures[size_t(b.faceTextures[4])].translucent);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_NE(f.parsed.diagnostics.items[0].message.find("<Background leftUrl> could not be loaded"),
+            std::string::npos) << f.parsed.diagnostics.items[0].message;
+}
+
 TEST(Fog, TypeAndRangeInWorldUnits) {
   Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Transform scale='2 2 2'><Fog fogType='EXPONENTIAL' visibilityRange='10' color='1 0 0'/>"
@@ -273,6 +299,25 @@ TEST(BackgroundRender, SkyGradientByAngleFromTheZenith) {
   Flattened plain = flattenFile(tempDir() / "t.x3d", "<Background skyColor='0.2 0.4 0.6'/>");
   image::Image flat = renderSquare(*device, plain.list);
   EXPECT_EQ(pixelAt(flat, 10, 10), glm::ivec3(51, 102, 153));
+}
+
+// The front face hangs at -Z: straight ahead its texel (the white of its letter F at the
+// image's centre); straight up, where no top face is given, the sky.
+TEST(BackgroundRender, PanoramaFacesShowWhereTheyHangAndTheSkyElsewhere) {
+  REQUIRE_DEVICE(device);
+  const fs::path dir = tempDir();
+  fs::copy_file(VKX3D_SOURCE_DIR "/scenes/textures/sky_front.png", dir / "front.png",
+                fs::copy_options::overwrite_existing);
+  const std::string background =
+      "<Background skyColor='0.2 0.4 0.6' frontUrl='\"front.png\"'/>";
+  Flattened ahead = flattenFile(dir / "a.x3d", background + "<Viewpoint position='0 0 0'/>");
+  Flattened up = flattenFile(dir / "b.x3d", background +
+                             "<Viewpoint position='0 0 0' orientation='1 0 0 1.5708'/>");
+  EXPECT_EQ(pixelAt(renderSquare(*device, ahead.list), 50, 50), glm::ivec3(250, 250, 250));
+  EXPECT_EQ(pixelAt(renderSquare(*device, up.list), 50, 50), glm::ivec3(51, 102, 153));
+  // Near the left edge of the view ahead, the face's red with its grid: not the sky.
+  glm::ivec3 side = pixelAt(renderSquare(*device, ahead.list), 5, 50);
+  EXPECT_GT(side.r, side.b) << side.r << " " << side.g << " " << side.b;
 }
 
 TEST(TransparencyRender, BlendedOverTheOpaqueShapeBehind) {

@@ -247,6 +247,9 @@ const Measured kOwn[] = {
     // geometry without normals; with normals (PHONG) X_ITE generates per-vertex tangents, which
     // vkx3d does not (measured there: MAE 5.9, 10% of pixels over 16).
     {"normal_texture",    "xite/normal_texture-flat.png",         Flat,     0.097,  0.108,   0.039},
+    // A Background's six faces (make_background_refs.sh), also turned by its Transform.
+    {"background_faces",  "xite/background_faces.png",            Phong,    0.391,  0.470,   0.236},
+    {"background_faces_turned", "xite/background_faces_turned.png", Phong,  0.159,  0.417,   0.033},
     // Shadow maps of a DirectionalLight and a SpotLight (make_shadow_refs.sh). Without the
     // shadows the PHONG case measured MAE 2.40, 3.0% over 16, bias 2.73.
     {"shadows",           "xite/shadows.png",                     Phong,    0.070,  0.068,   0.113},

@@ -177,16 +177,17 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   constexpr uint32_t kBindings = std::tuple_size_v<TextureSetKey>;
   std::array<VkDescriptorPoolSize, 2> sizes{
       {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
-       // + the shadow maps in the scene set
-       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings + 1}}};
+       // + the shadow maps in the scene set and the background's faces
+       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings + 1 + kBackgroundFaces}}};
   VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                      .maxSets = 1 + textureSets,
+                                      .maxSets = 2 + textureSets,
                                       .poolSizeCount = 2u,
                                       .pPoolSizes = sizes.data()};
   VK_CHECK(vkCreateDescriptorPool(device.device, &poolInfo, nullptr, &s.pool));
 
-  std::vector<VkDescriptorSetLayout> layouts(1 + textureSets, pipelines.textureSetLayout);
+  std::vector<VkDescriptorSetLayout> layouts(2 + textureSets, pipelines.textureSetLayout);
   layouts[0] = pipelines.sceneSetLayout;
+  layouts.back() = pipelines.backgroundSetLayout;
   std::vector<VkDescriptorSet> sets(layouts.size());
   VkDescriptorSetAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
                                     .descriptorPool = s.pool,
@@ -194,7 +195,8 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                                     .pSetLayouts = layouts.data()};
   VK_CHECK(vkAllocateDescriptorSets(device.device, &alloc, sets.data()));
   s.sceneSet = sets[0];
-  s.textureSets.assign(sets.begin() + 1, sets.end());
+  s.backgroundSet = sets.back();
+  s.textureSets.assign(sets.begin() + 1, sets.end() - 1);
 
   std::array<VkDescriptorBufferInfo, 7> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lights.buffer, 0, VK_WHOLE_SIZE},
@@ -221,6 +223,18 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                     .descriptorCount = 1,
                     .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                     .pImageInfo = &shadowMaps});
+  std::array<VkDescriptorImageInfo, kBackgroundFaces> faces;
+  for (uint32_t i = 0; i < kBackgroundFaces; ++i) {
+    const int32_t t = s.background.faceTextures[i];
+    const GpuTexture& face = s.textures[t >= 0 ? size_t(t) + 1 : 0];
+    faces[i] = {face.sampler, face.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  }
+  writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                    .dstSet = s.backgroundSet,
+                    .dstBinding = 0,
+                    .descriptorCount = kBackgroundFaces,
+                    .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                    .pImageInfo = faces.data()});
   for (uint32_t set = 0; set < textureSets; ++set)
     for (uint32_t binding = 0; binding < kBindings; ++binding) {
       const GpuTexture& t = s.textures[s.textureSetKeys[set][binding]];
@@ -399,7 +413,8 @@ bool sameLayout(const GpuScene& s, const SceneData& d, const scene::DrawList& li
   if (s.meshes.size() != d.meshes.size() || s.drawData.size() != d.draws.size() ||
       s.lightData.size() != d.lights.size() || s.lightIndexData.size() != d.lightIndices.size() ||
       s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 1 ||
-      s.textureSetKeys != d.textureSets || s.shadowMaps.maps.size() != d.shadowMaps.size())
+      s.textureSetKeys != d.textureSets || s.shadowMaps.maps.size() != d.shadowMaps.size() ||
+      s.background.faceTextures != list.background.faceTextures)
     return false;
   for (size_t i = 0; i < d.meshes.size(); ++i)
     if (s.meshes[i].vertexCount != d.meshes[i].vertexCount ||

@@ -70,6 +70,7 @@ struct GpuScene {
   std::vector<VkDescriptorSet> textureSets;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet sceneSet = VK_NULL_HANDLE;
+  VkDescriptorSet backgroundSet = VK_NULL_HANDLE;  // the panorama's faces (white where none)
   std::vector<DrawCall> calls;
   ShadowMaps shadowMaps;
   scene::Background background;

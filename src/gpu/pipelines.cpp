@@ -66,6 +66,21 @@ const MeshShaderVariant* meshVariant(Shading shading, uint32_t features) {
   return nullptr;
 }
 
+// What every pipeline here shares: one viewport and scissor, filled polygons, and viewport,
+// scissor, cull mode and front face as dynamic state (they change per draw or pass).
+constexpr std::array<VkDynamicState, 4> kDynamicStates{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                                       VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE};
+constexpr VkPipelineDynamicStateCreateInfo kDynamic{
+    .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+    .dynamicStateCount = static_cast<uint32_t>(kDynamicStates.size()),
+    .pDynamicStates = kDynamicStates.data()};
+constexpr VkPipelineViewportStateCreateInfo kViewport{
+    .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
+constexpr VkPipelineRasterizationStateCreateInfo kRaster{
+    .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+    .polygonMode = VK_POLYGON_MODE_FILL,
+    .lineWidth = 1.0f};
+
 }  // namespace
 
 std::filesystem::path pipelineCacheFile(const VkPhysicalDeviceProperties& props) {
@@ -120,6 +135,17 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
                                           .pushConstantRangeCount = 1,
                                           .pPushConstantRanges = &push};
     VK_CHECK(vkCreatePipelineLayout(device_.device, &layoutInfo, nullptr, &layout));
+    VkDescriptorSetLayoutBinding faces{.binding = 0,
+                                       .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                       .descriptorCount = kBackgroundFaces,
+                                       .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
+    VkDescriptorSetLayoutCreateInfo facesInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                              .bindingCount = 1,
+                                              .pBindings = &faces};
+    VK_CHECK(vkCreateDescriptorSetLayout(device_.device, &facesInfo, nullptr, &backgroundSetLayout));
+    std::array<VkDescriptorSetLayout, 2> backgroundSets{sceneSetLayout, backgroundSetLayout};
+    layoutInfo.pSetLayouts = backgroundSets.data();
+    VK_CHECK(vkCreatePipelineLayout(device_.device, &layoutInfo, nullptr, &backgroundLayout));
 
     cacheFile_ = pipelineCacheFile(device_.properties);
     std::vector<char> initial = cacheFile_.empty() ? std::vector<char>{}
@@ -172,6 +198,10 @@ void Pipelines::release() {
   pipelines_.clear();
   if (cache_) vkDestroyPipelineCache(device_.device, cache_, nullptr);
   if (layout) vkDestroyPipelineLayout(device_.device, layout, nullptr);
+  if (backgroundLayout) vkDestroyPipelineLayout(device_.device, backgroundLayout, nullptr);
+  if (backgroundSetLayout) vkDestroyDescriptorSetLayout(device_.device, backgroundSetLayout, nullptr);
+  backgroundLayout = VK_NULL_HANDLE;
+  backgroundSetLayout = VK_NULL_HANDLE;
   if (textureSetLayout) vkDestroyDescriptorSetLayout(device_.device, textureSetLayout, nullptr);
   if (sceneSetLayout) vkDestroyDescriptorSetLayout(device_.device, sceneSetLayout, nullptr);
   cache_ = VK_NULL_HANDLE;
@@ -214,12 +244,6 @@ VkPipeline Pipelines::createShadow() {
   VkPipelineInputAssemblyStateCreateInfo inputAssembly{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
       .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
-  VkPipelineViewportStateCreateInfo viewport{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
-  VkPipelineRasterizationStateCreateInfo raster{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-      .polygonMode = VK_POLYGON_MODE_FILL,
-      .lineWidth = 1.0f};
   VkPipelineMultisampleStateCreateInfo multisample{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
       .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
@@ -228,12 +252,6 @@ VkPipeline Pipelines::createShadow() {
       .depthTestEnable = VK_TRUE,
       .depthWriteEnable = VK_TRUE,
       .depthCompareOp = VK_COMPARE_OP_LESS};
-  std::array<VkDynamicState, 4> dynamicStates{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                              VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE};
-  VkPipelineDynamicStateCreateInfo dynamic{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-      .dynamicStateCount = static_cast<uint32_t>(dynamicStates.size()),
-      .pDynamicStates = dynamicStates.data()};
   VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
                                           .depthAttachmentFormat = kDepthFormat};
   VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
@@ -242,11 +260,11 @@ VkPipeline Pipelines::createShadow() {
                                     .pStages = &stage,
                                     .pVertexInputState = &vertexInput,
                                     .pInputAssemblyState = &inputAssembly,
-                                    .pViewportState = &viewport,
-                                    .pRasterizationState = &raster,
+                                    .pViewportState = &kViewport,
+                                    .pRasterizationState = &kRaster,
                                     .pMultisampleState = &multisample,
                                     .pDepthStencilState = &depth,
-                                    .pDynamicState = &dynamic,
+                                    .pDynamicState = &kDynamic,
                                     .layout = layout};
   VkPipeline pipeline = VK_NULL_HANDLE;
   VkResult result = vkCreateGraphicsPipelines(device_.device, cache_, 1, &info, nullptr, &pipeline);
@@ -320,14 +338,6 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
   VkPipelineInputAssemblyStateCreateInfo inputAssembly{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
       .topology = pulled ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST : primitiveTopology(key.topology)};
-  VkPipelineViewportStateCreateInfo viewport{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
-      .viewportCount = 1,
-      .scissorCount = 1};
-  VkPipelineRasterizationStateCreateInfo raster{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-      .polygonMode = VK_POLYGON_MODE_FILL,
-      .lineWidth = 1.0f};
   VkPipelineMultisampleStateCreateInfo multisample{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
       .rasterizationSamples = key.samples};
@@ -353,13 +363,6 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
       .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
       .attachmentCount = 1,
       .pAttachments = &blendAttachment};
-  std::array<VkDynamicState, 4> dynamicStates{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                              VK_DYNAMIC_STATE_CULL_MODE,
-                                              VK_DYNAMIC_STATE_FRONT_FACE};
-  VkPipelineDynamicStateCreateInfo dynamic{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-      .dynamicStateCount = static_cast<uint32_t>(dynamicStates.size()),
-      .pDynamicStates = dynamicStates.data()};
   VkFormat colorFormat = kColorFormat;
   VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
                                           .colorAttachmentCount = 1,
@@ -371,13 +374,13 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
                                     .pStages = stages.data(),
                                     .pVertexInputState = &vertexInput,
                                     .pInputAssemblyState = &inputAssembly,
-                                    .pViewportState = &viewport,
-                                    .pRasterizationState = &raster,
+                                    .pViewportState = &kViewport,
+                                    .pRasterizationState = &kRaster,
                                     .pMultisampleState = &multisample,
                                     .pDepthStencilState = &depth,
                                     .pColorBlendState = &blend,
-                                    .pDynamicState = &dynamic,
-                                    .layout = layout};
+                                    .pDynamicState = &kDynamic,
+                                    .layout = background ? backgroundLayout : layout};
   VkPipeline pipeline = VK_NULL_HANDLE;
   VkResult result = vkCreateGraphicsPipelines(device_.device, cache_, 1, &info, nullptr, &pipeline);
   vkDestroyShaderModule(device_.device, vert, nullptr);

@@ -20,6 +20,7 @@ using vkx3d::ToneMapping;
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;  // no sRGB: X3D colours as is
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr uint32_t kBackgroundFaces = 6;  // scene::Background::faceTextures
 
 struct PipelineKey {
   // Shadow: depth only, into a shadow map (shadow_maps.h); shading, topology, blending, samples
@@ -58,6 +59,9 @@ class Pipelines {
   VkDescriptorSetLayout sceneSetLayout = VK_NULL_HANDLE;    // set 0: draws, lights, background, shadow maps
   VkDescriptorSetLayout textureSetLayout = VK_NULL_HANDLE;  // set 1: one sampled texture
   VkPipelineLayout layout = VK_NULL_HANDLE;                 // + the 128-byte frame block
+  // The background pass: set 0 as above, set 1 the panorama's six faces (background.frag).
+  VkDescriptorSetLayout backgroundSetLayout = VK_NULL_HANDLE;
+  VkPipelineLayout backgroundLayout = VK_NULL_HANDLE;
 
  private:
   VkPipeline create(const PipelineKey& key);

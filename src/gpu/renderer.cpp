@@ -51,7 +51,7 @@ namespace {
 
 // A single sky colour is the clear colour; a gradient is drawn by the background pass.
 bool plainBackground(const scene::Background& b) {
-  return b.skyColor.size() <= 1 && b.groundColor.size() <= 1;
+  return b.skyColor.size() <= 1 && b.groundColor.size() <= 1 && !b.hasFaces();
 }
 
 void drawBackground(VkCommandBuffer cmd, Pipelines& pipelines, const GpuScene& scene,
@@ -66,11 +66,16 @@ void drawBackground(VkCommandBuffer cmd, Pipelines& pipelines, const GpuScene& s
                            .groundCount = static_cast<uint32_t>(scene.background.groundColor.size()),
                            .toneMapping = static_cast<uint32_t>(toneMapping),
                            .exposure = exposure};
+  for (uint32_t i = 0; i < kBackgroundFaces; ++i)
+    if (scene.background.faceTextures[i] >= 0) frame.faces |= 1u << i;
+  frame.samples = static_cast<uint32_t>(samples);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                     pipelines.get({.kind = PipelineKey::Kind::Background, .samples = samples}));
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.backgroundLayout, 1, 1,
+                          &scene.backgroundSet, 0, nullptr);
   vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
   vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-  vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+  vkCmdPushConstants(cmd, pipelines.backgroundLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                      0, sizeof(frame), &frame);
   vkCmdDraw(cmd, 3, 1, 0, 0);
 }

@@ -2,6 +2,7 @@
 // with world transforms and materials, world-space light instances, textures, the camera, the
 // background and fog. No X3D, no Vulkan.
 #pragma once
+#include <array>
 #include <glm/glm.hpp>
 #include <limits>
 #include <memory>
@@ -247,6 +248,14 @@ struct Background {
   std::vector<float> groundAngle;
   float transparency = 0.0f;
   glm::mat3 worldFromBackground{1.0f};  // the rotation of its coordinate system
+  // The panorama's faces (front, back, left, right, top, bottom: -Z, +Z, -X, +X, +Y, -Y of its
+  // coordinate system), indices into DrawList::textures; -1: none (the sky shows there).
+  std::array<int32_t, 6> faceTextures{-1, -1, -1, -1, -1, -1};
+  bool hasFaces() const {
+    for (int32_t t : faceTextures)
+      if (t >= 0) return true;
+    return false;
+  }
 };
 
 // X3D Fog (24.4.2): blends towards color with the distance from the viewer.

@@ -264,6 +264,20 @@ class Flattener {
     glm::mat3 m(worldFromLocal);
     for (int i = 0; i < 3; ++i) m[i] = glm::length(m[i]) > 0 ? glm::normalize(m[i]) : m[i];
     out.worldFromBackground = m;
+    static constexpr std::array<const char*, 6> kFaceFields{
+        "Background frontUrl", "Background backUrl", "Background leftUrl",
+        "Background rightUrl", "Background topUrl", "Background bottomUrl"};
+    const std::array<const std::vector<std::string>*, 6> urls{&b.frontUrl, &b.backUrl, &b.leftUrl,
+                                                              &b.rightUrl, &b.topUrl, &b.bottomUrl};
+    for (size_t i = 0; i < 6; ++i) {
+      if (urls[i]->empty()) continue;
+      x3d::ImageTexture& face = b.faceTextures[i];
+      face.typeName = kFaceFields[i];
+      face.loc = b.loc;
+      face.url = *urls[i];
+      face.repeatS = face.repeatT = false;
+      out.faceTextures[i] = textureFor(face);
+    }
   }
 
   [[gnu::noinline]] void bindFog(const x3d::Fog& f, const glm::mat4& worldFromLocal) {

@@ -38,10 +38,11 @@ std::optional<Texture> loadTexture(const x3d::ImageTexture& node, const std::str
     }
     tried += (tried.empty() ? "" : "; ") + ("'" + url + "': " + why);
   }
+  // A Background face's stand-in node names its field ("Background frontUrl").
+  const std::string what = "<" + std::string(node.typeName.empty() ? "ImageTexture" : node.typeName) + ">";
   diag.warning(node.loc, node.url.empty()
-                             ? "<ImageTexture> has no url; drawn without a texture"
-                             : "<ImageTexture> could not be loaded (" + tried +
-                                   "); drawn without a texture");
+                             ? what + " has no url; drawn without a texture"
+                             : what + " could not be loaded (" + tried + "); drawn without a texture");
   return std::nullopt;
 }
 

@@ -2,8 +2,9 @@
 // (ISO/IEC 19775-1). Nodes shared by DEF/USE are the same shared_ptr; the graph is acyclic
 // (the parser refuses a USE of an ancestor).
 #pragma once
-#include <glm/glm.hpp>
+#include <array>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -429,6 +430,11 @@ struct Background : Node {
   std::vector<glm::vec3> groundColor;
   std::vector<float> groundAngle;
   float transparency = 0.0f;
+  // The panorama's images: a cube around the viewer, in front of the sky and ground.
+  std::vector<std::string> frontUrl, backUrl, leftUrl, rightUrl, topUrl, bottomUrl;
+  // What flatten loads each face through (scene/textures.h), in that order: an ImageTexture
+  // per face, clamped at its edges, kept here so the flatten cache knows it from frame to frame.
+  mutable std::array<ImageTexture, 6> faceTextures;
 };
 // X3D 24.4.2; the first one met is bound.
 struct Fog : Node {
