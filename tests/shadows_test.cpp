@@ -94,6 +94,24 @@ TEST(Shadows, FieldsAreClampedAsXiteClampsThem) {
   EXPECT_FLOAT_EQ(f.list.lights[1].shadowBias, 0.02f);
 }
 
+// Each map is a 4 MiB layer of one image: a file with hundreds of lights with shadows would
+// exhaust memory or the device's layer limit. Past kMaxShadowLights they light without shadows.
+TEST(Shadows, LightsPastTheLimitLightWithoutShadowsAndSaySo) {
+  std::string lights;
+  for (uint32_t i = 0; i < scene::kMaxShadowLights + 4; ++i)
+    lights += "<PointLight location='0 3 0' intensity='0.01' shadows='true'/>";
+  Flattened f = flattenXml(lights + box({0, 0, 0}, {1, 1, 1}));
+  ASSERT_EQ(f.list.lights.size(), scene::kMaxShadowLights + 4);
+  uint32_t casting = 0;
+  for (const scene::LightInstance& l : f.list.lights) casting += scene::castsShadows(l);
+  EXPECT_EQ(casting, scene::kMaxShadowLights);
+  EXPECT_TRUE(scene::castsShadows(f.list.lights.front()));
+  EXPECT_FALSE(scene::castsShadows(f.list.lights.back()));
+  EXPECT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_NE(allDiagnostics(f.parsed.diagnostics).find("light instances with shadows TRUE"),
+            std::string::npos);
+}
+
 // A PointLight's six views and its lookup (X_ITE's compact cube layout) agree: the place and
 // depth the lookup reads for a direction are where and how deep the face that sees it drew it.
 TEST(Shadows, APointLightsLookupReadsWhereItsSixViewsDraw) {

@@ -10,6 +10,7 @@
 #include "scene/grouping.h"
 #include "scene/materials.h"
 #include "scene/navigation.h"
+#include "scene/shadows.h"
 #include "scene/text.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
@@ -110,6 +111,15 @@ class Flattener {
     // As X_ITE clamps them; shadows FALSE is intensity 0.
     light.shadowIntensity = node.shadows ? std::clamp(node.shadowIntensity, 0.0f, 1.0f) : 0.0f;
     light.shadowBias = std::clamp(node.shadowBias, 0.0f, 1.0f);
+    // Each shadow map is 4 MiB and a layer of one image (gpu/shadow_maps.h): past the limit a
+    // light lights without shadows, said once.
+    if (light.shadowIntensity > 0.0f && ++shadowLights_ > kMaxShadowLights) {
+      light.shadowIntensity = 0.0f;
+      if (shadowLights_ == kMaxShadowLights + 1)
+        diag_.warning(node.loc, "more than " + std::to_string(kMaxShadowLights) +
+                                    " light instances with shadows TRUE; this one and those after "
+                                    "it light without shadows");
+    }
     out_.lights.push_back(light);
     return static_cast<uint32_t>(out_.lights.size() - 1);
   }
@@ -483,6 +493,7 @@ class Flattener {
   const std::unordered_set<const x3d::Node*>* changed_;
   uint64_t maxTriangles_, maxInstances_;
   uint64_t triangles_ = 0, instances_ = 0;
+  uint32_t shadowLights_ = 0;  // light instances with shadows so far
   std::unordered_set<const x3d::Node*> warnedInfinite_;  // one warning per Transform
   const base::UrlResolver& urls_;
   Fonts fonts_;

@@ -11,8 +11,11 @@
 
 namespace scene {
 
-// X_ITE's shadowMapSize default: texels on a side of a DirectionalLight's or SpotLight's map.
+// X_ITE's shadowMapSize default: texels on a side of each light's map.
 inline constexpr uint32_t kShadowMapSize = 1024;
+// Light instances (DEF/USE count each) that cast shadows at most; flatten turns the shadows of
+// any after them off with a warning. X_ITE lights a Shape with 8 lights at most.
+inline constexpr uint32_t kMaxShadowLights = 16;
 
 // Whether the renderer draws shadows for this light: shadows TRUE with an intensity above 0.
 bool castsShadows(const LightInstance& light);
