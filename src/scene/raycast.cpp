@@ -1,10 +1,39 @@
 #include "scene/raycast.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/camera.h"
 
 namespace scene {
+
+Bounds transformed(const Bounds& box, const glm::mat4& m) {
+  Bounds out;
+  for (int corner = 0; corner < 8; ++corner)
+    out.add(glm::vec3(m * glm::vec4((corner & 1) ? box.max.x : box.min.x,
+                                    (corner & 2) ? box.max.y : box.min.y,
+                                    (corner & 4) ? box.max.z : box.min.z, 1.0f)));
+  return out;
+}
+
+// Slabs: whether the ray (t >= 0) meets the box, a little widened for rounding. Skips the
+// triangles of most draws (the probe casts rays per pixel, per light and per filter tap).
+bool rayMeetsBox(const Bounds& box, glm::vec3 origin, glm::vec3 dir) {
+  const glm::vec3 pad = 1e-4f * glm::max(glm::vec3(1.0f), glm::abs(box.max - box.min));
+  float near = 0.0f, far = INFINITY;
+  for (int a = 0; a < 3; ++a) {
+    const float lo = box.min[a] - pad[a], hi = box.max[a] + pad[a];
+    if (dir[a] == 0.0f) {
+      if (origin[a] < lo || origin[a] > hi) return false;
+      continue;
+    }
+    float t0 = (lo - origin[a]) / dir[a], t1 = (hi - origin[a]) / dir[a];
+    if (t0 > t1) std::swap(t0, t1);
+    near = std::max(near, t0), far = std::min(far, t1);
+    if (near > far) return false;
+  }
+  return true;
+}
 
 std::optional<Hit> castRay(const DrawList& list, uint32_t width, uint32_t height, uint32_t x,
                            uint32_t y) {
@@ -34,6 +63,9 @@ std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t 
     const Draw& draw = list.draws[d];
     const Mesh& mesh = list.meshes[draw.mesh];
     if (mesh.topology != Topology::Triangles) continue;
+    // A mesh made by hand (in tests) may have no bounds: then every triangle is tried.
+    if (!mesh.bounds.empty() && !rayMeetsBox(transformed(mesh.bounds, draw.worldFromLocal), origin, dir))
+      continue;
     glm::mat3 normalFromLocal = glm::transpose(glm::inverse(glm::mat3(draw.worldFromLocal)));
     for (size_t i = 0; i < mesh.primitiveCount(); ++i) {
       auto worldCorner = [&](uint32_t k) {

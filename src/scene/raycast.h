@@ -30,6 +30,11 @@ struct Ray {
 };
 Ray pixelRay(const Camera& camera, uint32_t width, uint32_t height, float x, float y);
 
+// A local box's corners moved by m, and the axis-aligned box around them.
+Bounds transformed(const Bounds& box, const glm::mat4& m);
+// Whether the ray from origin along dir (t >= 0) meets the box, widened a little for rounding.
+bool rayMeetsBox(const Bounds& box, glm::vec3 origin, glm::vec3 dir);
+
 // Triangles only: lines and points are not hit. Culled back faces (solid TRUE) are not hit.
 std::optional<Hit> castRay(const DrawList& drawList, uint32_t width, uint32_t height,
                            uint32_t x, uint32_t y);

@@ -1,5 +1,7 @@
 #include "scene/shadows.h"
 
+#include "scene/raycast.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,15 +57,6 @@ Bounds casterBounds(const DrawList& list, uint32_t light) {
     }
   }
   return world;
-}
-
-Bounds transformed(const Bounds& box, const glm::mat4& m) {
-  Bounds out;
-  for (int corner = 0; corner < 8; ++corner)
-    out.add(glm::vec3(m * glm::vec4((corner & 1) ? box.max.x : box.min.x,
-                                    (corner & 2) ? box.max.y : box.min.y,
-                                    (corner & 4) ? box.max.z : box.min.z, 1.0f)));
-  return out;
 }
 
 // OpenGL's glOrtho and glFrustum (depth -1 at the near plane, 1 at the far one).
@@ -182,25 +175,6 @@ float pointShadowDepth(glm::vec3 v) {
 }
 
 namespace {
-
-// Slabs: whether the ray (t >= 0) meets the box, a little widened for rounding. Skips most
-// draws' triangles (the probe casts 10 rays per light and pixel).
-bool rayMeetsBox(const Bounds& box, glm::vec3 origin, glm::vec3 dir) {
-  const glm::vec3 pad = 1e-4f * glm::max(glm::vec3(1.0f), glm::abs(box.max - box.min));
-  float near = 0.0f, far = INFINITY;
-  for (int a = 0; a < 3; ++a) {
-    const float lo = box.min[a] - pad[a], hi = box.max[a] + pad[a];
-    if (dir[a] == 0.0f) {
-      if (origin[a] < lo || origin[a] > hi) return false;
-      continue;
-    }
-    float t0 = (lo - origin[a]) / dir[a], t1 = (hi - origin[a]) / dir[a];
-    if (t0 > t1) std::swap(t0, t1);
-    near = std::max(near, t0), far = std::min(far, t1);
-    if (near > far) return false;
-  }
-  return true;
-}
 
 // The first shadow caster of the light that a ray meets, both faces (the map is drawn without
 // culling): its draw and distance along the unit `dir`.
