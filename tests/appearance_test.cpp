@@ -173,6 +173,45 @@ TEST(Background, FaceUrlsAreLoadedAndAMissingOneNamesItsField) {
             std::string::npos) << f.parsed.diagnostics.items[0].message;
 }
 
+// TextureBackground's faces are its texture nodes, each with its own repeatS and repeatT (a
+// face's texture may be shared with a Shape); a face without one shows the sky. It shares the
+// Background binding stack: the first of either is bound.
+TEST(TextureBackground, FacesAreItsTextureNodesAndItBindsLikeABackground) {
+  const fs::path dir = tempDir();
+  fs::copy_file(VKX3D_SOURCE_DIR "/scenes/textures/sky_back.png", dir / "back.png",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(VKX3D_SOURCE_DIR "/scenes/textures/sky_top.png", dir / "top.png",
+                fs::copy_options::overwrite_existing);
+  Flattened f = flattenFile(dir / "s.x3d",
+      "<TextureBackground skyColor='0.2 0.4 0.6' groundColor='0 0 0 1 1 1' "
+      "groundAngle='1.5'>"
+      "<ImageTexture DEF='b' containerField='backTexture' url='\"back.png\"' repeatS='false'/>"
+      "<ImageTexture containerField='topTexture' url='\"top.png\"'/></TextureBackground>"
+      "<Background skyColor='1 0 0'/>"
+      "<Shape><Appearance><ImageTexture USE='b'/></Appearance><Box/></Shape>");
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+  const scene::Background& b = f.list.background;
+  ASSERT_EQ(b.skyColor.size(), 1u);
+  EXPECT_EQ(b.skyColor[0], glm::vec3(0.2f, 0.4f, 0.6f)) << "the first one met is bound";
+  ASSERT_EQ(b.groundAngle.size(), 1u);
+  ASSERT_GE(b.faceTextures[1], 0);
+  ASSERT_GE(b.faceTextures[4], 0);
+  for (int face : {0, 2, 3, 5}) EXPECT_EQ(b.faceTextures[size_t(face)], -1) << face;
+  const scene::Texture& back = f.list.textures[size_t(b.faceTextures[1])];
+  EXPECT_FALSE(back.repeatS);
+  EXPECT_TRUE(back.repeatT) << "the node's own repeatT, not clamped as Background's urls";
+  EXPECT_TRUE(f.list.textures[size_t(b.faceTextures[4])].repeatS);
+  ASSERT_EQ(f.list.draws.size(), 1u);
+  EXPECT_EQ(f.list.draws[0].texture, b.faceTextures[1]) << "one texture for the USE";
+  // A node that is not a texture in a texture field is refused with its line.
+  Flattened bad = flattenFile(dir / "t.x3d",
+      "<TextureBackground>\n<Material containerField='frontTexture'/></TextureBackground>");
+  ASSERT_FALSE(bad.parsed.diagnostics.items.empty());
+  EXPECT_EQ(bad.list.background.faceTextures[0], -1);
+  EXPECT_NE(allDiagnostics(bad.parsed.diagnostics).find(":2:"), std::string::npos)
+      << allDiagnostics(bad.parsed.diagnostics);
+}
+
 TEST(Fog, TypeAndRangeInWorldUnits) {
   Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Transform scale='2 2 2'><Fog fogType='EXPONENTIAL' visibilityRange='10' color='1 0 0'/>"

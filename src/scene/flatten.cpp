@@ -217,6 +217,7 @@ class Flattener {
         if (!navigationInfo) navigationInfo = static_cast<const x3d::NavigationInfo*>(&node);
         return;
       case K::Background:
+      case K::TextureBackground:
         if (!backgroundBound_) bindBackground(static_cast<const x3d::Background&>(node), worldFromLocal);
         return;
       case K::Fog:
@@ -261,7 +262,7 @@ class Flattener {
       }
       size_t keep = std::min(colors.size(), valid + 1);
       if (colors.size() > 1 && (keep != colors.size() || angles.size() != colors.size() - 1))
-        diag_.warning(b.loc, std::string("<Background> ") + name + ": " +
+        diag_.warning(b.loc, "<" + std::string(b.typeName) + "> " + name + ": " +
                                  std::to_string(colors.size()) + " colours need " +
                                  std::to_string(colors.size() - 1) +
                                  " increasing angles; using the first " + std::to_string(keep));
@@ -274,6 +275,15 @@ class Flattener {
     glm::mat3 m(worldFromLocal);
     for (int i = 0; i < 3; ++i) m[i] = glm::length(m[i]) > 0 ? glm::normalize(m[i]) : m[i];
     out.worldFromBackground = m;
+    if (b.kind == x3d::NodeKind::TextureBackground) {
+      const auto& t = static_cast<const x3d::TextureBackground&>(b);
+      const std::array<const x3d::ImageTexture*, 6> faces{t.frontTexture.get(), t.backTexture.get(),
+                                                          t.leftTexture.get(), t.rightTexture.get(),
+                                                          t.topTexture.get(), t.bottomTexture.get()};
+      for (size_t i = 0; i < 6; ++i)
+        if (faces[i]) out.faceTextures[i] = textureFor(*faces[i]);
+      return;
+    }
     static constexpr std::array<const char*, 6> kFaceFields{
         "Background frontUrl", "Background backUrl", "Background leftUrl",
         "Background rightUrl", "Background topUrl", "Background bottomUrl"};

@@ -206,6 +206,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, OrthoViewpoint>) return NodeKind::OrthoViewpoint;
   else if constexpr (std::is_same_v<N, NavigationInfo>) return NodeKind::NavigationInfo;
   else if constexpr (std::is_same_v<N, Background>) return NodeKind::Background;
+  else if constexpr (std::is_same_v<N, TextureBackground>) return NodeKind::TextureBackground;
   else if constexpr (std::is_same_v<N, Fog>) return NodeKind::Fog;
   else if constexpr (std::is_same_v<N, TimeSensor>) return NodeKind::TimeSensor;
   else if constexpr (std::is_same_v<N, ProximitySensor>) return NodeKind::ProximitySensor;
@@ -301,6 +302,14 @@ inline std::vector<FieldBinding> lightFields() {
           field("global", &LightNode::global), field("shadows", &LightNode::shadows),
           field("shadowIntensity", &LightNode::shadowIntensity),
           field("shadowBias", &LightNode::shadowBias)};
+}
+
+// X3DBackgroundNode's colours, shared by Background and TextureBackground.
+inline std::vector<FieldBinding> backgroundFields() {
+  return {field("skyColor", &Background::skyColor, FieldType::MFColor), field("skyAngle", &Background::skyAngle),
+          field("groundColor", &Background::groundColor, FieldType::MFColor),
+          field("groundAngle", &Background::groundAngle),
+          field("transparency", &Background::transparency)};
 }
 
 inline std::vector<FieldBinding> positionalLightFields() {

@@ -39,7 +39,7 @@ enum class NodeKind : uint8_t {
   // lights (LightNode; Point and Spot are PositionalLight)
   DirectionalLight, PointLight, SpotLight,
   // bindable nodes
-  Viewpoint, OrthoViewpoint, NavigationInfo, Background, Fog,
+  Viewpoint, OrthoViewpoint, NavigationInfo, Background, TextureBackground, Fog,
   // time and interpolation
   TimeSensor, ScalarInterpolator, PositionInterpolator, PositionInterpolator2D, ColorInterpolator, OrientationInterpolator, CoordinateInterpolator, CoordinateInterpolator2D, NormalInterpolator, SplinePositionInterpolator, SplinePositionInterpolator2D, SplineScalarInterpolator,
   // event utilities
@@ -72,6 +72,7 @@ constexpr bool isEnvironmentSensor(NodeKind k) {
 constexpr bool isPointingSensor(NodeKind k) { return k >= NodeKind::TouchSensor && k <= NodeKind::SphereSensor; }
 constexpr bool isDragSensor(NodeKind k) { return k >= NodeKind::PlaneSensor && k <= NodeKind::SphereSensor; }
 constexpr bool isKeyDeviceSensor(NodeKind k) { return k == NodeKind::KeySensor || k == NodeKind::StringSensor; }
+constexpr bool isBackground(NodeKind k) { return k == NodeKind::Background || k == NodeKind::TextureBackground; }
 constexpr bool isViewpoint(NodeKind k) { return k == NodeKind::Viewpoint || k == NodeKind::OrthoViewpoint; }
 
 struct NodeType;  // node_types.h: the table entry of a node type
@@ -435,6 +436,12 @@ struct Background : Node {
   // What flatten loads each face through (scene/textures.h), in that order: an ImageTexture
   // per face, clamped at its edges, kept here so the flatten cache knows it from frame to frame.
   mutable std::array<ImageTexture, 6> faceTextures;
+};
+// X3D 24.4.3: a Background whose faces are texture nodes (drawn with their own repeatS and
+// repeatT, as X_ITE draws them) instead of urls; it shares the Background binding stack.
+struct TextureBackground : Background {
+  std::shared_ptr<ImageTexture> frontTexture, backTexture, leftTexture, rightTexture, topTexture,
+      bottomTexture;
 };
 // X3D 24.4.2; the first one met is bound.
 struct Fog : Node {

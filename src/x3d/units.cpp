@@ -52,6 +52,7 @@ const NamedFields kAngles[] = {
     {"ElevationGrid", {"creaseAngle"}},
     {"Extrusion", {"creaseAngle"}},
     {"Background", {"skyAngle", "groundAngle"}},
+    {"TextureBackground", {"skyAngle", "groundAngle"}},
     {"SpotLight", {"beamWidth", "cutOffAngle"}},
     {"Arc2D", {"startAngle", "endAngle"}},
     {"ArcClose2D", {"startAngle", "endAngle"}},
