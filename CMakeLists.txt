@@ -53,7 +53,7 @@ set(VKX3D_SCENE_SOURCES
   src/scene/script_runtime.cpp src/scene/script_browser.cpp src/scene/script_nodes.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/materials.cpp src/scene/camera.cpp
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/tone_mapping.cpp
-  src/scene/shadows.cpp
+  src/scene/shadows.cpp src/scene/texture_generation.cpp
   src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp)
 
 # VKX3D_TSAN: ThreadSanitizer over everything (`make test-tsan`, build dir build-tsan); the

@@ -17,6 +17,7 @@ layout(constant_id = 10) const bool HAS_VERTEX_COLOR = true;
 layout(constant_id = 11) const bool HAS_POSITION = true;
 layout(constant_id = 12) const bool HAS_TONE_MAPPING = true;
 layout(constant_id = 13) const bool HAS_SHADOWS = true;
+layout(constant_id = 14) const bool HAS_TEXTURE_GENERATION = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };
@@ -26,6 +27,7 @@ layout(std430, set = 0, binding = 2) readonly buffer LightIndexBlock { uint ligh
 layout(std430, set = 0, binding = 6) readonly buffer InstanceBlock { uint instanceDraws[]; };
 // One depth layer per light with shadows (GpuLight::shadowMap), drawn by the shadow pass.
 layout(set = 0, binding = 7) uniform sampler2DArray shadowMaps;
+layout(std140, set = 0, binding = 8) uniform ViewBlock { GpuView view; };
 // The draw's texture set (gpu_scene.cpp); a white texel in each binding a draw does not use.
 layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // Appearance/diffuse/base
 layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;

@@ -158,12 +158,41 @@ vec3 litColor(Lit lit, vec3 OD) {
   return mapped ? c : clamp(c, 0.0, 1.0);
 }
 
+#ifndef VERTEX_STAGE
+// The screen-space derivatives of the draw's texture coordinate, which sampleMapped() uses:
+// set by mesh.frag's main() before anything samples, outside any branch on `draw`.
+vec2 texCoordDx = vec2(0.0), texCoordDy = vec2(0.0);
+
+// A TextureCoordinateGenerator's coordinates (draw.texGen) at world point P with normal N (the
+// interpolated one, turned towards a back face's viewer), as X_ITE's getTexCoord() makes them;
+// scene/texture_generation.cpp is the CPU twin. A 2D texture reads the vector's x and y.
+vec2 generatedTexCoord(GpuDraw draw, vec3 P, vec3 N) {
+  mat3 viewRotation = mat3(view.viewFromWorld);
+  vec3 viewN = viewRotation * N;
+  vec3 viewP = (view.viewFromWorld * vec4(P, 1.0)).xyz;
+  switch (draw.texGen) {
+    case TEXGEN_SPHERE: return normalize(viewN).xy * 0.5 + 0.5;
+    case TEXGEN_CAMERASPACENORMAL: return viewN.xy;
+    case TEXGEN_CAMERASPACEPOSITION:
+    case TEXGEN_COORD_EYE: return viewP.xy;
+    case TEXGEN_CAMERASPACEREFLECTIONVECTOR: return reflect(normalize(viewP), viewN).xy;
+    // The shape's own normal: N is normalFromLocal (the inverse transpose) times it.
+    case TEXGEN_SPHERE_LOCAL: return normalize(transpose(mat3(draw.worldFromLocal)) * N).xy * 0.5 + 0.5;
+    case TEXGEN_COORD: return (inverse(draw.worldFromLocal) * vec4(P, 1.0)).xy;
+    case TEXGEN_WORLDSPACENORMAL: return N.xy;
+    case TEXGEN_WORLDSPACEREFLECTIONVECTOR: return reflect(normalize(P - frame.eyeWorld.xyz), N).xy;
+  }
+  return vec2(0.0);
+}
+#endif
+
 // A texture of the draw's set at its TextureTransform-mapped coordinate.
 vec4 sampleMapped(sampler2D tex, GpuDraw draw, vec2 texCoord) {
-  // Gradients from the interpolated coordinate, mapped by the (per-draw constant)
-  // TextureTransform: in the 2x2 quads that straddle a triangle edge llvmpipe's helper lanes
-  // do not see the storage-buffer values, so derivatives of anything computed from `draw`
-  // are wrong there (a grey seam of too coarse mip levels along a textured quad's diagonal).
+  // Gradients of the coordinate (texCoordDx, texCoordDy from main()), mapped by the
+  // (per-draw constant) TextureTransform: in the 2x2 quads that straddle a triangle edge
+  // llvmpipe's helper lanes do not see the storage- or uniform-buffer values, so derivatives
+  // of anything computed from `draw` or `view` are wrong there (a grey seam of too coarse mip
+  // levels along each triangle's edges).
   // Untextured draws sample the white texel and ignore it. The vertex stage (Gouraud without
   // a texture) never uses the sample.
   vec2 st = vec2(dot(draw.textureRow0.xyw, vec3(texCoord, 1.0)),
@@ -172,7 +201,7 @@ vec4 sampleMapped(sampler2D tex, GpuDraw draw, vec2 texCoord) {
   return textureLod(tex, st, 0.0);
 #else
   mat2 m = mat2(draw.textureRow0.x, draw.textureRow1.x, draw.textureRow0.y, draw.textureRow1.y);
-  return textureGrad(tex, st, m * dFdx(texCoord), m * dFdy(texCoord));
+  return textureGrad(tex, st, m * texCoordDx, m * texCoordDy);
 #endif
 }
 

@@ -27,8 +27,23 @@ void main() {
   // Derivatives first, where every lane of the quad takes part (see mappedNormal()).
   vec3 dPdx = dFdx(P), dPdy = dFdy(P);
   vec2 dTdx = dFdx(inTexCoord), dTdy = dFdy(inTexCoord);
+  vec3 dNdx = HAS_TEXTURE_GENERATION ? dFdx(inWorldNormal) : vec3(0.0);
+  vec3 dNdy = HAS_TEXTURE_GENERATION ? dFdy(inWorldNormal) : vec3(0.0);
   GpuDraw draw = draws[inDrawIndex];
-  vec4 base = baseColor(draw, vertexColor, inTexCoord);
+  // The interpolated normal, turned towards a back face's viewer (before any normal map).
+  float side = gl_FrontFacing ? 1.0 : -1.0;
+  vec3 N = side * normalize(inWorldNormal);
+  vec2 texCoord = inTexCoord;
+  if (HAS_TEXTURE_GENERATION && draw.texGen != TEXGEN_NONE) {
+    // Made here from buffer values, which helper lanes do not see (sampleMapped()): the
+    // derivatives are the differences to the coordinates at the neighbouring pixels' position
+    // and normal, made in this lane.
+    texCoord = generatedTexCoord(draw, P, N);
+    dTdx = generatedTexCoord(draw, P + dPdx, side * normalize(inWorldNormal + dNdx)) - texCoord;
+    dTdy = generatedTexCoord(draw, P + dPdy, side * normalize(inWorldNormal + dNdy)) - texCoord;
+  }
+  texCoordDx = dTdx, texCoordDy = dTdy;
+  vec4 base = baseColor(draw, vertexColor, texCoord);
   // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
   if (HAS_ALPHA_MODE && (draw.flags & DRAW_ALPHA_MASK) != 0u) {
     if (base.a < draw.physical.z) discard;
@@ -40,16 +55,13 @@ void main() {
   // Flat: the face normal at every fragment (as interpolated it is constant); Phong: the
   // interpolated smooth normal. Back faces (only drawn when solid is FALSE) are lit from
   // their own side.
-  vec3 N = normalize(inWorldNormal);
   if (HAS_NORMAL_TEXTURE && (draw.flags & DRAW_NORMAL_TEXTURE) != 0u)
-    N = mappedNormal(draw, N, gl_FrontFacing, dPdx, dPdy, dTdx, dTdy, inTexCoord);
-  else if (!gl_FrontFacing)
-    N = -N;
+    N = mappedNormal(draw, normalize(inWorldNormal), gl_FrontFacing, dPdx, dPdy, dTdx, dTdy, texCoord);
   if (HAS_PHYSICAL && lit && draw.model == MODEL_PHYSICAL) {
     // Lit per fragment in every shading mode (X_ITE has no per-vertex physical lighting); fog
     // is applied in linear colour before the encoding, as X_ITE does.
-    vec3 linear = physicalColor(draw, base.rgb, emissiveColor(draw, inTexCoord),
-                                P, N, inTexCoord);
+    vec3 linear = physicalColor(draw, base.rgb, emissiveColor(draw, texCoord),
+                                P, N, texCoord);
     outColor = vec4(physicalOutput(toneMapped(applyFog(linear, P))), base.a);
     return;
   }
@@ -61,12 +73,12 @@ void main() {
   }
   if (lit && SHADING == SHADING_GOURAUD) {
     // The emissive texture is per fragment; the vertices lit without it.
-    vec3 emissive = HAS_EMISSIVE_TEXTURE && (draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u ? emissiveColor(draw, inTexCoord)
+    vec3 emissive = HAS_EMISSIVE_TEXTURE && (draw.flags & DRAW_EMISSIVE_TEXTURE) != 0u ? emissiveColor(draw, texCoord)
                                                                 : vec3(0.0);
     color = gl_FrontFacing ? clamp(inFrontRest + emissive + inFrontFactor * base.rgb, 0.0, 1.0)
                            : clamp(inBackRest + emissive + inBackFactor * base.rgb, 0.0, 1.0);
   } else if (lit) {
-    color = litColor(lightSurface(draw, P, N, emissiveColor(draw, inTexCoord)),
+    color = litColor(lightSurface(draw, P, N, emissiveColor(draw, texCoord)),
                      base.rgb);
   }
   outColor = vec4(toneMapped(applyFog(color, P)), base.a);

@@ -55,8 +55,9 @@ using uint = uint32_t;
 // --tone-mapping or --exposure (a render option, not the scene's: gpu/renderer.cpp adds it).
 #define FEATURE_TONE_MAPPING 2048u
 #define FEATURE_SHADOWS 4096u  // a light with shadows lights a draw (scene/shadows.h)
-#define FEATURE_COUNT 13
-#define FEATURES_ALL 8191u
+#define FEATURE_TEXTURE_GENERATION 8192u  // GpuDraw::texGen: a TextureCoordinateGenerator
+#define FEATURE_COUNT 14
+#define FEATURES_ALL 16383u
 
 // GpuLight::shadowMap of a light without one.
 #define NO_SHADOW_MAP 0xffffffffu
@@ -75,6 +76,18 @@ using uint = uint32_t;
 #define MODEL_UNLIT 1u     // UnlitMaterial: the colour is emissiveColor (in `diffuse`)
 #define MODEL_PHYSICAL 2u  // PhysicalMaterial: glTF metallic-roughness
 
+// GpuDraw::texGen (scene::TextureGeneration): texture coordinates made per fragment.
+#define TEXGEN_NONE 0u
+#define TEXGEN_SPHERE 1u
+#define TEXGEN_CAMERASPACENORMAL 2u
+#define TEXGEN_CAMERASPACEPOSITION 3u
+#define TEXGEN_CAMERASPACEREFLECTIONVECTOR 4u
+#define TEXGEN_SPHERE_LOCAL 5u
+#define TEXGEN_COORD 6u
+#define TEXGEN_COORD_EYE 7u
+#define TEXGEN_WORLDSPACENORMAL 8u
+#define TEXGEN_WORLDSPACEREFLECTIONVECTOR 9u
+
 #define FOG_NONE 0u
 #define FOG_LINEAR 1u
 #define FOG_EXPONENTIAL 2u
@@ -90,6 +103,12 @@ struct GpuFrame {
   uint fogType;    // FOG_*
   uint viewportWidth;  // pixels: lines are widened in screen space
   uint viewportHeight;
+};
+
+// Per-frame data that does not fit the push constants, in a uniform buffer (scene set binding
+// 8) that record() fills at the start of each frame's commands.
+struct GpuView {
+  mat4 viewFromWorld;
 };
 
 // The background pass reads the same push-constant range with this layout.
@@ -160,7 +179,7 @@ struct GpuDraw {
   uint model;            // MODEL_*
   uint firstIndex;       // lines: where the draw's segments start in the index buffer
   int vertexOffset;      // ... and its vertices in the vertex buffer
-  uint pad1;
+  uint texGen;           // TEXGEN_*
   uint pad2;
   vec4 physical;         // x: metallic, y: roughness (Physical), z: alphaCutoff (MASK),
                          // w: normalScale
@@ -171,6 +190,7 @@ static_assert(sizeof(GpuFrame) == 128);
 static_assert(sizeof(GpuBackgroundFrame) <= sizeof(GpuFrame));
 static_assert(sizeof(GpuShadowFrame) <= sizeof(GpuFrame));
 static_assert(sizeof(GpuLight) == 160);
+static_assert(sizeof(GpuView) % 16 == 0);
 static_assert(sizeof(GpuDraw) == 256 && offsetof(GpuDraw, firstLight) == 208);
 static_assert(sizeof(GpuVertex) == GPU_VERTEX_UINTS * 4 && offsetof(GpuVertex, color) == 20 &&
               offsetof(GpuVertex, texCoord) == 28);  // as lines.vert reads it

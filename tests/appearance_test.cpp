@@ -212,6 +212,33 @@ TEST(TextureBackground, FacesAreItsTextureNodesAndItBindsLikeABackground) {
       << allDiagnostics(bad.parsed.diagnostics);
 }
 
+// A TextureCoordinateGenerator fills a geometry's texCoord field; its mode becomes the draw's
+// (the mesh keeps default coordinates); a mode vkx3d does not make is one warning at its line,
+// and the geometry's own coordinates are used.
+TEST(TextureCoordinateGenerator, ItsModeIsTheDrawsAndAnUnknownOneIsWarnedAtItsLine) {
+  Flattened f = flattenFile(tempDir() / "s.x3d",
+      "<Shape><IndexedFaceSet coordIndex='0 1 2'><Coordinate point='0 0 0 1 0 0 0 1 0'/>"
+      "<TextureCoordinateGenerator mode='CAMERASPACEREFLECTIONVECTOR'/></IndexedFaceSet></Shape>"
+      "<Shape><ElevationGrid xDimension='2' zDimension='2' height='0 0 0 0'>"
+      "<TextureCoordinateGenerator mode='COORD-EYE'/></ElevationGrid></Shape>"
+      "<Shape><TriangleSet><Coordinate point='0 0 0 1 0 0 0 1 0'/>"
+      "<TextureCoordinateGenerator/></TriangleSet></Shape>"
+      "<Shape><TriangleSet><Coordinate point='0 0 0 1 0 0 0 1 0'/>"
+      "<TextureCoordinate point='0 0 1 0 0 1'/></TriangleSet></Shape>\n"
+      "<Shape><TriangleSet><Coordinate point='0 0 0 1 0 0 0 1 0'/>"
+      "<TextureCoordinateGenerator mode='NOISE'/></TriangleSet></Shape>");
+  ASSERT_EQ(f.list.draws.size(), 5u);
+  EXPECT_EQ(f.list.draws[0].texGen, TextureGeneration::CameraSpaceReflectionVector);
+  EXPECT_EQ(f.list.draws[1].texGen, TextureGeneration::CoordEye);
+  EXPECT_EQ(f.list.draws[2].texGen, TextureGeneration::Sphere) << "X3D's default mode";
+  EXPECT_EQ(f.list.draws[3].texGen, TextureGeneration::None);
+  EXPECT_EQ(f.list.draws[4].texGen, TextureGeneration::None);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 2);
+  EXPECT_NE(f.parsed.diagnostics.items[0].message.find("mode 'NOISE' is not supported"),
+            std::string::npos) << f.parsed.diagnostics.items[0].message;
+}
+
 TEST(Fog, TypeAndRangeInWorldUnits) {
   Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Transform scale='2 2 2'><Fog fogType='EXPONENTIAL' visibilityRange='10' color='1 0 0'/>"

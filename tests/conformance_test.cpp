@@ -250,6 +250,9 @@ const Measured kOwn[] = {
     // A Background's six faces (make_background_refs.sh), also turned by its Transform.
     {"background_faces",  "xite/background_faces.png",            Phong,    0.391,  0.470,   0.236},
     {"background_faces_turned", "xite/background_faces_turned.png", Phong,  0.159,  0.417,   0.033},
+    // TextureCoordinateGenerator's modes (make_texture_generation_refs.sh).
+    {"texture_generation", "xite/texture_generation.png",        Phong,    0.108,  0.223,   0.034},
+    {"texture_generation", "xite/texture_generation-flat.png",   Flat,     0.145,  0.365,   0.053},
     // TextureBackground: the faces as texture nodes (one repeating, one clamped, one absent).
     {"texture_background", "xite/texture_background.png",        Phong,    0.316,  0.088,   0.142},
     // Shadow maps of a DirectionalLight and a SpotLight (make_shadow_refs.sh). Without the

@@ -146,6 +146,51 @@ TEST(Probe, SamplesMagnifiedTexturesLikeTheGpu) {
   }
 }
 
+// A TextureCoordinateGenerator's coordinates on the CPU (scene/texture_generation.cpp) are
+// the GPU's: every mode, on a bumpy lit ElevationGrid turned off the axes (so local, world and
+// camera space differ) whose generated coordinates span a fraction of the texture, magnified.
+TEST(Probe, GeneratedTextureCoordinatesAreTheGpus) {
+  REQUIRE_DEVICE(device);
+  const std::string dir = VKX3D_SOURCE_DIR "/scenes/textures/";
+  for (const char* mode : {"SPHERE", "SPHERE-LOCAL", "CAMERASPACENORMAL", "CAMERASPACEPOSITION",
+                           "CAMERASPACEREFLECTIONVECTOR", "COORD", "COORD-EYE", "WORLDSPACENORMAL",
+                           "WORLDSPACEREFLECTIONVECTOR"}) {
+    // Scaled so that even the normal modes (st within -1..1) show a few texels over the grid.
+    const std::string scale = std::string(mode).find("POSITION") != std::string::npos ||
+                                      std::string(mode).find("COORD") != std::string::npos
+                                  ? "0.05 0.05"
+                                  : "0.2 0.2";
+    scene::DrawList list = drawListOf(
+        "<X3D><Scene><Viewpoint position='0 0 3'/><NavigationInfo headlight='false'/>"
+        "<DirectionalLight direction='-0.2 -0.3 -1'/>"
+        "<Transform rotation='0.3 1 0.2 0.5'><Transform rotation='1 0 0 1.5708' translation='-1 1 0'>"
+        "<Shape><Appearance><Material diffuseColor='1 1 1'/><ImageTexture url='\"" + dir +
+        "checker.png\"'/><TextureTransform scale='" + scale + "'/></Appearance>"
+        "<ElevationGrid xDimension='5' zDimension='5' xSpacing='0.5' zSpacing='0.5' creaseAngle='3'"
+        " height='0 0.1 0.2 0.1 0 0.1 0.3 0.4 0.3 0.1 0.2 0.4 0.5 0.4 0.2 0.1 0.3 0.4 0.3 0.1 0 0.1 0.2 0.1 0'>"
+        "<TextureCoordinateGenerator mode='" + std::string(mode) + "'/></ElevationGrid></Shape>"
+        "</Transform></Transform></Scene></X3D>");
+    ASSERT_EQ(list.draws.size(), 1u);
+    ASSERT_NE(list.draws[0].texGen, scene::TextureGeneration::None) << mode;
+    for (gpu::Shading shading : {gpu::Shading::Phong, gpu::Shading::Flat}) {
+      image::Image img = render(*device, list, kWidth, kHeight, shading, 1);
+      int checked = 0, worst = 0;
+      for (uint32_t y = 1; y + 1 < kHeight; y += 4)
+        for (uint32_t x = 1; x + 1 < kWidth; x += 4) {
+          probe::Result r = probe::probe(list, img, shading, x, y);
+          if (!probeable(list, r, shading, true)) continue;
+          ++checked;
+          glm::ivec3 gap = glm::abs(probe::toLevels(r.mode(shading).color) - r.rendered);
+          worst = std::max({worst, gap.x, gap.y, gap.z});
+          EXPECT_LE(std::max({gap.x, gap.y, gap.z}), kTolerance) << mode << "\n" << probe::formatText(r, "s.x3d");
+        }
+      EXPECT_GE(checked, 200) << mode;
+      std::cout << mode << (shading == gpu::Shading::Flat ? " flat" : " phong") << ": " << checked
+                << " pixels probed, worst " << worst << " levels\n";
+    }
+  }
+}
+
 TEST(Probe, SaysWhatItHitsAndWhenItHitsNothing) {
   scene::DrawList list = drawListOf(R"(<X3D><Scene><NavigationInfo headlight='false'/>
     <PointLight location='0 0 3' attenuation='1 0.5 0'/>

@@ -28,6 +28,11 @@ TextureSetKey textureSetKey(const scene::Draw& d) {
           slot(d.normalTexture)};
 }
 
+static_assert(uint32_t(scene::TextureGeneration::Sphere) == TEXGEN_SPHERE &&
+              uint32_t(scene::TextureGeneration::CoordEye) == TEXGEN_COORD_EYE &&
+              uint32_t(scene::TextureGeneration::WorldSpaceReflectionVector) ==
+                  TEXGEN_WORLDSPACEREFLECTIONVECTOR);
+
 GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLight,
                 const scene::Texture* texture) {
   GpuDraw g{.worldFromLocal = d.worldFromLocal,
@@ -64,6 +69,7 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   if (d.emissiveTexture >= 0) g.flags |= DRAW_EMISSIVE_TEXTURE;
   if (d.metallicRoughnessTexture >= 0) g.flags |= DRAW_METALLIC_ROUGHNESS_TEXTURE;
   if (d.normalTexture >= 0) g.flags |= DRAW_NORMAL_TEXTURE;
+  g.texGen = static_cast<uint32_t>(d.texGen);
   if (d.alphaMode == scene::AlphaMode::Opaque) g.flags |= DRAW_ALPHA_OPAQUE;
   if (d.alphaMode == scene::AlphaMode::Mask) g.flags |= DRAW_ALPHA_MASK;
   // A backMaterial twin's faces are its front twin's: the front draw casts for both.
@@ -175,13 +181,14 @@ void uploadTexture(const Device& device, const scene::Texture& tex, TextureFilte
 void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s) {
   const uint32_t textureSets = static_cast<uint32_t>(s.textureSetKeys.size());
   constexpr uint32_t kBindings = std::tuple_size_v<TextureSetKey>;
-  std::array<VkDescriptorPoolSize, 2> sizes{
+  std::array<VkDescriptorPoolSize, 3> sizes{
       {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
+       {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
        // + the shadow maps in the scene set and the background's faces
        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings + 1 + kBackgroundFaces}}};
   VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                       .maxSets = 2 + textureSets,
-                                      .poolSizeCount = 2u,
+                                      .poolSizeCount = static_cast<uint32_t>(sizes.size()),
                                       .pPoolSizes = sizes.data()};
   VK_CHECK(vkCreateDescriptorPool(device.device, &poolInfo, nullptr, &s.pool));
 
@@ -223,6 +230,13 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                     .descriptorCount = 1,
                     .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                     .pImageInfo = &shadowMaps});
+  VkDescriptorBufferInfo view{s.view.buffer, 0, VK_WHOLE_SIZE};
+  writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                    .dstSet = s.sceneSet,
+                    .dstBinding = 8,
+                    .descriptorCount = 1,
+                    .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                    .pBufferInfo = &view});
   std::array<VkDescriptorImageInfo, kBackgroundFaces> faces;
   for (uint32_t i = 0; i < kBackgroundFaces; ++i) {
     const int32_t t = s.background.faceTextures[i];
@@ -378,6 +392,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   s.lightIndices = createDeviceBuffer(device, bytes(d.lightIndices), storage);
   s.backgroundColors = createDeviceBuffer(device, bytes(d.background), storage);
   s.instances = createDeviceBuffer(device, bytes(d.instances), storage);
+  s.view = createDeviceBuffer(device, sizeof(GpuView), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   std::vector<BufferUpload> uploads;
   for (size_t m = 0; m < list.meshes.size(); ++m) addMeshUploads(s, list.meshes[m], s.meshes[m], uploads);
   uploads.insert(uploads.end(), {{&s.draws, d.draws.data(), bytes(d.draws)},
@@ -484,7 +499,7 @@ void destroyGpuScene(const Device& device, GpuScene& s) {
   if (s.pool) vkDestroyDescriptorPool(device.device, s.pool, nullptr);
   destroyShadowMaps(device, s.shadowMaps);
   for (Buffer* b : {&s.vertices, &s.indices, &s.draws, &s.lights, &s.lightIndices,
-                    &s.backgroundColors, &s.instances})
+                    &s.backgroundColors, &s.instances, &s.view})
     destroyBuffer(device, *b);
   s = {};
 }

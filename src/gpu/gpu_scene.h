@@ -56,6 +56,7 @@ struct GpuSceneOptions {
 
 struct GpuScene {
   Buffer vertices, indices, draws, lights, lightIndices, backgroundColors, instances;
+  Buffer view;  // GpuView, written by record() for each frame (vkCmdUpdateBuffer)
   std::vector<MeshRange> meshes;
   // What the draw, light and background buffers hold, to upload only what a frame changes.
   std::vector<GpuDraw> drawData;

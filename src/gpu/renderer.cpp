@@ -96,6 +96,34 @@ std::vector<uint32_t> drawOrder(const GpuScene& scene, const glm::mat4& viewFrom
   return order;
 }
 
+// The per-frame uniform buffer, written in the command stream: after every earlier frame's
+// shaders have read it (a frame in flight may still be drawing), before this frame's read it.
+void updateView(VkCommandBuffer cmd, const GpuScene& scene, const GpuView& view) {
+  const VkPipelineStageFlags2 shaders =
+      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  auto barrier = [&](VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    VkBufferMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
+                             .srcStageMask = srcStage,
+                             .srcAccessMask = srcAccess,
+                             .dstStageMask = dstStage,
+                             .dstAccessMask = dstAccess,
+                             .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                             .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                             .buffer = scene.view.buffer,
+                             .offset = 0,
+                             .size = VK_WHOLE_SIZE};
+    VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                                .bufferMemoryBarrierCount = 1,
+                                .pBufferMemoryBarriers = &b};
+    vkCmdPipelineBarrier2(cmd, &dependency);
+  };
+  barrier(shaders, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  vkCmdUpdateBuffer(cmd, scene.view.buffer, 0, sizeof(view), &view);
+  barrier(VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, shaders,
+          VK_ACCESS_2_UNIFORM_READ_BIT);
+}
+
 }  // namespace
 
 void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipelines,
@@ -124,6 +152,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
     if (timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps, query);
   };
   if (timestamps) vkCmdResetQueryPool(cmd, timestamps, 0, kPassTimestamps);
+  updateView(cmd, scene, GpuView{.viewFromWorld = viewFromWorld});
   stamp(0);
   recordShadowMaps(cmd, pipelines, scene);
   stamp(1);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "scene/texture_generation.h"
 #include "x3d/diagnostics.h"
 
 namespace x3d {
@@ -187,6 +188,8 @@ struct Draw {
   int32_t metallicRoughnessTexture = -1;    // Physical: B scales metallic, G roughness
   int32_t normalTexture = -1;               // tangent-space normals (Material, Physical)
   glm::mat4 textureFromLocalTexCoord{1.0f};  // TextureTransform (2D affine in a 4x4)
+  // A TextureCoordinateGenerator's: the texture coordinates are made per fragment.
+  TextureGeneration texGen = TextureGeneration::None;
   AlphaMode alphaMode = AlphaMode::Auto;
   float alphaCutoff = 0.5f;
   bool transparent = false;                // blended after the opaque draws

@@ -234,7 +234,7 @@ class Flattener {
   }
 
   [[gnu::noinline]] void warnInfiniteTransform(const x3d::Transform& t) {
-    if (warnedInfinite_.insert(&t).second)
+    if (warnedOnce_.insert(&t).second)
       diag_.warning(t.loc, "<Transform> makes a matrix with inf or NaN (a scale, translation "
                            "or rotation too large for float); its children are not drawn");
   }
@@ -349,10 +349,11 @@ class Flattener {
               .lights = scopedLights,
               .castShadow = shape.castShadow,
               .pointing = pointing_};
+    draw.texGen = textureGenerationOf(*shape.geometry);
     const Mesh& mesh = out_.meshes[draw.mesh];
     if (mesh.vertices.empty()) return;
     if (!finiteInWorld(mesh.bounds, worldFromLocal)) {
-      if (warnedInfinite_.insert(&shape).second)
+      if (warnedOnce_.insert(&shape).second)
         diag_.warning(shape.loc, "<Shape> has points that become inf or NaN in world space "
                                  "(coordinates or scales too large for float); not drawn");
       return;
@@ -383,6 +384,25 @@ class Flattener {
     }
     if (appearance) addAppearance(*appearance, draw);
     pushDraw(std::move(draw), mesh, std::move(origin));
+  }
+
+  // The texCoord field's TextureCoordinateGenerator, if any; a mode vkx3d does not make is one
+  // warning per node, and the mesh's own coordinates are used.
+  TextureGeneration textureGenerationOf(const x3d::Node& geometry) {
+    const x3d::TextureCoordinateGenerator* generator = nullptr;
+    if (x3d::isComposedGeometry(geometry.kind))
+      generator = static_cast<const x3d::ComposedGeometryNode&>(geometry).texCoordGenerator.get();
+    else if (geometry.kind == x3d::NodeKind::ElevationGrid)
+      generator = static_cast<const x3d::ElevationGrid&>(geometry).texCoordGenerator.get();
+    if (!generator) return TextureGeneration::None;
+    std::optional<TextureGeneration> mode = textureGenerationNamed(generator->mode);
+    if (!mode && warnedOnce_.insert(generator).second)
+      diag_.warning(generator->loc, "<TextureCoordinateGenerator> mode '" + generator->mode +
+                                        "' is not supported (SPHERE, SPHERE-LOCAL, CAMERASPACENORMAL, "
+                                        "CAMERASPACEPOSITION, CAMERASPACEREFLECTIONVECTOR, COORD, "
+                                        "COORD-EYE, WORLDSPACENORMAL and WORLDSPACEREFLECTIONVECTOR "
+                                        "are); the geometry's own texture coordinates are used");
+    return mode.value_or(TextureGeneration::None);
   }
 
   void pushDraw(Draw draw, const Mesh& mesh, DrawOrigin origin) {
@@ -504,7 +524,8 @@ class Flattener {
   uint64_t maxTriangles_, maxInstances_;
   uint64_t triangles_ = 0, instances_ = 0;
   uint32_t shadowLights_ = 0;  // light instances with shadows so far
-  std::unordered_set<const x3d::Node*> warnedInfinite_;  // one warning per Transform
+  // One warning per node: a Transform or Shape out of float's range, a generator's mode.
+  std::unordered_set<const x3d::Node*> warnedOnce_;
   const base::UrlResolver& urls_;
   Fonts fonts_;
   const Camera& viewer_;

@@ -222,10 +222,20 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
   glm::vec3 fragmentOD = !r.lit ? glm::vec3(1.0f) : mesh.hasColor ? glm::vec3(vertexColor)
                                                                   : draw.material->diffuseColor;
   if (!r.lit && mesh.hasColor) fragmentOD = glm::vec3(vertexColor);
+  // The texture coordinates before the TextureTransform: the mesh's, interpolated, or a
+  // TextureCoordinateGenerator's from the normal the rendered mode interpolates (mesh.frag).
+  glm::vec2 uv = b.x * hit.triangle[0].texCoord + b.y * hit.triangle[1].texCoord +
+                 b.z * hit.triangle[2].texCoord;
+  r.texGen = draw.texGen;
+  if (draw.texGen != scene::TextureGeneration::None) {
+    const glm::vec3 normal = rendered == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal;
+    uv = scene::generatedTexCoord(draw.texGen, {.worldPosition = hit.position,
+                                                .worldNormal = hit.backFace ? -normal : normal,
+                                                .worldFromLocal = draw.worldFromLocal,
+                                                .viewFromWorld = glm::inverse(list.camera.worldFromView)});
+  }
   if (r.textured && size_t(draw.texture) < list.textures.size()) {
     const scene::Texture& tex = list.textures[draw.texture];
-    glm::vec2 uv = b.x * hit.triangle[0].texCoord + b.y * hit.triangle[1].texCoord +
-                   b.z * hit.triangle[2].texCoord;
     r.texCoord = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
     r.texel = sampleBilinear(tex, r.texCoord);
     r.textureModulates = draw.textureModulates;
@@ -235,8 +245,6 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
   const float side = hit.backFace ? -1.0f : 1.0f;
   const auto lights = lightsOf(list, draw);
   if (r.material && r.material->model != scene::MaterialModel::Phong) {
-    glm::vec2 uv = b.x * hit.triangle[0].texCoord + b.y * hit.triangle[1].texCoord +
-                   b.z * hit.triangle[2].texCoord;
     otherModel(r, list, draw, glm::vec3(vertexColor), uv, side, lights, eye);
     return r;
   }
@@ -427,7 +435,11 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
     out << "  texture   at st " << r.texCoord.x << " " << r.texCoord.y << ": texel "
         << vec(glm::vec3(r.texel)) << " alpha " << r.texel.a << " ("
         << (r.textureModulates ? "modulates" : "replaces") << " the colour; sampled bilinearly "
-        << "at level 0, the GPU uses mipmaps)\n";
+        << "at level 0, the GPU uses mipmaps)\n"
+        << (r.texGen != scene::TextureGeneration::None
+                ? "            st made by a TextureCoordinateGenerator from this point's "
+                  "position or normal\n"
+                : "");
   if (r.fog) out << "  fog       applied to the equation's colours\n";
   const ModeResult& shown = r.mode(r.renderedMode);
   if (r.lit && r.material->model == scene::MaterialModel::Physical) {

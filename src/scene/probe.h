@@ -60,6 +60,7 @@ struct Result {
   // 2 channels) or replaces the colour (3 or 4).
   glm::vec4 texel{1.0f};
   glm::vec2 texCoord{0.0f};
+  scene::TextureGeneration texGen = scene::TextureGeneration::None;  // made per fragment
   bool textureModulates = false;
   bool linesOrPoints = false;     // the scene has lines or points, which the probe ignores
   glm::vec3 emissive{0};

@@ -132,6 +132,34 @@ SlotBinding singleNode(std::string_view name, std::shared_ptr<C> N::*member) {
           [member](Node& node) { (static_cast<N&>(node).*member).reset(); }};
 }
 
+// A texCoord field: a TextureCoordinate or a TextureCoordinateGenerator, in one of two members.
+template <class N>
+SlotBinding texCoordSlot() {
+  return {"texCoord",
+          [](Node& node, const NodePtr& child) {
+            auto& n = static_cast<N&>(node);
+            if (auto given = std::dynamic_pointer_cast<TextureCoordinate>(child)) {
+              n.texCoord = given, n.texCoordGenerator.reset();
+              return true;
+            }
+            if (auto generator = std::dynamic_pointer_cast<TextureCoordinateGenerator>(child)) {
+              n.texCoordGenerator = generator, n.texCoord.reset();
+              return true;
+            }
+            return false;
+          },
+          [](const Node& node) {
+            const auto& n = static_cast<const N&>(node);
+            if (n.texCoord) return std::vector<NodePtr>{n.texCoord};
+            if (n.texCoordGenerator) return std::vector<NodePtr>{n.texCoordGenerator};
+            return std::vector<NodePtr>{};
+          },
+          [](Node& node) {
+            auto& n = static_cast<N&>(node);
+            n.texCoord.reset(), n.texCoordGenerator.reset();
+          }};
+}
+
 inline SlotBinding childrenSlot() {
   return {"children",
           [](Node& node, const NodePtr& child) {
@@ -199,6 +227,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, Coordinate>) return NodeKind::Coordinate;
   else if constexpr (std::is_same_v<N, Normal>) return NodeKind::Normal;
   else if constexpr (std::is_same_v<N, TextureCoordinate>) return NodeKind::TextureCoordinate;
+  else if constexpr (std::is_same_v<N, TextureCoordinateGenerator>) return NodeKind::TextureCoordinateGenerator;
   else if constexpr (std::is_same_v<N, DirectionalLight>) return NodeKind::DirectionalLight;
   else if constexpr (std::is_same_v<N, PointLight>) return NodeKind::PointLight;
   else if constexpr (std::is_same_v<N, SpotLight>) return NodeKind::SpotLight;
@@ -288,7 +317,7 @@ inline std::vector<SlotBinding> composedSlots() {
   return {singleNode("coord", &ComposedGeometryNode::coord),
           singleNode("normal", &ComposedGeometryNode::normal),
           singleNode("color", &ComposedGeometryNode::color),
-          singleNode("texCoord", &ComposedGeometryNode::texCoord)};
+          texCoordSlot<ComposedGeometryNode>()};
 }
 
 inline std::vector<SlotBinding> pointOrLineSetSlots() {

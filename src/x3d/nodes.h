@@ -35,7 +35,7 @@ enum class NodeKind : uint8_t {
   // geometry 2D
   Arc2D, ArcClose2D, Circle2D, Disk2D, Polyline2D, Polypoint2D, Rectangle2D, TriangleSet2D,
   // geometry properties
-  Color, ColorRGBA, Coordinate, Normal, TextureCoordinate,
+  Color, ColorRGBA, Coordinate, Normal, TextureCoordinate, TextureCoordinateGenerator,
   // lights (LightNode; Point and Spot are PositionalLight)
   DirectionalLight, PointLight, SpotLight,
   // bindable nodes
@@ -201,6 +201,12 @@ struct ColorRGBA : ColorNode {};
 struct TextureCoordinate : Node {
   std::vector<glm::vec2> point;
 };
+// X3D 18.4.8: texture coordinates computed per fragment from the surface's position or normal
+// (scene/texture_generation.h); it takes TextureCoordinate's place in a texCoord field.
+struct TextureCoordinateGenerator : Node {
+  std::string mode = "SPHERE";
+  std::vector<float> parameter;
+};
 
 // --- Geometry ---------------------------------------------------------------------------------
 struct GeometryNode : Node {
@@ -214,6 +220,7 @@ struct ComposedGeometryNode : GeometryNode {
   std::shared_ptr<Normal> normal;
   std::shared_ptr<ColorNode> color;
   std::shared_ptr<TextureCoordinate> texCoord;
+  std::shared_ptr<TextureCoordinateGenerator> texCoordGenerator;  // or this in texCoord
 };
 struct TriangleSet : ComposedGeometryNode {};
 struct TriangleStripSet : ComposedGeometryNode {
@@ -276,6 +283,7 @@ struct ElevationGrid : GeometryNode {
   std::shared_ptr<ColorNode> color;
   std::shared_ptr<Normal> normal;
   std::shared_ptr<TextureCoordinate> texCoord;
+  std::shared_ptr<TextureCoordinateGenerator> texCoordGenerator;  // or this in texCoord
 };
 // X3D 13.3.5: crossSection swept along spine, scaled and rotated at each spine point.
 struct Extrusion : GeometryNode {
