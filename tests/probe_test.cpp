@@ -175,8 +175,8 @@ TEST(Probe, GeneratedTextureCoordinatesAreTheGpus) {
     for (gpu::Shading shading : {gpu::Shading::Phong, gpu::Shading::Flat}) {
       image::Image img = render(*device, list, kWidth, kHeight, shading, 1);
       int checked = 0, worst = 0;
-      for (uint32_t y = 1; y + 1 < kHeight; y += 4)
-        for (uint32_t x = 1; x + 1 < kWidth; x += 4) {
+      for (uint32_t y = 1; y + 1 < kHeight; y += kStep)
+        for (uint32_t x = 1; x + 1 < kWidth; x += kStep) {
           probe::Result r = probe::probe(list, img, shading, x, y);
           if (!probeable(list, r, shading, true)) continue;
           ++checked;
