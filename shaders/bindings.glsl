@@ -33,5 +33,6 @@ layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // Appearance/di
 layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;
 layout(set = 1, binding = 2) uniform sampler2D metallicRoughnessTexture;
 layout(set = 1, binding = 3) uniform sampler2D normalTexture;
+layout(set = 1, binding = 4) uniform samplerCube surfaceCube;  // DRAW_CUBE_TEXTURE
 
 layout(push_constant) uniform FrameBlock { GpuFrame frame; };

@@ -159,30 +159,34 @@ vec3 litColor(Lit lit, vec3 OD) {
 }
 
 #ifndef VERTEX_STAGE
-// The screen-space derivatives of the draw's texture coordinate, which sampleMapped() uses:
-// set by mesh.frag's main() before anything samples, outside any branch on `draw`.
+// The screen-space derivatives of the draw's texture coordinate, which sampleMapped() uses,
+// and a cube map's direction (s t p) with its derivatives: set by mesh.frag's main() before
+// anything samples, outside any branch on `draw`.
 vec2 texCoordDx = vec2(0.0), texCoordDy = vec2(0.0);
+vec3 cubeDirection = vec3(0.0, 0.0, 1.0), cubeDx = vec3(0.0), cubeDy = vec3(0.0);
 
 // A TextureCoordinateGenerator's coordinates (draw.texGen) at world point P with normal N (the
 // interpolated one, turned towards a back face's viewer), as X_ITE's getTexCoord() makes them;
-// scene/texture_generation.cpp is the CPU twin. A 2D texture reads the vector's x and y.
-vec2 generatedTexCoord(GpuDraw draw, vec3 P, vec3 N) {
+// scene/texture_generation.cpp is the CPU twin. A 2D texture reads the vector's x and y, a
+// cube map all three.
+vec3 generatedTexCoord(GpuDraw draw, vec3 P, vec3 N) {
   mat3 viewRotation = mat3(view.viewFromWorld);
   vec3 viewN = viewRotation * N;
   vec3 viewP = (view.viewFromWorld * vec4(P, 1.0)).xyz;
   switch (draw.texGen) {
-    case TEXGEN_SPHERE: return normalize(viewN).xy * 0.5 + 0.5;
-    case TEXGEN_CAMERASPACENORMAL: return viewN.xy;
+    case TEXGEN_SPHERE: return vec3(normalize(viewN).xy * 0.5 + 0.5, 0.0);
+    case TEXGEN_CAMERASPACENORMAL: return viewN;
     case TEXGEN_CAMERASPACEPOSITION:
-    case TEXGEN_COORD_EYE: return viewP.xy;
-    case TEXGEN_CAMERASPACEREFLECTIONVECTOR: return reflect(normalize(viewP), viewN).xy;
+    case TEXGEN_COORD_EYE: return viewP;
+    case TEXGEN_CAMERASPACEREFLECTIONVECTOR: return reflect(normalize(viewP), viewN);
     // The shape's own normal: N is normalFromLocal (the inverse transpose) times it.
-    case TEXGEN_SPHERE_LOCAL: return normalize(transpose(mat3(draw.worldFromLocal)) * N).xy * 0.5 + 0.5;
-    case TEXGEN_COORD: return (inverse(draw.worldFromLocal) * vec4(P, 1.0)).xy;
-    case TEXGEN_WORLDSPACENORMAL: return N.xy;
-    case TEXGEN_WORLDSPACEREFLECTIONVECTOR: return reflect(normalize(P - frame.eyeWorld.xyz), N).xy;
+    case TEXGEN_SPHERE_LOCAL:
+      return vec3(normalize(transpose(mat3(draw.worldFromLocal)) * N).xy * 0.5 + 0.5, 0.0);
+    case TEXGEN_COORD: return (inverse(draw.worldFromLocal) * vec4(P, 1.0)).xyz;
+    case TEXGEN_WORLDSPACENORMAL: return N;
+    case TEXGEN_WORLDSPACEREFLECTIONVECTOR: return reflect(normalize(P - frame.eyeWorld.xyz), N);
   }
-  return vec2(0.0);
+  return vec3(0.0);
 }
 #endif
 
@@ -244,6 +248,10 @@ vec3 physicalOutput(vec3 c) { return clamp(pow(max(c, vec3(0.0)), vec3(1.0 / 2.2
 // itself without a material.
 vec4 baseColor(GpuDraw draw, vec4 vertexColor, vec2 texCoord) {
   vec4 t = HAS_TEXTURE ? sampleMapped(surfaceTexture, draw, texCoord) : vec4(1.0);
+#ifndef VERTEX_STAGE
+  if (HAS_TEXTURE && (draw.flags & DRAW_CUBE_TEXTURE) != 0u)
+    t = textureGrad(surfaceCube, cubeDirection, cubeDx, cubeDy);
+#endif
   bool lit = HAS_LIT && (draw.flags & DRAW_LIT) != 0u;
   bool physical = HAS_PHYSICAL && lit && draw.model == MODEL_PHYSICAL;
   bool ownColor = lit || draw.model == MODEL_UNLIT;  // a material node gives the colour

@@ -34,15 +34,23 @@ void main() {
   float side = gl_FrontFacing ? 1.0 : -1.0;
   vec3 N = side * normalize(inWorldNormal);
   vec2 texCoord = inTexCoord;
+  // A cube map without a generator reads (s, t, 0), as X_ITE's.
+  vec3 direction = vec3(inTexCoord, 0.0), dDdx = vec3(dTdx, 0.0), dDdy = vec3(dTdy, 0.0);
   if (HAS_TEXTURE_GENERATION && draw.texGen != TEXGEN_NONE) {
     // Made here from buffer values, which helper lanes do not see (sampleMapped()): the
     // derivatives are the differences to the coordinates at the neighbouring pixels' position
     // and normal, made in this lane.
-    texCoord = generatedTexCoord(draw, P, N);
-    dTdx = generatedTexCoord(draw, P + dPdx, side * normalize(inWorldNormal + dNdx)) - texCoord;
-    dTdy = generatedTexCoord(draw, P + dPdy, side * normalize(inWorldNormal + dNdy)) - texCoord;
+    direction = generatedTexCoord(draw, P, N);
+    dDdx = generatedTexCoord(draw, P + dPdx, side * normalize(inWorldNormal + dNdx)) - direction;
+    dDdy = generatedTexCoord(draw, P + dPdy, side * normalize(inWorldNormal + dNdy)) - direction;
+    texCoord = direction.xy, dTdx = dDdx.xy, dTdy = dDdy.xy;
   }
   texCoordDx = dTdx, texCoordDy = dTdy;
+  // The TextureTransform maps s and t (its 2D affine map), p stays.
+  mat2 m = mat2(draw.textureRow0.x, draw.textureRow1.x, draw.textureRow0.y, draw.textureRow1.y);
+  cubeDirection = vec3(dot(draw.textureRow0.xyw, vec3(direction.xy, 1.0)),
+                       dot(draw.textureRow1.xyw, vec3(direction.xy, 1.0)), direction.z);
+  cubeDx = vec3(m * dDdx.xy, dDdx.z), cubeDy = vec3(m * dDdy.xy, dDdy.z);
   vec4 base = baseColor(draw, vertexColor, texCoord);
   // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
   if (HAS_ALPHA_MODE && (draw.flags & DRAW_ALPHA_MASK) != 0u) {

@@ -32,6 +32,7 @@ using uint = uint32_t;
 #define DRAW_ALPHA_MASK 256u      // alphaMode MASK: discard below alphaCutoff, else alpha 1
 #define DRAW_NORMAL_TEXTURE 512u  // binding 3: tangent-space normals (per fragment only)
 #define DRAW_CASTS_SHADOW 1024u   // Shape.castShadow: drawn into the shadow maps (shadow.vert)
+#define DRAW_CUBE_TEXTURE 2048u   // the surface texture is a cube map (texture binding 4)
 
 // Shader features a scene may need (gpu/shader_features.h): each is a specialization constant
 // of the mesh shaders (bindings.glsl), so a pipeline made for scenes without one has none of

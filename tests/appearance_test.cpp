@@ -239,6 +239,60 @@ TEST(TextureCoordinateGenerator, ItsModeIsTheDrawsAndAnUnknownOneIsWarnedAtItsLi
             std::string::npos) << f.parsed.diagnostics.items[0].message;
 }
 
+// A ComposedCubeMapTexture in Appearance.texture is one cube texture of its six faces (X3D 3's
+// field names too); a missing face, or faces of different sizes, is one warning and no texture.
+TEST(ComposedCubeMapTexture, SixSquareFacesOfOneSizeMakeACubeAndOthersAreWarned) {
+  const fs::path dir = tempDir();
+  for (const char* face : {"front", "back", "left", "right", "top", "bottom"})
+    fs::copy_file(VKX3D_SOURCE_DIR "/scenes/textures/sky_" + std::string(face) + ".png",
+                  dir / (std::string(face) + ".png"), fs::copy_options::overwrite_existing);
+  fs::copy_file(VKX3D_SOURCE_DIR "/scenes/textures/checker.png", dir / "small.png",
+                fs::copy_options::overwrite_existing);
+  auto cube = [](const std::string& fields) {
+    std::string out = "<ComposedCubeMapTexture>";
+    for (const char* face : {"front", "back", "left", "right", "top", "bottom"})
+      out += "<ImageTexture containerField='" + std::string(face) + fields + "' url='\"" +
+             (std::string(face) == "top" && fields == "Texture" ? std::string("front") : face) + ".png\"'/>";
+    return out + "</ComposedCubeMapTexture>";
+  };
+  Flattened f = flattenFile(dir / "s.x3d",
+      "<Shape><Appearance>" + cube("Texture") + "</Appearance><Box/></Shape>"
+      "<Shape><Appearance>" + cube("") + "</Appearance><Box/></Shape>");
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+  ASSERT_EQ(f.list.draws.size(), 2u);
+  for (const Draw& d : f.list.draws) {
+    ASSERT_GE(d.texture, 0);
+    const Texture& t = f.list.textures[size_t(d.texture)];
+    EXPECT_TRUE(t.cube);
+    EXPECT_EQ(t.width, 128u);
+    EXPECT_EQ(t.rgba.size(), 6u * 128 * 128 * 4);
+  }
+  // Layer 2 (+Y) is the top face: sky_front.png in the first cube, sky_top.png (translucent)
+  // in the second.
+  const Texture& first = f.list.textures[size_t(f.list.draws[0].texture)];
+  EXPECT_FALSE(first.translucent);
+  EXPECT_TRUE(f.list.textures[size_t(f.list.draws[1].texture)].translucent);
+  Flattened bad = flattenFile(dir / "t.x3d",
+      "<Shape><Appearance><ComposedCubeMapTexture>"
+      "<ImageTexture containerField='frontTexture' url='\"front.png\"'/>"
+      "<ImageTexture containerField='backTexture' url='\"small.png\"'/>"
+      "<ImageTexture containerField='leftTexture' url='\"left.png\"'/>"
+      "<ImageTexture containerField='rightTexture' url='\"right.png\"'/>"
+      "<ImageTexture containerField='topTexture' url='\"front.png\"'/>"
+      "<ImageTexture containerField='bottomTexture' url='\"bottom.png\"'/>"
+      "</ComposedCubeMapTexture></Appearance><Box/></Shape>\n"
+      "<Shape><Appearance><ComposedCubeMapTexture/></Appearance><Box/></Shape>");
+  ASSERT_EQ(bad.list.draws.size(), 2u);
+  EXPECT_EQ(bad.list.draws[0].texture, -1);
+  EXPECT_EQ(bad.list.draws[1].texture, -1);
+  ASSERT_EQ(bad.parsed.diagnostics.items.size(), 2u) << allDiagnostics(bad.parsed.diagnostics);
+  EXPECT_NE(bad.parsed.diagnostics.items[0].message.find("(a face is 64x64)"), std::string::npos)
+      << bad.parsed.diagnostics.items[0].message;
+  EXPECT_EQ(bad.parsed.diagnostics.items[1].loc.line, 2);
+  EXPECT_NE(bad.parsed.diagnostics.items[1].message.find("needs six readable square faces"),
+            std::string::npos) << bad.parsed.diagnostics.items[1].message;
+}
+
 TEST(Fog, TypeAndRangeInWorldUnits) {
   Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Transform scale='2 2 2'><Fog fogType='EXPONENTIAL' visibilityRange='10' color='1 0 0'/>"

@@ -253,6 +253,8 @@ const Measured kOwn[] = {
     // TextureCoordinateGenerator's modes (make_texture_generation_refs.sh).
     {"texture_generation", "xite/texture_generation.png",        Phong,    0.108,  0.223,   0.034},
     {"texture_generation", "xite/texture_generation-flat.png",   Flat,     0.145,  0.365,   0.053},
+    // ComposedCubeMapTexture through COORD and CAMERASPACEREFLECTIONVECTOR (unlit).
+    {"cube_map",          "xite/cube_map.png",                    Phong,    0.346,  0.748,   0.103},
     // TextureBackground: the faces as texture nodes (one repeating, one clamped, one absent).
     {"texture_background", "xite/texture_background.png",        Phong,    0.316,  0.088,   0.142},
     // Shadow maps of a DirectionalLight and a SpotLight (make_shadow_refs.sh). Without the

@@ -191,6 +191,49 @@ TEST(Probe, GeneratedTextureCoordinatesAreTheGpus) {
   }
 }
 
+// A ComposedCubeMapTexture read along generated directions: the probe's face, s and t are the
+// GPU's (a box that shows the faces from outside, and a bumpy mirror), magnified.
+TEST(Probe, CubeMapTexelsAreTheGpus) {
+  REQUIRE_DEVICE(device);
+  const std::string dir = VKX3D_SOURCE_DIR "/scenes/textures/sky_";
+  std::string cube = "<ComposedCubeMapTexture>";
+  // The top face is sky_bottom.png: sky_top.png is translucent, and blended draws are not probed.
+  for (const char* face : {"front", "back", "left", "right", "top", "bottom"})
+    cube += std::string("<ImageTexture containerField='") + face + "Texture' url='\"" + dir +
+            (std::string(face) == "top" ? "bottom" : face) + ".png\"'/>";
+  cube += "</ComposedCubeMapTexture>";
+  for (const char* mode : {"COORD", "CAMERASPACEREFLECTIONVECTOR"}) {
+    scene::DrawList list = drawListOf(
+        "<X3D><Scene><Viewpoint position='0 0 1.1' fieldOfView='0.6'/>"
+        "<Transform rotation='0.4 1 0.1 0.7'><Transform rotation='1 0 0 1.5708' translation='-1 0.3 -1'>"
+        "<Shape><Appearance>" + cube + "</Appearance>"
+        "<ElevationGrid xDimension='5' zDimension='5' xSpacing='0.5' zSpacing='0.5' creaseAngle='3'"
+        " height='0 0.1 0.2 0.1 0 0.1 0.3 0.4 0.3 0.1 0.2 0.4 0.5 0.4 0.2 0.1 0.3 0.4 0.3 0.1 0 0.1 0.2 0.1 0'>"
+        "<TextureCoordinateGenerator mode='" + std::string(mode) + "'/></ElevationGrid></Shape>"
+        "</Transform></Transform></Scene></X3D>");
+    ASSERT_EQ(list.textures.size(), 1u);
+    ASSERT_TRUE(list.textures[0].cube);
+    image::Image img = render(*device, list, kWidth, kHeight, gpu::Shading::Phong, 1);
+    int checked = 0, worst = 0, agree = 0;
+    for (uint32_t y = 1; y + 1 < kHeight; y += kStep)
+      for (uint32_t x = 1; x + 1 < kWidth; x += kStep) {
+        probe::Result r = probe::probe(list, img, gpu::Shading::Phong, x, y);
+        if (!probeable(list, r, gpu::Shading::Phong, true)) continue;
+        ++checked;
+        glm::ivec3 gap = glm::abs(probe::toLevels(r.mode(gpu::Shading::Phong).color) - r.rendered);
+        worst = std::max({worst, gap.x, gap.y, gap.z});
+        agree += std::max({gap.x, gap.y, gap.z}) <= kTolerance;
+      }
+    EXPECT_GE(checked, 1000) << mode;
+    // A wrong face, orientation or s t would miss most pixels. The few that miss lie on texel
+    // edges (a grid line, a letter's outline), where the GPU's cube map LOD is not level 0,
+    // which is what the probe samples: measured 99.6% (COORD) and 98.1% within the tolerance.
+    EXPECT_GE(agree, checked * 98 / 100) << mode << ": " << agree << " of " << checked;
+    std::cout << mode << ": " << checked << " pixels probed, " << agree << " within " << kTolerance
+              << " levels, worst " << worst << "\n";
+  }
+}
+
 TEST(Probe, SaysWhatItHitsAndWhenItHitsNothing) {
   scene::DrawList list = drawListOf(R"(<X3D><Scene><NavigationInfo headlight='false'/>
     <PointLight location='0 0 3' attenuation='1 0.5 0'/>

@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""The six faces of scenes/background_faces.x3d's panorama, 128x128 each: sky_<face>.png.
+"""The six faces of scenes/background_faces.x3d's panorama, 128x128 each: sky_<face>.png; and
+cube_<face>.png for scenes/cube_map.x3d, the same without the grid (whose one-texel lines
+measure the reference browser's cube-map filtering more than where the faces go).
 
 Each face has its own colour, a grid every 16 texels, and its initial (F B L R T D) drawn in
 a 5x7 bitmap font, upright as a viewer inside the cube sees it, so that a face put in the
@@ -41,7 +43,7 @@ def png(path, width, height, rows, channels):
         f.write(chunk(b"IEND", b""))
 
 
-def face(name):
+def face(name, grid=True, prefix="sky"):
     letter, colour = FACES[name]
     glyph = GLYPHS[letter]
     scale = 8  # the glyph is 40x56 texels, centred
@@ -52,7 +54,7 @@ def face(name):
         row = []
         for x in range(SIZE):
             c = colour
-            if x % 16 == 0 or y % 16 == 0:
+            if grid and (x % 16 == 0 or y % 16 == 0):
                 c = tuple(v // 2 for v in colour)
             gx, gy = (x - x0) // scale, (y - y0) // scale
             if 0 <= gx < 5 and 0 <= gy < 7 and glyph[gy][gx] == "1":
@@ -62,8 +64,9 @@ def face(name):
                 r = max(abs(x - SIZE / 2), abs(y - SIZE / 2)) / (SIZE / 2)
                 row.append(int(round(255 * (1.0 - 0.75 * r))))
         rows.append(row)
-    png(f"scenes/textures/sky_{name}.png", SIZE, SIZE, rows, channels)
+    png(f"scenes/textures/{prefix}_{name}.png", SIZE, SIZE, rows, channels)
 
 
 for name in FACES:
     face(name)
+    face(name, grid=False, prefix="cube")

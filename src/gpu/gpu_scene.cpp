@@ -18,14 +18,17 @@ VkDeviceSize bytes(const std::vector<T, A>& v) {
   return v.size() * sizeof(T);
 }
 
-// The textures a draw samples, as indices into GpuScene::textures (0: the white texel): the
-// surface, emissive, metallic-roughness and normal bindings of its texture set.
-using TextureSetKey = std::array<uint32_t, 4>;
+// The textures a draw samples, as indices into GpuScene::textures (0: the white texel; the
+// last one, 1 + the list's textures: a white cube): the surface, emissive,
+// metallic-roughness, normal and cube-map bindings of its texture set.
+using TextureSetKey = std::array<uint32_t, 5>;
 
-TextureSetKey textureSetKey(const scene::Draw& d) {
+TextureSetKey textureSetKey(const scene::DrawList& list, const scene::Draw& d) {
   auto slot = [](int32_t texture) { return texture >= 0 ? static_cast<uint32_t>(texture) + 1 : 0u; };
-  return {slot(d.texture), slot(d.emissiveTexture), slot(d.metallicRoughnessTexture),
-          slot(d.normalTexture)};
+  const uint32_t whiteCube = static_cast<uint32_t>(list.textures.size()) + 1;
+  const bool cube = d.texture >= 0 && list.textures[size_t(d.texture)].cube;
+  return {cube ? 0u : slot(d.texture), slot(d.emissiveTexture), slot(d.metallicRoughnessTexture),
+          slot(d.normalTexture), cube ? slot(d.texture) : whiteCube};
 }
 
 static_assert(uint32_t(scene::TextureGeneration::Sphere) == TEXGEN_SPHERE &&
@@ -64,6 +67,7 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   }
   if (texture) {
     g.flags |= DRAW_TEXTURE;
+    if (texture->cube) g.flags |= DRAW_CUBE_TEXTURE;
     if (d.textureModulates) g.flags |= DRAW_TEXTURE_MODULATE;
   }
   if (d.emissiveTexture >= 0) g.flags |= DRAW_EMISSIVE_TEXTURE;
@@ -133,29 +137,46 @@ VkSampler createSampler(const Device& device, bool repeatS, bool repeatT, uint32
 // leaves the image SHADER_READ_ONLY_OPTIMAL.
 void uploadTexture(const Device& device, const scene::Texture& tex, TextureFilter filter,
                    GpuTexture& out) {
-  std::vector<image::MipLevel> chain = image::mipChain(
-      tex.rgba.data(), tex.width, tex.height,
-      filter == TextureFilter::Reference ? image::MipFilter::Nearest : image::MipFilter::Box);
-  const uint32_t levels = 1 + static_cast<uint32_t>(chain.size());
+  // A cube map's faces each get their own chain (layer = face, Vulkan's order).
+  const uint32_t faces = tex.cube ? 6 : 1;
+  const size_t faceBytes = size_t(tex.width) * tex.height * 4;
+  std::vector<std::vector<image::MipLevel>> chains;
+  for (uint32_t f = 0; f < faces; ++f)
+    chains.push_back(image::mipChain(
+        tex.rgba.data() + f * faceBytes, tex.width, tex.height,
+        filter == TextureFilter::Reference ? image::MipFilter::Nearest : image::MipFilter::Box));
+  const uint32_t levels = 1 + static_cast<uint32_t>(chains[0].size());
   out.image = createImage(device, {tex.width, tex.height}, VK_FORMAT_R8G8B8A8_UNORM,
                           VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                          VK_SAMPLE_COUNT_1_BIT, levels);
+                          VK_SAMPLE_COUNT_1_BIT, levels, 0, tex.cube);
   out.sampler = createSampler(device, tex.repeatS, tex.repeatT, levels, filter);
   VkDeviceSize total = bytes(tex.rgba);
-  for (const image::MipLevel& l : chain) total += bytes(l.rgba);
+  for (const auto& chain : chains)
+    for (const image::MipLevel& l : chain) total += bytes(l.rgba);
   Buffer staging = createHostBuffer(device, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   std::vector<VkBufferImageCopy> regions;
   VkDeviceSize offset = 0;
-  auto add = [&](const std::vector<uint8_t>& data, uint32_t w, uint32_t h) {
-    std::memcpy(static_cast<char*>(staging.mapped) + offset, data.data(), data.size());
+  auto add = [&](const uint8_t* data, size_t size, uint32_t w, uint32_t h, uint32_t level,
+                 uint32_t layer) {
+    // A cube map's faces go in upside down, bottom row first (scene::Texture::cube); each
+    // level's mipmap is made from the upright face first, as X_ITE's are.
+    char* to = static_cast<char*>(staging.mapped) + offset;
+    if (tex.cube) {
+      for (uint32_t y = 0; y < h; ++y) std::memcpy(to + size_t(y) * w * 4, data + size_t(h - 1 - y) * w * 4, size_t(w) * 4);
+    } else {
+      std::memcpy(to, data, size);
+    }
     regions.push_back({.bufferOffset = offset,
-                       .imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT,
-                                            static_cast<uint32_t>(regions.size()), 0, 1},
+                       .imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, layer, 1},
                        .imageExtent = {w, h, 1}});
-    offset += data.size();
+    offset += size;
   };
-  add(tex.rgba, tex.width, tex.height);
-  for (const image::MipLevel& l : chain) add(l.rgba, l.width, l.height);
+  for (uint32_t f = 0; f < faces; ++f) {
+    add(tex.rgba.data() + f * faceBytes, faceBytes, tex.width, tex.height, 0, f);
+    for (size_t l = 0; l < chains[f].size(); ++l)
+      add(chains[f][l].rgba.data(), chains[f][l].rgba.size(), chains[f][l].width,
+          chains[f][l].height, static_cast<uint32_t>(l + 1), f);
+  }
   try {
     device.submitAndWait([&](VkCommandBuffer cmd) {
       imageBarrier(cmd, out.image.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -326,7 +347,7 @@ SceneData sceneData(const scene::DrawList& list) {
     const scene::Draw& draw = list.draws[i];
     const scene::Mesh& mesh = list.meshes[draw.mesh];
     const scene::Texture* texture = draw.texture >= 0 ? &list.textures[draw.texture] : nullptr;
-    TextureSetKey key = textureSetKey(draw);
+    TextureSetKey key = textureSetKey(list, draw);
     auto known = std::find(d.textureSets.begin(), d.textureSets.end(), key);
     if (known == d.textureSets.end()) known = d.textureSets.insert(known, key);
     const auto textureSet = static_cast<uint32_t>(known - d.textureSets.begin());
@@ -407,10 +428,15 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   s.backgroundData = std::move(d.background);
   s.instanceData = std::move(d.instances);
 
-  // Texture 0 is one white texel, bound for untextured draws (the shader ignores it).
+  // Texture 0 is one white texel, bound for untextured draws (the shader ignores it), and the
+  // last a white cube, bound where a draw has no cube map.
   scene::Texture white{.width = 1, .height = 1, .channels = 4, .rgba = {255, 255, 255, 255}};
+  scene::Texture whiteCube = white;
+  whiteCube.cube = true;
+  whiteCube.rgba.resize(6 * 4, 255);
   std::vector<const scene::Texture*> textures{&white};
   for (const scene::Texture& t : list.textures) textures.push_back(&t);
+  textures.push_back(&whiteCube);
   s.textures.reserve(textures.size());
   for (const scene::Texture* t : textures) {
     s.textures.emplace_back();
@@ -427,7 +453,7 @@ bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
 bool sameLayout(const GpuScene& s, const SceneData& d, const scene::DrawList& list) {
   if (s.meshes.size() != d.meshes.size() || s.drawData.size() != d.draws.size() ||
       s.lightData.size() != d.lights.size() || s.lightIndexData.size() != d.lightIndices.size() ||
-      s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 1 ||
+      s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 2 ||
       s.textureSetKeys != d.textureSets || s.shadowMaps.maps.size() != d.shadowMaps.size() ||
       s.background.faceTextures != list.background.faceTextures)
     return false;

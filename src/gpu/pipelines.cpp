@@ -112,9 +112,9 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
         .bindingCount = static_cast<uint32_t>(scene.size()),
         .pBindings = scene.data()};
     VK_CHECK(vkCreateDescriptorSetLayout(device_.device, &sceneInfo, nullptr, &sceneSetLayout));
-    // The surface, emissive, metallic-roughness and normal textures (bindings.glsl); the
-    // vertex stage too: Gouraud shares baseColor().
-    std::array<VkDescriptorSetLayoutBinding, 4> textures{};
+    // The surface, emissive, metallic-roughness and normal textures and the surface cube map
+    // (bindings.glsl); the vertex stage too: Gouraud shares baseColor().
+    std::array<VkDescriptorSetLayoutBinding, 5> textures{};
     for (uint32_t i = 0; i < textures.size(); ++i)
       textures[i] = {.binding = i,
                      .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,

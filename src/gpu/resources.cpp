@@ -173,9 +173,11 @@ void destroyBuffer(const Device& device, Buffer& b) {
 
 Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
                   VkImageUsageFlags usage, VkSampleCountFlagBits samples, uint32_t mipLevels,
-                  uint32_t layers) {
+                  uint32_t layers, bool cube) {
   Image img{.format = format};
+  if (cube) layers = 6;
   VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
+                         .flags = cube ? VkImageCreateFlags(VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) : 0u,
                          .imageType = VK_IMAGE_TYPE_2D,
                          .format = format,
                          .extent = {extent.width, extent.height, 1},
@@ -196,7 +198,9 @@ Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
     VkImageViewCreateInfo viewInfo{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
         .image = img.image,
-        .viewType = layers > 0 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
+        .viewType = cube         ? VK_IMAGE_VIEW_TYPE_CUBE
+                    : layers > 0 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                 : VK_IMAGE_VIEW_TYPE_2D,
         .format = format,
         .subresourceRange = {depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT, 0,
                              mipLevels, 0, std::max(layers, 1u)}};

@@ -57,10 +57,11 @@ struct Image {
   VkFormat format = VK_FORMAT_UNDEFINED;
 };
 
-// layers > 0: an array of that many layers, with a 2D_ARRAY view of them all.
+// layers > 0: an array of that many layers, with a 2D_ARRAY view of them all; cube: six
+// layers with a CUBE view.
 Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
                   VkImageUsageFlags usage, VkSampleCountFlagBits samples, uint32_t mipLevels = 1,
-                  uint32_t layers = 0);
+                  uint32_t layers = 0, bool cube = false);
 void destroyImage(const Device& device, Image& image);
 
 // A layout transition with synchronization2 stage/access masks.

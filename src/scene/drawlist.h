@@ -167,6 +167,12 @@ struct Texture {
   bool repeatS = true, repeatT = true;
   // Some texel is not opaque: the shape is blended (an RGBA file that is all opaque is not).
   bool translucent = false;
+  // A cube map (ComposedCubeMapTexture): six square faces of width x height one after another
+  // in `rgba`, in Vulkan's layer order +X, -X, +Y, -Y, +Z, -Z (right, left, top, bottom,
+  // front, back), each with its image's top row first. The GPU's cube holds each face upside
+  // down (gpu_scene.cpp uploadTexture()), as X_ITE copies them into its cube maps, which are
+  // what files are made for (checked against X_ITE).
+  bool cube = false;
 };
 
 struct Draw {

@@ -419,8 +419,8 @@ class Flattener {
   [[gnu::noinline]] void addAppearance(const x3d::Appearance& appearance, Draw& draw) {
     draw.material = materialParams(appearance, diag_);
     AppearanceTextures textures = appearanceTextures(appearance);
-    if (textures.surface) {
-      draw.texture = textureFor(*textures.surface);
+    if (textures.cube || textures.surface) {
+      draw.texture = textures.cube ? textureFor(*textures.cube) : textureFor(*textures.surface);
       if (draw.texture >= 0)
         // 17.2.2: X3D 4 multiplies diffuseColor by an RGB(A) texture, X3D 3 and VRML 97
         // replace it (the version of the file the Appearance is in).
@@ -487,23 +487,56 @@ class Flattener {
   }
 
   // One decoded texture per ImageTexture node, however many shapes use it; -1 if unreadable.
+  // An ImageTexture's texels, decoded once per node (and, with a cache, once per animation).
+  std::optional<Texture> decoded(const x3d::ImageTexture& node) {
+    if (!cache_) return loadTexture(node, fileOf(node), urls_, diag_);
+    auto cached = cache_->textures.find(&node);
+    if (cached == cache_->textures.end())
+      cached = cache_->textures.emplace(&node, loadTexture(node, fileOf(node), urls_, diag_)).first;
+    return cached->second;
+  }
+
   int32_t textureFor(const x3d::ImageTexture& node) {
     auto [it, inserted] = textureOfNode_.try_emplace(&node, -1);
     if (inserted) {
-      std::optional<Texture> texture;
-      if (cache_) {
-        auto cached = cache_->textures.find(&node);
-        if (cached == cache_->textures.end())
-          cached = cache_->textures.emplace(&node, loadTexture(node, fileOf(node), urls_, diag_)).first;
-        texture = cached->second;
-      } else {
-        texture = loadTexture(node, fileOf(node), urls_, diag_);
-      }
-      if (texture) {
+      if (std::optional<Texture> texture = decoded(node)) {
         it->second = static_cast<int32_t>(out_.textures.size());
         out_.textures.push_back(std::move(*texture));
       }
     }
+    return it->second;
+  }
+
+  // A ComposedCubeMapTexture's six faces as one cube texture, or -1 with one warning when a
+  // face is missing or unreadable, or the faces are not square and of one size (X_ITE draws
+  // such a cube map blank too).
+  int32_t textureFor(const x3d::ComposedCubeMapTexture& node) {
+    auto [it, inserted] = textureOfNode_.try_emplace(&node, -1);
+    if (!inserted) return it->second;
+    // Vulkan's layer order: +X (right), -X (left), +Y (top), -Y (bottom), +Z (front), -Z (back).
+    const std::array<const x3d::ImageTexture*, 6> faces{
+        node.rightTexture.get(), node.leftTexture.get(), node.topTexture.get(),
+        node.bottomTexture.get(), node.frontTexture.get(), node.backTexture.get()};
+    Texture cube{.channels = 0, .repeatS = false, .repeatT = false, .cube = true};
+    for (const x3d::ImageTexture* face : faces) {
+      std::optional<Texture> t = face ? decoded(*face) : std::nullopt;
+      const bool fits = t && t->width == t->height && (cube.width == 0 || t->width == cube.width);
+      if (!fits) {
+        diag_.warning(node.loc, std::string("<ComposedCubeMapTexture> needs six readable square "
+                                            "faces of one size") +
+                                    (t ? " (a face is " + std::to_string(t->width) + "x" +
+                                             std::to_string(t->height) + ")"
+                                       : "") +
+                                    "; the shape is drawn untextured");
+        return -1;
+      }
+      cube.width = cube.height = t->width;
+      cube.channels = std::max(cube.channels, t->channels);
+      cube.translucent |= t->translucent;
+      cube.rgba.insert(cube.rgba.end(), t->rgba.begin(), t->rgba.end());
+    }
+    it->second = static_cast<int32_t>(out_.textures.size());
+    out_.textures.push_back(std::move(cube));
     return it->second;
   }
 
@@ -518,7 +551,7 @@ class Flattener {
   int32_t pointing_ = -1;  // the pointing group of the Shapes visited now
   bool viewpointBound_ = false, backgroundBound_ = false, fogBound_ = false;
   std::unordered_map<const x3d::GeometryNode*, uint32_t> meshOfGeometry_;
-  std::unordered_map<const x3d::ImageTexture*, int32_t> textureOfNode_;
+  std::unordered_map<const x3d::Node*, int32_t> textureOfNode_;  // ImageTexture or cube map
   FlattenCache* cache_;
   const std::unordered_set<const x3d::Node*>* changed_;
   uint64_t maxTriangles_, maxInstances_;

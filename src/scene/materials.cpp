@@ -49,10 +49,11 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
 
 AppearanceTextures appearanceTextures(const x3d::Appearance& appearance,
                                       const x3d::MaterialNode* node) {
-  AppearanceTextures t{.surface = appearance.texture.get()};
+  AppearanceTextures t{.surface = appearance.texture.get(), .cube = appearance.cubeTexture.get()};
   auto own = [&](const std::shared_ptr<x3d::ImageTexture>& texture) {
     if (texture) {
       t.surface = texture.get();
+      t.cube = nullptr;
       t.surfaceFromMaterial = true;
     }
   };

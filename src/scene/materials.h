@@ -12,11 +12,12 @@ namespace scene {
 // The texture nodes a draw samples; null where it has none.
 struct AppearanceTextures {
   const x3d::ImageTexture* surface = nullptr;  // multiplies (or replaces) the base colour
+  const x3d::ComposedCubeMapTexture* cube = nullptr;  // Appearance.texture, when a cube map
   bool surfaceFromMaterial = false;  // diffuseTexture or baseTexture: always multiplies
   const x3d::ImageTexture* emissive = nullptr;
   const x3d::ImageTexture* metallicRoughness = nullptr;
   const x3d::ImageTexture* normal = nullptr;
-  bool any() const { return surface || emissive || metallicRoughness || normal; }
+  bool any() const { return surface || cube || emissive || metallicRoughness || normal; }
 };
 
 // The material's parameters, or none (no material node: unlit, white or the vertex colours).

@@ -116,6 +116,22 @@ glm::vec4 sampleBilinear(const scene::Texture& tex, glm::vec2 st) {
   return sum;
 }
 
+// A cube map (scene::Texture::cube) along direction d, at level 0, as Vulkan picks the face
+// (the major axis) and its s t; each face lies upside down in the GPU's cube.
+glm::vec4 sampleCube(const scene::Texture& tex, glm::vec3 d) {
+  const glm::vec3 a = glm::abs(d);
+  int face;
+  float sc, tc, ma;
+  if (a.x >= a.y && a.x >= a.z) face = d.x >= 0 ? 0 : 1, sc = d.x >= 0 ? -d.z : d.z, tc = -d.y, ma = a.x;
+  else if (a.y >= a.z) face = d.y >= 0 ? 2 : 3, sc = d.x, tc = d.y >= 0 ? d.z : -d.z, ma = a.y;
+  else face = d.z >= 0 ? 4 : 5, sc = d.z >= 0 ? d.x : -d.x, tc = -d.y, ma = a.z;
+  if (ma == 0.0f) return glm::vec4(0.0f);
+  const size_t faceBytes = size_t(tex.width) * tex.height * 4;
+  scene::Texture one{.width = tex.width, .height = tex.height, .repeatS = false, .repeatT = false};
+  one.rgba.assign(tex.rgba.begin() + face * faceBytes, tex.rgba.begin() + (face + 1) * faceBytes);
+  return sampleBilinear(one, {(sc / ma + 1.0f) * 0.5f, 1.0f - (tc / ma + 1.0f) * 0.5f});
+}
+
 }  // namespace
 
 const ModeResult& Result::mode(vkx3d::Shading s) const {
@@ -226,18 +242,20 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
   // TextureCoordinateGenerator's from the normal the rendered mode interpolates (mesh.frag).
   glm::vec2 uv = b.x * hit.triangle[0].texCoord + b.y * hit.triangle[1].texCoord +
                  b.z * hit.triangle[2].texCoord;
+  glm::vec3 direction(uv, 0.0f);  // what a cube map reads (s t p)
   r.texGen = draw.texGen;
   if (draw.texGen != scene::TextureGeneration::None) {
     const glm::vec3 normal = rendered == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal;
-    uv = scene::generatedTexCoord(draw.texGen, {.worldPosition = hit.position,
-                                                .worldNormal = hit.backFace ? -normal : normal,
-                                                .worldFromLocal = draw.worldFromLocal,
-                                                .viewFromWorld = glm::inverse(list.camera.worldFromView)});
+    direction = scene::generatedTexCoord(draw.texGen, {.worldPosition = hit.position,
+                                                       .worldNormal = hit.backFace ? -normal : normal,
+                                                       .worldFromLocal = draw.worldFromLocal,
+                                                       .viewFromWorld = glm::inverse(list.camera.worldFromView)});
+    uv = glm::vec2(direction);
   }
   if (r.textured && size_t(draw.texture) < list.textures.size()) {
     const scene::Texture& tex = list.textures[draw.texture];
     r.texCoord = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
-    r.texel = sampleBilinear(tex, r.texCoord);
+    r.texel = tex.cube ? sampleCube(tex, glm::vec3(r.texCoord, direction.z)) : sampleBilinear(tex, r.texCoord);
     r.textureModulates = draw.textureModulates;
     fragmentOD = r.textureModulates ? fragmentOD * glm::vec3(r.texel) : glm::vec3(r.texel);
   }

@@ -28,8 +28,8 @@ enum class TextureGeneration : uint32_t {
 // not make (NOISE, SPHERE-REFLECT, Castle's BOUNDS, MIRROR-PLANE...) or a misspelt one.
 std::optional<TextureGeneration> textureGenerationNamed(std::string_view mode);
 
-// What one fragment samples at, before the TextureTransform: the generated vector's x and y
-// (2D textures read s and t). `normal` is the interpolated world normal, turned towards the
+// What one fragment samples at, before the TextureTransform: the generated vector (2D
+// textures read its x and y as s and t, cube maps all three). `normal` is the interpolated world normal, turned towards the
 // viewer's side for a back face, as the GPU has it.
 struct TexGenInputs {
   glm::vec3 worldPosition;
@@ -37,6 +37,6 @@ struct TexGenInputs {
   glm::mat4 worldFromLocal;
   glm::mat4 viewFromWorld;
 };
-glm::vec2 generatedTexCoord(TextureGeneration mode, const TexGenInputs& in);
+glm::vec3 generatedTexCoord(TextureGeneration mode, const TexGenInputs& in);
 
 }  // namespace scene

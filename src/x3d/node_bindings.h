@@ -160,6 +160,33 @@ SlotBinding texCoordSlot() {
           }};
 }
 
+// Appearance.texture: an ImageTexture or a ComposedCubeMapTexture, in one of two members.
+inline SlotBinding appearanceTextureSlot() {
+  return {"texture",
+          [](Node& node, const NodePtr& child) {
+            auto& a = static_cast<Appearance&>(node);
+            if (auto image = std::dynamic_pointer_cast<ImageTexture>(child)) {
+              a.texture = image, a.cubeTexture.reset();
+              return true;
+            }
+            if (auto cube = std::dynamic_pointer_cast<ComposedCubeMapTexture>(child)) {
+              a.cubeTexture = cube, a.texture.reset();
+              return true;
+            }
+            return false;
+          },
+          [](const Node& node) {
+            const auto& a = static_cast<const Appearance&>(node);
+            if (a.texture) return std::vector<NodePtr>{a.texture};
+            if (a.cubeTexture) return std::vector<NodePtr>{a.cubeTexture};
+            return std::vector<NodePtr>{};
+          },
+          [](Node& node) {
+            auto& a = static_cast<Appearance&>(node);
+            a.texture.reset(), a.cubeTexture.reset();
+          }};
+}
+
 inline SlotBinding childrenSlot() {
   return {"children",
           [](Node& node, const NodePtr& child) {
@@ -227,6 +254,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, Coordinate>) return NodeKind::Coordinate;
   else if constexpr (std::is_same_v<N, Normal>) return NodeKind::Normal;
   else if constexpr (std::is_same_v<N, TextureCoordinate>) return NodeKind::TextureCoordinate;
+  else if constexpr (std::is_same_v<N, ComposedCubeMapTexture>) return NodeKind::ComposedCubeMapTexture;
   else if constexpr (std::is_same_v<N, TextureCoordinateGenerator>) return NodeKind::TextureCoordinateGenerator;
   else if constexpr (std::is_same_v<N, DirectionalLight>) return NodeKind::DirectionalLight;
   else if constexpr (std::is_same_v<N, PointLight>) return NodeKind::PointLight;

@@ -25,7 +25,7 @@ enum class NodeKind : uint8_t {
   // grouping (GroupingNode; CADPart is a Transform)
   Group, StaticGroup, Transform, Switch, LOD, Billboard, Collision, Anchor, Inline, CADAssembly, CADFace, CADLayer, CADPart,
   // shapes and their appearance
-  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, TextureTransform, FontStyle,
+  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, ComposedCubeMapTexture, TextureTransform, FontStyle,
   // geometry: primitives and the rest
   Box, Sphere, Cone, Cylinder, Extrusion, ElevationGrid, Text,
   // geometry: the composed sets (ComposedGeometryNode)
@@ -130,6 +130,12 @@ struct ImageTexture : Node {
   bool repeatS = true;
   bool repeatT = true;
 };
+// X3D 4 34.4.1: a cube map of six 2D textures (front +Z, back -Z, left -X, right +X, top +Y,
+// bottom -Y), square and of one size; X3D 3's field names (front, back...) are aliases.
+struct ComposedCubeMapTexture : Node {
+  std::shared_ptr<ImageTexture> frontTexture, backTexture, leftTexture, rightTexture, topTexture,
+      bottomTexture;
+};
 // X3DMaterialNode: what Appearance.material holds (Material, UnlitMaterial, PhysicalMaterial).
 struct MaterialNode : Node {
   float transparency = 0.0f;
@@ -180,6 +186,7 @@ struct Appearance : Node {
   std::shared_ptr<MaterialNode> material;
   std::shared_ptr<MaterialNode> backMaterial;  // X3D 4: the back faces of solid FALSE shapes
   std::shared_ptr<ImageTexture> texture;
+  std::shared_ptr<ComposedCubeMapTexture> cubeTexture;  // or this in the texture field
   std::shared_ptr<TextureTransform> textureTransform;
   std::string alphaMode = "AUTO";  // X3D 4: AUTO, OPAQUE, MASK or BLEND
   float alphaCutoff = 0.5f;        // MASK: fragments with a lower alpha are discarded

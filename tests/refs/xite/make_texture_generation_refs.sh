@@ -1,6 +1,7 @@
 #!/bin/sh
 # The X_ITE references of scenes/texture_generation.x3d (300x200, PHONG and FLAT:
-# texture_generation.png, texture_generation-flat.png), made with ../shared/tools/xite.
+# texture_generation.png, texture_generation-flat.png) and scenes/cube_map.x3d (PHONG:
+# cube_map.png), made with ../shared/tools/xite.
 # Usage: tests/refs/xite/make_texture_generation_refs.sh XITE_DIR   (run from the repository
 # root; XITE_DIR is a copy of ../shared/tools/xite where `npm ci` has run)
 set -eu
@@ -11,3 +12,5 @@ node render.mjs "$root/scenes/texture_generation.x3d" "$root/tests/refs/xite/tex
   --width 300 --height 200 --option StraightenHorizon=false
 node render.mjs "$root/scenes/texture_generation.x3d" "$root/tests/refs/xite/texture_generation-flat.png" \
   --width 300 --height 200 --option StraightenHorizon=false --shading FLAT
+node render.mjs "$root/scenes/cube_map.x3d" "$root/tests/refs/xite/cube_map.png" \
+  --width 300 --height 200 --option StraightenHorizon=false
