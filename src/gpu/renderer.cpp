@@ -101,27 +101,10 @@ std::vector<uint32_t> drawOrder(const GpuScene& scene, const glm::mat4& viewFrom
 void updateView(VkCommandBuffer cmd, const GpuScene& scene, const GpuView& view) {
   const VkPipelineStageFlags2 shaders =
       VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-  auto barrier = [&](VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkBufferMemoryBarrier2 b{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
-                             .srcStageMask = srcStage,
-                             .srcAccessMask = srcAccess,
-                             .dstStageMask = dstStage,
-                             .dstAccessMask = dstAccess,
-                             .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                             .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                             .buffer = scene.view.buffer,
-                             .offset = 0,
-                             .size = VK_WHOLE_SIZE};
-    VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
-                                .bufferMemoryBarrierCount = 1,
-                                .pBufferMemoryBarriers = &b};
-    vkCmdPipelineBarrier2(cmd, &dependency);
-  };
-  barrier(shaders, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  memoryBarrier(cmd, shaders, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   vkCmdUpdateBuffer(cmd, scene.view.buffer, 0, sizeof(view), &view);
-  barrier(VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, shaders,
-          VK_ACCESS_2_UNIFORM_READ_BIT);
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, shaders,
+                VK_ACCESS_2_UNIFORM_READ_BIT);
 }
 
 }  // namespace

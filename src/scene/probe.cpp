@@ -98,22 +98,28 @@ glm::vec3 fogged(const scene::Fog& fog, glm::vec3 color, glm::vec3 P, glm::vec3 
 
 // A texel from level 0 as the sampler reads it: bilinear between texel centres, repeat or
 // clamp to edge per axis. Rows are in memory order, as uploaded (gpu_scene.cpp).
-glm::vec4 sampleBilinear(const scene::Texture& tex, glm::vec2 st) {
+// RGBA8 texels of width x height (a texture, or one face of a cube map) at st, bilinearly.
+glm::vec4 sampleBilinear(const uint8_t* texels, uint32_t width, uint32_t height, bool repeatS,
+                         bool repeatT, glm::vec2 st) {
   auto wrap = [](int i, int n, bool repeat) {
     return repeat ? ((i % n) + n) % n : std::clamp(i, 0, n - 1);
   };
-  float u = st.x * float(tex.width) - 0.5f, v = st.y * float(tex.height) - 0.5f;
+  float u = st.x * float(width) - 0.5f, v = st.y * float(height) - 0.5f;
   int u0 = int(std::floor(u)), v0 = int(std::floor(v));
   float fu = u - float(u0), fv = v - float(v0);
   glm::vec4 sum(0.0f);
   for (int dv = 0; dv <= 1; ++dv)
     for (int du = 0; du <= 1; ++du) {
-      int x = wrap(u0 + du, int(tex.width), tex.repeatS), y = wrap(v0 + dv, int(tex.height), tex.repeatT);
-      const uint8_t* p = &tex.rgba[(size_t(y) * tex.width + x) * 4];
+      int x = wrap(u0 + du, int(width), repeatS), y = wrap(v0 + dv, int(height), repeatT);
+      const uint8_t* p = &texels[(size_t(y) * width + x) * 4];
       float w = (du ? fu : 1 - fu) * (dv ? fv : 1 - fv);
       sum += w * glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
     }
   return sum;
+}
+
+glm::vec4 sampleBilinear(const scene::Texture& tex, glm::vec2 st) {
+  return sampleBilinear(tex.rgba.data(), tex.width, tex.height, tex.repeatS, tex.repeatT, st);
 }
 
 // A cube map (scene::Texture::cube) along direction d, at level 0, as Vulkan picks the face
@@ -127,9 +133,8 @@ glm::vec4 sampleCube(const scene::Texture& tex, glm::vec3 d) {
   else face = d.z >= 0 ? 4 : 5, sc = d.z >= 0 ? d.x : -d.x, tc = -d.y, ma = a.z;
   if (ma == 0.0f) return glm::vec4(0.0f);
   const size_t faceBytes = size_t(tex.width) * tex.height * 4;
-  scene::Texture one{.width = tex.width, .height = tex.height, .repeatS = false, .repeatT = false};
-  one.rgba.assign(tex.rgba.begin() + face * faceBytes, tex.rgba.begin() + (face + 1) * faceBytes);
-  return sampleBilinear(one, {(sc / ma + 1.0f) * 0.5f, 1.0f - (tc / ma + 1.0f) * 0.5f});
+  return sampleBilinear(tex.rgba.data() + face * faceBytes, tex.width, tex.height, false, false,
+                        {(sc / ma + 1.0f) * 0.5f, 1.0f - (tc / ma + 1.0f) * 0.5f});
 }
 
 }  // namespace

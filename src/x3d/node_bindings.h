@@ -132,59 +132,41 @@ SlotBinding singleNode(std::string_view name, std::shared_ptr<C> N::*member) {
           [member](Node& node) { (static_cast<N&>(node).*member).reset(); }};
 }
 
-// A texCoord field: a TextureCoordinate or a TextureCoordinateGenerator, in one of two members.
-template <class N>
-SlotBinding texCoordSlot() {
-  return {"texCoord",
-          [](Node& node, const NodePtr& child) {
+// A field that holds one node of either of two types, kept in one of two members (the other
+// emptied): a texCoord's TextureCoordinate or TextureCoordinateGenerator, an Appearance
+// texture's ImageTexture or ComposedCubeMapTexture.
+template <class N, class A, class B>
+SlotBinding eitherNode(std::string_view name, std::shared_ptr<A> N::*first, std::shared_ptr<B> N::*second) {
+  return {name,
+          [first, second](Node& node, const NodePtr& child) {
             auto& n = static_cast<N&>(node);
-            if (auto given = std::dynamic_pointer_cast<TextureCoordinate>(child)) {
-              n.texCoord = given, n.texCoordGenerator.reset();
+            if (auto a = std::dynamic_pointer_cast<A>(child)) {
+              n.*first = a, (n.*second).reset();
               return true;
             }
-            if (auto generator = std::dynamic_pointer_cast<TextureCoordinateGenerator>(child)) {
-              n.texCoordGenerator = generator, n.texCoord.reset();
+            if (auto b = std::dynamic_pointer_cast<B>(child)) {
+              n.*second = b, (n.*first).reset();
               return true;
             }
             return false;
           },
-          [](const Node& node) {
+          [first, second](const Node& node) {
             const auto& n = static_cast<const N&>(node);
-            if (n.texCoord) return std::vector<NodePtr>{n.texCoord};
-            if (n.texCoordGenerator) return std::vector<NodePtr>{n.texCoordGenerator};
+            if (n.*first) return std::vector<NodePtr>{n.*first};
+            if (n.*second) return std::vector<NodePtr>{n.*second};
             return std::vector<NodePtr>{};
           },
-          [](Node& node) {
+          [first, second](Node& node) {
             auto& n = static_cast<N&>(node);
-            n.texCoord.reset(), n.texCoordGenerator.reset();
+            (n.*first).reset(), (n.*second).reset();
           }};
 }
-
-// Appearance.texture: an ImageTexture or a ComposedCubeMapTexture, in one of two members.
+template <class N>
+SlotBinding texCoordSlot() {
+  return eitherNode("texCoord", &N::texCoord, &N::texCoordGenerator);
+}
 inline SlotBinding appearanceTextureSlot() {
-  return {"texture",
-          [](Node& node, const NodePtr& child) {
-            auto& a = static_cast<Appearance&>(node);
-            if (auto image = std::dynamic_pointer_cast<ImageTexture>(child)) {
-              a.texture = image, a.cubeTexture.reset();
-              return true;
-            }
-            if (auto cube = std::dynamic_pointer_cast<ComposedCubeMapTexture>(child)) {
-              a.cubeTexture = cube, a.texture.reset();
-              return true;
-            }
-            return false;
-          },
-          [](const Node& node) {
-            const auto& a = static_cast<const Appearance&>(node);
-            if (a.texture) return std::vector<NodePtr>{a.texture};
-            if (a.cubeTexture) return std::vector<NodePtr>{a.cubeTexture};
-            return std::vector<NodePtr>{};
-          },
-          [](Node& node) {
-            auto& a = static_cast<Appearance&>(node);
-            a.texture.reset(), a.cubeTexture.reset();
-          }};
+  return eitherNode("texture", &Appearance::texture, &Appearance::cubeTexture);
 }
 
 inline SlotBinding childrenSlot() {
