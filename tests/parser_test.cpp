@@ -2,6 +2,7 @@
 
 #include "x3d/front_end.h"
 #include "x3d/node_types.h"
+#include "x3d/nodes_animation.h"
 #include "x3d/parser.h"
 
 using namespace x3d;

@@ -48,7 +48,7 @@
 #include "scene/script_runtime.h"
 #include "x3d/diagnostics.h"
 #include "x3d/node_types.h"
-#include "x3d/nodes.h"
+#include "x3d/nodes_animation.h"
 
 namespace scene {
 

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string_view>
 
-#include "x3d/nodes.h"
+#include "x3d/nodes_animation.h"
 
 namespace scene {
 

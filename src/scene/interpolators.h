@@ -7,7 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <vector>
 
-#include "x3d/nodes.h"
+#include "x3d/nodes_animation.h"
 
 namespace scene {
 
