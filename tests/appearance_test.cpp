@@ -4,6 +4,7 @@
 
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -291,6 +292,53 @@ TEST(ComposedCubeMapTexture, SixSquareFacesOfOneSizeMakeACubeAndOthersAreWarned)
   EXPECT_EQ(bad.parsed.diagnostics.items[1].loc.line, 2);
   EXPECT_NE(bad.parsed.diagnostics.items[1].message.find("needs six readable square faces"),
             std::string::npos) << bad.parsed.diagnostics.items[1].message;
+}
+
+// An ImageCubeMapTexture's one image is a cube: a 4:3 cross cut into its cells (each face as
+// the separate face file reads), a 2:1 panorama resampled to faces of half its height; an
+// image of another shape is one warning at the node's line and no texture.
+TEST(ImageCubeMapTexture, CrossAndPanoramaMakeCubesAndOtherShapesAreWarned) {
+  const fs::path dir = tempDir();
+  for (const char* file : {"cube_cross.png", "cube_panorama.png", "cube_front.png", "cube_top.png", "checker.png"})
+    fs::copy_file(VKX3D_SOURCE_DIR "/scenes/textures/" + std::string(file), dir / file,
+                  fs::copy_options::overwrite_existing);
+  Flattened f = flattenFile(dir / "s.x3d",
+      "<Shape><Appearance><ImageCubeMapTexture url='\"cube_cross.png\"'/></Appearance><Box/></Shape>"
+      "<Shape><Appearance><ImageCubeMapTexture url='\"cube_panorama.png\"'/></Appearance><Box/></Shape>"
+      "<Shape><Appearance><ImageTexture url='\"cube_front.png\"'/></Appearance><Box/></Shape>"
+      "<Shape><Appearance><ImageTexture url='\"cube_top.png\"'/></Appearance><Box/></Shape>\n"
+      "<Shape><Appearance><ImageCubeMapTexture url='\"checker.png\"'/></Appearance><Box/></Shape>");
+  ASSERT_EQ(f.list.draws.size(), 5u);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 2);
+  EXPECT_NE(f.parsed.diagnostics.items[0].message.find("neither a 4:3 cross nor a 2:1 panorama"),
+            std::string::npos) << f.parsed.diagnostics.items[0].message;
+  EXPECT_EQ(f.list.draws[4].texture, -1);
+  for (int i : {0, 1, 2, 3}) ASSERT_GE(f.list.draws[size_t(i)].texture, 0);
+  const Texture& cross = f.list.textures[size_t(f.list.draws[0].texture)];
+  const Texture& front = f.list.textures[size_t(f.list.draws[2].texture)];
+  const Texture& top = f.list.textures[size_t(f.list.draws[3].texture)];
+  ASSERT_TRUE(cross.cube);
+  ASSERT_EQ(cross.width, 128u);
+  ASSERT_EQ(cross.rgba.size(), 6u * 128 * 128 * 4);
+  const size_t face = 128 * 128 * 4;
+  // Layer 4 (+Z) is the cross's front cell, layer 2 (+Y) its top cell, texel for texel.
+  EXPECT_TRUE(std::equal(front.rgba.begin(), front.rgba.end(), cross.rgba.begin() + 4 * face));
+  EXPECT_TRUE(std::equal(top.rgba.begin(), top.rgba.end(), cross.rgba.begin() + 2 * face));
+  EXPECT_TRUE(cross.translucent);  // the top cell is
+  const Texture& panorama = f.list.textures[size_t(f.list.draws[1].texture)];
+  ASSERT_TRUE(panorama.cube);
+  EXPECT_EQ(panorama.width, 64u);
+  EXPECT_FALSE(panorama.translucent);
+  // X_ITE's panorama faces: the -Y layer looks down, at the panorama's dark bottom band (every
+  // sector's colour times 0.4); the +Y layer up, at its light top band.
+  auto brightness = [&](uint32_t layer) {
+    double sum = 0;
+    for (size_t i = layer * 64 * 64 * 4; i < (layer + 1) * 64 * 64 * 4; i += 4)
+      sum += panorama.rgba[i] + panorama.rgba[i + 1] + panorama.rgba[i + 2];
+    return sum / (64 * 64 * 3);
+  };
+  EXPECT_LT(brightness(3), 0.6 * brightness(2));
 }
 
 TEST(Fog, TypeAndRangeInWorldUnits) {

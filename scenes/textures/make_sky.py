@@ -1,7 +1,11 @@
 #!/usr/bin/env python3
 """The six faces of scenes/background_faces.x3d's panorama, 128x128 each: sky_<face>.png; and
 cube_<face>.png for scenes/cube_map.x3d, the same without the grid (whose one-texel lines
-measure the reference browser's cube-map filtering more than where the faces go).
+measure the reference browser's cube-map filtering more than where the faces go); and for
+scenes/image_cube_map.x3d the same six faces in one 4:3 cross, cube_cross.png (top above front;
+left, front, right, back in a row; bottom below front; the two corners' cells black), and a 2:1
+equirectangular panorama, cube_panorama.png: eight sectors of longitude, each its own colour,
+in four bands of latitude, light at the top and dark at the bottom.
 
 Each face has its own colour, a grid every 16 texels, and its initial (F B L R T D) drawn in
 a 5x7 bitmap font, upright as a viewer inside the cube sees it, so that a face put in the
@@ -43,7 +47,7 @@ def png(path, width, height, rows, channels):
         f.write(chunk(b"IEND", b""))
 
 
-def face(name, grid=True, prefix="sky"):
+def face_rows(name, grid=True):
     letter, colour = FACES[name]
     glyph = GLYPHS[letter]
     scale = 8  # the glyph is 40x56 texels, centred
@@ -64,9 +68,55 @@ def face(name, grid=True, prefix="sky"):
                 r = max(abs(x - SIZE / 2), abs(y - SIZE / 2)) / (SIZE / 2)
                 row.append(int(round(255 * (1.0 - 0.75 * r))))
         rows.append(row)
+    return rows, channels
+
+
+def face(name, grid=True, prefix="sky"):
+    rows, channels = face_rows(name, grid)
     png(f"scenes/textures/{prefix}_{name}.png", SIZE, SIZE, rows, channels)
+
+
+def cross():
+    cells = {(1, 0): "top", (0, 1): "left", (1, 1): "front", (2, 1): "right", (3, 1): "back",
+             (1, 2): "bottom"}
+    rows = [[] for _ in range(3 * SIZE)]
+    for cy in range(3):
+        for cx in range(4):
+            name = cells.get((cx, cy))
+            face_texels = None
+            if name:
+                face_texels, channels = face_rows(name, grid=False)
+            for y in range(SIZE):
+                if face_texels is None:
+                    rows[cy * SIZE + y] += [0, 0, 0, 255] * SIZE
+                elif channels == 4:
+                    rows[cy * SIZE + y] += face_texels[y]
+                else:
+                    rgb = face_texels[y]
+                    for x in range(SIZE):
+                        rows[cy * SIZE + y] += rgb[3 * x:3 * x + 3] + [255]
+    png("scenes/textures/cube_cross.png", 4 * SIZE, 3 * SIZE, rows, 4)
+
+
+SECTORS = [(200, 70, 60), (210, 180, 50), (70, 170, 80), (60, 170, 170),
+           (60, 90, 200), (150, 80, 190), (230, 120, 170), (150, 150, 150)]
+
+
+def panorama(width=256, height=128):
+    rows = []
+    for y in range(height):
+        band = 4 * y // height  # 0 at the top
+        shade = (1.15, 0.9, 0.65, 0.4)[band]
+        row = []
+        for x in range(width):
+            colour = SECTORS[8 * x // width]
+            row += [min(255, int(v * shade)) for v in colour]
+        rows.append(row)
+    png("scenes/textures/cube_panorama.png", width, height, rows, 3)
 
 
 for name in FACES:
     face(name)
     face(name, grid=False, prefix="cube")
+cross()
+panorama()

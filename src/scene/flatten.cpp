@@ -12,6 +12,7 @@
 #include "scene/navigation.h"
 #include "scene/shadows.h"
 #include "scene/text.h"
+#include "scene/cube_maps.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
 #include "x3d/nodes_grouping.h"
@@ -507,36 +508,44 @@ class Flattener {
     return it->second;
   }
 
-  // A ComposedCubeMapTexture's six faces as one cube texture, or -1 with one warning when a
-  // face is missing or unreadable, or the faces are not square and of one size (X_ITE draws
-  // such a cube map blank too).
-  int32_t textureFor(const x3d::ComposedCubeMapTexture& node) {
+  // A cube map as one cube texture (scene/cube_maps.h), or -1 with one warning when its
+  // images are missing, unreadable or of the wrong shape (X_ITE draws such a cube map blank
+  // too).
+  int32_t textureFor(const x3d::EnvironmentTextureNode& node) {
     auto [it, inserted] = textureOfNode_.try_emplace(&node, -1);
     if (!inserted) return it->second;
-    // Vulkan's layer order: +X (right), -X (left), +Y (top), -Y (bottom), +Z (front), -Z (back).
-    const std::array<const x3d::ImageTexture*, 6> faces{
-        node.rightTexture.get(), node.leftTexture.get(), node.topTexture.get(),
-        node.bottomTexture.get(), node.frontTexture.get(), node.backTexture.get()};
-    Texture cube{.channels = 0, .repeatS = false, .repeatT = false, .cube = true};
-    for (const x3d::ImageTexture* face : faces) {
-      std::optional<Texture> t = face ? decoded(*face) : std::nullopt;
-      const bool fits = t && t->width == t->height && (cube.width == 0 || t->width == cube.width);
-      if (!fits) {
-        diag_.warning(node.loc, std::string("<ComposedCubeMapTexture> needs six readable square "
-                                            "faces of one size") +
-                                    (t ? " (a face is " + std::to_string(t->width) + "x" +
-                                             std::to_string(t->height) + ")"
-                                       : "") +
-                                    "; the shape is drawn untextured");
-        return -1;
+    std::optional<Texture> cube;
+    std::string why;
+    if (node.kind == x3d::NodeKind::ImageCubeMapTexture) {
+      const auto& image = x3d::as<x3d::ImageCubeMapTexture>(node);
+      image.image.typeName = image.typeName;
+      image.image.loc = image.loc;
+      image.image.url = image.url;
+      std::optional<Texture> decodedImage = decoded(image.image);  // warned when unreadable
+      if (!decodedImage) return -1;
+      cube = cubeFromImage(*decodedImage, &why);
+      if (!cube) diag_.warning(node.loc, "<ImageCubeMapTexture> needs a 4:3 cross or a 2:1 panorama (" + why + "); the shape is drawn untextured");
+    } else {
+      const auto& composed = x3d::as<x3d::ComposedCubeMapTexture>(node);
+      const std::array<const x3d::ImageTexture*, 6> nodes{
+          composed.frontTexture.get(), composed.backTexture.get(),
+          composed.leftTexture.get(), composed.rightTexture.get(), composed.topTexture.get(),
+          composed.bottomTexture.get()};
+      std::array<std::optional<Texture>, 6> faces;
+      std::array<const Texture*, 6> facePointers{};
+      for (size_t i = 0; i < 6; ++i) {
+        if (nodes[i]) faces[i] = decoded(*nodes[i]);
+        facePointers[i] = faces[i] ? &*faces[i] : nullptr;
       }
-      cube.width = cube.height = t->width;
-      cube.channels = std::max(cube.channels, t->channels);
-      cube.translucent |= t->translucent;
-      cube.rgba.insert(cube.rgba.end(), t->rgba.begin(), t->rgba.end());
+      cube = cubeFromFaces(facePointers, &why);
+      if (!cube)
+        diag_.warning(node.loc, "<ComposedCubeMapTexture> needs six readable square faces of one size" +
+                                    (why.empty() ? std::string() : " (" + why + ")") +
+                                    "; the shape is drawn untextured");
     }
+    if (!cube) return -1;
     it->second = static_cast<int32_t>(out_.textures.size());
-    out_.textures.push_back(std::move(cube));
+    out_.textures.push_back(std::move(*cube));
     return it->second;
   }
 

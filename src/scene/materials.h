@@ -12,7 +12,7 @@ namespace scene {
 // The texture nodes a draw samples; null where it has none.
 struct AppearanceTextures {
   const x3d::ImageTexture* surface = nullptr;  // multiplies (or replaces) the base colour
-  const x3d::ComposedCubeMapTexture* cube = nullptr;  // Appearance.texture, when a cube map
+  const x3d::EnvironmentTextureNode* cube = nullptr;  // Appearance.texture, when a cube map
   bool surfaceFromMaterial = false;  // diffuseTexture or baseTexture: always multiplies
   const x3d::ImageTexture* emissive = nullptr;
   const x3d::ImageTexture* metallicRoughness = nullptr;

@@ -135,7 +135,7 @@ SlotBinding singleNode(std::string_view name, std::shared_ptr<C> N::*member) {
 
 // A field that holds one node of either of two types, kept in one of two members (the other
 // emptied): a texCoord's TextureCoordinate or TextureCoordinateGenerator, an Appearance
-// texture's ImageTexture or ComposedCubeMapTexture.
+// texture's ImageTexture or cube map.
 template <class N, class A, class B>
 SlotBinding eitherNode(std::string_view name, std::shared_ptr<A> N::*first, std::shared_ptr<B> N::*second) {
   return {name,
@@ -238,6 +238,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, Normal>) return NodeKind::Normal;
   else if constexpr (std::is_same_v<N, TextureCoordinate>) return NodeKind::TextureCoordinate;
   else if constexpr (std::is_same_v<N, ComposedCubeMapTexture>) return NodeKind::ComposedCubeMapTexture;
+  else if constexpr (std::is_same_v<N, ImageCubeMapTexture>) return NodeKind::ImageCubeMapTexture;
   else if constexpr (std::is_same_v<N, TextureCoordinateGenerator>) return NodeKind::TextureCoordinateGenerator;
   else if constexpr (std::is_same_v<N, DirectionalLight>) return NodeKind::DirectionalLight;
   else if constexpr (std::is_same_v<N, PointLight>) return NodeKind::PointLight;

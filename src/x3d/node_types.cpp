@@ -45,6 +45,8 @@ std::vector<NodeType> makeTypes() {
         singleNode("top", &ComposedCubeMapTexture::topTexture),
         singleNode("bottom", &ComposedCubeMapTexture::bottomTexture)},
        {"description", "textureProperties"}},
+      {"ImageCubeMapTexture", "texture", creator<ImageCubeMapTexture>(),
+       {field("url", &ImageCubeMapTexture::url)}, {}, {"description", "textureProperties"}},
       {"TextureTransform", "textureTransform", creator<TextureTransform>(),
        {field("center", &TextureTransform::center), field("rotation", &TextureTransform::rotation),
         field("scale", &TextureTransform::scale),

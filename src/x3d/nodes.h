@@ -25,7 +25,7 @@ enum class NodeKind : uint8_t {
   // grouping (GroupingNode; CADPart is a Transform)
   Group, StaticGroup, Transform, Switch, LOD, Billboard, Collision, Anchor, Inline, CADAssembly, CADFace, CADLayer, CADPart,
   // shapes and their appearance
-  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, ComposedCubeMapTexture, TextureTransform, FontStyle,
+  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, ComposedCubeMapTexture, ImageCubeMapTexture, TextureTransform, FontStyle,
   // geometry: primitives and the rest
   Box, Sphere, Cone, Cylinder, Extrusion, ElevationGrid, Text,
   // geometry: the composed sets (ComposedGeometryNode)
@@ -130,11 +130,21 @@ struct ImageTexture : Node {
   bool repeatS = true;
   bool repeatT = true;
 };
+// X3DEnvironmentTextureNode (X3D 34.3.1): a cube map, read along a direction.
+struct EnvironmentTextureNode : Node {};
 // X3D 4 34.4.1: a cube map of six 2D textures (front +Z, back -Z, left -X, right +X, top +Y,
 // bottom -Y), square and of one size; X3D 3's field names (front, back...) are aliases.
-struct ComposedCubeMapTexture : Node {
+struct ComposedCubeMapTexture : EnvironmentTextureNode {
   std::shared_ptr<ImageTexture> frontTexture, backTexture, leftTexture, rightTexture, topTexture,
       bottomTexture;
+};
+// X3D 34.4.3: a cube map from one file. The spec names DDS; vkx3d reads what X_ITE reads from
+// a PNG or JPEG (scene/cube_maps.h): a 4:3 cross or a 2:1 panorama.
+struct ImageCubeMapTexture : EnvironmentTextureNode {
+  std::vector<std::string> url;
+  // What flatten loads the file through (scene/textures.h), kept here so the flatten cache
+  // knows it from frame to frame, as Background keeps its faces.
+  mutable ImageTexture image;
 };
 // X3DMaterialNode: what Appearance.material holds (Material, UnlitMaterial, PhysicalMaterial).
 struct MaterialNode : Node {
@@ -186,7 +196,7 @@ struct Appearance : Node {
   std::shared_ptr<MaterialNode> material;
   std::shared_ptr<MaterialNode> backMaterial;  // X3D 4: the back faces of solid FALSE shapes
   std::shared_ptr<ImageTexture> texture;
-  std::shared_ptr<ComposedCubeMapTexture> cubeTexture;  // or this in the texture field
+  std::shared_ptr<EnvironmentTextureNode> cubeTexture;  // or this in the texture field
   std::shared_ptr<TextureTransform> textureTransform;
   std::string alphaMode = "AUTO";  // X3D 4: AUTO, OPAQUE, MASK or BLEND
   float alphaCutoff = 0.5f;        // MASK: fragments with a lower alpha are discarded
