@@ -109,7 +109,8 @@ set(SHADER_HEADERS_DIR ${CMAKE_BINARY_DIR}/shaders)
 set(SHADER_INCLUDES shaders/shared.h shaders/bindings.glsl shaders/lighting.glsl
     shaders/physical.glsl shaders/tone_mapping.glsl)
 set(SHADER_HEADERS)
-foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag shadow.vert)
+foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag shadow.vert
+        fullscreen.vert oit_compose.frag)
   string(REPLACE "." "_" name ${shader})
   set(src ${CMAKE_SOURCE_DIR}/shaders/${shader})
   set(out ${SHADER_HEADERS_DIR}/${name}.h)
@@ -122,6 +123,16 @@ foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag sh
     COMMENT "Compiling shader ${shader}")
   list(APPEND SHADER_HEADERS ${out})
 endforeach()
+# mesh.frag again with OIT defined: its fragments into --oit's two targets (gpu/oit.h).
+set(out ${SHADER_HEADERS_DIR}/mesh_oit_frag.h)
+add_custom_command(
+  OUTPUT ${out}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${SHADER_HEADERS_DIR}
+  COMMAND Vulkan::glslangValidator -V --target-env vulkan1.3 --quiet -DOIT -S frag
+          --vn mesh_oit_frag_spv -o ${out} ${CMAKE_SOURCE_DIR}/shaders/mesh.frag
+  DEPENDS shaders/mesh.frag ${SHADER_INCLUDES}
+  COMMENT "Compiling shader mesh.frag for OIT")
+list(APPEND SHADER_HEADERS ${out})
 # The mesh shaders again, precompiled for common feature sets (cmake/mesh_variants.cmake says
 # why). Without spirv-opt (Debian: spirv-tools) the table is empty and every pipeline uses
 # the full shaders with specialization constants: slower to make on lavapipe, same pictures.
@@ -153,7 +164,7 @@ add_library(vkx3d_gpu STATIC
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
   src/gpu/shader_features.cpp
-  src/gpu/shadow_maps.cpp
+  src/gpu/shadow_maps.cpp src/gpu/oit.cpp
   src/gpu/gpu_scene.cpp
   src/gpu/gpu_vertex.cpp
   src/gpu/renderer.cpp

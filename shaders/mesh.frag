@@ -18,7 +18,23 @@ layout(location = 6) in vec3 inBackFactor;
 layout(location = 7) in vec3 inBackRest;
 layout(location = 8) flat in uint inDrawIndex;
 
+#ifdef OIT
+// --oit (gpu/oit.h): weighted blended order-independent transparency as X_ITE draws it. The
+// colour, premultiplied and weighted, adds up in the first target, whose alpha the blend state
+// multiplies by (1 - alpha) instead; the weighted alphas add up in the second. The weight is
+// X_ITE's, of OpenGL's window depth (0 at the near plane), the reverse of this one.
+layout(location = 0) out vec4 outAccum;
+layout(location = 1) out vec4 outWeight;
+void writeColor(vec4 c) {
+  float z = 1.0 - gl_FragCoord.z;
+  float w = clamp(pow(min(1.0, c.a * 10.0) + 0.01, 3.0) * 1e8 * pow(1.0 - z * 0.9, 3.0), 1e-2, 3e3);
+  outAccum = vec4(c.rgb * c.a * w, c.a);
+  outWeight = vec4(c.a * w);
+}
+#else
 layout(location = 0) out vec4 outColor;
+void writeColor(vec4 c) { outColor = c; }
+#endif
 
 void main() {
   // Inputs the scene does not need are not read, so the driver does not interpolate them.
@@ -70,13 +86,13 @@ void main() {
     // is applied in linear colour before the encoding, as X_ITE does.
     vec3 linear = physicalColor(draw, base.rgb, emissiveColor(draw, texCoord),
                                 P, N, texCoord);
-    outColor = vec4(physicalOutput(toneMapped(applyFog(linear, P))), base.a);
+    writeColor(vec4(physicalOutput(toneMapped(applyFog(linear, P))), base.a));
     return;
   }
   if (HAS_PHYSICAL &&
       (draw.flags & (DRAW_POINTS_LINES | DRAW_LIT)) == (DRAW_POINTS_LINES | DRAW_LIT) &&
       draw.model == MODEL_PHYSICAL) {
-    outColor = vec4(physicalOutput(toneMapped(applyFog(color, P))), base.a);
+    writeColor(vec4(physicalOutput(toneMapped(applyFog(color, P))), base.a));
     return;
   }
   if (lit && SHADING == SHADING_GOURAUD) {
@@ -89,5 +105,5 @@ void main() {
     color = litColor(lightSurface(draw, P, N, emissiveColor(draw, texCoord)),
                      base.rgb);
   }
-  outColor = vec4(toneMapped(applyFog(color, P)), base.a);
+  writeColor(vec4(toneMapped(applyFog(color, P)), base.a));
 }

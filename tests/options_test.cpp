@@ -44,8 +44,8 @@ TEST(Options, HelpListsEveryOptionAndABatchLineTakesTheMarkedOnes) {
     EXPECT_EQ(refused, !option.perScene) << line.error;
     perScene += option.perScene;
   }
-  EXPECT_EQ(perScene, 18) << "-w --width -h --height --size --shading --msaa --headlight "
-                             "--tone-mapping --background --exposure --texture-filter --time --step --frames "
+  EXPECT_EQ(perScene, 19) << "-w --width -h --height --size --shading --msaa --headlight "
+                             "--tone-mapping --background --oit --exposure --texture-filter --time --step --frames "
                              "--fps --max-triangles --max-instances";
   const char* unknown[] = {"vkx3d", "--bogus"};
   EXPECT_EQ(parseOptions(2, unknown).error, "unknown option '--bogus'");

@@ -129,6 +129,8 @@ struct RenderOptions {
   // in R, G and B, which are the same as without alpha), the coverage at edges, and
   // transparent surfaces blended over.
   bool alpha = false;
+  // As --oit: transparent surfaces order-independently (weighted blended), not sorted.
+  bool oit = false;
 };
 
 // A Vulkan device with its pipelines and render target, reused from render to render.

@@ -144,7 +144,7 @@ NB_MODULE(_vkx3d, m) {
           "render",
           [](vkx3d::Renderer& r, const vkx3d::World& world, uint32_t width, uint32_t height, int shading,
              uint32_t msaa, int textureFilter, std::optional<bool> headlight, bool alpha, bool depth,
-             int toneMapping, float exposure) -> nb::object {
+             int toneMapping, float exposure, bool oit) -> nb::object {
             vkx3d::RenderOptions options{.width = width,
                                          .height = height,
                                          .shading = vkx3d::Shading(shading),
@@ -153,7 +153,8 @@ NB_MODULE(_vkx3d, m) {
                                          .headlight = headlight,
                                          .toneMapping = vkx3d::ToneMapping(toneMapping),
                                          .exposure = exposure,
-                                         .alpha = alpha};
+                                         .alpha = alpha,
+                                         .oit = oit};
             vkx3d::Image image;
             vkx3d::DepthImage depthImage;
             {
@@ -166,7 +167,7 @@ NB_MODULE(_vkx3d, m) {
             return nb::make_tuple(picture, arrayOf(std::move(depthImage.distance), {h, w}));
           },
           "world"_a, "width"_a, "height"_a, "shading"_a, "msaa"_a, "texture_filter"_a, "headlight"_a.none(),
-          "alpha"_a, "depth"_a, "tone_mapping"_a, "exposure"_a);
+          "alpha"_a, "depth"_a, "tone_mapping"_a, "exposure"_a, "oit"_a);
 
   // (mae, max, share, (bias r, g, b), psnr)
   m.def(

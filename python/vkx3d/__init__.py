@@ -139,14 +139,16 @@ class _RenderKeywords:
     depth: bool
     tone_mapping: int
     exposure: float
+    oit: bool
 
     @staticmethod
     def check(width: Any = 800, height: Any = 600, shading: Any = "phong", msaa: Any = 4,
               headlight: Any = None, texture_filter: Any = "trilinear", alpha: Any = False,
-              depth: Any = False, tone_mapping: Any = "none", exposure: Any = 1.0) -> "_RenderKeywords":
+              depth: Any = False, tone_mapping: Any = "none", exposure: Any = 1.0,
+              oit: Any = False) -> "_RenderKeywords":
         if msaa not in _MSAA or isinstance(msaa, bool):
             raise ValueError(f"msaa must be 1, 2, 4 or 8, not {msaa!r}")
-        for name, flag in (("alpha", alpha), ("depth", depth)):
+        for name, flag in (("alpha", alpha), ("depth", depth), ("oit", oit)):
             if not isinstance(flag, (bool, np.bool_)):
                 raise ValueError(f"{name} must be True or False, not {flag!r}")
         if (isinstance(exposure, bool) or not isinstance(exposure, (int, float, np.number))
@@ -157,7 +159,7 @@ class _RenderKeywords:
                                _choice("texture_filter", texture_filter, TEXTURE_FILTERS),
                                _optional_bool("headlight", headlight), bool(alpha), bool(depth),
                                _choice("tone_mapping", tone_mapping, TONE_MAPPINGS),
-                               float(exposure))
+                               float(exposure), bool(oit))
 
 
 # --- Scene ---------------------------------------------------------------------------------
@@ -287,13 +289,13 @@ class Scene:
     def render(self, width: int = 800, height: int = 600, shading: str = "phong",
                time: Optional[float] = None, msaa: int = 4, headlight: Optional[bool] = None,
                texture_filter: str = "trilinear", alpha: bool = False, depth: bool = False,
-               tone_mapping: str = "none", exposure: float = 1.0
+               tone_mapping: str = "none", exposure: float = 1.0, oit: bool = False
                ) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
         """Renders with the shared default ``Renderer``; the keywords are ``vkx3d.render``'s."""
         return _default_renderer().render(self, width=width, height=height, shading=shading,
                                           time=time, msaa=msaa, headlight=headlight,
                                           texture_filter=texture_filter, alpha=alpha, depth=depth,
-                                          tone_mapping=tone_mapping, exposure=exposure)
+                                          tone_mapping=tone_mapping, exposure=exposure, oit=oit)
 
     def probe(self, x: int, y: int, width: int = 800, height: int = 600,
               shading: str = "phong", **keywords: Any) -> dict:
@@ -427,11 +429,11 @@ class Renderer:
                shading: str = "phong", time: Optional[float] = None, msaa: int = 4,
                headlight: Optional[bool] = None, texture_filter: str = "trilinear",
                alpha: bool = False, depth: bool = False, tone_mapping: str = "none",
-               exposure: float = 1.0
+               exposure: float = 1.0, oit: bool = False
                ) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
         """``vkx3d.render`` on this Renderer's device."""
         kw = _RenderKeywords.check(width, height, shading, msaa, headlight, texture_filter,
-                                   alpha, depth, tone_mapping, exposure)
+                                   alpha, depth, tone_mapping, exposure, oit)
         if isinstance(scene, Scene):
             if time is not None and _time(time) != scene.time:
                 scene.at(time)
@@ -440,7 +442,7 @@ class Renderer:
         with self._lock:
             return self._live().render(scene._world, kw.width, kw.height, kw.shading, kw.msaa,
                                        kw.texture_filter, kw.headlight, kw.alpha, kw.depth,
-                                       kw.tone_mapping, kw.exposure)
+                                       kw.tone_mapping, kw.exposure, kw.oit)
 
 
 _default: Optional[Renderer] = None
@@ -459,7 +461,7 @@ def render(scene: Union[PathLike, Scene], width: int = 800, height: int = 600,
            shading: str = "phong", time: Optional[float] = None, msaa: int = 4,
            headlight: Optional[bool] = None, texture_filter: str = "trilinear",
            alpha: bool = False, depth: bool = False, tone_mapping: str = "none",
-           exposure: float = 1.0
+           exposure: float = 1.0, oit: bool = False
            ) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
     """Renders a scene (a path or a ``Scene``) to a ``(height, width, 3)`` uint8 array, rows top
     to bottom: the pixels ``vkx3d --offscreen`` writes with the same options.
@@ -472,12 +474,13 @@ def render(scene: Union[PathLike, Scene], width: int = 800, height: int = 600,
     distances along the view direction in scene units, ``numpy.inf`` where nothing was drawn
     (the nearest opaque surface: transparent ones write no depth); ``tone_mapping``: one of
     ``TONE_MAPPINGS`` and ``exposure``: as ``--tone-mapping`` and ``--exposure`` (X_ITE's
-    ToneMapping and Exposure options). Uses one shared Renderer.
+    ToneMapping and Exposure options); ``oit``: transparency order-independently, as ``--oit``.
+    Uses one shared Renderer.
     """
     return _default_renderer().render(scene, width=width, height=height, shading=shading,
                                       time=time, msaa=msaa, headlight=headlight,
                                       texture_filter=texture_filter, alpha=alpha, depth=depth,
-                                      tone_mapping=tone_mapping, exposure=exposure)
+                                      tone_mapping=tone_mapping, exposure=exposure, oit=oit)
 
 
 # --- diff ----------------------------------------------------------------------------------

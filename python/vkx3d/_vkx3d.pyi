@@ -42,7 +42,8 @@ class Renderer:
     @property
     def notes(self) -> List[str]: ...
     def render(self, world: World, width: int, height: int, shading: int, msaa: int,
-               texture_filter: int, headlight: Optional[bool], alpha: bool, depth: bool
+               texture_filter: int, headlight: Optional[bool], alpha: bool, depth: bool,
+               tone_mapping: int, exposure: float, oit: bool
                ) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]: ...
 
 def compare(a: np.ndarray, b: np.ndarray, threshold: int

@@ -248,13 +248,15 @@ Image Renderer::render(const World& world, const RenderOptions& options, DepthIm
            .shading = options.shading,
            .transparentBackground = options.alpha,
            .toneMapping = options.toneMapping,
-           .exposure = options.exposure},
+           .exposure = options.exposure,
+           .oit = options.oit},
           {.width = options.width,
            .height = options.height,
            .shading = options.shading,
            .samples = samples,
            .textureFilter = options.textureFilter,
-           .keepDepth = depth != nullptr},
+           .keepDepth = depth != nullptr,
+           .oit = options.oit},
           [&](const gpu::Readback& read) {
             picture = imageOf(read, options.alpha ? 4 : 3);
             if (depth)

@@ -165,6 +165,12 @@ const std::vector<OptionSpec>& optionTable() {
          if (v != "scene" && v != "transparent") return needsOneOf(option, "scene or transparent", v);
          return o.transparentBackground = v == "transparent", std::string();
        }},
+      {{"--oit"}, "",
+       "draw transparent surfaces order-independently (weighted blended,\n"
+       "as X_ITE's OrderIndependentTransparency option): shapes that\n"
+       "intersect look the same from every side (default: sorted back to\n"
+       "front by their centres and blended)",
+       true, [](O& o, S, S) { return o.oit = true, std::string(); }},
       {{"--exposure"}, "E",
        "lit colours times E before the tone mapping (default 1), as X_ITE's\n"
        "Exposure option",

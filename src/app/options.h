@@ -31,6 +31,7 @@ struct Options {
   vkx3d::ToneMapping toneMapping = vkx3d::ToneMapping::None;  // --tone-mapping
   float exposure = 1.0f;                                      // --exposure
   bool transparentBackground = false;  // --background transparent: RGBA PNGs, alpha 0 where no surface
+  bool oit = false;  // --oit: transparency order-independently (gpu/oit.h)
   vkx3d::TextureFilter textureFilter = vkx3d::TextureFilter::Trilinear;
   std::string device;             // substring of the Vulkan device name
   std::string root;  // --root: the folder every file a scene names must lie in; empty: anywhere

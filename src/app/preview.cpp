@@ -56,6 +56,7 @@ int runPreview(const Options& o, scene::World& first) {
                                .shading = o.shading,
                                .toneMapping = o.toneMapping,
                                .exposure = o.exposure,
+                               .oit = o.oit,
                                .msaa = o.msaa,
                                .deviceName = o.device,
                                .validation = o.validation,

@@ -58,7 +58,8 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
                                .textureFilter = o.textureFilter,
                                .toneMapping = o.toneMapping,
                                .exposure = o.exposure,
-                               .keepAlpha = o.transparentBackground};
+                               .keepAlpha = o.transparentBackground,
+                               .oit = o.oit};
   const auto start = Clock::now();
   auto phase = Clock::now();
   gpu::GpuScene gpuScene =
@@ -95,7 +96,8 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
                                                          .shading = shading,
                                                          .noBackground = o.transparentBackground,
                                                          .toneMapping = o.toneMapping,
-                                                         .exposure = o.exposure},
+                                                         .exposure = o.exposure,
+                                                         .oit = o.oit},
                                               settings);
         const gpu::OffscreenContext::RenderTimes& t = context.lastTimes();
         times.pipelines += t.pipelines;

@@ -80,12 +80,13 @@ OffscreenContext::~OffscreenContext() {
 
 void OffscreenContext::prepareTarget(const RenderSettings& s) {
   if (target_.extent.width == s.width && target_.extent.height == s.height &&
-      target_.samples == s.samples && target_.keepsDepth == s.keepDepth && target_.resolved.image)
+      target_.samples == s.samples && target_.keepsDepth == s.keepDepth &&
+      target_.oit.exists() == s.oit && target_.resolved.image)
     return;
   destroyBuffer(device_, readback_);
   destroyBuffer(device_, depthReadback_);
   destroyRenderTarget(device_, target_);
-  target_ = createRenderTarget(device_, {s.width, s.height}, s.samples, s.keepDepth);
+  target_ = createRenderTarget(device_, {s.width, s.height}, s.samples, s.keepDepth, s.oit);
   readback_ = createHostBuffer(device_, VkDeviceSize(s.width) * s.height * 4,
                                VK_BUFFER_USAGE_TRANSFER_DST_BIT, /*cached=*/true);
   if (s.keepDepth)
@@ -102,7 +103,8 @@ image::Image OffscreenContext::render(const scene::DrawList& drawList,
                                       .shading = settings.shading,
                                       .noBackground = settings.keepAlpha,
                                       .toneMapping = settings.toneMapping,
-                                      .exposure = settings.exposure},
+                                      .exposure = settings.exposure,
+                                      .oit = settings.oit},
                               settings);
     destroyGpuScene(device_, scene);
     return out;

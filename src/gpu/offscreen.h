@@ -24,6 +24,7 @@ struct RenderSettings {
   // render(): the picture with its alpha, its colours divided by it (FrameParams::noBackground
   // leaves them premultiplied), as a PNG with a transparent background stores them.
   bool keepAlpha = false;
+  bool oit = false;  // the target gets OIT targets (oit.h); FrameParams::oit uses them
 };
 
 // What a render read back, in the target's bottom-up rows: RGBA8, and with keepDepth the

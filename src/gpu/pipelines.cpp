@@ -14,7 +14,9 @@
 #include "background_frag.h"
 #include "background_vert.h"
 #include "lines_vert.h"
+#include "gpu/oit.h"
 #include "mesh_frag.h"
+#include "mesh_oit_frag.h"
 #include "mesh_variants.h"
 #include "mesh_vert.h"
 #include "shadow_vert.h"
@@ -147,6 +149,11 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
     std::array<VkDescriptorSetLayout, 2> backgroundSets{sceneSetLayout, backgroundSetLayout};
     layoutInfo.pSetLayouts = backgroundSets.data();
     VK_CHECK(vkCreatePipelineLayout(device_.device, &layoutInfo, nullptr, &backgroundLayout));
+    oitSetLayout = createOitSetLayout(device_.device);
+    VkPipelineLayoutCreateInfo oitInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                       .setLayoutCount = 1,
+                                       .pSetLayouts = &oitSetLayout};
+    VK_CHECK(vkCreatePipelineLayout(device_.device, &oitInfo, nullptr, &oitLayout));
 
     cacheFile_ = pipelineCacheFile(device_.properties);
     std::vector<char> initial = cacheFile_.empty() ? std::vector<char>{}
@@ -203,6 +210,10 @@ void Pipelines::release() {
   if (backgroundSetLayout) vkDestroyDescriptorSetLayout(device_.device, backgroundSetLayout, nullptr);
   backgroundLayout = VK_NULL_HANDLE;
   backgroundSetLayout = VK_NULL_HANDLE;
+  if (oitLayout) vkDestroyPipelineLayout(device_.device, oitLayout, nullptr);
+  if (oitSetLayout) vkDestroyDescriptorSetLayout(device_.device, oitSetLayout, nullptr);
+  oitLayout = VK_NULL_HANDLE;
+  oitSetLayout = VK_NULL_HANDLE;
   if (textureSetLayout) vkDestroyDescriptorSetLayout(device_.device, textureSetLayout, nullptr);
   if (sceneSetLayout) vkDestroyDescriptorSetLayout(device_.device, sceneSetLayout, nullptr);
   cache_ = VK_NULL_HANDLE;
@@ -212,9 +223,11 @@ void Pipelines::release() {
 
 VkPipeline Pipelines::get(PipelineKey key) {
   if (key.kind == PipelineKey::Kind::Shadow) key = {.kind = PipelineKey::Kind::Shadow};  // one
+  else if (key.kind == PipelineKey::Kind::OitCompose) key = {.kind = key.kind, .samples = key.samples};
   else if (key.kind == PipelineKey::Kind::Background || !specialized_) key.features = FEATURES_ALL;
-  // Keys that get the same precompiled shaders share one pipeline.
-  else if (const MeshShaderVariant* v = meshVariant(key.shading, key.features)) key.features = v->features;
+  // Keys that get the same precompiled shaders share one pipeline (none has OIT's outputs).
+  else if (const MeshShaderVariant* v = key.oit ? nullptr : meshVariant(key.shading, key.features))
+    key.features = v->features;
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second;
   auto start = std::chrono::steady_clock::now();
@@ -276,6 +289,8 @@ VkPipeline Pipelines::createShadow() {
 
 VkPipeline Pipelines::create(const PipelineKey& key) {
   if (key.kind == PipelineKey::Kind::Shadow) return createShadow();
+  if (key.kind == PipelineKey::Kind::OitCompose)
+    return createOitComposePipeline(device_.device, cache_, oitLayout, key.samples);
   const bool background = key.kind == PipelineKey::Kind::Background;
   // Lines are drawn as triangles by lines.vert, which pulls its own vertices.
   const bool lines = !background && key.topology == scene::Topology::Lines;
@@ -283,7 +298,7 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
   // Precompiled mesh shaders have their constants frozen: the specialization info below
   // names constants they no longer have, which Vulkan ignores. Lines keep lines.vert.
   const MeshShaderVariant* variant =
-      background || key.features == FEATURES_ALL ? nullptr : meshVariant(key.shading, key.features);
+      background || key.oit || key.features == FEATURES_ALL ? nullptr : meshVariant(key.shading, key.features);
   VkShaderModule vert =
       background ? createShaderModule(device_.device, background_vert_spv, sizeof(background_vert_spv))
       : lines    ? createShaderModule(device_.device, lines_vert_spv, sizeof(lines_vert_spv))
@@ -294,6 +309,7 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
     frag = background
                ? createShaderModule(device_.device, background_frag_spv, sizeof(background_frag_spv))
            : variant ? createShaderModule(device_.device, variant->frag, variant->fragBytes)
+           : key.oit ? createShaderModule(device_.device, mesh_oit_frag_spv, sizeof(mesh_oit_frag_spv))
                      : createShaderModule(device_.device, mesh_frag_spv, sizeof(mesh_frag_spv));
   } catch (...) {
     vkDestroyShaderModule(device_.device, vert, nullptr);
@@ -360,14 +376,16 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
       .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                         VK_COLOR_COMPONENT_B_BIT |
                         (background ? VkColorComponentFlags(0) : VkColorComponentFlags(VK_COLOR_COMPONENT_A_BIT))};
+  const std::array<VkPipelineColorBlendAttachmentState, 2> oitBlend = oitBlendAttachments();
   VkPipelineColorBlendStateCreateInfo blend{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-      .attachmentCount = 1,
-      .pAttachments = &blendAttachment};
-  VkFormat colorFormat = kColorFormat;
+      .attachmentCount = key.oit ? 2u : 1u,
+      .pAttachments = key.oit ? oitBlend.data() : &blendAttachment};
+  const std::array<VkFormat, 2> colorFormats{kColorFormat, kColorFormat};
+  const std::array<VkFormat, 2> oitFormats{kOitAccumulatedFormat, kOitWeightFormat};
   VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-                                          .colorAttachmentCount = 1,
-                                          .pColorAttachmentFormats = &colorFormat,
+                                          .colorAttachmentCount = key.oit ? 2u : 1u,
+                                          .pColorAttachmentFormats = key.oit ? oitFormats.data() : colorFormats.data(),
                                           .depthAttachmentFormat = kDepthFormat};
   VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
                                     .pNext = &rendering,

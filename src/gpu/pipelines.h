@@ -24,17 +24,18 @@ constexpr uint32_t kBackgroundFaces = 6;  // scene::Background::faceTextures
 
 struct PipelineKey {
   // Shadow: depth only, into a shadow map (shadow_maps.h); shading, topology, blending, samples
-  // and features are ignored.
-  enum class Kind { Mesh, Background, Shadow } kind = Kind::Mesh;
+  // and features are ignored. OitCompose: --oit's last pass (oit.h), at `samples`.
+  enum class Kind { Mesh, Background, Shadow, OitCompose } kind = Kind::Mesh;
   Shading shading = Shading::Phong;
   scene::Topology topology = scene::Topology::Triangles;
   bool blended = false;  // transparent: alpha blending, no depth writes
+  bool oit = false;      // blended into --oit's two targets (oit.h) instead of the colour
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   // FEATURE_* bits (shaders/shared.h) the mesh shaders are specialized to; ignored for the
   // background.
   uint32_t features = FEATURES_ALL;
   // Cull mode and front face are dynamic state: they change per draw without a new pipeline.
-  auto tie() const { return std::tie(kind, shading, topology, blended, samples, features); }
+  auto tie() const { return std::tie(kind, shading, topology, blended, oit, samples, features); }
   bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
 };
 
@@ -62,6 +63,9 @@ class Pipelines {
   // The background pass: set 0 as above, set 1 the panorama's six faces (background.frag).
   VkDescriptorSetLayout backgroundSetLayout = VK_NULL_HANDLE;
   VkPipelineLayout backgroundLayout = VK_NULL_HANDLE;
+  // The OIT compose pass: set 0 its two targets (oit.h).
+  VkDescriptorSetLayout oitSetLayout = VK_NULL_HANDLE;
+  VkPipelineLayout oitLayout = VK_NULL_HANDLE;
 
  private:
   VkPipeline create(const PipelineKey& key);

@@ -12,15 +12,17 @@
 namespace gpu {
 
 RenderTarget createRenderTarget(const Device& device, VkExtent2D extent,
-                                VkSampleCountFlagBits samples, bool keepDepth) {
+                                VkSampleCountFlagBits samples, bool keepDepth, bool oit) {
   RenderTarget t{.extent = extent, .samples = samples, .keepsDepth = keepDepth};
   const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
   try {
+    // With OIT the multisampled colour is stored between passes: not transient.
     if (msaa)
       t.multisampled = createImage(device, extent, kColorFormat,
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                       VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                                       (oit ? 0 : VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT),
                                    samples);
+    if (oit) t.oit = createOitTargets(device, extent, samples);
     t.depth = createImage(device, extent, kDepthFormat,
                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
                               (keepDepth && !msaa ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0),
@@ -45,6 +47,7 @@ void destroyRenderTarget(const Device& device, RenderTarget& t) {
   destroyImage(device, t.depth);
   destroyImage(device, t.resolved);
   destroyImage(device, t.depthResolved);
+  destroyOitTargets(device, t.oit);
 }
 
 namespace {
@@ -160,6 +163,13 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 
+  const std::vector<uint32_t> order = drawOrder(scene, viewFromWorld);
+  const size_t firstTransparent = size_t(
+      std::find_if(order.begin(), order.end(), [&](uint32_t i) { return scene.calls[i].transparent; }) -
+      order.begin());
+  // --oit: the opaque pass keeps its colour and depth for the two passes after it (oit.h).
+  const bool oit = params.oit && target.oit.exists() && firstTransparent < order.size();
+
   const scene::Background& bg = scene.background;
   const glm::vec3 sky = bg.skyColor.empty() ? glm::vec3(0.0f) : bg.skyColor[0];  // X3D default: black
   const glm::vec3 clear = params.noBackground ? glm::vec3(0.0f) : scene::toneMapped(sky, params.toneMapping, params.exposure);
@@ -167,11 +177,11 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
       .imageView = msaa ? target.multisampled.view : target.resolved.view,
       .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
-      .resolveImageView = msaa ? target.resolved.view : VK_NULL_HANDLE,
+      .resolveMode = msaa && !oit ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
+      .resolveImageView = msaa && !oit ? target.resolved.view : VK_NULL_HANDLE,
       .resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
       .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-      .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
+      .storeOp = msaa && !oit ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
       .clearValue = {.color = {{clear.r, clear.g, clear.b,
                                 params.transparentBackground || params.noBackground ? 0.0f : 1.0f - bg.transparency}}}};
   // A kept depth buffer: sample 0 of each pixel (a depth that some surface really has there,
@@ -185,8 +195,8 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
       .resolveImageView = resolveDepth ? target.depthResolved.view : VK_NULL_HANDLE,
       .resolveImageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
       .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-      .storeOp = target.keepsDepth && !msaa ? VK_ATTACHMENT_STORE_OP_STORE
-                                            : VK_ATTACHMENT_STORE_OP_DONT_CARE,
+      .storeOp = (target.keepsDepth && !msaa) || oit ? VK_ATTACHMENT_STORE_OP_STORE
+                                                     : VK_ATTACHMENT_STORE_OP_DONT_CARE,
       .clearValue = {.depthStencil = {0.0f, 0}}};
   VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                             .renderArea = {{0, 0}, target.extent},
@@ -218,36 +228,69 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
       scene.features | (params.toneMapping != ToneMapping::None || params.exposure != 1.0f ? FEATURE_TONE_MAPPING : 0u);
   VkCullModeFlags boundCull = VK_CULL_MODE_FLAG_BITS_MAX_ENUM;
   VkFrontFace boundFront = VK_FRONT_FACE_MAX_ENUM;
-  for (uint32_t i : drawOrder(scene, viewFromWorld)) {
-    const DrawCall& call = scene.calls[i];
-    if (call.indexCount == 0) continue;
-    VkPipeline pipeline = pipelines.get({.shading = params.shading,
-                                         .topology = call.topology,
-                                         .blended = call.transparent,
-                                         .samples = target.samples,
-                                         .features = features});
-    if (pipeline != bound) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      bound = pipeline;
+  auto drawCalls = [&](size_t begin, size_t end, bool intoOitTargets) {
+    for (size_t n = begin; n < end; ++n) {
+      const DrawCall& call = scene.calls[order[n]];
+      if (call.indexCount == 0) continue;
+      VkPipeline pipeline = pipelines.get({.shading = params.shading,
+                                           .topology = call.topology,
+                                           .blended = call.transparent,
+                                           .oit = intoOitTargets,
+                                           .samples = target.samples,
+                                           .features = features});
+      if (pipeline != bound) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        bound = pipeline;
+      }
+      if (call.textureSet != boundTexture) {
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 1, 1,
+                                &scene.textureSets[call.textureSet], 0, nullptr);
+        boundTexture = call.textureSet;
+      }
+      if (call.cullMode != boundCull) vkCmdSetCullMode(cmd, boundCull = call.cullMode);
+      // Upside down, counter-clockwise on screen is clockwise in the framebuffer.
+      VkFrontFace front = call.frontFace == VK_FRONT_FACE_COUNTER_CLOCKWISE
+                              ? VK_FRONT_FACE_CLOCKWISE
+                              : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+      if (front != boundFront) vkCmdSetFrontFace(cmd, boundFront = front);
+      if (call.topology == scene::Topology::Lines)  // lines.vert: 6 vertices a segment
+        vkCmdDraw(cmd, call.indexCount / 2 * 6, call.instanceCount, 0, call.firstInstance);
+      else
+        vkCmdDrawIndexed(cmd, call.indexCount, call.instanceCount, call.firstIndex,
+                         call.vertexOffset, call.firstInstance);
     }
-    if (call.textureSet != boundTexture) {
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 1, 1,
-                              &scene.textureSets[call.textureSet], 0, nullptr);
-      boundTexture = call.textureSet;
-    }
-    if (call.cullMode != boundCull) vkCmdSetCullMode(cmd, boundCull = call.cullMode);
-    // Upside down, counter-clockwise on screen is clockwise in the framebuffer.
-    VkFrontFace front = call.frontFace == VK_FRONT_FACE_COUNTER_CLOCKWISE
-                            ? VK_FRONT_FACE_CLOCKWISE
-                            : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    if (front != boundFront) vkCmdSetFrontFace(cmd, boundFront = front);
-    if (call.topology == scene::Topology::Lines)  // lines.vert: 6 vertices a segment
-      vkCmdDraw(cmd, call.indexCount / 2 * 6, call.instanceCount, 0, call.firstInstance);
-    else
-      vkCmdDrawIndexed(cmd, call.indexCount, call.instanceCount, call.firstIndex,
-                       call.vertexOffset, call.firstInstance);
-  }
+  };
+  drawCalls(0, oit ? firstTransparent : order.size(), false);
   vkCmdEndRendering(cmd);
+  if (oit) {
+    // The transparent draws into the OIT targets, tested against the opaque depth...
+    memoryBarrier(cmd, depthStage, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStage,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    beginOitAccumulation(cmd, target.oit, target.depth, target.extent, msaa,
+                         target.keepsDepth && !msaa);
+    drawCalls(firstTransparent, order.size(), true);
+    endOitAccumulation(cmd, target.oit);
+    // ... then composed over the opaque picture, which is resolved at the end of this pass.
+    memoryBarrier(cmd, colorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, colorStage,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo over = color;
+    over.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    over.resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE;
+    over.resolveImageView = msaa ? target.resolved.view : VK_NULL_HANDLE;
+    over.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo compose{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                            .renderArea = {{0, 0}, target.extent},
+                            .layerCount = 1,
+                            .colorAttachmentCount = 1,
+                            .pColorAttachments = &over};
+    vkCmdBeginRendering(cmd, &compose);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      pipelines.get({.kind = PipelineKey::Kind::OitCompose, .samples = target.samples}));
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.oitLayout, 0, 1,
+                            &target.oit.set, 0, nullptr);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+    vkCmdEndRendering(cmd);
+  }
   stamp(2);
 
   imageBarrier(cmd, target.resolved.image, VK_IMAGE_ASPECT_COLOR_BIT,

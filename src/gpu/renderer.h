@@ -1,10 +1,12 @@
 // Drawing a GpuScene into a RenderTarget: the background, the opaque draws in scene order, then
-// the transparent ones back to front. The window and the offscreen path both use it.
+// the transparent ones back to front (or, with --oit, in any order through oit.h). The window
+// and the offscreen path both use it.
 #pragma once
 #include <vulkan/vulkan.h>
 
 #include "gpu/device.h"
 #include "gpu/gpu_scene.h"
+#include "gpu/oit.h"
 #include "gpu/pipelines.h"
 #include "gpu/resources.h"
 #include "scene/drawlist.h"
@@ -23,11 +25,13 @@ struct RenderTarget {
   // in depthResolved) and left in TRANSFER_SRC_OPTIMAL: depthToCopy() is the image to read.
   bool keepsDepth = false;
   Image depthResolved;  // only when keepsDepth and samples > 1
+  OitTargets oit;       // only when made for --oit (FrameParams::oit)
   const Image& depthToCopy() const { return samples == VK_SAMPLE_COUNT_1_BIT ? depth : depthResolved; }
 };
 
 RenderTarget createRenderTarget(const Device& device, VkExtent2D extent,
-                                VkSampleCountFlagBits samples, bool keepDepth = false);
+                                VkSampleCountFlagBits samples, bool keepDepth = false,
+                                bool oit = false);
 void destroyRenderTarget(const Device& device, RenderTarget& target);
 
 // What may change from frame to frame without touching the GpuScene.
@@ -42,6 +46,9 @@ struct FrameParams {
   bool noBackground = false;
   ToneMapping toneMapping = ToneMapping::None;  // shaders/tone_mapping.glsl
   float exposure = 1.0f;
+  // Transparent draws order-independently (oit.h) when the target has OIT targets; otherwise
+  // sorted back to front and blended.
+  bool oit = false;
 };
 
 // With a pool of kPassTimestamps queries, record() resets it and writes a GPU timestamp before

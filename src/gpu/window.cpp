@@ -180,12 +180,13 @@ void Window::init(const scene::DrawList& drawList, std::atomic<uint32_t>* messag
             .headlight = drawList.headlight,
             .shading = settings.shading,
             .toneMapping = settings.toneMapping,
-            .exposure = settings.exposure};
+            .exposure = settings.exposure,
+            .oit = settings.oit};
   setScene(drawList, false);
   int w, h;
   glfwGetFramebufferSize(window_, &w, &h);
   swapchain_ = createSwapchain(device, surface_, uint32_t(w), uint32_t(h), VK_NULL_HANDLE);
-  target_ = createRenderTarget(device, swapchain_.extent, samples_);
+  target_ = createRenderTarget(device, swapchain_.extent, samples_, false, frame_.oit);
 
   VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   VK_CHECK(vkCreateSemaphore(device.device, &semInfo, nullptr, &acquired_));
@@ -273,7 +274,7 @@ void Window::recreateTarget() {
   const Device& device = *device_;
   vkDeviceWaitIdle(device.device);
   destroyRenderTarget(device, target_);
-  target_ = createRenderTarget(device, swapchain_.extent, samples_);
+  target_ = createRenderTarget(device, swapchain_.extent, samples_, false, frame_.oit);
   needsDraw_ = true;
   targetCurrent_ = false;
 }

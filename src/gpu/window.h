@@ -22,6 +22,7 @@ struct WindowSettings {
   Shading shading = Shading::Phong;
   ToneMapping toneMapping = ToneMapping::None;
   float exposure = 1.0f;
+  bool oit = false;  // --oit (oit.h)
   uint32_t msaa = 4;
   std::string deviceName;
   bool validation = false;

@@ -190,6 +190,16 @@ def test_an_image_too_large_for_the_device_is_a_device_error(renderer):
         renderer.render(vkx3d.loads(TURNING), width=1 << 20, height=4)
 
 
+def test_oit_is_the_command_lines(renderer, cli, tmp_path):
+    scene = vkx3d.load(REPO / "scenes" / "oit.x3d")
+    expected = cli_picture(cli, tmp_path, REPO / "scenes" / "oit.x3d", "oit", "--oit")
+    got = renderer.render(scene, width=SIZE[0], height=SIZE[1], oit=True)
+    assert np.array_equal(got, expected)
+    assert not np.array_equal(renderer.render(scene, width=SIZE[0], height=SIZE[1]), expected)
+    with pytest.raises(ValueError, match="oit must be True or False"):
+        renderer.render(scene, oit="yes")
+
+
 def test_tone_mapping_and_exposure_are_the_command_lines(renderer, cli, tmp_path):
     scene = vkx3d.load(REPO / "scenes" / "tone_mapping.x3d")
     for name in vkx3d.TONE_MAPPINGS:
