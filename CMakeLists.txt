@@ -164,7 +164,7 @@ add_library(vkx3d_gpu STATIC
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
   src/gpu/shader_features.cpp
-  src/gpu/shadow_maps.cpp src/gpu/oit.cpp
+  src/gpu/shadow_maps.cpp src/gpu/oit.cpp src/gpu/scene_pass.cpp src/gpu/cube_captures.cpp
   src/gpu/gpu_scene.cpp
   src/gpu/gpu_vertex.cpp
   src/gpu/renderer.cpp

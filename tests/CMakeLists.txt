@@ -10,7 +10,7 @@ get_filename_component(REFS_DIR ${CMAKE_SOURCE_DIR}/../shared/refs ABSOLUTE)
 set(CPU_TESTS fields long_attributes parser encodings options world url_root grouping inline prototypes geometry
     geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer events scripts sensors drag_sensors key_sensors xml_writer shadows)
 set(DEVICE_TESTS appearance materials render conformance cli animation probe tools window
-    bad_input instancing batch shader_features encoding_render tone_mapping oit)
+    bad_input instancing batch shader_features encoding_render tone_mapping oit cube_captures)
 if(VKX3D_TSAN)
   set(DEVICE_TESTS)
 endif()
@@ -34,6 +34,7 @@ add_dependencies(cli_test vkx3d)
 add_dependencies(tools_test vkx3d)
 add_dependencies(tone_mapping_test vkx3d)
 add_dependencies(oit_test vkx3d)
+add_dependencies(cube_captures_test vkx3d)
 
 # `cmake --build build --target report` (`make report` with the Makefile generator): runs the
 # conformance cases with VKX3D_REPORT_DIR set, so each leaves its images and numbers in

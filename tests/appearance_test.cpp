@@ -341,6 +341,42 @@ TEST(ImageCubeMapTexture, CrossAndPanoramaMakeCubesAndOtherShapesAreWarned) {
   EXPECT_LT(brightness(3), 0.6 * brightness(2));
 }
 
+// A GeneratedCubeMapTexture is a cube with no texels, drawn by the renderer at the origin of
+// its first Shape's coordinate system (its axes without their scale), with its update mode; a
+// size out of range is one warning and no texture, an unknown mode NONE with a warning.
+TEST(GeneratedCubeMapTexture, PlacedAtItsShapesOriginWithItsUpdateMode) {
+  Flattened f = flattenFile(tempDir() / "s.x3d",
+      "<Transform translation='1 2 3' rotation='0 1 0 1.5707963' scale='2 2 2'>"
+      "<Shape><Appearance><GeneratedCubeMapTexture DEF='g' update='ALWAYS' size='32'/></Appearance><Box/></Shape>"
+      "</Transform>"
+      "<Shape><Appearance><GeneratedCubeMapTexture USE='g'/></Appearance><Sphere/></Shape>"
+      "<Shape><Appearance><GeneratedCubeMapTexture update='NEXT_FRAME_ONLY'/></Appearance><Box/></Shape>\n"
+      "<Shape><Appearance><GeneratedCubeMapTexture size='0'/></Appearance><Box/></Shape>\n"
+      "<Shape><Appearance><GeneratedCubeMapTexture update='SOMETIMES'/></Appearance><Box/></Shape>");
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 2u) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_EQ(f.parsed.diagnostics.items[0].loc.line, 2);
+  EXPECT_NE(f.parsed.diagnostics.items[0].message.find("size 0 is not 1 to 2048"), std::string::npos);
+  EXPECT_EQ(f.parsed.diagnostics.items[1].loc.line, 3);
+  EXPECT_NE(f.parsed.diagnostics.items[1].message.find("update 'SOMETIMES'"), std::string::npos);
+  ASSERT_EQ(f.list.draws.size(), 5u);
+  ASSERT_EQ(f.list.generatedCubes.size(), 3u);
+  EXPECT_EQ(f.list.draws[0].texture, f.list.draws[1].texture) << "one cube, where it was first used";
+  EXPECT_EQ(f.list.draws[3].texture, -1);
+  const scene::GeneratedCube& first = f.list.generatedCubes[0];
+  ASSERT_EQ(size_t(f.list.draws[0].texture), first.texture);
+  const Texture& t = f.list.textures[first.texture];
+  EXPECT_TRUE(t.cube && t.generated && t.rgba.empty());
+  EXPECT_EQ(t.width, 32u);
+  EXPECT_EQ(first.update, scene::CubeUpdate::Always);
+  const glm::vec4 origin = first.worldFromCube * glm::vec4(0, 0, 0, 1);
+  const glm::vec4 x = first.worldFromCube * glm::vec4(1, 0, 0, 0);
+  EXPECT_NEAR(glm::distance(glm::vec3(origin), glm::vec3(1, 2, 3)), 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::distance(glm::vec3(x), glm::vec3(0, 0, -1)), 0.0f, 1e-5f) << "turned, not scaled";
+  EXPECT_EQ(f.list.generatedCubes[1].update, scene::CubeUpdate::NextFrameOnly);
+  EXPECT_EQ(f.list.textures[f.list.generatedCubes[1].texture].width, 128u) << "the default size";
+  EXPECT_EQ(f.list.generatedCubes[2].update, scene::CubeUpdate::None);
+}
+
 TEST(Fog, TypeAndRangeInWorldUnits) {
   Flattened f = flattenFile(tempDir() / "s.x3d",
       "<Transform scale='2 2 2'><Fog fogType='EXPONENTIAL' visibilityRange='10' color='1 0 0'/>"

@@ -257,6 +257,8 @@ const Measured kOwn[] = {
     {"cube_map",          "xite/cube_map.png",                    Phong,    0.346,  0.748,   0.103},
     // ImageCubeMapTexture from a 4:3 cross and from a 2:1 panorama.
     {"image_cube_map",    "xite/image_cube_map.png",              Phong,    0.144,  0.403,   0.074},
+    // GeneratedCubeMapTexture drawn from inside the scene (update NONE: MAE 12.4, 7.3% over 16).
+    {"generated_cube_map", "xite/generated_cube_map.png",        Phong,    0.242,  0.415,   0.220},
     // TextureBackground: the faces as texture nodes (one repeating, one clamped, one absent).
     {"texture_background", "xite/texture_background.png",        Phong,    0.316,  0.088,   0.142},
     // Shadow maps of a DirectionalLight and a SpotLight (make_shadow_refs.sh). Without the

@@ -4,7 +4,7 @@
 // Format, one line per phase (README "Phase times"):
 //   vkx3d: stats: PHASE MILLISECONDS ms SCOPE
 // PHASE is one of parse, flatten, device, pipelines, upload, first-frame, later-frames,
-// readback, png, gpu-shadow-maps, gpu-main-pass, wall; SCOPE is the scene's path, or `total` for the sums over a run (a batch's
+// readback, png, gpu-shadow-maps, gpu-cube-captures, gpu-main-pass, wall; SCOPE is the scene's path, or `total` for the sums over a run (a batch's
 // scenes plus its one device start; `wall` is the whole process, start to end).
 #pragma once
 #include <chrono>
@@ -21,7 +21,7 @@ struct PhaseTimes {
   double readback = 0;            // the mapped picture to an RGB image, every frame
   double png = 0;                 // encoding and writing, on the writer's thread(s)
   // GPU time of every frame's passes, by timestamps (gpu::OffscreenContext::RenderTimes).
-  double gpuShadowMaps = 0, gpuMainPass = 0;
+  double gpuShadowMaps = 0, gpuCubeCaptures = 0, gpuMainPass = 0;
   PhaseTimes& operator+=(const PhaseTimes& o);
 };
 

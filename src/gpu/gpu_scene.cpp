@@ -7,6 +7,7 @@
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "gpu/cube_captures.h"
 #include "gpu/gpu_vertex.h"
 #include "shared.h"
 
@@ -369,6 +370,7 @@ SceneData sceneData(const scene::DrawList& list) {
                        .frontFace = mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE,
                        .transparent = draw.transparent,
                        .textureSet = textureSet,
+                       .generatedTexture = texture && texture->generated ? draw.texture + 1 : -1,
                        .castsShadow = (d.draws.back().flags & DRAW_CASTS_SHADOW) != 0u,
                        .worldCenter = glm::vec3(draw.worldFromLocal * glm::vec4(mesh.bounds.center(), 1.0f))});
   }
@@ -440,8 +442,14 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   s.textures.reserve(textures.size());
   for (const scene::Texture* t : textures) {
     s.textures.emplace_back();
-    uploadTexture(device, *t, options.textureFilter, s.textures.back());
+    if (t->generated) {
+      createGeneratedCubeImage(device, *t, s.textures.back());
+      s.textures.back().sampler = createSampler(device, false, false, 1, options.textureFilter);
+    } else {
+      uploadTexture(device, *t, options.textureFilter, s.textures.back());
+    }
   }
+  s.captures = createCubeCaptures(device, list, s.textures);
   allocateSets(device, pipelines, s);
 }
 
@@ -455,7 +463,8 @@ bool sameLayout(const GpuScene& s, const SceneData& d, const scene::DrawList& li
       s.lightData.size() != d.lights.size() || s.lightIndexData.size() != d.lightIndices.size() ||
       s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 2 ||
       s.textureSetKeys != d.textureSets || s.shadowMaps.maps.size() != d.shadowMaps.size() ||
-      s.background.faceTextures != list.background.faceTextures)
+      s.background.faceTextures != list.background.faceTextures ||
+      s.captures.size() != list.generatedCubes.size())
     return false;
   for (size_t i = 0; i < d.meshes.size(); ++i)
     if (s.meshes[i].vertexCount != d.meshes[i].vertexCount ||
@@ -514,6 +523,10 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   s.background = list.background;
   s.fog = list.fog;
   s.features = shaderFeatures(list);
+  for (size_t i = 0; i < s.captures.size(); ++i) {  // where the cubes are now
+    s.captures[i].worldFromCube = list.generatedCubes[i].worldFromCube;
+    s.captures[i].update = list.generatedCubes[i].update;
+  }
   return update;
 }
 
@@ -524,6 +537,7 @@ void destroyGpuScene(const Device& device, GpuScene& s) {
   }
   if (s.pool) vkDestroyDescriptorPool(device.device, s.pool, nullptr);
   destroyShadowMaps(device, s.shadowMaps);
+  destroyCubeCaptures(device, s.captures);
   for (Buffer* b : {&s.vertices, &s.indices, &s.draws, &s.lights, &s.lightIndices,
                     &s.backgroundColors, &s.instances, &s.view})
     destroyBuffer(device, *b);

@@ -34,6 +34,7 @@ struct DrawCall {
   VkFrontFace frontFace;
   bool transparent;
   uint32_t textureSet;      // into GpuScene::textureSets
+  int32_t generatedTexture = -1;  // into GpuScene::textures: the GeneratedCubeMapTexture it samples
   bool castsShadow;         // some instance has castShadow TRUE (shadow.vert sorts out which)
   glm::vec3 worldCenter;    // the centre of its bounds, for back-to-front sorting
 };
@@ -41,6 +42,20 @@ struct DrawCall {
 struct GpuTexture {
   Image image;
   VkSampler sampler = VK_NULL_HANDLE;
+};
+
+// A GeneratedCubeMapTexture's cube (scene::GeneratedCube) and what drawing its six faces takes
+// (cube_captures.h).
+struct CubeCapture {
+  uint32_t texture = 0;  // into GpuScene::textures
+  uint32_t size = 0;
+  std::array<VkImageView, 6> faceViews{};  // one 2D view per layer, to draw into
+  Image depth;
+  glm::mat4 worldFromCube{1.0f};
+  scene::CubeUpdate update = scene::CubeUpdate::None;
+  // NEXT_FRAME_ONLY: drawn once for this GpuScene (record() sets it; the scene is otherwise
+  // read-only while recording).
+  mutable bool captured = false;
 };
 
 // Where one DrawList mesh lies in the shared vertex and index buffers.
@@ -74,6 +89,7 @@ struct GpuScene {
   VkDescriptorSet backgroundSet = VK_NULL_HANDLE;  // the panorama's faces (white where none)
   std::vector<DrawCall> calls;
   ShadowMaps shadowMaps;
+  std::vector<CubeCapture> captures;  // one per DrawList::generatedCubes
   scene::Background background;
   scene::Fog fog;
   uint32_t features = FEATURES_ALL;  // the shader features its draws need (shader_features.h)

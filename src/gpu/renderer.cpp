@@ -1,8 +1,9 @@
 #include "gpu/renderer.h"
 
 #include <algorithm>
-#include <glm/gtc/matrix_inverse.hpp>
-#include <numeric>
+
+#include "gpu/cube_captures.h"
+#include "gpu/scene_pass.h"
 
 #include "scene/camera.h"
 #include "scene/flatten.h"
@@ -50,98 +51,22 @@ void destroyRenderTarget(const Device& device, RenderTarget& t) {
   destroyOitTargets(device, t.oit);
 }
 
-namespace {
-
-// A single sky colour is the clear colour; a gradient is drawn by the background pass.
-bool plainBackground(const scene::Background& b) {
-  return b.skyColor.size() <= 1 && b.groundColor.size() <= 1 && !b.hasFaces();
-}
-
-void drawBackground(VkCommandBuffer cmd, Pipelines& pipelines, const GpuScene& scene,
-                    const glm::mat4& clipFromView, const scene::Camera& camera,
-                    VkSampleCountFlagBits samples, ToneMapping toneMapping, float exposure) {
-  // Directions only: the view's rotation, no translation (the sphere is at infinity).
-  glm::mat3 viewFromWorld = glm::transpose(glm::mat3(camera.worldFromView));
-  glm::mat4 clipFromBackground =
-      clipFromView * glm::mat4(viewFromWorld * scene.background.worldFromBackground);
-  GpuBackgroundFrame frame{.backgroundFromClip = glm::inverse(clipFromBackground),
-                           .skyCount = static_cast<uint32_t>(scene.background.skyColor.size()),
-                           .groundCount = static_cast<uint32_t>(scene.background.groundColor.size()),
-                           .toneMapping = static_cast<uint32_t>(toneMapping),
-                           .exposure = exposure};
-  for (uint32_t i = 0; i < kBackgroundFaces; ++i)
-    if (scene.background.faceTextures[i] >= 0) frame.faces |= 1u << i;
-  frame.samples = static_cast<uint32_t>(samples);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                    pipelines.get({.kind = PipelineKey::Kind::Background, .samples = samples}));
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.backgroundLayout, 1, 1,
-                          &scene.backgroundSet, 0, nullptr);
-  vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
-  vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-  vkCmdPushConstants(cmd, pipelines.backgroundLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                     0, sizeof(frame), &frame);
-  vkCmdDraw(cmd, 3, 1, 0, 0);
-}
-
-// Opaque draws in scene order, then transparent ones from the farthest to the nearest centre.
-std::vector<uint32_t> drawOrder(const GpuScene& scene, const glm::mat4& viewFromWorld) {
-  std::vector<uint32_t> order(scene.calls.size());
-  std::iota(order.begin(), order.end(), 0u);
-  auto viewDepth = [&](uint32_t i) {
-    return (viewFromWorld * glm::vec4(scene.calls[i].worldCenter, 1.0f)).z;  // more negative: farther
-  };
-  std::stable_partition(order.begin(), order.end(),
-                        [&](uint32_t i) { return !scene.calls[i].transparent; });
-  auto firstTransparent = std::find_if(order.begin(), order.end(),
-                                       [&](uint32_t i) { return scene.calls[i].transparent; });
-  std::stable_sort(firstTransparent, order.end(),
-                   [&](uint32_t a, uint32_t b) { return viewDepth(a) < viewDepth(b); });
-  return order;
-}
-
-// The per-frame uniform buffer, written in the command stream: after every earlier frame's
-// shaders have read it (a frame in flight may still be drawing), before this frame's read it.
-void updateView(VkCommandBuffer cmd, const GpuScene& scene, const GpuView& view) {
-  const VkPipelineStageFlags2 shaders =
-      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-  memoryBarrier(cmd, shaders, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  vkCmdUpdateBuffer(cmd, scene.view.buffer, 0, sizeof(view), &view);
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, shaders,
-                VK_ACCESS_2_UNIFORM_READ_BIT);
-}
-
-}  // namespace
-
 void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipelines,
             const GpuScene& scene, const FrameParams& params, VkQueryPool timestamps) {
-  // The picture is drawn upside down, with OpenGL's bottom-left window origin, and turned
-  // upright when it is read back or shown (RenderTarget). Rasterization is the same either
-  // way except for where the MSAA samples sit in each pixel: the standard 4x pattern is not
-  // symmetric, so a flipped framebuffer mirrors it, and the reference browsers (WebGL) draw
-  // in GL's orientation. One-pixel lines and tiny triangles show the difference.
-  const glm::mat4 glFromVulkan(glm::vec4(1, 0, 0, 0), glm::vec4(0, -1, 0, 0),
-                               glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
-  const glm::mat4 clipFromView =
-      glFromVulkan * scene::clipFromView(params.camera, target.extent.width, target.extent.height);
-  const glm::mat4 viewFromWorld = glm::inverse(params.camera.worldFromView);
-  GpuFrame frame{.clipFromWorld = clipFromView * viewFromWorld,
-                 .eyeWorld = glm::vec4(params.camera.position(), params.exposure),
-                 .headlight = glm::vec4(scene::headlightFor(params.camera).direction,
-                                        params.headlight ? 1.0f : 0.0f),
-                 .fog = glm::vec4(scene.fog.color, scene.fog.visibilityRange),
-                 .toneMapping = static_cast<uint32_t>(params.toneMapping),
-                 .fogType = static_cast<uint32_t>(scene.fog.type),
-                 .viewportWidth = target.extent.width,
-                 .viewportHeight = target.extent.height};
+  const SceneView view = sceneView(scene, params, params.camera, target.extent);
+  const glm::mat4& viewFromWorld = view.viewFromWorld;
 
   auto stamp = [&](uint32_t query) {
     if (timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps, query);
   };
   if (timestamps) vkCmdResetQueryPool(cmd, timestamps, 0, kPassTimestamps);
-  updateView(cmd, scene, GpuView{.viewFromWorld = viewFromWorld});
   stamp(0);
   recordShadowMaps(cmd, pipelines, scene);
   stamp(1);
+  // GeneratedCubeMapTextures see the scene from inside it before the viewer does.
+  recordCubeCaptures(cmd, pipelines, scene, params);
+  stamp(2);
+  updateView(cmd, scene, GpuView{.viewFromWorld = viewFromWorld});
 
   const bool msaa = target.samples != VK_SAMPLE_COUNT_1_BIT;
   const VkPipelineStageFlags2 colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -212,55 +137,16 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 0, 1,
                           &scene.sceneSet, 0, nullptr);
   if (!plainBackground(bg) && !params.noBackground)
-    drawBackground(cmd, pipelines, scene, clipFromView, params.camera, target.samples, params.toneMapping,
-                   params.exposure);
+    drawBackground(cmd, pipelines, scene, view, params.camera, target.samples, params);
 
   VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &scene.vertices.buffer, &offset);
   vkCmdBindIndexBuffer(cmd, scene.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
   // One push for every draw: which draw an instance is comes from the instance buffer.
   vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                     0, sizeof(frame), &frame);
-  VkPipeline bound = VK_NULL_HANDLE;
-  uint32_t boundTexture = UINT32_MAX;
-  // Tone mapping is the render's, not the scene's: its shader feature is added here.
-  const uint32_t features =
-      scene.features | (params.toneMapping != ToneMapping::None || params.exposure != 1.0f ? FEATURE_TONE_MAPPING : 0u);
-  VkCullModeFlags boundCull = VK_CULL_MODE_FLAG_BITS_MAX_ENUM;
-  VkFrontFace boundFront = VK_FRONT_FACE_MAX_ENUM;
-  auto drawCalls = [&](size_t begin, size_t end, bool intoOitTargets) {
-    for (size_t n = begin; n < end; ++n) {
-      const DrawCall& call = scene.calls[order[n]];
-      if (call.indexCount == 0) continue;
-      VkPipeline pipeline = pipelines.get({.shading = params.shading,
-                                           .topology = call.topology,
-                                           .blended = call.transparent,
-                                           .oit = intoOitTargets,
-                                           .samples = target.samples,
-                                           .features = features});
-      if (pipeline != bound) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        bound = pipeline;
-      }
-      if (call.textureSet != boundTexture) {
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 1, 1,
-                                &scene.textureSets[call.textureSet], 0, nullptr);
-        boundTexture = call.textureSet;
-      }
-      if (call.cullMode != boundCull) vkCmdSetCullMode(cmd, boundCull = call.cullMode);
-      // Upside down, counter-clockwise on screen is clockwise in the framebuffer.
-      VkFrontFace front = call.frontFace == VK_FRONT_FACE_COUNTER_CLOCKWISE
-                              ? VK_FRONT_FACE_CLOCKWISE
-                              : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-      if (front != boundFront) vkCmdSetFrontFace(cmd, boundFront = front);
-      if (call.topology == scene::Topology::Lines)  // lines.vert: 6 vertices a segment
-        vkCmdDraw(cmd, call.indexCount / 2 * 6, call.instanceCount, 0, call.firstInstance);
-      else
-        vkCmdDrawIndexed(cmd, call.indexCount, call.instanceCount, call.firstIndex,
-                         call.vertexOffset, call.firstInstance);
-    }
-  };
-  drawCalls(0, oit ? firstTransparent : order.size(), false);
+                     0, sizeof(view.frame), &view.frame);
+  DrawRecorder calls(cmd, pipelines, scene, params, target.samples);
+  calls.draw(order, 0, oit ? firstTransparent : order.size(), false);
   vkCmdEndRendering(cmd);
   if (oit) {
     // The transparent draws into the OIT targets, tested against the opaque depth...
@@ -268,7 +154,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
     beginOitAccumulation(cmd, target.oit, target.depth, target.extent, msaa,
                          target.keepsDepth && !msaa);
-    drawCalls(firstTransparent, order.size(), true);
+    calls.draw(order, firstTransparent, order.size(), true);
     endOitAccumulation(cmd, target.oit);
     // ... then composed over the opaque picture, which is resolved at the end of this pass.
     memoryBarrier(cmd, colorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, colorStage,
@@ -291,7 +177,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
   }
-  stamp(2);
+  stamp(3);
 
   imageBarrier(cmd, target.resolved.image, VK_IMAGE_ASPECT_COLOR_BIT,
                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

@@ -108,6 +108,28 @@ Texture cubeFromPanorama(const Texture& image) {
 
 }  // namespace
 
+std::optional<GeneratedCube> generatedCube(const x3d::GeneratedCubeMapTexture& node,
+                                           const glm::mat4& worldFromLocal, x3d::Diagnostics& diag) {
+  if (node.size < 1 || node.size > 2048) {
+    diag.warning(node.loc, "<GeneratedCubeMapTexture> size " + std::to_string(node.size) +
+                               " is not 1 to 2048; the shape is drawn untextured");
+    return std::nullopt;
+  }
+  GeneratedCube cube;
+  if (node.update == "NEXT_FRAME_ONLY") cube.update = CubeUpdate::NextFrameOnly;
+  else if (node.update == "ALWAYS") cube.update = CubeUpdate::Always;
+  else if (node.update != "NONE")
+    diag.warning(node.loc, "<GeneratedCubeMapTexture> update '" + node.update +
+                               "' is not NONE, NEXT_FRAME_ONLY or ALWAYS; taken as NONE");
+  // The axes without their lengths (a camera frame is rigid), and the origin.
+  for (int i = 0; i < 3; ++i) {
+    const glm::vec3 axis(worldFromLocal[i]);
+    cube.worldFromCube[i] = glm::vec4(glm::length(axis) > 0 ? glm::normalize(axis) : axis, 0.0f);
+  }
+  cube.worldFromCube[3] = worldFromLocal[3];
+  return cube;
+}
+
 std::optional<Texture> cubeFromFaces(const std::array<const Texture*, 6>& faces, std::string* why) {
   const uint32_t size = faces[0] ? faces[0]->width : 0;
   uint32_t channels = 0;

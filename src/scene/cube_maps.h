@@ -6,6 +6,8 @@
 #include <string>
 
 #include "scene/drawlist.h"
+#include "x3d/diagnostics.h"
+#include "x3d/nodes.h"
 
 namespace scene {
 
@@ -19,5 +21,11 @@ std::optional<Texture> cubeFromFaces(const std::array<const Texture*, 6>& faces,
 // image an equirectangular panorama resampled to six faces of half its height. Any other
 // shape is nullopt, with why in `why`.
 std::optional<Texture> cubeFromImage(const Texture& image, std::string* why);
+
+// A GeneratedCubeMapTexture used by a Shape whose coordinate system is `worldFromLocal`: its
+// update mode and place (the texture index left for the caller). nullopt, with one warning at
+// the node's line, when its size is not 1 to 2048; an unknown update mode is NONE, warned.
+std::optional<GeneratedCube> generatedCube(const x3d::GeneratedCubeMapTexture& node,
+                                           const glm::mat4& worldFromLocal, x3d::Diagnostics& diag);
 
 }  // namespace scene

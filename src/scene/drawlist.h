@@ -173,6 +173,20 @@ struct Texture {
   // down (gpu_scene.cpp uploadTexture()), as X_ITE copies them into its cube maps, which are
   // what files are made for (checked against X_ITE).
   bool cube = false;
+  // A GeneratedCubeMapTexture's cube: no texels here, the renderer draws them (GeneratedCube).
+  bool generated = false;
+};
+
+// X3D 34.4.2 GeneratedCubeMapTexture: a cube map the renderer draws from inside the scene
+// (gpu/cube_captures.h) each frame, once or never (NONE: it stays black, as X_ITE leaves it).
+// As X_ITE places it: at the origin of the coordinate system of the Shape that uses it and
+// along its axes (here without its scale), with the shapes that use it left out of its
+// pictures.
+enum class CubeUpdate : uint8_t { None, NextFrameOnly, Always };
+struct GeneratedCube {
+  uint32_t texture = 0;  // into DrawList::textures: width x width texels a face, `generated`
+  glm::mat4 worldFromCube{1.0f};
+  CubeUpdate update = CubeUpdate::None;
 };
 
 struct Draw {
@@ -289,6 +303,7 @@ struct DrawList {
   std::vector<DrawOrigin> origins;  // parallel to draws
   std::vector<LightInstance> lights;
   std::vector<Texture> textures;
+  std::vector<GeneratedCube> generatedCubes;  // the textures that are GeneratedCubeMapTextures
   Camera camera;
   // Every Viewpoint's camera in document order (the first is `camera`), for the window's
   // PageUp/PageDown. Empty without Viewpoint nodes.

@@ -421,7 +421,7 @@ class Flattener {
     draw.material = materialParams(appearance, diag_);
     AppearanceTextures textures = appearanceTextures(appearance);
     if (textures.cube || textures.surface) {
-      draw.texture = textures.cube ? textureFor(*textures.cube) : textureFor(*textures.surface);
+      draw.texture = textures.cube ? textureFor(*textures.cube, draw.worldFromLocal) : textureFor(*textures.surface);
       if (draw.texture >= 0)
         // 17.2.2: X3D 4 multiplies diffuseColor by an RGB(A) texture, X3D 3 and VRML 97
         // replace it (the version of the file the Appearance is in).
@@ -511,11 +511,23 @@ class Flattener {
   // A cube map as one cube texture (scene/cube_maps.h), or -1 with one warning when its
   // images are missing, unreadable or of the wrong shape (X_ITE draws such a cube map blank
   // too).
-  int32_t textureFor(const x3d::EnvironmentTextureNode& node) {
+  // A GeneratedCubeMapTexture is placed where its first user is (`worldFromLocal`).
+  int32_t textureFor(const x3d::EnvironmentTextureNode& node, const glm::mat4& worldFromLocal) {
     auto [it, inserted] = textureOfNode_.try_emplace(&node, -1);
     if (!inserted) return it->second;
     std::optional<Texture> cube;
     std::string why;
+    if (node.kind == x3d::NodeKind::GeneratedCubeMapTexture) {
+      const auto& generated = x3d::as<x3d::GeneratedCubeMapTexture>(node);
+      std::optional<GeneratedCube> placed = generatedCube(generated, worldFromLocal, diag_);
+      if (!placed) return -1;
+      placed->texture = static_cast<uint32_t>(out_.textures.size());
+      const uint32_t size = static_cast<uint32_t>(generated.size);
+      out_.textures.push_back({.width = size, .height = size, .repeatS = false, .repeatT = false,
+                               .cube = true, .generated = true});
+      out_.generatedCubes.push_back(*placed);
+      return it->second = static_cast<int32_t>(placed->texture);
+    }
     if (node.kind == x3d::NodeKind::ImageCubeMapTexture) {
       const auto& image = x3d::as<x3d::ImageCubeMapTexture>(node);
       image.image.typeName = image.typeName;

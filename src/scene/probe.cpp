@@ -156,8 +156,10 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
   const bool physical = m.model == scene::MaterialModel::Physical;
   const glm::vec2 st = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
   auto texel = [&](int32_t texture) {
-    return size_t(texture) < list.textures.size() ? sampleBilinear(list.textures[texture], st)
-                                                  : glm::vec4(1.0f);
+    if (size_t(texture) >= list.textures.size()) return glm::vec4(1.0f);
+    const scene::Texture& tex = list.textures[texture];
+    if (tex.generated) r.texelOnGpu = true;  // drawn on the GPU: white in its place
+    return tex.generated ? glm::vec4(1.0f) : sampleBilinear(tex, st);
   };
   auto decode = [&](glm::vec3 c) { return physical ? glm::pow(c, glm::vec3(2.2f)) : c; };
   glm::vec3 base = physical ? m.diffuseColor : m.emissiveColor;
@@ -260,7 +262,10 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
   if (r.textured && size_t(draw.texture) < list.textures.size()) {
     const scene::Texture& tex = list.textures[draw.texture];
     r.texCoord = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
-    r.texel = tex.cube ? sampleCube(tex, glm::vec3(r.texCoord, direction.z)) : sampleBilinear(tex, r.texCoord);
+    r.texelOnGpu = tex.generated;
+    r.texel = tex.generated ? glm::vec4(1.0f)
+              : tex.cube    ? sampleCube(tex, glm::vec3(r.texCoord, direction.z))
+                            : sampleBilinear(tex, r.texCoord);
     r.textureModulates = draw.textureModulates;
     fragmentOD = r.textureModulates ? fragmentOD * glm::vec3(r.texel) : glm::vec3(r.texel);
   }
@@ -459,6 +464,9 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
         << vec(glm::vec3(r.texel)) << " alpha " << r.texel.a << " ("
         << (r.textureModulates ? "modulates" : "replaces") << " the colour; sampled bilinearly "
         << "at level 0, the GPU uses mipmaps)\n"
+        << (r.texelOnGpu ? "            a GeneratedCubeMapTexture's, drawn on the GPU: its texels are not known "
+                           "here, the texel above is white in their place\n"
+                         : "")
         << (r.texGen != scene::TextureGeneration::None
                 ? "            st made by a TextureCoordinateGenerator from this point's "
                   "position or normal\n"
@@ -522,7 +530,8 @@ std::string formatJson(const std::vector<Result>& results) {
             << n.number("texture.st[1]", r.texCoord.y)
             << "], \"texel\": " << n.vec("texture.texel", glm::vec3(r.texel))
             << ", \"alpha\": " << n.number("texture.alpha", r.texel.a)
-            << ", \"modulates\": " << (r.textureModulates ? "true" : "false") << "}";
+            << ", \"modulates\": " << (r.textureModulates ? "true" : "false")
+            << ", \"texel_on_gpu\": " << (r.texelOnGpu ? "true" : "false") << "}";
       if (r.material) {
         const scene::MaterialParams& m = *r.material;
         const char* model = m.model == scene::MaterialModel::Unlit      ? "unlit"

@@ -62,6 +62,9 @@ struct Result {
   glm::vec2 texCoord{0.0f};
   scene::TextureGeneration texGen = scene::TextureGeneration::None;  // made per fragment
   bool textureModulates = false;
+  // The texture is a GeneratedCubeMapTexture's, drawn on the GPU: its texels are not known
+  // here, and `texel` stands in as white.
+  bool texelOnGpu = false;
   bool linesOrPoints = false;     // the scene has lines or points, which the probe ignores
   glm::vec3 emissive{0};
   std::vector<ModeResult> modes;  // flat, Gouraud, Phong

@@ -239,6 +239,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, TextureCoordinate>) return NodeKind::TextureCoordinate;
   else if constexpr (std::is_same_v<N, ComposedCubeMapTexture>) return NodeKind::ComposedCubeMapTexture;
   else if constexpr (std::is_same_v<N, ImageCubeMapTexture>) return NodeKind::ImageCubeMapTexture;
+  else if constexpr (std::is_same_v<N, GeneratedCubeMapTexture>) return NodeKind::GeneratedCubeMapTexture;
   else if constexpr (std::is_same_v<N, TextureCoordinateGenerator>) return NodeKind::TextureCoordinateGenerator;
   else if constexpr (std::is_same_v<N, DirectionalLight>) return NodeKind::DirectionalLight;
   else if constexpr (std::is_same_v<N, PointLight>) return NodeKind::PointLight;

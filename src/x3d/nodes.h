@@ -25,7 +25,7 @@ enum class NodeKind : uint8_t {
   // grouping (GroupingNode; CADPart is a Transform)
   Group, StaticGroup, Transform, Switch, LOD, Billboard, Collision, Anchor, Inline, CADAssembly, CADFace, CADLayer, CADPart,
   // shapes and their appearance
-  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, ComposedCubeMapTexture, ImageCubeMapTexture, TextureTransform, FontStyle,
+  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, ComposedCubeMapTexture, ImageCubeMapTexture, GeneratedCubeMapTexture, TextureTransform, FontStyle,
   // geometry: primitives and the rest
   Box, Sphere, Cone, Cylinder, Extrusion, ElevationGrid, Text,
   // geometry: the composed sets (ComposedGeometryNode)
@@ -145,6 +145,12 @@ struct ImageCubeMapTexture : EnvironmentTextureNode {
   // What flatten loads the file through (scene/textures.h), kept here so the flatten cache
   // knows it from frame to frame, as Background keeps its faces.
   mutable ImageTexture image;
+};
+// X3D 34.4.2: a cube map the browser draws from inside the scene (update NONE: never, so it
+// stays black; NEXT_FRAME_ONLY: once; ALWAYS: every frame), size x size texels a face.
+struct GeneratedCubeMapTexture : EnvironmentTextureNode {
+  std::string update = "NONE";
+  int32_t size = 128;
 };
 // X3DMaterialNode: what Appearance.material holds (Material, UnlitMaterial, PhysicalMaterial).
 struct MaterialNode : Node {
