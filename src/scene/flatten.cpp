@@ -12,7 +12,7 @@
 #include "scene/navigation.h"
 #include "scene/shadows.h"
 #include "scene/text.h"
-#include "scene/cube_maps.h"
+#include "scene/flatten_textures.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
 #include "x3d/nodes_grouping.h"
@@ -75,10 +75,12 @@ class Flattener {
             const Camera& viewer, std::unordered_set<const x3d::Node*>& built)
       : out_(out), diag_(diag), cache_(options.cache), changed_(options.changed),
         maxTriangles_(options.maxTriangles), maxInstances_(options.maxInstances),
-        urls_(options.urls), fonts_(options.urls), viewer_(viewer), built_(built) {}
+        urls_(options.urls), fonts_(options.urls), viewer_(viewer), built_(built),
+        textures_(out, diag, options.cache ? &options.cache->textures : nullptr, options.urls) {}
 
   void run(const x3d::Scene& scene) {
     sceneFile_ = scene.file;
+    textures_.setSceneFile(scene.file);
     visitChildren(scene.roots, glm::mat4(1.0f), {});
   }
 
@@ -282,7 +284,7 @@ class Flattener {
                                                           t.leftTexture.get(), t.rightTexture.get(),
                                                           t.topTexture.get(), t.bottomTexture.get()};
       for (size_t i = 0; i < 6; ++i)
-        if (faces[i]) out.faceTextures[i] = textureFor(*faces[i]);
+        if (faces[i]) out.faceTextures[i] = textures_.textureFor(*faces[i]);
       return;
     }
     static constexpr std::array<const char*, 6> kFaceFields{
@@ -297,7 +299,7 @@ class Flattener {
       face.loc = b.loc;
       face.url = *urls[i];
       face.repeatS = face.repeatT = false;
-      out.faceTextures[i] = textureFor(face);
+      out.faceTextures[i] = textures_.textureFor(face);
     }
   }
 
@@ -421,7 +423,8 @@ class Flattener {
     draw.material = materialParams(appearance, diag_);
     AppearanceTextures textures = appearanceTextures(appearance);
     if (textures.cube || textures.surface) {
-      draw.texture = textures.cube ? textureFor(*textures.cube, draw.worldFromLocal) : textureFor(*textures.surface);
+      draw.texture = textures.cube ? textures_.textureFor(*textures.cube, draw.worldFromLocal)
+                                   : textures_.textureFor(*textures.surface);
       if (draw.texture >= 0)
         // 17.2.2: X3D 4 multiplies diffuseColor by an RGB(A) texture, X3D 3 and VRML 97
         // replace it (the version of the file the Appearance is in).
@@ -429,10 +432,10 @@ class Flattener {
                                 out_.textures[draw.texture].channels <= 2 ||
                                 (draw.material && draw.material->model != MaterialModel::Phong);
     }
-    if (textures.emissive) draw.emissiveTexture = textureFor(*textures.emissive);
+    if (textures.emissive) draw.emissiveTexture = textures_.textureFor(*textures.emissive);
     if (textures.metallicRoughness)
-      draw.metallicRoughnessTexture = textureFor(*textures.metallicRoughness);
-    if (textures.normal) draw.normalTexture = textureFor(*textures.normal);
+      draw.metallicRoughnessTexture = textures_.textureFor(*textures.metallicRoughness);
+    if (textures.normal) draw.normalTexture = textures_.textureFor(*textures.normal);
     if (appearance.textureTransform)
       draw.textureFromLocalTexCoord = textureMatrix(*appearance.textureTransform);
     draw.alphaMode = alphaMode(appearance, diag_);
@@ -487,80 +490,6 @@ class Flattener {
     return build(geometry, true, again);
   }
 
-  // One decoded texture per ImageTexture node, however many shapes use it; -1 if unreadable.
-  // An ImageTexture's texels, decoded once per node (and, with a cache, once per animation).
-  std::optional<Texture> decoded(const x3d::ImageTexture& node) {
-    if (!cache_) return loadTexture(node, fileOf(node), urls_, diag_);
-    auto cached = cache_->textures.find(&node);
-    if (cached == cache_->textures.end())
-      cached = cache_->textures.emplace(&node, loadTexture(node, fileOf(node), urls_, diag_)).first;
-    return cached->second;
-  }
-
-  int32_t textureFor(const x3d::ImageTexture& node) {
-    auto [it, inserted] = textureOfNode_.try_emplace(&node, -1);
-    if (inserted) {
-      if (std::optional<Texture> texture = decoded(node)) {
-        it->second = static_cast<int32_t>(out_.textures.size());
-        out_.textures.push_back(std::move(*texture));
-      }
-    }
-    return it->second;
-  }
-
-  // A cube map as one cube texture (scene/cube_maps.h), or -1 with one warning when its
-  // images are missing, unreadable or of the wrong shape (X_ITE draws such a cube map blank
-  // too).
-  // A GeneratedCubeMapTexture is placed where its first user is (`worldFromLocal`).
-  int32_t textureFor(const x3d::EnvironmentTextureNode& node, const glm::mat4& worldFromLocal) {
-    auto [it, inserted] = textureOfNode_.try_emplace(&node, -1);
-    if (!inserted) return it->second;
-    std::optional<Texture> cube;
-    std::string why;
-    if (node.kind == x3d::NodeKind::GeneratedCubeMapTexture) {
-      const auto& generated = x3d::as<x3d::GeneratedCubeMapTexture>(node);
-      std::optional<GeneratedCube> placed = generatedCube(generated, worldFromLocal, diag_);
-      if (!placed) return -1;
-      placed->texture = static_cast<uint32_t>(out_.textures.size());
-      const uint32_t size = static_cast<uint32_t>(generated.size);
-      out_.textures.push_back({.width = size, .height = size, .repeatS = false, .repeatT = false,
-                               .cube = true, .generated = true});
-      out_.generatedCubes.push_back(*placed);
-      return it->second = static_cast<int32_t>(placed->texture);
-    }
-    if (node.kind == x3d::NodeKind::ImageCubeMapTexture) {
-      const auto& image = x3d::as<x3d::ImageCubeMapTexture>(node);
-      image.image.typeName = image.typeName;
-      image.image.loc = image.loc;
-      image.image.url = image.url;
-      std::optional<Texture> decodedImage = decoded(image.image);  // warned when unreadable
-      if (!decodedImage) return -1;
-      cube = cubeFromImage(*decodedImage, &why);
-      if (!cube) diag_.warning(node.loc, "<ImageCubeMapTexture> needs a 4:3 cross or a 2:1 panorama (" + why + "); the shape is drawn untextured");
-    } else {
-      const auto& composed = x3d::as<x3d::ComposedCubeMapTexture>(node);
-      const std::array<const x3d::ImageTexture*, 6> nodes{
-          composed.frontTexture.get(), composed.backTexture.get(),
-          composed.leftTexture.get(), composed.rightTexture.get(), composed.topTexture.get(),
-          composed.bottomTexture.get()};
-      std::array<std::optional<Texture>, 6> faces;
-      std::array<const Texture*, 6> facePointers{};
-      for (size_t i = 0; i < 6; ++i) {
-        if (nodes[i]) faces[i] = decoded(*nodes[i]);
-        facePointers[i] = faces[i] ? &*faces[i] : nullptr;
-      }
-      cube = cubeFromFaces(facePointers, &why);
-      if (!cube)
-        diag_.warning(node.loc, "<ComposedCubeMapTexture> needs six readable square faces of one size" +
-                                    (why.empty() ? std::string() : " (" + why + ")") +
-                                    "; the shape is drawn untextured");
-    }
-    if (!cube) return -1;
-    it->second = static_cast<int32_t>(out_.textures.size());
-    out_.textures.push_back(std::move(*cube));
-    return it->second;
-  }
-
   DrawList& out_;
   x3d::Diagnostics& diag_;
   // The file a node was read from (an Inline's or an ExternProto's own), which its urls are
@@ -572,7 +501,6 @@ class Flattener {
   int32_t pointing_ = -1;  // the pointing group of the Shapes visited now
   bool viewpointBound_ = false, backgroundBound_ = false, fogBound_ = false;
   std::unordered_map<const x3d::GeometryNode*, uint32_t> meshOfGeometry_;
-  std::unordered_map<const x3d::Node*, int32_t> textureOfNode_;  // ImageTexture or cube map
   FlattenCache* cache_;
   const std::unordered_set<const x3d::Node*>* changed_;
   uint64_t maxTriangles_, maxInstances_;
@@ -584,6 +512,7 @@ class Flattener {
   Fonts fonts_;
   const Camera& viewer_;
   std::unordered_set<const x3d::Node*>& built_;  // geometry whose mesh this flatten() built
+  TextureGatherer textures_;
 };
 
 }  // namespace
