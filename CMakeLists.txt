@@ -50,7 +50,7 @@ set(VKX3D_SCENE_SOURCES
   src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
   src/scene/animation.cpp src/scene/event_utilities.cpp src/scene/event_stepping.cpp src/scene/followers.cpp
   src/scene/environment_sensors.cpp src/scene/pointing_sensors.cpp src/scene/drag_sensors.cpp src/scene/key_sensors.cpp
-  src/scene/script_runtime.cpp src/scene/script_browser.cpp src/scene/script_nodes.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/cube_maps.cpp src/scene/flatten_textures.cpp src/scene/materials.cpp src/scene/camera.cpp
+  src/scene/script_runtime.cpp src/scene/script_browser.cpp src/scene/script_nodes.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/cube_maps.cpp src/scene/flatten_textures.cpp src/scene/environment_light.cpp src/scene/background_binding.cpp src/scene/materials.cpp src/scene/camera.cpp
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/tone_mapping.cpp
   src/scene/shadows.cpp src/scene/texture_generation.cpp
@@ -110,7 +110,7 @@ set(SHADER_INCLUDES shaders/shared.h shaders/bindings.glsl shaders/lighting.glsl
     shaders/physical.glsl shaders/tone_mapping.glsl)
 set(SHADER_HEADERS)
 foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag shadow.vert
-        fullscreen.vert oit_compose.frag)
+        fullscreen.vert oit_compose.frag environment_filter.frag)
   string(REPLACE "." "_" name ${shader})
   set(src ${CMAKE_SOURCE_DIR}/shaders/${shader})
   set(out ${SHADER_HEADERS_DIR}/${name}.h)
@@ -164,7 +164,7 @@ add_library(vkx3d_gpu STATIC
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
   src/gpu/shader_features.cpp
-  src/gpu/shadow_maps.cpp src/gpu/oit.cpp src/gpu/scene_pass.cpp src/gpu/cube_captures.cpp
+  src/gpu/shadow_maps.cpp src/gpu/oit.cpp src/gpu/fullscreen_pipeline.cpp src/gpu/environment_maps.cpp src/gpu/scene_pass.cpp src/gpu/cube_captures.cpp
   src/gpu/gpu_scene.cpp
   src/gpu/gpu_vertex.cpp
   src/gpu/renderer.cpp

@@ -18,6 +18,7 @@ layout(constant_id = 11) const bool HAS_POSITION = true;
 layout(constant_id = 12) const bool HAS_TONE_MAPPING = true;
 layout(constant_id = 13) const bool HAS_SHADOWS = true;
 layout(constant_id = 14) const bool HAS_TEXTURE_GENERATION = true;
+layout(constant_id = 15) const bool HAS_ENVIRONMENT_LIGHT = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };
@@ -28,6 +29,11 @@ layout(std430, set = 0, binding = 6) readonly buffer InstanceBlock { uint instan
 // One depth layer per light with shadows (GpuLight::shadowMap), drawn by the shadow pass.
 layout(set = 0, binding = 7) uniform sampler2DArray shadowMaps;
 layout(std140, set = 0, binding = 8) uniform ViewBlock { GpuView view; };
+// The EnvironmentLight's prefiltered light and BRDF table (gpu/environment_maps.h); white
+// where the scene has none.
+layout(set = 0, binding = 9) uniform samplerCube environmentDiffuse;
+layout(set = 0, binding = 10) uniform samplerCube environmentSpecular;
+layout(set = 0, binding = 11) uniform sampler2D brdfTable;
 // The draw's texture set (gpu_scene.cpp); a white texel in each binding a draw does not use.
 layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // Appearance/diffuse/base
 layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;

@@ -1,5 +1,5 @@
 // PhysicalMaterial (X3D 4 17.2.2.4, glTF 2.0 appendix B) as X_ITE 15 draws it (its PBR2.glsl,
-// BRDF2.glsl and Punctual2.glsl without image-based lighting): per light
+// BRDF2.glsl, Punctual2.glsl and IBL2.glsl): per light
 //   f_diffuse  = I * N.L * baseColor / pi
 //   f_specular = I * N.L * V_GGX(N.L, N.V, a) * D_GGX(N.H, a),        a = roughness^2
 //   dielectric = mix(f_diffuse, f_specular, F_Schlick(0.04, 1, V.H))
@@ -8,7 +8,8 @@
 // summed with emissiveColor, in linear colour (lighting.glsl's physicalOutput encodes it).
 // The light intensity I follows X_ITE too: the X3D attenuation times glTF's range falloff
 // (1 / d^2, windowed to 0 at radius), and glTF's smooth spot cone; ambientIntensity is
-// unused. Occlusion only darkens image-based light in X_ITE, which vkx3d does not have.
+// unused. An EnvironmentLight adds image-based light (environmentLight()); occlusion, which
+// darkens only that in X_ITE, is not read.
 // Its C++ twin is src/scene/lighting.h's shadePhysical().
 
 const float PI = 3.14159265358979;
@@ -70,6 +71,33 @@ vec3 physicalLight(GpuLight light, vec3 base, float metallic, float a, vec3 P, v
   return mix(dielectric, metal, metallic) * (1.0 - shadowAmount(light, P));  // X_ITE: all of it
 }
 
+// X_ITE's getIBLGGXFresnel: the split-sum scale and bias of F0 (brdfTable) with the
+// multiple-scattering energy term (Fdez-Aguera 2019), specular weight 1.
+vec3 environmentFresnel(float NdotV, float roughness, vec3 f0) {
+  vec2 ab = texture(brdfTable, clamp(vec2(NdotV, roughness), 0.0, 1.0)).rg;
+  vec3 kS = f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - NdotV, 5.0);
+  vec3 singleScatter = kS * ab.x + ab.y;
+  float multiScatter = 1.0 - (ab.x + ab.y);
+  vec3 average = f0 + (1.0 - f0) / 21.0;
+  return singleScatter + multiScatter * singleScatter * average / (1.0 - average * multiScatter);
+}
+
+// The EnvironmentLight (gpu/environment_maps.h) as X_ITE's IBL2.glsl and PBR2.glsl add it:
+// the diffuse cube along N times the base colour, the specular cube along the reflection at
+// the level of the roughness, mixed by the split-sum Fresnel as the punctual lights are.
+vec3 environmentLight(vec3 base, float metallic, float roughness, vec3 N, vec3 V) {
+  mat3 cubeFromWorld = mat3(view.cubeFromWorld);
+  vec3 light = view.environment.rgb;
+  float NdotV = clamp(dot(N, V), 0.0, 1.0);
+  vec3 diffuse = texture(environmentDiffuse, cubeFromWorld * N).rgb * light * base;
+  vec3 reflection = normalize(reflect(-V, N));
+  vec3 specular = textureLod(environmentSpecular, cubeFromWorld * reflection,
+                             roughness * view.environment.a).rgb * light;
+  vec3 metal = environmentFresnel(NdotV, roughness, base) * specular;
+  vec3 dielectric = mix(diffuse, specular, environmentFresnel(NdotV, roughness, vec3(0.04)));
+  return mix(dielectric, metal, metallic);
+}
+
 // Linear colour at P (world) with unit normal N: emissive plus every light's contribution.
 vec3 physicalColor(GpuDraw draw, vec3 base, vec3 emissive, vec3 P, vec3 N, vec2 texCoord) {
   float metallic = draw.physical.x, roughness = draw.physical.y;
@@ -79,9 +107,12 @@ vec3 physicalColor(GpuDraw draw, vec3 base, vec3 emissive, vec3 P, vec3 N, vec2 
     roughness *= mr.g;
   }
   metallic = clamp(metallic, 0.0, 1.0);
-  float a = clamp(roughness, 0.0, 1.0) * clamp(roughness, 0.0, 1.0);
+  roughness = clamp(roughness, 0.0, 1.0);
+  float a = roughness * roughness;
   vec3 V = normalize(frame.eyeWorld.xyz - P);
   vec3 color = emissive;
+  if (HAS_ENVIRONMENT_LIGHT && (draw.flags & DRAW_ENVIRONMENT_LIGHT) != 0u)
+    color += environmentLight(base, metallic, roughness, N, V);
   if (HAS_LIGHTS)
     for (uint i = 0; i < draw.lightCount; ++i)
       color += physicalLight(lights[lightIndices[draw.firstLight + i]], base, metallic, a, P, N, V);

@@ -33,6 +33,7 @@ using uint = uint32_t;
 #define DRAW_NORMAL_TEXTURE 512u  // binding 3: tangent-space normals (per fragment only)
 #define DRAW_CASTS_SHADOW 1024u   // Shape.castShadow: drawn into the shadow maps (shadow.vert)
 #define DRAW_CUBE_TEXTURE 2048u   // the surface texture is a cube map (texture binding 4)
+#define DRAW_ENVIRONMENT_LIGHT 4096u  // a PhysicalMaterial the EnvironmentLight reaches
 
 // Shader features a scene may need (gpu/shader_features.h): each is a specialization constant
 // of the mesh shaders (bindings.glsl), so a pipeline made for scenes without one has none of
@@ -57,8 +58,9 @@ using uint = uint32_t;
 #define FEATURE_TONE_MAPPING 2048u
 #define FEATURE_SHADOWS 4096u  // a light with shadows lights a draw (scene/shadows.h)
 #define FEATURE_TEXTURE_GENERATION 8192u  // GpuDraw::texGen: a TextureCoordinateGenerator
-#define FEATURE_COUNT 14
-#define FEATURES_ALL 16383u
+#define FEATURE_ENVIRONMENT_LIGHT 16384u  // DRAW_ENVIRONMENT_LIGHT (gpu/environment_maps.h)
+#define FEATURE_COUNT 15
+#define FEATURES_ALL 32767u
 
 // GpuLight::shadowMap of a light without one.
 #define NO_SHADOW_MAP 0xffffffffu
@@ -110,6 +112,9 @@ struct GpuFrame {
 // 8) that record() fills at the start of each frame's commands.
 struct GpuView {
   mat4 viewFromWorld;
+  // The EnvironmentLight (gpu/environment_maps.h): world directions -> its cube's (upper 3x3),
+  mat4 cubeFromWorld;
+  vec4 environment;  // rgb: colour times intensity, a: the specular cube's last level
 };
 
 // The background pass reads the same push-constant range with this layout.
@@ -123,6 +128,22 @@ struct GpuBackgroundFrame {
   uint samples;      // the target's MSAA samples
   uint pad1;
   uint pad2;
+};
+
+// The environment prefilter (environment_filter.frag, gpu/environment_maps.h): what one
+// level of one face is filtered with.
+#define FILTER_LAMBERTIAN 0u   // the diffuse cube: cosine-weighted
+#define FILTER_GGX 1u          // a level of the specular cube: GGX of `roughness`
+#define FILTER_BRDF_TABLE 2u   // the split-sum table over (N.V, roughness): no source read
+struct GpuFilterFrame {
+  uint face;         // the layer drawn, Vulkan's order +X -X +Y -Y +Z -Z
+  uint distribution; // FILTER_*
+  uint sampleCount;
+  float roughness;
+  float targetSize;  // texels on a side of the level drawn
+  float flipX;       // -1: the source's directions mirrored in x, as X_ITE reads cube maps
+  float pad0;
+  float pad1;
 };
 
 // The shadow pass (shadow.vert) reads the same push-constant range with this layout.
@@ -190,6 +211,7 @@ struct GpuDraw {
 static_assert(sizeof(GpuFrame) == 128);
 static_assert(sizeof(GpuBackgroundFrame) <= sizeof(GpuFrame));
 static_assert(sizeof(GpuShadowFrame) <= sizeof(GpuFrame));
+static_assert(sizeof(GpuFilterFrame) == 32);
 static_assert(sizeof(GpuLight) == 160);
 static_assert(sizeof(GpuView) % 16 == 0);
 static_assert(sizeof(GpuDraw) == 256 && offsetof(GpuDraw, firstLight) == 208);

@@ -10,7 +10,7 @@ get_filename_component(REFS_DIR ${CMAKE_SOURCE_DIR}/../shared/refs ABSOLUTE)
 set(CPU_TESTS fields long_attributes parser encodings options world url_root grouping inline prototypes geometry
     geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer events scripts sensors drag_sensors key_sensors xml_writer shadows)
 set(DEVICE_TESTS appearance materials render conformance cli animation probe tools window
-    bad_input instancing batch shader_features encoding_render tone_mapping oit cube_captures)
+    bad_input instancing batch shader_features encoding_render tone_mapping oit cube_captures environment_light)
 if(VKX3D_TSAN)
   set(DEVICE_TESTS)
 endif()

@@ -201,7 +201,8 @@ TEST(Batch, StatsPrintEveryPhasePerSceneAndInTotal) {
   }
   ASSERT_EQ(byScope.size(), 2u) << r.output;  // the scene (twice, same path) and total
   for (const char* phase : {"parse", "flatten", "device", "pipelines", "upload", "first-frame",
-                            "later-frames", "readback", "png", "gpu-shadow-maps", "gpu-cube-captures",
+                            "later-frames", "readback", "png", "gpu-shadow-maps",
+                            "gpu-environment-filter", "gpu-cube-captures",
                             "gpu-main-pass"}) {
     EXPECT_TRUE(byScope[a].count(phase)) << phase;
     EXPECT_TRUE(byScope["total"].count(phase)) << phase;

@@ -234,7 +234,7 @@ const Measured kOwn[] = {
     // differs is mostly DejaVu's kerning, which X_ITE does not apply ("Proto Text").
     {"inline_proto",      "xite/inline_proto-dejavu.png",          Phong,    0.722,  0.744,   0.065},
     {"inline_proto",      "xite/inline_proto-dejavu-flat.png",     Flat,     0.722,  0.744,   0.065},
-    // X3D 4 materials (X_ITE's PBR without image-based lighting: see shaders/physical.glsl).
+    // X3D 4 materials (X_ITE's PBR; these scenes have no EnvironmentLight).
     {"unlit_material",    "xite/unlit_material.png",              Phong,    0.069,  0.138,   0.080},
     {"unlit_material",    "xite/unlit_material-flat.png",         Flat,     0.069,  0.138,   0.080},
     {"physical_material", "xite/physical_material.png",           Phong,    0.049,  0.087,   0.041},
@@ -259,6 +259,10 @@ const Measured kOwn[] = {
     {"image_cube_map",    "xite/image_cube_map.png",              Phong,    0.144,  0.403,   0.074},
     // GeneratedCubeMapTexture drawn from inside the scene (update NONE: MAE 12.4, 7.3% over 16).
     {"generated_cube_map", "xite/generated_cube_map.png",        Phong,    0.242,  0.415,   0.220},
+    // EnvironmentLight: PhysicalMaterial lit by a cube map alone (make_environment_light_refs.sh).
+    // Without the light the PHONG case measured MAE 40.5, 29% over 16.
+    {"environment_light", "xite/environment_light.png",           Phong,    0.542,  0.222,   0.300},
+    {"environment_light", "xite/environment_light-flat.png",      Flat,     0.533,  0.230,   0.292},
     // TextureBackground: the faces as texture nodes (one repeating, one clamped, one absent).
     {"texture_background", "xite/texture_background.png",        Phong,    0.316,  0.088,   0.142},
     // Shadow maps of a DirectionalLight and a SpotLight (make_shadow_refs.sh). Without the

@@ -103,6 +103,7 @@ int renderFrames(const Options& o, const gpu::Device& device, gpu::OffscreenCont
         times.pipelines += t.pipelines;
         times.readback += t.readback;
         times.gpuShadowMaps += t.gpuShadowMaps;
+        times.gpuEnvironmentFilter += t.gpuEnvironmentFilter;
         times.gpuCubeCaptures += t.gpuCubeCaptures;
         times.gpuMainPass += t.gpuMainPass;
         inRender += t.pipelines + t.readback;

@@ -13,6 +13,7 @@ PhaseTimes& PhaseTimes::operator+=(const PhaseTimes& o) {
   readback += o.readback;
   png += o.png;
   gpuShadowMaps += o.gpuShadowMaps;
+  gpuEnvironmentFilter += o.gpuEnvironmentFilter;
   gpuCubeCaptures += o.gpuCubeCaptures;
   gpuMainPass += o.gpuMainPass;
   return *this;
@@ -37,6 +38,7 @@ void printPhaseTimes(std::ostream& out, const PhaseTimes& t, const std::string& 
   printLine(out, "readback", t.readback, scope);
   printLine(out, "png", t.png, scope);
   printLine(out, "gpu-shadow-maps", t.gpuShadowMaps, scope);
+  printLine(out, "gpu-environment-filter", t.gpuEnvironmentFilter, scope);
   printLine(out, "gpu-cube-captures", t.gpuCubeCaptures, scope);
   printLine(out, "gpu-main-pass", t.gpuMainPass, scope);
 }

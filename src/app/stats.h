@@ -21,7 +21,7 @@ struct PhaseTimes {
   double readback = 0;            // the mapped picture to an RGB image, every frame
   double png = 0;                 // encoding and writing, on the writer's thread(s)
   // GPU time of every frame's passes, by timestamps (gpu::OffscreenContext::RenderTimes).
-  double gpuShadowMaps = 0, gpuCubeCaptures = 0, gpuMainPass = 0;
+  double gpuShadowMaps = 0, gpuEnvironmentFilter = 0, gpuCubeCaptures = 0, gpuMainPass = 0;
   PhaseTimes& operator+=(const PhaseTimes& o);
 };
 

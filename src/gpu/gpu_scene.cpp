@@ -77,6 +77,7 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   g.texGen = static_cast<uint32_t>(d.texGen);
   if (d.alphaMode == scene::AlphaMode::Opaque) g.flags |= DRAW_ALPHA_OPAQUE;
   if (d.alphaMode == scene::AlphaMode::Mask) g.flags |= DRAW_ALPHA_MASK;
+  if (d.environmentLit) g.flags |= DRAW_ENVIRONMENT_LIGHT;
   // A backMaterial twin's faces are its front twin's: the front draw casts for both.
   if (d.castShadow && !d.backFacesOnly && mesh.topology == scene::Topology::Triangles)
     g.flags |= DRAW_CASTS_SHADOW;
@@ -206,8 +207,8 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   std::array<VkDescriptorPoolSize, 3> sizes{
       {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-       // + the shadow maps in the scene set and the background's faces
-       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings + 1 + kBackgroundFaces}}};
+       // + the shadow maps and environment light in the scene set, and the background's faces
+       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings + 4 + kBackgroundFaces}}};
   VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                       .maxSets = 2 + textureSets,
                                       .poolSizeCount = static_cast<uint32_t>(sizes.size()),
@@ -252,6 +253,22 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
                     .descriptorCount = 1,
                     .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                     .pImageInfo = &shadowMaps});
+  // The environment light's maps; without one, the white cube and texel (never read).
+  const EnvironmentMaps& env = s.environment;
+  const GpuTexture& whiteCube = s.textures.back();
+  const std::array<VkDescriptorImageInfo, 3> environment{{
+      {env.exists() ? env.sampler : whiteCube.sampler, env.exists() ? env.diffuse.view : whiteCube.image.view,
+       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+      {env.exists() ? env.sampler : whiteCube.sampler, env.exists() ? env.specular.view : whiteCube.image.view,
+       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+      {env.exists() ? env.sampler : s.textures[0].sampler, env.exists() ? env.brdfTable.view : s.textures[0].image.view,
+       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}}};
+  writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                    .dstSet = s.sceneSet,
+                    .dstBinding = 9,
+                    .descriptorCount = uint32_t(environment.size()),
+                    .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                    .pImageInfo = environment.data()});
   VkDescriptorBufferInfo view{s.view.buffer, 0, VK_WHOLE_SIZE};
   writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                     .dstSet = s.sceneSet,
@@ -450,6 +467,11 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
     }
   }
   s.captures = createCubeCaptures(device, list, s.textures);
+  if (list.environment) {
+    const uint32_t source = list.environment->texture;
+    s.environment = createEnvironmentMaps(device, pipelines, list, s.textures[source + 1].image,
+                                          list.textures[source].width);
+  }
   allocateSets(device, pipelines, s);
 }
 
@@ -464,7 +486,9 @@ bool sameLayout(const GpuScene& s, const SceneData& d, const scene::DrawList& li
       s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 2 ||
       s.textureSetKeys != d.textureSets || s.shadowMaps.maps.size() != d.shadowMaps.size() ||
       s.background.faceTextures != list.background.faceTextures ||
-      s.captures.size() != list.generatedCubes.size())
+      s.captures.size() != list.generatedCubes.size() ||
+      s.environment.exists() != list.environment.has_value() ||
+      (list.environment && s.environment.sourceTexture != list.environment->texture))
     return false;
   for (size_t i = 0; i < d.meshes.size(); ++i)
     if (s.meshes[i].vertexCount != d.meshes[i].vertexCount ||
@@ -523,6 +547,10 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   s.background = list.background;
   s.fog = list.fog;
   s.features = shaderFeatures(list);
+  if (list.environment) {  // how the environment light turns and how bright it is now
+    s.environment.cubeFromWorld = list.environment->cubeFromWorld;
+    s.environment.color = list.environment->color;
+  }
   for (size_t i = 0; i < s.captures.size(); ++i) {  // where the cubes are now
     s.captures[i].worldFromCube = list.generatedCubes[i].worldFromCube;
     s.captures[i].update = list.generatedCubes[i].update;
@@ -538,6 +566,7 @@ void destroyGpuScene(const Device& device, GpuScene& s) {
   if (s.pool) vkDestroyDescriptorPool(device.device, s.pool, nullptr);
   destroyShadowMaps(device, s.shadowMaps);
   destroyCubeCaptures(device, s.captures);
+  destroyEnvironmentMaps(device, s.environment);
   for (Buffer* b : {&s.vertices, &s.indices, &s.draws, &s.lights, &s.lightIndices,
                     &s.backgroundColors, &s.instances, &s.view})
     destroyBuffer(device, *b);

@@ -10,6 +10,7 @@
 
 #include "base/render_modes.h"
 #include "gpu/device.h"
+#include "gpu/environment_maps.h"
 #include "gpu/pipelines.h"
 #include "gpu/resources.h"
 #include "gpu/shadow_maps.h"
@@ -90,6 +91,7 @@ struct GpuScene {
   std::vector<DrawCall> calls;
   ShadowMaps shadowMaps;
   std::vector<CubeCapture> captures;  // one per DrawList::generatedCubes
+  EnvironmentMaps environment;        // DrawList::environment's, if any
   scene::Background background;
   scene::Fog fog;
   uint32_t features = FEATURES_ALL;  // the shader features its draws need (shader_features.h)

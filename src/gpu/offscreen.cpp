@@ -151,8 +151,9 @@ void OffscreenContext::renderRaw(const GpuScene& scene, const FrameParams& frame
       const double tick = device_.properties.limits.timestampPeriod * 1e-9;  // seconds
       const uint64_t mask = device_.timestampBits >= 64 ? ~0ull : (1ull << device_.timestampBits) - 1;
       lastTimes_.gpuShadowMaps = double((ticks[1] - ticks[0]) & mask) * tick;
-      lastTimes_.gpuCubeCaptures = double((ticks[2] - ticks[1]) & mask) * tick;
-      lastTimes_.gpuMainPass = double((ticks[3] - ticks[2]) & mask) * tick;
+      lastTimes_.gpuEnvironmentFilter = double((ticks[2] - ticks[1]) & mask) * tick;
+      lastTimes_.gpuCubeCaptures = double((ticks[3] - ticks[2]) & mask) * tick;
+      lastTimes_.gpuMainPass = double((ticks[4] - ticks[3]) & mask) * tick;
     }
   }
 }

@@ -65,7 +65,7 @@ class OffscreenContext {
     double readback = 0;   // the mapped RGBA rows to the RGB image
     // On the GPU, by timestamps (0 where the queue has none): the shadow pass (shadow_maps.h)
     // and the main pass (background, opaque and transparent draws, the MSAA resolve).
-    double gpuShadowMaps = 0, gpuCubeCaptures = 0, gpuMainPass = 0;
+    double gpuShadowMaps = 0, gpuEnvironmentFilter = 0, gpuCubeCaptures = 0, gpuMainPass = 0;
   };
   const RenderTimes& lastTimes() const { return lastTimes_; }
 

@@ -1,7 +1,7 @@
 #include "gpu/oit.h"
 
-#include "fullscreen_vert.h"
 #include "gpu/check.h"
+#include "gpu/fullscreen_pipeline.h"
 #include "gpu/pipelines.h"
 #include "oit_compose_frag.h"
 
@@ -93,38 +93,7 @@ std::array<VkPipelineColorBlendAttachmentState, 2> oitBlendAttachments() {
 
 VkPipeline createOitComposePipeline(VkDevice device, VkPipelineCache cache, VkPipelineLayout layout,
                                     VkSampleCountFlagBits samples) {
-  VkShaderModuleCreateInfo vertInfo{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
-                                    .codeSize = sizeof(fullscreen_vert_spv),
-                                    .pCode = fullscreen_vert_spv};
-  VkShaderModuleCreateInfo fragInfo{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
-                                    .codeSize = sizeof(oit_compose_frag_spv),
-                                    .pCode = oit_compose_frag_spv};
-  VkShaderModule vert = VK_NULL_HANDLE, frag = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(device, &vertInfo, nullptr, &vert));
-  if (VkResult r = vkCreateShaderModule(device, &fragInfo, nullptr, &frag); r != VK_SUCCESS) {
-    vkDestroyShaderModule(device, vert, nullptr);
-    VK_CHECK(r);
-  }
-  std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
-      {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-       .stage = VK_SHADER_STAGE_VERTEX_BIT, .module = vert, .pName = "main"},
-      {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-       .stage = VK_SHADER_STAGE_FRAGMENT_BIT, .module = frag, .pName = "main"}}};
-  VkPipelineVertexInputStateCreateInfo vertexInput{.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  VkPipelineInputAssemblyStateCreateInfo inputAssembly{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
-      .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
-  VkPipelineViewportStateCreateInfo viewport{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
-  VkPipelineRasterizationStateCreateInfo raster{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-      .polygonMode = VK_POLYGON_MODE_FILL,
-      .cullMode = VK_CULL_MODE_NONE,
-      .lineWidth = 1.0f};
-  VkPipelineMultisampleStateCreateInfo multisample{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO, .rasterizationSamples = samples};
-  VkPipelineDepthStencilStateCreateInfo depth{.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  VkPipelineColorBlendAttachmentState over{
+  const VkPipelineColorBlendAttachmentState over{
       .blendEnable = VK_TRUE,
       .srcColorBlendFactor = VK_BLEND_FACTOR_ONE,
       .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
@@ -134,36 +103,13 @@ VkPipeline createOitComposePipeline(VkDevice device, VkPipelineCache cache, VkPi
       .alphaBlendOp = VK_BLEND_OP_ADD,
       .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                         VK_COLOR_COMPONENT_A_BIT};
-  VkPipelineColorBlendStateCreateInfo blend{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-                                            .attachmentCount = 1,
-                                            .pAttachments = &over};
-  std::array<VkDynamicState, 2> dynamicStates{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dynamic{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-                                           .dynamicStateCount = uint32_t(dynamicStates.size()),
-                                           .pDynamicStates = dynamicStates.data()};
-  VkFormat colorFormat = kColorFormat;
-  VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-                                          .colorAttachmentCount = 1,
-                                          .pColorAttachmentFormats = &colorFormat};
-  VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-                                    .pNext = &rendering,
-                                    .stageCount = uint32_t(stages.size()),
-                                    .pStages = stages.data(),
-                                    .pVertexInputState = &vertexInput,
-                                    .pInputAssemblyState = &inputAssembly,
-                                    .pViewportState = &viewport,
-                                    .pRasterizationState = &raster,
-                                    .pMultisampleState = &multisample,
-                                    .pDepthStencilState = &depth,
-                                    .pColorBlendState = &blend,
-                                    .pDynamicState = &dynamic,
-                                    .layout = layout};
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  VkResult result = vkCreateGraphicsPipelines(device, cache, 1, &info, nullptr, &pipeline);
-  vkDestroyShaderModule(device, vert, nullptr);
-  vkDestroyShaderModule(device, frag, nullptr);
-  VK_CHECK(result);
-  return pipeline;
+  return createFullscreenPipeline(device, cache,
+                                  {.layout = layout,
+                                   .fragmentCode = oit_compose_frag_spv,
+                                   .fragmentBytes = sizeof(oit_compose_frag_spv),
+                                   .colorFormat = kColorFormat,
+                                   .samples = samples,
+                                   .blend = &over});
 }
 
 void beginOitAccumulation(VkCommandBuffer cmd, const OitTargets& t, const Image& depth,

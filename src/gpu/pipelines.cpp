@@ -14,6 +14,7 @@
 #include "background_frag.h"
 #include "background_vert.h"
 #include "lines_vert.h"
+#include "gpu/environment_maps.h"
 #include "gpu/oit.h"
 #include "mesh_frag.h"
 #include "mesh_oit_frag.h"
@@ -100,12 +101,13 @@ std::filesystem::path pipelineCacheFile(const VkPhysicalDeviceProperties& props)
 
 Pipelines::Pipelines(const Device& device) : device_(device) {
   try {
-    // Storage buffers 0-6 (bindings.glsl), the shadow maps, the per-frame uniform buffer.
-    std::array<VkDescriptorSetLayoutBinding, 9> scene{};
+    // Storage buffers 0-6 (bindings.glsl), the shadow maps, the per-frame uniform buffer, the
+    // environment light's two cubes and BRDF table.
+    std::array<VkDescriptorSetLayoutBinding, 12> scene{};
     for (uint32_t i = 0; i < scene.size(); ++i)
       scene[i] = {.binding = i,
-                  .descriptorType = i == 7   ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
-                                    : i == 8 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                  .descriptorType = i == 8   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                    : i >= 7 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
                                              : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                   .descriptorCount = 1,
                   .stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT};
@@ -154,6 +156,8 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
                                        .setLayoutCount = 1,
                                        .pSetLayouts = &oitSetLayout};
     VK_CHECK(vkCreatePipelineLayout(device_.device, &oitInfo, nullptr, &oitLayout));
+    filterSetLayout = createEnvironmentFilterSetLayout(device_.device);
+    filterLayout = createEnvironmentFilterLayout(device_.device, filterSetLayout);
 
     cacheFile_ = pipelineCacheFile(device_.properties);
     std::vector<char> initial = cacheFile_.empty() ? std::vector<char>{}
@@ -214,6 +218,10 @@ void Pipelines::release() {
   if (oitSetLayout) vkDestroyDescriptorSetLayout(device_.device, oitSetLayout, nullptr);
   oitLayout = VK_NULL_HANDLE;
   oitSetLayout = VK_NULL_HANDLE;
+  if (filterLayout) vkDestroyPipelineLayout(device_.device, filterLayout, nullptr);
+  if (filterSetLayout) vkDestroyDescriptorSetLayout(device_.device, filterSetLayout, nullptr);
+  filterLayout = VK_NULL_HANDLE;
+  filterSetLayout = VK_NULL_HANDLE;
   if (textureSetLayout) vkDestroyDescriptorSetLayout(device_.device, textureSetLayout, nullptr);
   if (sceneSetLayout) vkDestroyDescriptorSetLayout(device_.device, sceneSetLayout, nullptr);
   cache_ = VK_NULL_HANDLE;
@@ -224,6 +232,7 @@ void Pipelines::release() {
 VkPipeline Pipelines::get(PipelineKey key) {
   if (key.kind == PipelineKey::Kind::Shadow) key = {.kind = PipelineKey::Kind::Shadow};  // one
   else if (key.kind == PipelineKey::Kind::OitCompose) key = {.kind = key.kind, .samples = key.samples};
+  else if (key.kind == PipelineKey::Kind::EnvironmentFilter) key = {.kind = key.kind};
   else if (key.kind == PipelineKey::Kind::Background || !specialized_) key.features = FEATURES_ALL;
   // Keys that get the same precompiled shaders share one pipeline (none has OIT's outputs).
   else if (const MeshShaderVariant* v = key.oit ? nullptr : meshVariant(key.shading, key.features))
@@ -291,6 +300,8 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
   if (key.kind == PipelineKey::Kind::Shadow) return createShadow();
   if (key.kind == PipelineKey::Kind::OitCompose)
     return createOitComposePipeline(device_.device, cache_, oitLayout, key.samples);
+  if (key.kind == PipelineKey::Kind::EnvironmentFilter)
+    return createEnvironmentFilterPipeline(device_.device, cache_, filterLayout);
   const bool background = key.kind == PipelineKey::Kind::Background;
   // Lines are drawn as triangles by lines.vert, which pulls its own vertices.
   const bool lines = !background && key.topology == scene::Topology::Lines;

@@ -25,7 +25,8 @@ constexpr uint32_t kBackgroundFaces = 6;  // scene::Background::faceTextures
 struct PipelineKey {
   // Shadow: depth only, into a shadow map (shadow_maps.h); shading, topology, blending, samples
   // and features are ignored. OitCompose: --oit's last pass (oit.h), at `samples`.
-  enum class Kind { Mesh, Background, Shadow, OitCompose } kind = Kind::Mesh;
+  // EnvironmentFilter: an EnvironmentLight's prefilter (environment_maps.h); nothing else counts.
+  enum class Kind { Mesh, Background, Shadow, OitCompose, EnvironmentFilter } kind = Kind::Mesh;
   Shading shading = Shading::Phong;
   scene::Topology topology = scene::Topology::Triangles;
   bool blended = false;  // transparent: alpha blending, no depth writes
@@ -66,6 +67,9 @@ class Pipelines {
   // The OIT compose pass: set 0 its two targets (oit.h).
   VkDescriptorSetLayout oitSetLayout = VK_NULL_HANDLE;
   VkPipelineLayout oitLayout = VK_NULL_HANDLE;
+  // The environment prefilter: set 0 the source cube, + its GpuFilterFrame (environment_maps.h).
+  VkDescriptorSetLayout filterSetLayout = VK_NULL_HANDLE;
+  VkPipelineLayout filterLayout = VK_NULL_HANDLE;
 
  private:
   VkPipeline create(const PipelineKey& key);

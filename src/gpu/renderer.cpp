@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "gpu/cube_captures.h"
+#include "gpu/environment_maps.h"
 #include "gpu/scene_pass.h"
 
 #include "scene/camera.h"
@@ -63,10 +64,13 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
   stamp(0);
   recordShadowMaps(cmd, pipelines, scene);
   stamp(1);
+  // An EnvironmentLight's light is filtered before anything drawn reads it.
+  recordEnvironmentFilter(cmd, pipelines, scene.environment);
+  stamp(2);
   // GeneratedCubeMapTextures see the scene from inside it before the viewer does.
   recordCubeCaptures(cmd, pipelines, scene, params);
-  stamp(2);
-  updateView(cmd, scene, GpuView{.viewFromWorld = viewFromWorld});
+  stamp(3);
+  updateView(cmd, scene, viewFromWorld);
 
   const bool msaa = target.samples != VK_SAMPLE_COUNT_1_BIT;
   const VkPipelineStageFlags2 colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -177,7 +181,7 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
   }
-  stamp(3);
+  stamp(4);
 
   imageBarrier(cmd, target.resolved.image, VK_IMAGE_ASPECT_COLOR_BIT,
                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

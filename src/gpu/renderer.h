@@ -52,9 +52,10 @@ struct FrameParams {
 };
 
 // With a pool of kPassTimestamps queries, record() resets it and writes a GPU timestamp before
-// the shadow pass, after it, after the cube-map captures and after the main pass (--stats:
-// gpu-shadow-maps, gpu-cube-captures, gpu-main-pass).
-inline constexpr uint32_t kPassTimestamps = 4;
+// the shadow pass, after it, after the environment filter, after the cube-map captures and
+// after the main pass (--stats: gpu-shadow-maps, gpu-environment-filter, gpu-cube-captures,
+// gpu-main-pass).
+inline constexpr uint32_t kPassTimestamps = 5;
 
 // Records clearing and drawing `target`. Pipelines are made on first use (hence not const).
 void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipelines,

@@ -19,6 +19,8 @@ uint32_t shaderFeatures(const scene::DrawList& list) {
     for (uint32_t l : d.lights)
       if (scene::castsShadows(list.lights[l])) features |= FEATURE_SHADOWS | FEATURE_POSITION;
     if (d.alphaMode != scene::AlphaMode::Auto) features |= FEATURE_ALPHA_MODE;
+    if (d.environmentLit && d.material && d.material->model == scene::MaterialModel::Physical)
+      features |= FEATURE_ENVIRONMENT_LIGHT;
     if (d.texGen != scene::TextureGeneration::None)
       features |= FEATURE_TEXTURE_GENERATION | FEATURE_POSITION;
     if (d.mesh < list.meshes.size() && list.meshes[d.mesh].hasColor)

@@ -214,6 +214,7 @@ struct Draw {
   float alphaCutoff = 0.5f;
   bool transparent = false;                // blended after the opaque draws
   bool castShadow = true;                  // Shape.castShadow: in the lights' shadow maps
+  bool environmentLit = false;             // DrawList::environment reaches it
   int32_t pointing = -1;                   // into DrawList::pointingGroups; -1: none senses it
 };
 
@@ -243,6 +244,15 @@ struct LightInstance {
   // and the shadow map's depth offset (scene/shadows.h).
   float shadowIntensity = 0.0f;
   float shadowBias = 0.005f;
+};
+
+// X3D 4.1 EnvironmentLight: PhysicalMaterial lit from all around by a cube map, whose diffuse
+// and specular light the GPU prefilters (gpu/environment_maps.h), as X_ITE draws it.
+struct EnvironmentLighting {
+  uint32_t texture = 0;  // into DrawList::textures: the specularTexture's cube
+  glm::vec3 color{1.0f};  // colour times intensity
+  // World directions -> the cube's: the inverse of the light's rotation in the world.
+  glm::mat3 cubeFromWorld{1.0f};
 };
 
 // Without a Viewpoint node the camera is X3D's default Viewpoint: at (0, 0, 10) looking down -Z.
@@ -302,6 +312,8 @@ struct DrawList {
   std::vector<PointingGroup> pointingGroups;
   std::vector<DrawOrigin> origins;  // parallel to draws
   std::vector<LightInstance> lights;
+  // The first EnvironmentLight met (vkx3d draws one a scene, as X_ITE one a shape).
+  std::optional<EnvironmentLighting> environment;
   std::vector<Texture> textures;
   std::vector<GeneratedCube> generatedCubes;  // the textures that are GeneratedCubeMapTextures
   Camera camera;

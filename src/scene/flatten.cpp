@@ -6,6 +6,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "scene/background_binding.h"
+#include "scene/environment_light.h"
 #include "scene/geometry.h"
 #include "scene/grouping.h"
 #include "scene/materials.h"
@@ -127,6 +129,18 @@ class Flattener {
     return static_cast<uint32_t>(out_.lights.size() - 1);
   }
 
+  // The first EnvironmentLight met lights the draws it reaches; any other lights nothing.
+  [[gnu::noinline]] bool addEnvironmentLight(const x3d::EnvironmentLight& node, const glm::mat4& worldFromLocal) {
+    if (out_.environment) {
+      if (warnedOnce_.insert(&node).second)
+        diag_.warning(node.loc, "vkx3d draws one <EnvironmentLight> a scene, the first; this one "
+                                "lights nothing");
+      return false;
+    }
+    out_.environment = environmentLighting(node, worldFromLocal, textures_, diag_);
+    return out_.environment.has_value();
+  }
+
   // X3D 17.2.1: a light with global FALSE lights the siblings of its parent group and their
   // descendants; a global one lights the whole scene. Scoped lights are gathered before the
   // siblings are visited, so a light's position among its siblings does not matter.
@@ -153,7 +167,9 @@ class Flattener {
       if (!x3d::isLight(child->kind)) continue;
       const auto& light = static_cast<const x3d::LightNode&>(*child);
       if (!light.on) continue;
-      uint32_t index = addLight(light, worldFromLocal);
+      uint32_t index = kEnvironmentLightSlot;
+      if (light.kind != x3d::NodeKind::EnvironmentLight) index = addLight(light, worldFromLocal);
+      else if (!addEnvironmentLight(static_cast<const x3d::EnvironmentLight&>(light), worldFromLocal)) continue;
       (light.global ? globalLights : scopedLights).push_back(index);
     }
     for (const x3d::NodePtr& child : children)
@@ -242,65 +258,9 @@ class Flattener {
                            "or rotation too large for float); its children are not drawn");
   }
 
-  // X3D 24.4.1: N colours need N-1 angles, increasing, within [0, pi] (sky) or [0, pi/2]
-  // (ground); a list that breaks this is cut to its valid part with a warning.
   [[gnu::noinline]] void bindBackground(const x3d::Background& b, const glm::mat4& worldFromLocal) {
     backgroundBound_ = true;
-    Background& out = out_.background;
-    out.skyColor = b.skyColor.empty() ? std::vector<glm::vec3>{glm::vec3(0.0f)} : b.skyColor;
-    out.skyAngle = b.skyAngle;
-    out.groundColor = b.groundColor;
-    out.groundAngle = b.groundAngle;
-    out.transparency = std::clamp(b.transparency, 0.0f, 1.0f);
-    auto check = [&](std::vector<glm::vec3>& colors, std::vector<float>& angles, float limit,
-                     const char* name) {
-      // Files write pi/2 and pi rounded up (1.5708, 3.1416): within 1e-4 rad of the limit
-      // counts as the limit.
-      constexpr float kRoundedLimit = 1e-4f;
-      size_t valid = 0;
-      while (valid < angles.size() && angles[valid] >= (valid ? angles[valid - 1] : 0.0f) &&
-             angles[valid] <= limit + kRoundedLimit) {
-        angles[valid] = std::min(angles[valid], limit);
-        ++valid;
-      }
-      size_t keep = std::min(colors.size(), valid + 1);
-      if (colors.size() > 1 && (keep != colors.size() || angles.size() != colors.size() - 1))
-        diag_.warning(b.loc, "<" + std::string(b.typeName) + "> " + name + ": " +
-                                 std::to_string(colors.size()) + " colours need " +
-                                 std::to_string(colors.size() - 1) +
-                                 " increasing angles; using the first " + std::to_string(keep));
-      colors.resize(keep);
-      angles.resize(keep ? keep - 1 : 0);
-    };
-    check(out.skyColor, out.skyAngle, x3d::kPi, "skyColor/skyAngle");
-    check(out.groundColor, out.groundAngle, x3d::kPi / 2, "groundColor/groundAngle");
-    // Only the rotation of its coordinate system matters: the sphere is at infinity.
-    glm::mat3 m(worldFromLocal);
-    for (int i = 0; i < 3; ++i) m[i] = glm::length(m[i]) > 0 ? glm::normalize(m[i]) : m[i];
-    out.worldFromBackground = m;
-    if (b.kind == x3d::NodeKind::TextureBackground) {
-      const auto& t = static_cast<const x3d::TextureBackground&>(b);
-      const std::array<const x3d::ImageTexture*, 6> faces{t.frontTexture.get(), t.backTexture.get(),
-                                                          t.leftTexture.get(), t.rightTexture.get(),
-                                                          t.topTexture.get(), t.bottomTexture.get()};
-      for (size_t i = 0; i < 6; ++i)
-        if (faces[i]) out.faceTextures[i] = textures_.textureFor(*faces[i]);
-      return;
-    }
-    static constexpr std::array<const char*, 6> kFaceFields{
-        "Background frontUrl", "Background backUrl", "Background leftUrl",
-        "Background rightUrl", "Background topUrl", "Background bottomUrl"};
-    const std::array<const std::vector<std::string>*, 6> urls{&b.frontUrl, &b.backUrl, &b.leftUrl,
-                                                              &b.rightUrl, &b.topUrl, &b.bottomUrl};
-    for (size_t i = 0; i < 6; ++i) {
-      if (urls[i]->empty()) continue;
-      x3d::ImageTexture& face = b.faceTextures[i];
-      face.typeName = kFaceFields[i];
-      face.loc = b.loc;
-      face.url = *urls[i];
-      face.repeatS = face.repeatT = false;
-      out.faceTextures[i] = textures_.textureFor(face);
-    }
+    out_.background = boundBackground(b, worldFromLocal, textures_, diag_);
   }
 
   [[gnu::noinline]] void bindFog(const x3d::Fog& f, const glm::mat4& worldFromLocal) {
@@ -597,6 +557,7 @@ DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,
   for (Draw& draw : out.draws)
     draw.lights.insert(draw.lights.end(), flattener->globalLights.begin(),
                        flattener->globalLights.end());
+  takeEnvironmentLight(out.draws);
   return out;
 }
 

@@ -154,6 +154,7 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
                 const std::vector<std::pair<int, scene::LightInstance>>& lights, glm::vec3 eye) {
   const scene::MaterialParams& m = *r.material;
   const bool physical = m.model == scene::MaterialModel::Physical;
+  r.environmentOnGpu = physical && draw.environmentLit;
   const glm::vec2 st = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
   auto texel = [&](int32_t texture) {
     if (size_t(texture) >= list.textures.size()) return glm::vec4(1.0f);
@@ -481,6 +482,9 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
           << t.attenuation << "\n      diffuse " << vec(t.diffuse) << " specular "
           << vec(t.specular) << "\n" << shadowLine(t, sceneFile);
     out << "  emissive  " << vec(r.emissive) << "\n";
+    if (r.environmentOnGpu)
+      out << "  environment  the EnvironmentLight's image-based light, filtered and added on the GPU: "
+             "not in the equation below\n";
   } else if (r.lit && r.material->model == scene::MaterialModel::Phong) {
     out << "  lights (" << modeName(r.renderedMode)
         << (r.renderedMode == vkx3d::Shading::Gouraud
@@ -524,6 +528,7 @@ std::string formatJson(const std::vector<Result>& results) {
           << ", \"textured\": " << (r.textured ? "true" : "false")
           << ", \"vertex_color\": " << (r.vertexColor ? "true" : "false")
           << ", \"fog\": " << (r.fog ? "true" : "false")
+          << ", \"environment_on_gpu\": " << (r.environmentOnGpu ? "true" : "false")
           << ", \"diffuse_used\": " << n.vec("diffuse_used", r.diffuseColor);
       if (r.textured)
         out << ", \"texture\": {\"st\": [" << n.number("texture.st[0]", r.texCoord.x) << ", "

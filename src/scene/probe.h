@@ -65,6 +65,9 @@ struct Result {
   // The texture is a GeneratedCubeMapTexture's, drawn on the GPU: its texels are not known
   // here, and `texel` stands in as white.
   bool texelOnGpu = false;
+  // A PhysicalMaterial that the EnvironmentLight reaches: its image-based light is filtered
+  // and added on the GPU (gpu/environment_maps.h), and is not in the equation's colour.
+  bool environmentOnGpu = false;
   bool linesOrPoints = false;     // the scene has lines or points, which the probe ignores
   glm::vec3 emissive{0};
   std::vector<ModeResult> modes;  // flat, Gouraud, Phong

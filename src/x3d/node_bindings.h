@@ -244,6 +244,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, DirectionalLight>) return NodeKind::DirectionalLight;
   else if constexpr (std::is_same_v<N, PointLight>) return NodeKind::PointLight;
   else if constexpr (std::is_same_v<N, SpotLight>) return NodeKind::SpotLight;
+  else if constexpr (std::is_same_v<N, EnvironmentLight>) return NodeKind::EnvironmentLight;
   else if constexpr (std::is_same_v<N, Viewpoint>) return NodeKind::Viewpoint;
   else if constexpr (std::is_same_v<N, OrthoViewpoint>) return NodeKind::OrthoViewpoint;
   else if constexpr (std::is_same_v<N, NavigationInfo>) return NodeKind::NavigationInfo;

@@ -244,6 +244,14 @@ std::vector<NodeType> makeTypes() {
                field("cutOffAngle", &SpotLight::cutOffAngle),
                field("direction", &SpotLight::direction)}),
        {}, {}},
+      {"EnvironmentLight", "children", creator<EnvironmentLight>(),
+       concat(lightFields(),
+              {field("origin", &EnvironmentLight::origin),
+               field("rotation", &EnvironmentLight::rotation),
+               field("diffuseCoefficients", &EnvironmentLight::diffuseCoefficients)}),
+       {singleNode("diffuseTexture", &EnvironmentLight::diffuseTexture),
+        singleNode("specularTexture", &EnvironmentLight::specularTexture)},
+       {"shadowColor", "shadowMapSize"}},
   };
 }
 

@@ -37,7 +37,7 @@ enum class NodeKind : uint8_t {
   // geometry properties
   Color, ColorRGBA, Coordinate, Normal, TextureCoordinate, TextureCoordinateGenerator,
   // lights (LightNode; Point and Spot are PositionalLight)
-  DirectionalLight, PointLight, SpotLight,
+  DirectionalLight, PointLight, SpotLight, EnvironmentLight,
   // bindable nodes
   Viewpoint, OrthoViewpoint, NavigationInfo, Background, TextureBackground, Fog,
   // time and interpolation
@@ -59,7 +59,7 @@ enum class NodeKind : uint8_t {
 
 constexpr bool isGrouping(NodeKind k) { return k >= NodeKind::Group && k <= NodeKind::CADPart; }
 constexpr bool isTransform(NodeKind k) { return k == NodeKind::Transform || k == NodeKind::CADPart; }
-constexpr bool isLight(NodeKind k) { return k >= NodeKind::DirectionalLight && k <= NodeKind::SpotLight; }
+constexpr bool isLight(NodeKind k) { return k >= NodeKind::DirectionalLight && k <= NodeKind::EnvironmentLight; }
 constexpr bool isComposedGeometry(NodeKind k) {
   return k >= NodeKind::IndexedFaceSet && k <= NodeKind::IndexedTriangleFanSet;
 }
@@ -452,6 +452,17 @@ struct SpotLight : PositionalLight {
   float beamWidth = kPi / 2;
   float cutOffAngle = kPi / 4;
   glm::vec3 direction{0, 0, -1};
+};
+// X3D 4.1 17.4.1 EnvironmentLight: light from all around, the cube map specularTexture, for
+// PhysicalMaterial (gpu/environment_maps.h). As in X_ITE, the diffuse light is filtered from
+// specularTexture too: diffuseCoefficients and diffuseTexture are read, and unused. Global by
+// default, as X_ITE has it.
+struct EnvironmentLight : LightNode {
+  EnvironmentLight() { global = true; }
+  glm::vec3 origin{0.0f};
+  glm::vec4 rotation{0, 0, 1, 0};  // axis xyz, angle w (radians)
+  std::vector<float> diffuseCoefficients;
+  std::shared_ptr<EnvironmentTextureNode> diffuseTexture, specularTexture;
 };
 
 // --- Environment ------------------------------------------------------------------------------
