@@ -40,5 +40,6 @@ layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;
 layout(set = 1, binding = 2) uniform sampler2D metallicRoughnessTexture;
 layout(set = 1, binding = 3) uniform sampler2D normalTexture;
 layout(set = 1, binding = 4) uniform samplerCube surfaceCube;  // DRAW_CUBE_TEXTURE
+layout(set = 1, binding = 5) uniform sampler2D occlusionTexture;  // DRAW_OCCLUSION_TEXTURE
 
 layout(push_constant) uniform FrameBlock { GpuFrame frame; };

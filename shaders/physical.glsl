@@ -8,8 +8,8 @@
 // summed with emissiveColor, in linear colour (lighting.glsl's physicalOutput encodes it).
 // The light intensity I follows X_ITE too: the X3D attenuation times glTF's range falloff
 // (1 / d^2, windowed to 0 at radius), and glTF's smooth spot cone; ambientIntensity is
-// unused. An EnvironmentLight adds image-based light (environmentLight()); occlusion, which
-// darkens only that in X_ITE, is not read.
+// unused. An EnvironmentLight adds image-based light (environmentLight()), which the occlusion
+// texture darkens (and only it, as in X_ITE).
 // Its C++ twin is src/scene/lighting.h's shadePhysical().
 
 const float PI = 3.14159265358979;
@@ -111,8 +111,13 @@ vec3 physicalColor(GpuDraw draw, vec3 base, vec3 emissive, vec3 P, vec3 N, vec2 
   float a = roughness * roughness;
   vec3 V = normalize(frame.eyeWorld.xyz - P);
   vec3 color = emissive;
-  if (HAS_ENVIRONMENT_LIGHT && (draw.flags & DRAW_ENVIRONMENT_LIGHT) != 0u)
-    color += environmentLight(base, metallic, roughness, N, V);
+  if (HAS_ENVIRONMENT_LIGHT && (draw.flags & DRAW_ENVIRONMENT_LIGHT) != 0u) {
+    vec3 environment = environmentLight(base, metallic, roughness, N, V);
+    // X_ITE: the occlusion texture's R darkens this light only, by occlusionStrength.
+    if ((draw.flags & DRAW_OCCLUSION_TEXTURE) != 0u)
+      environment *= 1.0 + draw.occlusionStrength * (sampleMapped(occlusionTexture, draw, texCoord).r - 1.0);
+    color += environment;
+  }
   if (HAS_LIGHTS)
     for (uint i = 0; i < draw.lightCount; ++i)
       color += physicalLight(lights[lightIndices[draw.firstLight + i]], base, metallic, a, P, N, V);

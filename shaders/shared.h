@@ -34,6 +34,7 @@ using uint = uint32_t;
 #define DRAW_CASTS_SHADOW 1024u   // Shape.castShadow: drawn into the shadow maps (shadow.vert)
 #define DRAW_CUBE_TEXTURE 2048u   // the surface texture is a cube map (texture binding 4)
 #define DRAW_ENVIRONMENT_LIGHT 4096u  // a PhysicalMaterial the EnvironmentLight reaches
+#define DRAW_OCCLUSION_TEXTURE 8192u  // binding 5: R darkens the EnvironmentLight's light
 
 // Shader features a scene may need (gpu/shader_features.h): each is a specialization constant
 // of the mesh shaders (bindings.glsl), so a pipeline made for scenes without one has none of
@@ -202,7 +203,7 @@ struct GpuDraw {
   uint firstIndex;       // lines: where the draw's segments start in the index buffer
   int vertexOffset;      // ... and its vertices in the vertex buffer
   uint texGen;           // TEXGEN_*
-  uint pad2;
+  float occlusionStrength;  // Physical, with DRAW_OCCLUSION_TEXTURE
   vec4 physical;         // x: metallic, y: roughness (Physical), z: alphaCutoff (MASK),
                          // w: normalScale
 };

@@ -4,8 +4,11 @@
 // (environment_light).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <glm/gtc/constants.hpp>
 
+#include "image/png.h"
 #include "scene/probe.h"
 #include "test_support.h"
 
@@ -80,16 +83,65 @@ TEST(EnvironmentLight, IsAllTheLightOfAMirrorAndTurnsWithItsRotation) {
   EXPECT_EQ(dark, glm::ivec3(0));
 }
 
-// The probe says that such a pixel's image-based light is the GPU's, not in its equation.
-TEST(EnvironmentLight, TheProbeSaysItIsDrawnOnTheGpu) {
+// The probe's twin (scene/image_based_light.h) gives the rendered colour of such a pixel, on
+// the mirror (its cube's texels) and on a rough dielectric (the filtered cubes and the BRDF
+// table), and says what part is the environment's.
+TEST(EnvironmentLight, TheProbeComputesItAsTheGpuDoes) {
   REQUIRE_DEVICE(device);
+  for (const char* material : {"metallic='1' roughness='0'", "baseColor='0.8 0.3 0.2' metallic='0' roughness='0.55'"}) {
+    Flattened f = flattenXml("<NavigationInfo headlight='false'/>" + environmentLight("rotation='0 1 0 0.5'") +
+                             "<Shape><Appearance><PhysicalMaterial " + material +
+                             "/></Appearance><Sphere radius='2'/></Shape>");
+    image::Image img = render(*device, f.list, 64, 64, gpu::Shading::Phong);
+    int checked = 0;
+    for (uint32_t y = 22; y <= 42; y += 4)
+      for (uint32_t x = 22; x <= 42; x += 4) {
+        probe::Result r = probe::probe(f.list, img, gpu::Shading::Phong, x, y);
+        ASSERT_TRUE(r.hit);
+        ASSERT_TRUE(r.mode(gpu::Shading::Phong).environment);
+        const glm::ivec3 gap = glm::abs(probe::toLevels(r.mode(gpu::Shading::Phong).color) - r.rendered);
+        EXPECT_LE(std::max({gap.x, gap.y, gap.z}), 2) << material << "\n" << probe::formatText(r, "test.x3d");
+        ++checked;
+      }
+    EXPECT_EQ(checked, 36);
+  }
   Flattened f = flattenXml("<NavigationInfo headlight='false'/>" + environmentLight("") + kMirror);
   image::Image img = render(*device, f.list, 64, 64, gpu::Shading::Phong);
-  probe::Result r = probe::probe(f.list, img, gpu::Shading::Phong, 32, 32);
-  ASSERT_TRUE(r.hit);
-  EXPECT_TRUE(r.environmentOnGpu);
-  EXPECT_NE(probe::formatText(r, "test.x3d").find("added on the GPU"), std::string::npos);
-  EXPECT_NE(probe::formatJson({r}).find("\"environment_on_gpu\": true"), std::string::npos);
+  probe::Result r = probe::probe(f.list, img, gpu::Shading::Phong, 28, 28);
+  EXPECT_NE(probe::formatText(r, "test.x3d").find("EnvironmentLight (its cube filtered"), std::string::npos);
+  EXPECT_NE(probe::formatJson({r}).find("\"environment\": {\"diffuse\""), std::string::npos);
+}
+
+// PhysicalMaterial's occlusion texture (R 0.25 here, strength 0.8) darkens the
+// EnvironmentLight's light by 1 + 0.8 (0.25 - 1) = 0.4, and not a DirectionalLight's; the
+// probe applies it too.
+TEST(EnvironmentLight, TheOcclusionTextureDarkensItAndNothingElse) {
+  REQUIRE_DEVICE(device);
+  const auto dir = testTempDir("vkx3d_environment_light_test");
+  std::filesystem::create_directories(dir);
+  const std::string occlusion = (dir / "occlusion.png").string();
+  ASSERT_TRUE(image::writePng(occlusion, image::Image{.width = 4, .height = 4, .rgb = std::vector<uint8_t>(48, 64)}));
+  auto picture = [&](const std::string& light, bool occluded) {
+    Flattened f = flattenXml(
+        "<NavigationInfo headlight='false'/>" + light +
+        "<Shape><Appearance><PhysicalMaterial baseColor='0.9 0.9 0.9' metallic='0' roughness='0.6' occlusionStrength='0.8'>" +
+        (occluded ? "<ImageTexture containerField='occlusionTexture' url='\"" + occlusion + "\"'/>" : std::string()) +
+        "</PhysicalMaterial></Appearance><Sphere radius='2'/></Shape>");
+    EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+    image::Image img = render(*device, f.list, 64, 64, gpu::Shading::Phong);
+    probe::Result r = probe::probe(f.list, img, gpu::Shading::Phong, 30, 30);
+    const glm::ivec3 gap = glm::abs(probe::toLevels(r.mode(gpu::Shading::Phong).color) - r.rendered);
+    EXPECT_LE(std::max({gap.x, gap.y, gap.z}), 2) << probe::formatText(r, "test.x3d");
+    return r;
+  };
+  const std::string environment = environmentLight(""), sun = "<DirectionalLight direction='0 0 -1'/>";
+  const probe::Result open = picture(environment, false), occluded = picture(environment, true);
+  ASSERT_TRUE(open.hit && occluded.hit);
+  EXPECT_NEAR(occluded.mode(gpu::Shading::Phong).environment->occlusion, 1.0f + 0.8f * (64.0f / 255 - 1), 1e-3f);
+  // Linear light 0.4 times: the 1/2.2 encoding makes it 0.4^(1/2.2) = 0.66 of the level.
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(occluded.rendered[c], 0.66 * open.rendered[c], 4) << c;
+  EXPECT_EQ(picture(sun, true).rendered, picture(sun, false).rendered);
 }
 
 }  // namespace

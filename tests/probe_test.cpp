@@ -108,7 +108,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Params{"shadows.x3d", gpu::Shading::Gouraud},
                       Params{"shadows.x3d", gpu::Shading::Flat},
                       Params{"shadows_point.x3d", gpu::Shading::Phong},
-                      Params{"shadows_point.x3d", gpu::Shading::Flat}),
+                      Params{"shadows_point.x3d", gpu::Shading::Flat},
+                      // Flat: too few pixels whose 3x3 shows one of the spheres' triangles.
+                      Params{"environment_light.x3d", gpu::Shading::Phong}),
     paramName);
 
 // Where a texture is magnified the GPU reads level 0 bilinearly, as the probe does: a quad that

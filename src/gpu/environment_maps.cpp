@@ -5,14 +5,15 @@
 #include "environment_filter_frag.h"
 #include "gpu/check.h"
 #include "gpu/fullscreen_pipeline.h"
+#include "scene/image_based_light.h"
 #include "shared.h"
 
 namespace gpu {
 namespace {
 
-constexpr uint32_t kDiffuseSize = 16;
-constexpr uint32_t kBrdfTableSize = 64;
-constexpr uint32_t kDiffuseSamples = 2048, kSpecularSamples = 512, kBrdfTableSamples = 512;
+// The sizes and counts the probe's twin filters with too.
+using scene::kBrdfTableSamples, scene::kBrdfTableSize, scene::kDiffuseSamples, scene::kSpecularSamples;
+constexpr uint32_t kDiffuseSize = scene::kEnvironmentDiffuseSize;
 
 VkImageView faceView(const Device& device, const Image& image, uint32_t level, uint32_t layer) {
   VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,

@@ -21,15 +21,15 @@ VkDeviceSize bytes(const std::vector<T, A>& v) {
 
 // The textures a draw samples, as indices into GpuScene::textures (0: the white texel; the
 // last one, 1 + the list's textures: a white cube): the surface, emissive,
-// metallic-roughness, normal and cube-map bindings of its texture set.
-using TextureSetKey = std::array<uint32_t, 5>;
+// metallic-roughness, normal, cube-map and occlusion bindings of its texture set.
+using TextureSetKey = std::array<uint32_t, 6>;
 
 TextureSetKey textureSetKey(const scene::DrawList& list, const scene::Draw& d) {
   auto slot = [](int32_t texture) { return texture >= 0 ? static_cast<uint32_t>(texture) + 1 : 0u; };
   const uint32_t whiteCube = static_cast<uint32_t>(list.textures.size()) + 1;
   const bool cube = d.texture >= 0 && list.textures[size_t(d.texture)].cube;
   return {cube ? 0u : slot(d.texture), slot(d.emissiveTexture), slot(d.metallicRoughnessTexture),
-          slot(d.normalTexture), cube ? slot(d.texture) : whiteCube};
+          slot(d.normalTexture), cube ? slot(d.texture) : whiteCube, slot(d.occlusionTexture)};
 }
 
 static_assert(uint32_t(scene::TextureGeneration::Sphere) == TEXGEN_SPHERE &&
@@ -61,6 +61,7 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
       g.physical.x = m.metallic;
       g.physical.y = m.roughness;
       g.physical.w = m.normalScale;
+      g.occlusionStrength = m.occlusionStrength;
       g.flags |= DRAW_LIT;
     }
   } else {
@@ -74,6 +75,7 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   if (d.emissiveTexture >= 0) g.flags |= DRAW_EMISSIVE_TEXTURE;
   if (d.metallicRoughnessTexture >= 0) g.flags |= DRAW_METALLIC_ROUGHNESS_TEXTURE;
   if (d.normalTexture >= 0) g.flags |= DRAW_NORMAL_TEXTURE;
+  if (d.occlusionTexture >= 0) g.flags |= DRAW_OCCLUSION_TEXTURE;
   g.texGen = static_cast<uint32_t>(d.texGen);
   if (d.alphaMode == scene::AlphaMode::Opaque) g.flags |= DRAW_ALPHA_OPAQUE;
   if (d.alphaMode == scene::AlphaMode::Mask) g.flags |= DRAW_ALPHA_MASK;
@@ -82,7 +84,7 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   if (d.castShadow && !d.backFacesOnly && mesh.topology == scene::Topology::Triangles)
     g.flags |= DRAW_CASTS_SHADOW;
   if (texture || d.emissiveTexture >= 0 || d.metallicRoughnessTexture >= 0 ||
-      d.normalTexture >= 0) {
+      d.normalTexture >= 0 || d.occlusionTexture >= 0) {
     // (s, t, 1) -> (s', t'): rows of the affine part, translation in w.
     const glm::mat4& m = d.textureFromLocalTexCoord;
     g.textureRow0 = glm::vec4(m[0][0], m[1][0], 0.0f, m[3][0]);

@@ -83,7 +83,7 @@ struct GpuScene {
   std::vector<GpuTexture> textures;  // 0: one white texel, for bindings a draw does not use
   // A draw's texture set binds its surface, emissive, metallic-roughness and normal textures
   // (indices into `textures`); one set per distinct combination.
-  std::vector<std::array<uint32_t, 5>> textureSetKeys;  // ... and its cube map
+  std::vector<std::array<uint32_t, 6>> textureSetKeys;  // ... its cube map and occlusion
   std::vector<VkDescriptorSet> textureSets;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet sceneSet = VK_NULL_HANDLE;

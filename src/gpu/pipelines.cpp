@@ -116,9 +116,9 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
         .bindingCount = static_cast<uint32_t>(scene.size()),
         .pBindings = scene.data()};
     VK_CHECK(vkCreateDescriptorSetLayout(device_.device, &sceneInfo, nullptr, &sceneSetLayout));
-    // The surface, emissive, metallic-roughness and normal textures and the surface cube map
-    // (bindings.glsl); the vertex stage too: Gouraud shares baseColor().
-    std::array<VkDescriptorSetLayoutBinding, 5> textures{};
+    // The surface, emissive, metallic-roughness and normal textures, the surface cube map and
+    // the occlusion texture (bindings.glsl); the vertex stage too: Gouraud shares baseColor().
+    std::array<VkDescriptorSetLayoutBinding, 6> textures{};
     for (uint32_t i = 0; i < textures.size(); ++i)
       textures[i] = {.binding = i,
                      .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,

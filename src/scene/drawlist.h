@@ -152,6 +152,7 @@ struct MaterialParams {
   float metallic = 1.0f;   // Physical
   float roughness = 1.0f;  // Physical
   float normalScale = 1.0f;  // scales the normal texture's x and y
+  float occlusionStrength = 1.0f;  // Physical: how much the occlusion texture darkens
 };
 
 // X3D 4 Appearance.alphaMode: AUTO blends when something is translucent, OPAQUE ignores alpha,
@@ -207,6 +208,8 @@ struct Draw {
   int32_t emissiveTexture = -1;             // multiplies emissiveColor
   int32_t metallicRoughnessTexture = -1;    // Physical: B scales metallic, G roughness
   int32_t normalTexture = -1;               // tangent-space normals (Material, Physical)
+  // Physical: R darkens the EnvironmentLight's light (X_ITE: only that), by occlusionStrength.
+  int32_t occlusionTexture = -1;
   glm::mat4 textureFromLocalTexCoord{1.0f};  // TextureTransform (2D affine in a 4x4)
   // A TextureCoordinateGenerator's: the texture coordinates are made per fragment.
   TextureGeneration texGen = TextureGeneration::None;

@@ -396,6 +396,7 @@ class Flattener {
     if (textures.metallicRoughness)
       draw.metallicRoughnessTexture = textures_.textureFor(*textures.metallicRoughness);
     if (textures.normal) draw.normalTexture = textures_.textureFor(*textures.normal);
+    if (textures.occlusion) draw.occlusionTexture = textures_.textureFor(*textures.occlusion);
     if (appearance.textureTransform)
       draw.textureFromLocalTexCoord = textureMatrix(*appearance.textureTransform);
     draw.alphaMode = alphaMode(appearance, diag_);

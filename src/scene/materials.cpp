@@ -39,6 +39,7 @@ std::optional<MaterialParams> materialParams(const x3d::Appearance& appearance,
     p.metallic = std::clamp(ph->metallic, 0.0f, 1.0f);
     p.roughness = std::clamp(ph->roughness, 0.0f, 1.0f);
     p.normalScale = ph->normalScale;
+    p.occlusionStrength = std::clamp(ph->occlusionStrength, 0.0f, 1.0f);  // glTF's range
   }
   return p;
 }
@@ -72,6 +73,7 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance,
     t.emissive = ph->emissiveTexture.get();
     t.metallicRoughness = ph->metallicRoughnessTexture.get();
     t.normal = ph->normalTexture.get();
+    t.occlusion = ph->occlusionTexture.get();
   }
   return t;
 }

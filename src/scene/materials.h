@@ -17,7 +17,8 @@ struct AppearanceTextures {
   const x3d::ImageTexture* emissive = nullptr;
   const x3d::ImageTexture* metallicRoughness = nullptr;
   const x3d::ImageTexture* normal = nullptr;
-  bool any() const { return surface || cube || emissive || metallicRoughness || normal; }
+  const x3d::ImageTexture* occlusion = nullptr;  // PhysicalMaterial's
+  bool any() const { return surface || cube || emissive || metallicRoughness || normal || occlusion; }
 };
 
 // The material's parameters, or none (no material node: unlit, white or the vertex colours).

@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "scene/flatten.h"
+#include "scene/image_based_light.h"
 #include "scene/lighting.h"
+#include "scene/texel_sampling.h"
 #include "scene/shadows.h"
 
 namespace probe {
@@ -96,47 +98,6 @@ glm::vec3 fogged(const scene::Fog& fog, glm::vec3 color, glm::vec3 P, glm::vec3 
   return glm::mix(fog.color, color, std::clamp(f, 0.0f, 1.0f));
 }
 
-// A texel from level 0 as the sampler reads it: bilinear between texel centres, repeat or
-// clamp to edge per axis. Rows are in memory order, as uploaded (gpu_scene.cpp).
-// RGBA8 texels of width x height (a texture, or one face of a cube map) at st, bilinearly.
-glm::vec4 sampleBilinear(const uint8_t* texels, uint32_t width, uint32_t height, bool repeatS,
-                         bool repeatT, glm::vec2 st) {
-  auto wrap = [](int i, int n, bool repeat) {
-    return repeat ? ((i % n) + n) % n : std::clamp(i, 0, n - 1);
-  };
-  float u = st.x * float(width) - 0.5f, v = st.y * float(height) - 0.5f;
-  int u0 = int(std::floor(u)), v0 = int(std::floor(v));
-  float fu = u - float(u0), fv = v - float(v0);
-  glm::vec4 sum(0.0f);
-  for (int dv = 0; dv <= 1; ++dv)
-    for (int du = 0; du <= 1; ++du) {
-      int x = wrap(u0 + du, int(width), repeatS), y = wrap(v0 + dv, int(height), repeatT);
-      const uint8_t* p = &texels[(size_t(y) * width + x) * 4];
-      float w = (du ? fu : 1 - fu) * (dv ? fv : 1 - fv);
-      sum += w * glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
-    }
-  return sum;
-}
-
-glm::vec4 sampleBilinear(const scene::Texture& tex, glm::vec2 st) {
-  return sampleBilinear(tex.rgba.data(), tex.width, tex.height, tex.repeatS, tex.repeatT, st);
-}
-
-// A cube map (scene::Texture::cube) along direction d, at level 0, as Vulkan picks the face
-// (the major axis) and its s t; each face lies upside down in the GPU's cube.
-glm::vec4 sampleCube(const scene::Texture& tex, glm::vec3 d) {
-  const glm::vec3 a = glm::abs(d);
-  int face;
-  float sc, tc, ma;
-  if (a.x >= a.y && a.x >= a.z) face = d.x >= 0 ? 0 : 1, sc = d.x >= 0 ? -d.z : d.z, tc = -d.y, ma = a.x;
-  else if (a.y >= a.z) face = d.y >= 0 ? 2 : 3, sc = d.x, tc = d.y >= 0 ? d.z : -d.z, ma = a.y;
-  else face = d.z >= 0 ? 4 : 5, sc = d.z >= 0 ? d.x : -d.x, tc = -d.y, ma = a.z;
-  if (ma == 0.0f) return glm::vec4(0.0f);
-  const size_t faceBytes = size_t(tex.width) * tex.height * 4;
-  return sampleBilinear(tex.rgba.data() + face * faceBytes, tex.width, tex.height, false, false,
-                        {(sc / ma + 1.0f) * 0.5f, 1.0f - (tc / ma + 1.0f) * 0.5f});
-}
-
 }  // namespace
 
 const ModeResult& Result::mode(vkx3d::Shading s) const {
@@ -154,13 +115,12 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
                 const std::vector<std::pair<int, scene::LightInstance>>& lights, glm::vec3 eye) {
   const scene::MaterialParams& m = *r.material;
   const bool physical = m.model == scene::MaterialModel::Physical;
-  r.environmentOnGpu = physical && draw.environmentLit;
   const glm::vec2 st = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
   auto texel = [&](int32_t texture) {
     if (size_t(texture) >= list.textures.size()) return glm::vec4(1.0f);
     const scene::Texture& tex = list.textures[texture];
     if (tex.generated) r.texelOnGpu = true;  // drawn on the GPU: white in its place
-    return tex.generated ? glm::vec4(1.0f) : sampleBilinear(tex, st);
+    return tex.generated ? glm::vec4(1.0f) : scene::sampleBilinear(tex, st);
   };
   auto decode = [&](glm::vec3 c) { return physical ? glm::pow(c, glm::vec3(2.2f)) : c; };
   glm::vec3 base = physical ? m.diffuseColor : m.emissiveColor;
@@ -203,6 +163,16 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
                                .diffuse = p.diffuse, .specular = p.specular});
         addShadow(mode.lights.back(), list, hit.position, true);
         linear += mode.lights.back().diffuse + mode.lights.back().specular;
+      }
+      if (draw.environmentLit) {
+        scene::EnvironmentTerms e = scene::environmentTerms(list, base, metallic, roughness, N, V);
+        if (draw.occlusionTexture >= 0) {  // physical.glsl: 1 + strength (R - 1)
+          e.occlusion = 1.0f + m.occlusionStrength * (texel(draw.occlusionTexture).r - 1.0f);
+          e.diffuse *= e.occlusion;
+          e.specular *= e.occlusion;
+        }
+        mode.environment = e;
+        linear += e.diffuse + e.specular;
       }
       // Fog in linear colour, then X_ITE's gamma 1/2.2.
       mode.color = scene::encodeGamma(fogged(list.fog, linear, hit.position, eye));
@@ -265,8 +235,8 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
     r.texCoord = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
     r.texelOnGpu = tex.generated;
     r.texel = tex.generated ? glm::vec4(1.0f)
-              : tex.cube    ? sampleCube(tex, glm::vec3(r.texCoord, direction.z))
-                            : sampleBilinear(tex, r.texCoord);
+              : tex.cube    ? scene::sampleCube(tex, glm::vec3(r.texCoord, direction.z))
+                            : scene::sampleBilinear(tex, r.texCoord);
     r.textureModulates = draw.textureModulates;
     fragmentOD = r.textureModulates ? fragmentOD * glm::vec3(r.texel) : glm::vec3(r.texel);
   }
@@ -476,15 +446,19 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
   const ModeResult& shown = r.mode(r.renderedMode);
   if (r.lit && r.material->model == scene::MaterialModel::Physical) {
     out << "  lights (linear; atten is the whole falloff: X3D attenuation, 1/d^2 range, spot):\n";
-    if (shown.lights.empty()) out << "    none reach it\n";
+    if (shown.lights.empty() && !shown.environment) out << "    none reach it\n";
     for (const LightTerm& t : shown.lights)
       out << "    " << lightLabel(t) << ": N.L " << t.NdotL << " N.H " << t.NdotH << " atten "
           << t.attenuation << "\n      diffuse " << vec(t.diffuse) << " specular "
           << vec(t.specular) << "\n" << shadowLine(t, sceneFile);
+    if (shown.environment)
+      out << "    EnvironmentLight (its cube filtered as the GPU filters it)"
+          << (shown.environment->occlusion != 1.0f
+                  ? ", times " + std::to_string(shown.environment->occlusion) + " of the occlusion texture"
+                  : std::string())
+          << "\n      diffuse " << vec(shown.environment->diffuse) << " specular "
+          << vec(shown.environment->specular) << "\n";
     out << "  emissive  " << vec(r.emissive) << "\n";
-    if (r.environmentOnGpu)
-      out << "  environment  the EnvironmentLight's image-based light, filtered and added on the GPU: "
-             "not in the equation below\n";
   } else if (r.lit && r.material->model == scene::MaterialModel::Phong) {
     out << "  lights (" << modeName(r.renderedMode)
         << (r.renderedMode == vkx3d::Shading::Gouraud
@@ -528,7 +502,6 @@ std::string formatJson(const std::vector<Result>& results) {
           << ", \"textured\": " << (r.textured ? "true" : "false")
           << ", \"vertex_color\": " << (r.vertexColor ? "true" : "false")
           << ", \"fog\": " << (r.fog ? "true" : "false")
-          << ", \"environment_on_gpu\": " << (r.environmentOnGpu ? "true" : "false")
           << ", \"diffuse_used\": " << n.vec("diffuse_used", r.diffuseColor);
       if (r.textured)
         out << ", \"texture\": {\"st\": [" << n.number("texture.st[0]", r.texCoord.x) << ", "
@@ -590,7 +563,12 @@ std::string formatJson(const std::vector<Result>& results) {
           }
           out << "}";
         }
-        out << "]}";
+        out << "]";
+        if (m.environment)
+          out << ", \"environment\": {\"diffuse\": " << n.vec(at + ".environment.diffuse", m.environment->diffuse)
+              << ", \"specular\": " << n.vec(at + ".environment.specular", m.environment->specular)
+              << ", \"occlusion\": " << n.number(at + ".environment.occlusion", m.environment->occlusion) << "}";
+        out << "}";
       }
       out << "}";
     }

@@ -11,6 +11,7 @@
 #include "base/render_modes.h"
 #include "image/image.h"
 #include "scene/drawlist.h"
+#include "scene/image_based_light.h"
 #include "scene/raycast.h"
 
 namespace probe {
@@ -44,6 +45,9 @@ struct ModeResult {
   vkx3d::Shading mode;
   std::vector<glm::vec3> normals;  // 1 (flat, Phong) or 3 (Gouraud: at the vertices)
   std::vector<LightTerm> lights;
+  // An EnvironmentLight's part (scene/image_based_light.h), linear: where one reaches a
+  // PhysicalMaterial.
+  std::optional<scene::EnvironmentTerms> environment;
   glm::vec3 color{0};              // after fog
 };
 
@@ -65,9 +69,6 @@ struct Result {
   // The texture is a GeneratedCubeMapTexture's, drawn on the GPU: its texels are not known
   // here, and `texel` stands in as white.
   bool texelOnGpu = false;
-  // A PhysicalMaterial that the EnvironmentLight reaches: its image-based light is filtered
-  // and added on the GPU (gpu/environment_maps.h), and is not in the equation's colour.
-  bool environmentOnGpu = false;
   bool linesOrPoints = false;     // the scene has lines or points, which the probe ignores
   glm::vec3 emissive{0};
   std::vector<ModeResult> modes;  // flat, Gouraud, Phong
