@@ -39,14 +39,8 @@ std::vector<CubeCapture> createCubeCaptures(const Device& device, const scene::D
                     .update = cube.update};
       captures.push_back(c);
       CubeCapture& made = captures.back();
-      for (uint32_t layer = 0; layer < 6; ++layer) {
-        VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-                                   .image = textures[made.texture].image.image,
-                                   .viewType = VK_IMAGE_VIEW_TYPE_2D,
-                                   .format = kColorFormat,
-                                   .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, layer, 1}};
-        VK_CHECK(vkCreateImageView(device.device, &info, nullptr, &made.faceViews[layer]));
-      }
+      for (uint32_t layer = 0; layer < 6; ++layer)
+        made.faceViews[layer] = createLayerView(device, textures[made.texture].image, 0, layer);
       made.depth = createImage(device, {made.size, made.size}, kDepthFormat,
                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_SAMPLE_COUNT_1_BIT);
     }

@@ -15,17 +15,6 @@ namespace {
 using scene::kBrdfTableSamples, scene::kBrdfTableSize, scene::kDiffuseSamples, scene::kSpecularSamples;
 constexpr uint32_t kDiffuseSize = scene::kEnvironmentDiffuseSize;
 
-VkImageView faceView(const Device& device, const Image& image, uint32_t level, uint32_t layer) {
-  VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-                             .image = image.image,
-                             .viewType = VK_IMAGE_VIEW_TYPE_2D,
-                             .format = kEnvironmentFormat,
-                             .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, layer, 1}};
-  VkImageView view;
-  VK_CHECK(vkCreateImageView(device.device, &info, nullptr, &view));
-  return view;
-}
-
 VkSampler createClampedSampler(const Device& device) {
   VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
                            .magFilter = VK_FILTER_LINEAR,
@@ -110,28 +99,19 @@ EnvironmentMaps createEnvironmentMaps(const Device& device, const Pipelines& pip
     m.sourceSize = sourceSize;
     m.specularLevels = uint32_t(std::bit_width(sourceSize));  // down to 1x1, as X_ITE's
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-    const uint32_t diffuseSize = std::min(sourceSize, kDiffuseSize);
+    m.diffuseSize = std::min(sourceSize, kDiffuseSize);
     m.specular = createImage(device, {sourceSize, sourceSize}, kEnvironmentFormat, usage,
                              VK_SAMPLE_COUNT_1_BIT, m.specularLevels, 6, true);
-    m.diffuse = createImage(device, {diffuseSize, diffuseSize}, kEnvironmentFormat, usage,
+    m.diffuse = createImage(device, {m.diffuseSize, m.diffuseSize}, kEnvironmentFormat, usage,
                             VK_SAMPLE_COUNT_1_BIT, 1, 6, true);
     m.brdfTable = createImage(device, {kBrdfTableSize, kBrdfTableSize}, kEnvironmentFormat, usage,
                               VK_SAMPLE_COUNT_1_BIT);
     for (uint32_t level = 0; level < m.specularLevels; ++level)
-      for (uint32_t face = 0; face < 6; ++face) m.targets.push_back(faceView(device, m.specular, level, face));
-    for (uint32_t face = 0; face < 6; ++face) m.targets.push_back(faceView(device, m.diffuse, 0, face));
+      for (uint32_t face = 0; face < 6; ++face) m.targets.push_back(createLayerView(device, m.specular, level, face));
+    for (uint32_t face = 0; face < 6; ++face) m.targets.push_back(createLayerView(device, m.diffuse, 0, face));
     m.sampler = createClampedSampler(device);
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = 1,
-                                        .poolSizeCount = 1,
-                                        .pPoolSizes = &size};
-    VK_CHECK(vkCreateDescriptorPool(device.device, &poolInfo, nullptr, &m.pool));
-    VkDescriptorSetAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                      .descriptorPool = m.pool,
-                                      .descriptorSetCount = 1,
-                                      .pSetLayouts = &pipelines.filterSetLayout};
-    VK_CHECK(vkAllocateDescriptorSets(device.device, &alloc, &m.set));
+    m.set = allocateSingleSet(device, pipelines.filterSetLayout, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                              &m.pool);
     VkDescriptorImageInfo image{m.sampler, source.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                                .dstSet = m.set,
@@ -189,13 +169,12 @@ void recordEnvironmentFilter(VkCommandBuffer cmd, Pipelines& pipelines, const En
                   .targetSize = float(size),
                   .flipX = -1.0f});
   }
-  const uint32_t diffuseSize = std::min(m.sourceSize, kDiffuseSize);
   for (uint32_t face = 0; face < 6; ++face)
-    drawFilter(cmd, pipelines.filterLayout, m.targets[view++], diffuseSize,
+    drawFilter(cmd, pipelines.filterLayout, m.targets[view++], m.diffuseSize,
                {.face = face,
                 .distribution = FILTER_LAMBERTIAN,
                 .sampleCount = kDiffuseSamples,
-                .targetSize = float(diffuseSize),
+                .targetSize = float(m.diffuseSize),
                 .flipX = -1.0f});
   drawFilter(cmd, pipelines.filterLayout, m.brdfTable.view, kBrdfTableSize,
              {.distribution = FILTER_BRDF_TABLE, .sampleCount = kBrdfTableSamples,

@@ -30,7 +30,7 @@ struct EnvironmentMaps {
   Image diffuse, specular, brdfTable;
   VkSampler sampler = VK_NULL_HANDLE;  // trilinear, clamped: the source and all three
   uint32_t sourceTexture = 0;  // into DrawList::textures
-  uint32_t sourceSize = 0, specularLevels = 0;
+  uint32_t sourceSize = 0, specularLevels = 0, diffuseSize = 0;
   // What each filter draw renders into: the specular cube's (level, face) views level by
   // level, then the diffuse cube's six faces.
   std::vector<VkImageView> targets;

@@ -37,17 +37,7 @@ OitTargets createOitTargets(const Device& device, VkExtent2D extent, VkSampleCou
     t.weights = createImage(device, extent, kOitWeightFormat, drawn | VK_IMAGE_USAGE_SAMPLED_BIT,
                             VK_SAMPLE_COUNT_1_BIT);
     t.setLayout = createOitSetLayout(device.device);
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 2};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = 1,
-                                        .poolSizeCount = 1,
-                                        .pPoolSizes = &size};
-    VK_CHECK(vkCreateDescriptorPool(device.device, &poolInfo, nullptr, &t.pool));
-    VkDescriptorSetAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                      .descriptorPool = t.pool,
-                                      .descriptorSetCount = 1,
-                                      .pSetLayouts = &t.setLayout};
-    VK_CHECK(vkAllocateDescriptorSets(device.device, &alloc, &t.set));
+    t.set = allocateSingleSet(device, t.setLayout, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 2, &t.pool);
     std::array<VkDescriptorImageInfo, 2> images{{
         {.imageView = t.accumulated.view, .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
         {.imageView = t.weights.view, .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}}};

@@ -212,6 +212,36 @@ Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
   return img;
 }
 
+VkImageView createLayerView(const Device& device, const Image& image, uint32_t level, uint32_t layer) {
+  const VkImageAspectFlags aspect =
+      image.format == VK_FORMAT_D32_SFLOAT ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+  VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+                             .image = image.image,
+                             .viewType = VK_IMAGE_VIEW_TYPE_2D,
+                             .format = image.format,
+                             .subresourceRange = {aspect, level, 1, layer, 1}};
+  VkImageView view;
+  VK_CHECK(vkCreateImageView(device.device, &info, nullptr, &view));
+  return view;
+}
+
+VkDescriptorSet allocateSingleSet(const Device& device, VkDescriptorSetLayout layout, VkDescriptorType type,
+                                  uint32_t count, VkDescriptorPool* pool) {
+  VkDescriptorPoolSize size{type, count};
+  VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                      .maxSets = 1,
+                                      .poolSizeCount = 1,
+                                      .pPoolSizes = &size};
+  VK_CHECK(vkCreateDescriptorPool(device.device, &poolInfo, nullptr, pool));
+  VkDescriptorSetAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                    .descriptorPool = *pool,
+                                    .descriptorSetCount = 1,
+                                    .pSetLayouts = &layout};
+  VkDescriptorSet set;
+  VK_CHECK(vkAllocateDescriptorSets(device.device, &alloc, &set));
+  return set;
+}
+
 void destroyImage(const Device& device, Image& img) {
   if (img.view) vkDestroyImageView(device.device, img.view, nullptr);
   if (img.image) vkDestroyImage(device.device, img.image, nullptr);

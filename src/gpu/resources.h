@@ -63,6 +63,12 @@ Image createImage(const Device& device, VkExtent2D extent, VkFormat format,
                   VkImageUsageFlags usage, VkSampleCountFlagBits samples, uint32_t mipLevels = 1,
                   uint32_t layers = 0, bool cube = false);
 void destroyImage(const Device& device, Image& image);
+// A 2D view of one mip level and layer of `image` (a cube face or array layer to draw into).
+VkImageView createLayerView(const Device& device, const Image& image, uint32_t level, uint32_t layer);
+
+// A descriptor pool that holds one set of `layout` (`count` descriptors of `type`), and that set.
+VkDescriptorSet allocateSingleSet(const Device& device, VkDescriptorSetLayout layout, VkDescriptorType type,
+                                  uint32_t count, VkDescriptorPool* pool);
 
 // A layout transition with synchronization2 stage/access masks.
 // A global memory dependency with synchronization2 stage/access masks.

@@ -34,16 +34,7 @@ ShadowMaps createShadowMaps(const Device& device, std::vector<ShadowMap> maps) {
     s.depth = createImage(device, {size, size}, kDepthFormat,
                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                           VK_SAMPLE_COUNT_1_BIT, 1, layers);
-    for (uint32_t layer = 0; layer < layers; ++layer) {
-      VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-                                 .image = s.depth.image,
-                                 .viewType = VK_IMAGE_VIEW_TYPE_2D,
-                                 .format = kDepthFormat,
-                                 .subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, layer, 1}};
-      VkImageView view;
-      VK_CHECK(vkCreateImageView(device.device, &info, nullptr, &view));
-      s.layerViews.push_back(view);
-    }
+    for (uint32_t layer = 0; layer < layers; ++layer) s.layerViews.push_back(createLayerView(device, s.depth, 0, layer));
     VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
                              .magFilter = VK_FILTER_NEAREST,
                              .minFilter = VK_FILTER_NEAREST,
