@@ -19,6 +19,7 @@ layout(constant_id = 12) const bool HAS_TONE_MAPPING = true;
 layout(constant_id = 13) const bool HAS_SHADOWS = true;
 layout(constant_id = 14) const bool HAS_TEXTURE_GENERATION = true;
 layout(constant_id = 15) const bool HAS_ENVIRONMENT_LIGHT = true;
+layout(constant_id = 16) const bool HAS_CLIP_PLANES = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };
@@ -34,6 +35,16 @@ layout(std140, set = 0, binding = 8) uniform ViewBlock { GpuView view; };
 layout(set = 0, binding = 9) uniform samplerCube environmentDiffuse;
 layout(set = 0, binding = 10) uniform samplerCube environmentSpecular;
 layout(set = 0, binding = 11) uniform sampler2D brdfTable;
+// World-space ClipPlanes (GpuDraw::firstClipPlane): a point p with dot(plane, (p, 1)) < 0 is cut.
+layout(std430, set = 0, binding = 12) readonly buffer ClipPlaneBlock { vec4 clipPlanes[]; };
+
+// Whether a ClipPlane of the draw cuts world point P away (X3D 11.4.1).
+bool clippedAway(GpuDraw draw, vec3 P) {
+  if (!HAS_CLIP_PLANES) return false;
+  for (uint i = 0u; i < draw.clipPlaneCount; ++i)
+    if (dot(clipPlanes[draw.firstClipPlane + i], vec4(P, 1.0)) < 0.0) return true;
+  return false;
+}
 // The draw's texture set (gpu_scene.cpp); a white texel in each binding a draw does not use.
 layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;  // Appearance/diffuse/base
 layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;

@@ -6,7 +6,9 @@
 
 // Line segments as screen-space parallelograms, 6 vertices (two triangles) per segment:
 // OpenGL's (and WebGL's) non-strict wide-line rule, one pixel across along the minor axis
-// (vertical for x-major lines), which is what the reference browsers rasterize. Vulkan's
+// (vertical for x-major lines), which is what the reference browsers rasterize. A wider line
+// (LineProperties, GpuDraw.physical.x pixels) is a rectangle that wide perpendicular to the
+// segment, as X_ITE draws the lines its WebGL cannot widen. Vulkan's
 // strict lines (lavapipe) are rectangles one pixel across perpendicular to the line, whose
 // MSAA coverage of a diagonal differs visibly. The vertices are pulled from the same buffers
 // the mesh pipelines bind as vertex and index buffers.
@@ -49,8 +51,11 @@ void main() {
   vec4 clip1 = frame.clipFromWorld * world1;
   vec2 halfViewport = 0.5 * vec2(frame.viewportWidth, frame.viewportHeight);
   vec2 delta = (clip1.xy / clip1.w - clip0.xy / clip0.w) * halfViewport;
-  // Half a pixel to each side along the minor axis, in clip units at this end.
+  // Half a pixel to each side along the minor axis, or half the width perpendicular to the
+  // segment, in clip units at this end.
+  float width = draw.physical.x;
   vec2 offsetPixels = abs(delta.x) >= abs(delta.y) ? vec2(0.0, 0.5) : vec2(0.5, 0.0);
+  if (width > 1.0 && dot(delta, delta) > 0.0) offsetPixels = normalize(vec2(-delta.y, delta.x)) * (0.5 * width);
   vec4 clip = kEnd[corner] == 0u ? clip0 : clip1;
   clip.xy += kSide[corner] * offsetPixels / halfViewport * clip.w;
 

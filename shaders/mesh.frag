@@ -68,6 +68,8 @@ void main() {
                        dot(draw.textureRow1.xyw, vec3(direction.xy, 1.0)), direction.z);
   cubeDx = vec3(m * dDdx.xy, dDdx.z), cubeDy = vec3(m * dDdy.xy, dDdy.z);
   vec4 base = baseColor(draw, vertexColor, texCoord);
+  // After every derivative above, as alphaMode MASK's discard below.
+  if (clippedAway(draw, P)) discard;
   // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
   if (HAS_ALPHA_MODE && (draw.flags & DRAW_ALPHA_MASK) != 0u) {
     if (base.a < draw.physical.z) discard;

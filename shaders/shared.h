@@ -60,8 +60,9 @@ using uint = uint32_t;
 #define FEATURE_SHADOWS 4096u  // a light with shadows lights a draw (scene/shadows.h)
 #define FEATURE_TEXTURE_GENERATION 8192u  // GpuDraw::texGen: a TextureCoordinateGenerator
 #define FEATURE_ENVIRONMENT_LIGHT 16384u  // DRAW_ENVIRONMENT_LIGHT (gpu/environment_maps.h)
-#define FEATURE_COUNT 15
-#define FEATURES_ALL 32767u
+#define FEATURE_CLIP_PLANES 32768u  // GpuDraw::clipPlaneCount: ClipPlanes discard fragments
+#define FEATURE_COUNT 16
+#define FEATURES_ALL 65535u
 
 // GpuLight::shadowMap of a light without one.
 #define NO_SHADOW_MAP 0xffffffffu
@@ -205,7 +206,11 @@ struct GpuDraw {
   uint texGen;           // TEXGEN_*
   float occlusionStrength;  // Physical, with DRAW_OCCLUSION_TEXTURE
   vec4 physical;         // x: metallic, y: roughness (Physical), z: alphaCutoff (MASK),
-                         // w: normalScale
+                         // w: normalScale; lines (DRAW_POINTS_LINES, never lit): x is the
+                         // width in pixels (scene::Draw::lineWidth)
+  uint firstClipPlane;   // into the clip plane buffer (bindings.glsl): the ClipPlanes that
+  uint clipPlaneCount;   // cut it (FEATURE_CLIP_PLANES), world-space planes
+  uint clipPad0, clipPad1;
 };
 
 #ifdef __cplusplus
@@ -215,7 +220,7 @@ static_assert(sizeof(GpuShadowFrame) <= sizeof(GpuFrame));
 static_assert(sizeof(GpuFilterFrame) == 32);
 static_assert(sizeof(GpuLight) == 160);
 static_assert(sizeof(GpuView) % 16 == 0);
-static_assert(sizeof(GpuDraw) == 256 && offsetof(GpuDraw, firstLight) == 208);
+static_assert(sizeof(GpuDraw) == 272 && offsetof(GpuDraw, firstLight) == 208);
 static_assert(sizeof(GpuVertex) == GPU_VERTEX_UINTS * 4 && offsetof(GpuVertex, color) == 20 &&
               offsetof(GpuVertex, texCoord) == 28);  // as lines.vert reads it
 }  // namespace gpu

@@ -167,7 +167,8 @@ TEST(Background, FaceUrlsAreLoadedAndAMissingOneNamesItsField) {
   EXPECT_EQ(b.faceTextures[2], -1);
   for (int face : {1, 3, 5}) EXPECT_EQ(b.faceTextures[size_t(face)], -1) << face;
   EXPECT_EQ(f.list.textures[size_t(b.faceTextures[0])].width, 128u);
-  EXPECT_FALSE(f.list.textures[size_t(b.faceTextures[0])].repeatS) << "clamped at the edges";
+  EXPECT_EQ(f.list.textures[size_t(b.faceTextures[0])].sampling.wrapS, scene::TextureWrap::ClampToEdge)
+      << "clamped at the edges";
   EXPECT_TRUE(f.list.textures[size_t(b.faceTextures[4])].translucent);
   ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
   EXPECT_NE(f.parsed.diagnostics.items[0].message.find("<Background leftUrl> could not be loaded"),
@@ -199,9 +200,10 @@ TEST(TextureBackground, FacesAreItsTextureNodesAndItBindsLikeABackground) {
   ASSERT_GE(b.faceTextures[4], 0);
   for (int face : {0, 2, 3, 5}) EXPECT_EQ(b.faceTextures[size_t(face)], -1) << face;
   const scene::Texture& back = f.list.textures[size_t(b.faceTextures[1])];
-  EXPECT_FALSE(back.repeatS);
-  EXPECT_TRUE(back.repeatT) << "the node's own repeatT, not clamped as Background's urls";
-  EXPECT_TRUE(f.list.textures[size_t(b.faceTextures[4])].repeatS);
+  EXPECT_EQ(back.sampling.wrapS, scene::TextureWrap::ClampToEdge);
+  EXPECT_EQ(back.sampling.wrapT, scene::TextureWrap::Repeat)
+      << "the node's own repeatT, not clamped as Background's urls";
+  EXPECT_EQ(f.list.textures[size_t(b.faceTextures[4])].sampling.wrapS, scene::TextureWrap::Repeat);
   ASSERT_EQ(f.list.draws.size(), 1u);
   EXPECT_EQ(f.list.draws[0].texture, b.faceTextures[1]) << "one texture for the USE";
   // A node that is not a texture in a texture field is refused with its line.
@@ -582,5 +584,51 @@ TEST(TextureRender, TrilinearAveragesAMinifiedCheckerAndTheReferenceFilterAliase
     EXPECT_NEAR(pixelAt(trilinear, p, p).r, 128, 2) << "pixel " << p;
     int r = pixelAt(reference, p, p).r;
     EXPECT_TRUE(r <= 2 || r >= 253) << "pixel " << p << ": " << r;
+  }
+}
+
+// TextureProperties on the GPU: CLAMP_TO_BOUNDARY reads the border colour (the spec; X_ITE
+// clamps to the edge), and NEAREST_PIXEL magnification gives the texels themselves.
+TEST(TextureRender, ClampToBoundaryShowsTheBorderColour) {
+  REQUIRE_DEVICE(device);
+  // 30 pixels span 2 * 10 * tan(pi/8) = 8.284 units at the default distance; 90 span 24.85.
+  Flattened f = flattenXml(
+      "<NavigationInfo headlight='false'/><Shape><Appearance>"
+      "<PixelTexture image='2 1 3 0xFF0000 0x0000FF'><TextureProperties boundaryModeS='CLAMP_TO_BOUNDARY' "
+      "borderColor='1 1 1 1' magnificationFilter='NEAREST_PIXEL'/></PixelTexture></Appearance>"
+      "<IndexedFaceSet coordIndex='0 1 2 3' texCoordIndex='0 1 2 3'>"
+      "<Coordinate point='-12.426 -4.142 0 12.426 -4.142 0 12.426 4.142 0 -12.426 4.142 0'/>"
+      "<TextureCoordinate point='-1 0 2 0 2 1 -1 1'/></IndexedFaceSet></Shape>");
+  ASSERT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+  image::Image img = render(*device, f.list, 90, 30, gpu::Shading::Phong, 1);
+  // s = (x + 0.5) / 90 * 3 - 1: outside [0, 1] at x 5 and 85, red and blue texels at 40 and 50.
+  EXPECT_EQ(pixelAt(img, 5, 15), glm::ivec3(255, 255, 255));
+  EXPECT_EQ(pixelAt(img, 40, 15), glm::ivec3(255, 0, 0));
+  EXPECT_EQ(pixelAt(img, 50, 15), glm::ivec3(0, 0, 255));
+  EXPECT_EQ(pixelAt(img, 85, 15), glm::ivec3(255, 255, 255));
+}
+
+// generateMipMaps FALSE (TextureProperties' default) leaves level 0 alone: a one-texel checker
+// minified 2:1 is point sampled into black or white; with mipmaps it averages to grey.
+TEST(TextureRender, GenerateMipMapsDecidesWhetherAMinifiedTextureAverages) {
+  REQUIRE_DEVICE(device);
+  std::string checker = "64 64 1";
+  for (int i = 0; i < 64 * 64; ++i) checker += ((i % 64) + (i / 64)) % 2 ? " 0xFF" : " 0x00";
+  auto quad = [&](const std::string& properties) {
+    return flattenXml(
+        "<NavigationInfo headlight='false'/><Shape><Appearance><PixelTexture image='" + checker + "'>" +
+        properties + "</PixelTexture></Appearance><IndexedFaceSet coordIndex='0 1 2 3' texCoordIndex='0 1 2 3'>"
+        "<Coordinate point='-1.0355 -1.0355 0 1.0355 -1.0355 0 1.0355 1.0355 0 -1.0355 1.0355 0'/>"
+        "<TextureCoordinate point='0 0 1 0 1 1 0 1'/></IndexedFaceSet></Shape>");
+  };
+  Flattened levelZero = quad("<TextureProperties minificationFilter='NEAREST_PIXEL'/>");
+  Flattened mipmapped = quad("<TextureProperties generateMipMaps='true' minificationFilter='AVG_PIXEL_AVG_MIPMAP'/>");
+  ASSERT_TRUE(levelZero.parsed.diagnostics.items.empty()) << allDiagnostics(levelZero.parsed.diagnostics);
+  image::Image aliased = render(*device, levelZero.list, 128, 128, gpu::Shading::Phong, 1);
+  image::Image averaged = render(*device, mipmapped.list, 128, 128, gpu::Shading::Phong, 1);
+  for (uint32_t p : {56u, 60u, 64u, 70u}) {
+    const int r = pixelAt(aliased, p, p).r;
+    EXPECT_TRUE(r <= 2 || r >= 253) << "pixel " << p << ": " << r;
+    EXPECT_NEAR(pixelAt(averaged, p, p).r, 128, 2) << "pixel " << p;
   }
 }

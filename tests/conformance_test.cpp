@@ -187,6 +187,13 @@ const Measured kOwn[] = {
     {"transforms",        "xite/transforms-flat.png",              Flat,     0.039,  0.070,   0.018},
     {"textures",          "xite/textures.png",                     Phong,    0.130,  0.608,   0.015},
     {"textures",          "xite/textures-flat.png",                Flat,     0.130,  0.608,   0.015},
+    // ClipPlane (make_texture_line_clip_refs.sh). PHONG only: in FLAT, X_ITE leaves the back
+    // faces of solid FALSE shapes unlit (black), the insides the planes open on the Sphere and
+    // the Box, where the spec lights them as vkx3d does (as two_sided, above).
+    {"clip_plane",        "xite/clip_plane.png",                   Phong,    0.112,  0.168,   0.060},
+    // PixelTexture and TextureProperties (make_texture_line_clip_refs.sh).
+    {"pixel_texture",     "xite/pixel_texture.png",                Phong,    0.085,  0.258,   0.034},
+    {"pixel_texture",     "xite/pixel_texture-flat.png",           Flat,     0.085,  0.258,   0.034},
     {"transparency",      "xite/transparency.png",                 Phong,    0.099,  0.108,   0.096},
     {"transparency",      "xite/transparency-flat.png",            Flat,     0.099,  0.108,   0.096},
     // X_ITE departs from 24.4.1 twice for Background: it stretches the last ground colour up to
@@ -204,6 +211,10 @@ const Measured kOwn[] = {
     {"geometry2d",        "xite/geometry2d-flat.png",              Flat,     0.148,  0.342,   0.011},
     {"point_line_sets",   "xite/point_line_sets.png",              Phong,    0.308,  0.580,  25.000},
     {"point_line_sets",   "xite/point_line_sets-flat.png",         Flat,     0.308,  0.580,  25.000},
+    // LineProperties (make_texture_line_clip_refs.sh). Most of the difference is the bottom row:
+    // X_ITE draws a LineProperties line of width 1 (applied FALSE, a factor under 1) thicker
+    // than the same line without one; the spec makes them the same, as vkx3d draws them.
+    {"line_properties",   "xite/line_properties.png",              Phong,    0.394,  0.960,   0.228},
     {"strips_fans",       "xite/strips_fans.png",                  Phong,    0.040,  0.108,   0.012},
     {"strips_fans",       "xite/strips_fans-flat.png",             Flat,     0.041,  0.110,   0.028},
     {"cone_cylinder",     "xite/cone_cylinder.png",                Phong,    0.029,  0.058,   0.014},

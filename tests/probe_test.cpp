@@ -110,7 +110,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Params{"shadows_point.x3d", gpu::Shading::Phong},
                       Params{"shadows_point.x3d", gpu::Shading::Flat},
                       // Flat: too few pixels whose 3x3 shows one of the spheres' triangles.
-                      Params{"environment_light.x3d", gpu::Shading::Phong}),
+                      Params{"environment_light.x3d", gpu::Shading::Phong},
+                      // Magnified PixelTextures: nearest, bilinear, clamped, mirrored, repeated.
+                      Params{"pixel_texture.x3d", gpu::Shading::Phong, true},
+                      // Rays through what ClipPlanes cut away, to the surfaces behind.
+                      Params{"clip_plane.x3d", gpu::Shading::Phong}),
     paramName);
 
 // Where a texture is magnified the GPU reads level 0 bilinearly, as the probe does: a quad that

@@ -195,13 +195,18 @@ void Device::init(const DeviceOptions& options) {
       .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
       .synchronization2 = VK_TRUE,
       .dynamicRendering = VK_TRUE};
+  VkPhysicalDeviceFeatures supported{};
+  vkGetPhysicalDeviceFeatures(physical, &supported);
+  anisotropy = supported.samplerAnisotropy == VK_TRUE;
+  const VkPhysicalDeviceFeatures enabled{.samplerAnisotropy = supported.samplerAnisotropy};
   const char* swapchainExtension = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
   VkDeviceCreateInfo deviceInfo{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
                                 .pNext = &features13,
                                 .queueCreateInfoCount = 1,
                                 .pQueueCreateInfos = &queueInfo,
                                 .enabledExtensionCount = options.swapchain ? 1u : 0u,
-                                .ppEnabledExtensionNames = &swapchainExtension};
+                                .ppEnabledExtensionNames = &swapchainExtension,
+                                .pEnabledFeatures = &enabled};
   VK_CHECK(vkCreateDevice(physical, &deviceInfo, nullptr, &device));
   vkGetDeviceQueue(device, queueFamily, 0, &queue);
 

@@ -48,6 +48,8 @@ class Device {
   VkCommandPool commandPool = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties{};
   VkPhysicalDeviceMemoryProperties memory{};
+  // samplerAnisotropy, enabled where the device has it (TextureProperties anisotropicDegree).
+  bool anisotropy = false;
 
   std::string name() const { return properties.deviceName; }
   // Validation warnings and errors seen so far (0 when validation is off).

@@ -47,7 +47,7 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
             .lightCount = static_cast<uint32_t>(d.lights.size()),
             .flags = mesh.hasColor ? DRAW_VERTEX_COLOR : 0u,
             .physical = glm::vec4(1.0f, 1.0f, d.alphaCutoff, 0.0f)};
-  if (mesh.topology != scene::Topology::Triangles) g.flags |= DRAW_POINTS_LINES;
+  const bool pointsOrLines = mesh.topology != scene::Topology::Triangles;
   if (d.material) {
     const scene::MaterialParams& m = *d.material;
     g.model = static_cast<uint32_t>(m.model);
@@ -66,6 +66,10 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
     }
   } else {
     g.diffuse = glm::vec4(1.0f);
+  }
+  if (pointsOrLines) {
+    g.flags |= DRAW_POINTS_LINES;
+    g.physical.x = d.lineWidth;  // no metallic for an unlit line (shared.h)
   }
   if (texture) {
     g.flags |= DRAW_TEXTURE;
@@ -118,20 +122,39 @@ std::vector<glm::vec4> backgroundEntries(const scene::Background& b) {
   return out;
 }
 
-VkSampler createSampler(const Device& device, bool repeatS, bool repeatT, uint32_t mipLevels,
-                        TextureFilter filter) {
-  auto mode = [](bool repeat) {
-    return repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+VkSampler createSampler(const Device& device, const scene::TextureSampling& sampling,
+                        uint32_t mipLevels, TextureFilter filter) {
+  using scene::TextureWrap;
+  auto mode = [](TextureWrap wrap) {
+    switch (wrap) {
+      case TextureWrap::Repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+      case TextureWrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+      case TextureWrap::ClampToBorder: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+      default: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    }
   };
-  VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                           .magFilter = VK_FILTER_LINEAR,
-                           .minFilter = filter == TextureFilter::Reference ? VK_FILTER_NEAREST
-                                                                           : VK_FILTER_LINEAR,
-                           .mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR,  // trilinear
-                           .addressModeU = mode(repeatS),
-                           .addressModeV = mode(repeatT),
-                           .addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT,
-                           .maxLod = float(mipLevels)};
+  constexpr VkBorderColor kBorders[] = {VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK,
+                                        VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK,
+                                        VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE};
+  const bool anisotropic = device.anisotropy && sampling.anisotropy > 1.0f;
+  VkSamplerCreateInfo info{
+      .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+      .magFilter = sampling.nearestMagnification ? VK_FILTER_NEAREST : VK_FILTER_LINEAR,
+      .minFilter = sampling.nearestMinification || filter == TextureFilter::Reference ? VK_FILTER_NEAREST
+                                                                                     : VK_FILTER_LINEAR,
+      .mipmapMode = sampling.mipmaps == scene::MipmapMode::Linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR
+                                                                  : VK_SAMPLER_MIPMAP_MODE_NEAREST,
+      .addressModeU = mode(sampling.wrapS),
+      .addressModeV = mode(sampling.wrapT),
+      .addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+      .anisotropyEnable = anisotropic ? VK_TRUE : VK_FALSE,
+      .maxAnisotropy = anisotropic ? std::min(sampling.anisotropy, device.properties.limits.maxSamplerAnisotropy) : 1.0f,
+      // No mipmaps (TextureProperties generateMipMaps FALSE, a small texture): level 0 only.
+      // Vulkan picks magFilter or minFilter by the lod after clamping, so a maxLod of 0 would
+      // always magnify; 0.25 with NEAREST mipmaps keeps minFilter and level 0 (the spec's
+      // way of emulating OpenGL without mipmaps).
+      .maxLod = sampling.mipmaps == scene::MipmapMode::None ? 0.25f : float(mipLevels),
+      .borderColor = kBorders[static_cast<int>(sampling.border)]};
   VkSampler sampler;
   VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &sampler));
   return sampler;
@@ -153,7 +176,7 @@ void uploadTexture(const Device& device, const scene::Texture& tex, TextureFilte
   out.image = createImage(device, {tex.width, tex.height}, VK_FORMAT_R8G8B8A8_UNORM,
                           VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                           VK_SAMPLE_COUNT_1_BIT, levels, 0, tex.cube);
-  out.sampler = createSampler(device, tex.repeatS, tex.repeatT, levels, filter);
+  out.sampler = createSampler(device, tex.sampling, levels, filter);
   VkDeviceSize total = bytes(tex.rgba);
   for (const auto& chain : chains)
     for (const image::MipLevel& l : chain) total += bytes(l.rgba);
@@ -207,7 +230,7 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   const uint32_t textureSets = static_cast<uint32_t>(s.textureSetKeys.size());
   constexpr uint32_t kBindings = std::tuple_size_v<TextureSetKey>;
   std::array<VkDescriptorPoolSize, 3> sizes{
-      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
+      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 8},
        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
        // + the shadow maps and environment light in the scene set, and the background's faces
        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings + 4 + kBackgroundFaces}}};
@@ -230,20 +253,22 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   s.backgroundSet = sets.back();
   s.textureSets.assign(sets.begin() + 1, sets.end() - 1);
 
-  std::array<VkDescriptorBufferInfo, 7> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
+  // The storage buffers by binding (bindings.glsl): 0 to 6, then the clip planes at 12.
+  std::array<VkDescriptorBufferInfo, 8> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lights.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lightIndices.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.backgroundColors.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.vertices.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.indices.buffer, 0, VK_WHOLE_SIZE},
-                                                 {s.instances.buffer, 0, VK_WHOLE_SIZE}}};
+                                                 {s.instances.buffer, 0, VK_WHOLE_SIZE},
+                                                 {s.clipPlanes.buffer, 0, VK_WHOLE_SIZE}}};
   std::vector<VkDescriptorImageInfo> images;
   images.reserve(textureSets * kBindings);
   std::vector<VkWriteDescriptorSet> writes;
   for (uint32_t i = 0; i < buffers.size(); ++i)
     writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                       .dstSet = s.sceneSet,
-                      .dstBinding = i,
+                      .dstBinding = i < 7 ? i : 12u,
                       .descriptorCount = 1,
                       .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                       .pBufferInfo = &buffers[i]});
@@ -313,6 +338,7 @@ struct SceneData {
   std::vector<MeshRange> meshes;
   std::vector<GpuDraw> draws;
   std::vector<uint32_t> lightIndices;
+  std::vector<glm::vec4> clipPlanes;  // each draw's, one after another
   std::vector<GpuLight> lights;
   std::vector<glm::vec4> background;
   std::vector<uint32_t> instances;
@@ -375,6 +401,9 @@ SceneData sceneData(const scene::DrawList& list) {
     d.draws.back().firstIndex = d.meshes[draw.mesh].firstIndex;
     d.draws.back().vertexOffset = static_cast<int32_t>(d.meshes[draw.mesh].firstVertex);
     d.lightIndices.insert(d.lightIndices.end(), draw.lights.begin(), draw.lights.end());
+    d.draws.back().firstClipPlane = static_cast<uint32_t>(d.clipPlanes.size());
+    d.draws.back().clipPlaneCount = static_cast<uint32_t>(draw.clipPlanes.size());
+    for (uint32_t c : draw.clipPlanes) d.clipPlanes.push_back(list.clipPlanes[c].plane);
     // A mirroring transform turns counter-clockwise faces clockwise on screen.
     bool mirrored = glm::determinant(glm::mat3(draw.worldFromLocal)) < 0.0f;
     bool culled = draw.solid && mesh.topology == scene::Topology::Triangles;
@@ -432,6 +461,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   s.draws = createDeviceBuffer(device, bytes(d.draws), storage);
   s.lights = createDeviceBuffer(device, bytes(d.lights), storage);
   s.lightIndices = createDeviceBuffer(device, bytes(d.lightIndices), storage);
+  s.clipPlanes = createDeviceBuffer(device, bytes(d.clipPlanes), storage);
   s.backgroundColors = createDeviceBuffer(device, bytes(d.background), storage);
   s.instances = createDeviceBuffer(device, bytes(d.instances), storage);
   s.view = createDeviceBuffer(device, sizeof(GpuView), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
@@ -440,12 +470,14 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   uploads.insert(uploads.end(), {{&s.draws, d.draws.data(), bytes(d.draws)},
                          {&s.lights, d.lights.data(), bytes(d.lights)},
                          {&s.lightIndices, d.lightIndices.data(), bytes(d.lightIndices)},
+                         {&s.clipPlanes, d.clipPlanes.data(), bytes(d.clipPlanes)},
                          {&s.backgroundColors, d.background.data(), bytes(d.background)},
                          {&s.instances, d.instances.data(), bytes(d.instances)}});
   uploadBuffers(device, uploads);
   s.drawData = std::move(d.draws);
   s.lightData = std::move(d.lights);
   s.lightIndexData = std::move(d.lightIndices);
+  s.clipPlaneData = std::move(d.clipPlanes);
   s.backgroundData = std::move(d.background);
   s.instanceData = std::move(d.instances);
 
@@ -463,7 +495,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
     s.textures.emplace_back();
     if (t->generated) {
       createGeneratedCubeImage(device, *t, s.textures.back());
-      s.textures.back().sampler = createSampler(device, false, false, 1, options.textureFilter);
+      s.textures.back().sampler = createSampler(device, t->sampling, 1, options.textureFilter);
     } else {
       uploadTexture(device, *t, options.textureFilter, s.textures.back());
     }
@@ -485,7 +517,9 @@ bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
 bool sameLayout(const GpuScene& s, const SceneData& d, const scene::DrawList& list) {
   if (s.meshes.size() != d.meshes.size() || s.drawData.size() != d.draws.size() ||
       s.lightData.size() != d.lights.size() || s.lightIndexData.size() != d.lightIndices.size() ||
+      s.clipPlaneData.size() != d.clipPlanes.size() ||
       s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 2 ||
+      list.texelsChanged ||
       s.textureSetKeys != d.textureSets || s.shadowMaps.maps.size() != d.shadowMaps.size() ||
       s.background.faceTextures != list.background.faceTextures ||
       s.captures.size() != list.generatedCubes.size() ||
@@ -540,6 +574,7 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   replace(s.draws, s.drawData, d.draws, update.draws);
   replace(s.lights, s.lightData, d.lights, update.lights);
   replace(s.lightIndices, s.lightIndexData, d.lightIndices, update.lightIndices);
+  replace(s.clipPlanes, s.clipPlaneData, d.clipPlanes, update.clipPlanes);
   replace(s.backgroundColors, s.backgroundData, d.background, update.background);
   replace(s.instances, s.instanceData, d.instances, update.instances);
   for (const BufferUpload& u : uploads) update.bytes += u.size;
@@ -570,7 +605,7 @@ void destroyGpuScene(const Device& device, GpuScene& s) {
   destroyCubeCaptures(device, s.captures);
   destroyEnvironmentMaps(device, s.environment);
   for (Buffer* b : {&s.vertices, &s.indices, &s.draws, &s.lights, &s.lightIndices,
-                    &s.backgroundColors, &s.instances, &s.view})
+                    &s.clipPlanes, &s.backgroundColors, &s.instances, &s.view})
     destroyBuffer(device, *b);
   s = {};
 }

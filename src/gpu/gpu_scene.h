@@ -71,13 +71,14 @@ struct GpuSceneOptions {
 };
 
 struct GpuScene {
-  Buffer vertices, indices, draws, lights, lightIndices, backgroundColors, instances;
+  Buffer vertices, indices, draws, lights, lightIndices, clipPlanes, backgroundColors, instances;
   Buffer view;  // GpuView, written by record() for each frame (vkCmdUpdateBuffer)
   std::vector<MeshRange> meshes;
   // What the draw, light and background buffers hold, to upload only what a frame changes.
   std::vector<GpuDraw> drawData;
   std::vector<GpuLight> lightData;
   std::vector<uint32_t> lightIndexData;
+  std::vector<glm::vec4> clipPlaneData;
   std::vector<glm::vec4> backgroundData;
   std::vector<uint32_t> instanceData;  // instance slot -> draw, one slot per draw
   std::vector<GpuTexture> textures;  // 0: one white texel, for bindings a draw does not use
@@ -106,7 +107,8 @@ void destroyGpuScene(const Device& device, GpuScene& scene);
 struct GpuUpdate {
   bool recreated = false;  // the layout changed: everything made again
   uint32_t meshes = 0;     // meshes re-uploaded in place
-  bool draws = false, lights = false, lightIndices = false, background = false, instances = false;
+  bool draws = false, lights = false, lightIndices = false, clipPlanes = false, background = false,
+       instances = false;
   VkDeviceSize bytes = 0;  // uploaded in place
 };
 
@@ -114,7 +116,7 @@ struct GpuUpdate {
 // frames of an animation. When the mesh sizes and the draw, light and texture counts are
 // unchanged it uploads, in place, only the meshes in `rebuiltMeshes` and those of the draw,
 // light and background buffers whose bytes differ; the textures and descriptor sets stay.
-// Otherwise it makes the GpuScene again. The device must be idle (no frame in flight).
+// Otherwise (or when DrawList::texelsChanged) it makes the GpuScene again. The device must be idle (no frame in flight).
 GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuScene& scene,
                          const scene::DrawList& drawList, const std::vector<uint32_t>& rebuiltMeshes);
 

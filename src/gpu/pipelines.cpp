@@ -102,13 +102,13 @@ std::filesystem::path pipelineCacheFile(const VkPhysicalDeviceProperties& props)
 Pipelines::Pipelines(const Device& device) : device_(device) {
   try {
     // Storage buffers 0-6 (bindings.glsl), the shadow maps, the per-frame uniform buffer, the
-    // environment light's two cubes and BRDF table.
-    std::array<VkDescriptorSetLayoutBinding, 12> scene{};
+    // environment light's two cubes and BRDF table, and the clip planes' storage buffer.
+    std::array<VkDescriptorSetLayoutBinding, 13> scene{};
     for (uint32_t i = 0; i < scene.size(); ++i)
       scene[i] = {.binding = i,
-                  .descriptorType = i == 8   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                    : i >= 7 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
-                                             : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                  .descriptorType = i == 8                ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                    : i >= 7 && i <= 11   ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
+                                                          : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                   .descriptorCount = 1,
                   .stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT};
     VkDescriptorSetLayoutCreateInfo sceneInfo{

@@ -23,6 +23,7 @@ uint32_t shaderFeatures(const scene::DrawList& list) {
       features |= FEATURE_ENVIRONMENT_LIGHT;
     if (d.texGen != scene::TextureGeneration::None)
       features |= FEATURE_TEXTURE_GENERATION | FEATURE_POSITION;
+    if (!d.clipPlanes.empty()) features |= FEATURE_CLIP_PLANES | FEATURE_POSITION;
     if (d.mesh < list.meshes.size() && list.meshes[d.mesh].hasColor)
       features |= FEATURE_VERTEX_COLOR;
     // lightSurface() needs the eye vector only for a specular colour; lights beyond the

@@ -44,7 +44,7 @@ Background boundBackground(const x3d::Background& b, const glm::mat4& worldFromL
   out.worldFromBackground = m;
   if (b.kind == x3d::NodeKind::TextureBackground) {
     const auto& t = static_cast<const x3d::TextureBackground&>(b);
-    const std::array<const x3d::ImageTexture*, 6> faces{t.frontTexture.get(), t.backTexture.get(),
+    const std::array<const x3d::Texture2DNode*, 6> faces{t.frontTexture.get(), t.backTexture.get(),
                                                         t.leftTexture.get(), t.rightTexture.get(),
                                                         t.topTexture.get(), t.bottomTexture.get()};
     for (size_t i = 0; i < 6; ++i)

@@ -16,8 +16,9 @@ const uint8_t* rowFromTop(const Texture& t, uint32_t y) {
 
 // A cube of faces `size` square, all texels zero, in Vulkan's layer order.
 Texture emptyCube(uint32_t size, uint32_t channels) {
-  Texture cube{.width = size, .height = size, .channels = channels, .repeatS = false,
-               .repeatT = false, .cube = true};
+  Texture cube{.width = size, .height = size, .channels = channels,
+               .sampling = {.wrapS = TextureWrap::ClampToEdge, .wrapT = TextureWrap::ClampToEdge},
+               .cube = true};
   cube.rgba.assign(size_t(size) * size * 4 * 6, 0);
   return cube;
 }

@@ -159,13 +159,28 @@ struct MaterialParams {
 // MASK discards fragments below alphaCutoff and draws the rest opaque, BLEND always blends.
 enum class AlphaMode : uint32_t { Auto = 0, Opaque = 1, Mask = 2, Blend = 3 };
 
-// A decoded ImageTexture: RGBA8 texels, with how many channels the file had (X3D 4 18.2.2: one
-// or two channels modulate the colour, three or four replace it).
+// How the GPU samples a texture (X3D 18.4.9 TextureProperties, or X_ITE's choices without
+// one: scene/texture_sampling.h). Vulkan's fixed border colours are the ones CLAMP_TO_BOUNDARY
+// can use.
+enum class TextureWrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat, ClampToBorder };
+enum class TextureBorder : uint8_t { TransparentBlack, OpaqueBlack, OpaqueWhite };
+enum class MipmapMode : uint8_t { None, Nearest, Linear };
+struct TextureSampling {
+  TextureWrap wrapS = TextureWrap::Repeat, wrapT = TextureWrap::Repeat;
+  bool nearestMagnification = false, nearestMinification = false;
+  MipmapMode mipmaps = MipmapMode::Linear;
+  float anisotropy = 1.0f;  // 1: none
+  TextureBorder border = TextureBorder::TransparentBlack;
+  bool operator==(const TextureSampling&) const = default;
+};
+
+// A decoded ImageTexture or PixelTexture: RGBA8 texels, with how many channels the file had
+// (X3D 4 18.2.2: one or two channels modulate the colour, three or four replace it).
 struct Texture {
   uint32_t width = 0, height = 0;
   uint32_t channels = 4;
   std::vector<uint8_t> rgba;
-  bool repeatS = true, repeatT = true;
+  TextureSampling sampling;
   // Some texel is not opaque: the shape is blended (an RGBA file that is all opaque is not).
   bool translucent = false;
   // A cube map (ComposedCubeMapTexture): six square faces of width x height one after another
@@ -199,6 +214,7 @@ struct Draw {
   // whose front faces are drawn (solid) by the draw before it.
   bool backFacesOnly = false;
   std::vector<uint32_t> lights;            // indices into DrawList::lights that reach it
+  std::vector<uint32_t> clipPlanes;        // into DrawList::clipPlanes: what is kept of it
   int32_t texture = -1;                    // into DrawList::textures; -1: none
   // The surface texture multiplies the colour (a material's diffuse/baseTexture, any texture
   // under UnlitMaterial or PhysicalMaterial, a one- or two-channel Appearance texture, any
@@ -215,6 +231,9 @@ struct Draw {
   TextureGeneration texGen = TextureGeneration::None;
   AlphaMode alphaMode = AlphaMode::Auto;
   float alphaCutoff = 0.5f;
+  // Lines: pixels across (LineProperties linewidthScaleFactor, at least 1); wider than 1, each
+  // segment is a quad perpendicular to it, as X_ITE draws wide lines (shaders/lines.vert).
+  float lineWidth = 1.0f;
   bool transparent = false;                // blended after the opaque draws
   bool castShadow = true;                  // Shape.castShadow: in the lights' shadow maps
   bool environmentLit = false;             // DrawList::environment reaches it
@@ -227,6 +246,15 @@ struct PointingGroup {
   std::vector<const x3d::Node*> sensors;
   glm::mat4 worldFromSensor{1.0f};
 };
+
+// An enabled ClipPlane placed in the world: a draw it scopes keeps the points p where
+// dot(plane, (p, 1)) >= 0 (X3D 11.4.1), on the GPU and in the probe's ray casts.
+struct ClipPlaneInstance {
+  glm::vec4 plane{0, 1, 0, 0};  // world space
+  x3d::FileLoc loc;             // the ClipPlane node's, for the probe
+};
+// At most this many ClipPlanes clip one draw (X_ITE's limit); more are one warning.
+inline constexpr size_t kMaxClipPlanes = 6;
 
 enum class LightType : uint32_t { Directional = 0, Point = 1, Spot = 2 };
 
@@ -315,9 +343,13 @@ struct DrawList {
   std::vector<PointingGroup> pointingGroups;
   std::vector<DrawOrigin> origins;  // parallel to draws
   std::vector<LightInstance> lights;
+  std::vector<ClipPlaneInstance> clipPlanes;
   // The first EnvironmentLight met (vkx3d draws one a scene, as X_ITE one a shape).
   std::optional<EnvironmentLighting> environment;
   std::vector<Texture> textures;
+  // Some texture was decoded again for this list (a ROUTE or script set its url or image), so
+  // a GpuScene made from the list before it has other texels (gpu/gpu_scene.h).
+  bool texelsChanged = false;
   std::vector<GeneratedCube> generatedCubes;  // the textures that are GeneratedCubeMapTextures
   Camera camera;
   // Every Viewpoint's camera in document order (the first is `camera`), for the window's

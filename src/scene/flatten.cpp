@@ -78,7 +78,8 @@ class Flattener {
       : out_(out), diag_(diag), cache_(options.cache), changed_(options.changed),
         maxTriangles_(options.maxTriangles), maxInstances_(options.maxInstances),
         urls_(options.urls), fonts_(options.urls), viewer_(viewer), built_(built),
-        textures_(out, diag, options.cache ? &options.cache->textures : nullptr, options.urls) {}
+        textures_(out, diag, options.cache ? &options.cache->textures : nullptr, options.changed,
+                  options.urls) {}
 
   void run(const x3d::Scene& scene) {
     sceneFile_ = scene.file;
@@ -172,8 +173,34 @@ class Flattener {
       else if (!addEnvironmentLight(static_cast<const x3d::EnvironmentLight&>(light), worldFromLocal)) continue;
       (light.global ? globalLights : scopedLights).push_back(index);
     }
+    // X3D 11.4.1: a ClipPlane clips its siblings and their descendants, as a scoped light
+    // lights them; the planes in force are clipScope_ while the children are visited.
+    const size_t outerClipPlanes = clipScope_.size();
+    for (const x3d::NodePtr& child : children)
+      if (child->kind == x3d::NodeKind::ClipPlane) addClipPlane(static_cast<const x3d::ClipPlane&>(*child), worldFromLocal);
     for (const x3d::NodePtr& child : children)
       if (!x3d::isLight(child->kind)) visit(*child, worldFromLocal, scopedLights);
+    clipScope_.resize(outerClipPlanes);
+  }
+
+  [[gnu::noinline]] void addClipPlane(const x3d::ClipPlane& node, const glm::mat4& worldFromLocal) {
+    if (!node.enabled) return;
+    if (clipScope_.size() == kMaxClipPlanes) {
+      if (warnedOnce_.insert(&node).second)
+        diag_.warning(node.loc, "<ClipPlane> is the " + std::to_string(kMaxClipPlanes + 1) +
+                                    "th to clip the same geometry; at most " + std::to_string(kMaxClipPlanes) +
+                                    " do (as in X_ITE), so this one is ignored");
+      return;
+    }
+    if (glm::vec3(node.plane) == glm::vec3(0.0f)) {
+      if (warnedOnce_.insert(&node).second)
+        diag_.warning(node.loc, "<ClipPlane> plane has no normal (a b c are 0); ignored");
+      return;
+    }
+    // A plane is a row vector on points: in world space it is the local one times localFromWorld.
+    const glm::vec4 world = glm::transpose(glm::inverse(worldFromLocal)) * node.plane;
+    clipScope_.push_back(static_cast<uint32_t>(out_.clipPlanes.size()));
+    out_.clipPlanes.push_back({.plane = world, .loc = node.loc});
   }
 
   // visit() and visitChildren() recurse once per level of the graph (up to the parser's depth
@@ -310,6 +337,7 @@ class Flattener {
               .worldFromLocal = worldFromLocal,
               .solid = shape.geometry->solid,
               .lights = scopedLights,
+              .clipPlanes = clipScope_,
               .castShadow = shape.castShadow,
               .pointing = pointing_};
     draw.texGen = textureGenerationOf(*shape.geometry);
@@ -401,6 +429,13 @@ class Flattener {
       draw.textureFromLocalTexCoord = textureMatrix(*appearance.textureTransform);
     draw.alphaMode = alphaMode(appearance, diag_);
     draw.alphaCutoff = appearance.alphaCutoff;
+    if (const x3d::LineProperties* lines = appearance.lineProperties.get(); lines && lines->applied) {
+      // X_ITE: max(1, linewidthScaleFactor) pixels (its ContentScale is 1 here).
+      draw.lineWidth = std::max(1.0f, lines->linewidthScaleFactor);
+      if (lines->linetype != 1 && warnedOnce_.insert(lines).second)
+        diag_.warning(lines->loc, "<LineProperties> linetype " + std::to_string(lines->linetype) +
+                                      " is not supported; the lines are drawn solid (linetype 1)");
+    }
   }
 
   // The mesh of `geometry`: built once per flatten, or taken from the cache. Only textured
@@ -474,6 +509,7 @@ class Flattener {
   const Camera& viewer_;
   std::unordered_set<const x3d::Node*>& built_;  // geometry whose mesh this flatten() built
   TextureGatherer textures_;
+  std::vector<uint32_t> clipScope_;  // the ClipPlanes (into DrawList::clipPlanes) in force
 };
 
 }  // namespace

@@ -3,15 +3,22 @@
 #include <array>
 
 #include "scene/cube_maps.h"
+#include "scene/texture_sampling.h"
 #include "scene/textures.h"
 
 namespace scene {
 
-std::optional<Texture> TextureGatherer::decoded(const x3d::ImageTexture& node) {
-  if (!decoded_) return loadTexture(node, fileOf(node), urls_, diag_);
+std::optional<Texture> TextureGatherer::decoded(const x3d::Texture2DNode& node) {
+  if (!decoded_) return decodeTexture(node, fileOf(node), urls_, diag_);
   auto cached = decoded_->find(&node);
+  // A ROUTE or a script that set its url or image: read again.
+  if (cached != decoded_->end() && changed_ && changed_->count(&node)) {
+    decoded_->erase(cached);
+    cached = decoded_->end();
+    out_.texelsChanged = true;
+  }
   if (cached == decoded_->end())
-    cached = decoded_->emplace(&node, loadTexture(node, fileOf(node), urls_, diag_)).first;
+    cached = decoded_->emplace(&node, decodeTexture(node, fileOf(node), urls_, diag_)).first;
   return cached->second;
 }
 
@@ -20,7 +27,7 @@ int32_t TextureGatherer::add(Texture texture) {
   return static_cast<int32_t>(out_.textures.size() - 1);
 }
 
-int32_t TextureGatherer::textureFor(const x3d::ImageTexture& node) {
+int32_t TextureGatherer::textureFor(const x3d::Texture2DNode& node) {
   auto [it, inserted] = textureOfNode_.try_emplace(&node, -1);
   if (inserted)
     if (std::optional<Texture> texture = decoded(node)) it->second = add(std::move(*texture));
@@ -28,7 +35,7 @@ int32_t TextureGatherer::textureFor(const x3d::ImageTexture& node) {
 }
 
 std::optional<Texture> TextureGatherer::composedCube(const x3d::ComposedCubeMapTexture& node) {
-  const std::array<const x3d::ImageTexture*, 6> nodes{node.frontTexture.get(), node.backTexture.get(),
+  const std::array<const x3d::Texture2DNode*, 6> nodes{node.frontTexture.get(), node.backTexture.get(),
                                                       node.leftTexture.get(),  node.rightTexture.get(),
                                                       node.topTexture.get(),   node.bottomTexture.get()};
   std::array<std::optional<Texture>, 6> faces;
@@ -68,8 +75,9 @@ int32_t TextureGatherer::textureFor(const x3d::EnvironmentTextureNode& node, con
     std::optional<GeneratedCube> placed = generatedCube(generated, worldFromLocal, diag_);
     if (!placed) return -1;
     const uint32_t size = static_cast<uint32_t>(generated.size);
-    it->second = add({.width = size, .height = size, .repeatS = false, .repeatT = false, .cube = true,
-                      .generated = true});
+    const TextureSampling clamped{.wrapS = TextureWrap::ClampToEdge, .wrapT = TextureWrap::ClampToEdge};
+    it->second = add({.width = size, .height = size, .sampling = cubeSampling(node, clamped, diag_),
+                      .cube = true, .generated = true});
     placed->texture = static_cast<uint32_t>(it->second);
     out_.generatedCubes.push_back(*placed);
     return it->second;
@@ -77,7 +85,10 @@ int32_t TextureGatherer::textureFor(const x3d::EnvironmentTextureNode& node, con
   std::optional<Texture> cube = node.kind == x3d::NodeKind::ImageCubeMapTexture
                                     ? imageCube(x3d::as<x3d::ImageCubeMapTexture>(node))
                                     : composedCube(x3d::as<x3d::ComposedCubeMapTexture>(node));
-  if (cube) it->second = add(std::move(*cube));
+  if (cube) {
+    cube->sampling = cubeSampling(node, cube->sampling, diag_);
+    it->second = add(std::move(*cube));
+  }
   return it->second;
 }
 

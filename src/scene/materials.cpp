@@ -51,7 +51,7 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
 AppearanceTextures appearanceTextures(const x3d::Appearance& appearance,
                                       const x3d::MaterialNode* node) {
   AppearanceTextures t{.surface = appearance.texture.get(), .cube = appearance.cubeTexture.get()};
-  auto own = [&](const std::shared_ptr<x3d::ImageTexture>& texture) {
+  auto own = [&](const std::shared_ptr<x3d::Texture2DNode>& texture) {
     if (texture) {
       t.surface = texture.get();
       t.cube = nullptr;

@@ -11,13 +11,13 @@ namespace scene {
 
 // The texture nodes a draw samples; null where it has none.
 struct AppearanceTextures {
-  const x3d::ImageTexture* surface = nullptr;  // multiplies (or replaces) the base colour
+  const x3d::Texture2DNode* surface = nullptr;  // multiplies (or replaces) the base colour
   const x3d::EnvironmentTextureNode* cube = nullptr;  // Appearance.texture, when a cube map
   bool surfaceFromMaterial = false;  // diffuseTexture or baseTexture: always multiplies
-  const x3d::ImageTexture* emissive = nullptr;
-  const x3d::ImageTexture* metallicRoughness = nullptr;
-  const x3d::ImageTexture* normal = nullptr;
-  const x3d::ImageTexture* occlusion = nullptr;  // PhysicalMaterial's
+  const x3d::Texture2DNode* emissive = nullptr;
+  const x3d::Texture2DNode* metallicRoughness = nullptr;
+  const x3d::Texture2DNode* normal = nullptr;
+  const x3d::Texture2DNode* occlusion = nullptr;  // PhysicalMaterial's
   bool any() const { return surface || cube || emissive || metallicRoughness || normal || occlusion; }
 };
 

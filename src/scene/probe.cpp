@@ -120,7 +120,7 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
     if (size_t(texture) >= list.textures.size()) return glm::vec4(1.0f);
     const scene::Texture& tex = list.textures[texture];
     if (tex.generated) r.texelOnGpu = true;  // drawn on the GPU: white in its place
-    return tex.generated ? glm::vec4(1.0f) : scene::sampleBilinear(tex, st);
+    return tex.generated ? glm::vec4(1.0f) : scene::sampleTexture(tex, st);
   };
   auto decode = [&](glm::vec3 c) { return physical ? glm::pow(c, glm::vec3(2.2f)) : c; };
   glm::vec3 base = physical ? m.diffuseColor : m.emissiveColor;
@@ -202,6 +202,8 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
   const scene::Draw& draw = list.draws[hit.draw];
   const scene::Mesh& mesh = list.meshes[draw.mesh];
   if (hit.draw < list.origins.size()) r.origin = list.origins[hit.draw];
+  if (hit.clippedNearer && hit.clippedNearer->draw < list.origins.size())
+    r.clipped = Result::Clipped{list.origins[hit.clippedNearer->draw], list.clipPlanes[hit.clippedNearer->plane]};
   r.material = draw.material;
   r.lit = draw.material.has_value();
   r.vertexColor = mesh.hasColor;
@@ -236,7 +238,7 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
     r.texelOnGpu = tex.generated;
     r.texel = tex.generated ? glm::vec4(1.0f)
               : tex.cube    ? scene::sampleCube(tex, glm::vec3(r.texCoord, direction.z))
-                            : scene::sampleBilinear(tex, r.texCoord);
+                            : scene::sampleTexture(tex, r.texCoord);
     r.textureModulates = draw.textureModulates;
     fragmentOD = r.textureModulates ? fragmentOD * glm::vec3(r.texel) : glm::vec3(r.texel);
   }
@@ -402,6 +404,14 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
   out << (o.def.empty() ? "a Shape" : "Shape DEF '" + o.def + "'") << " (" << o.nodeType << ") at "
       << (o.loc.file.empty() ? sceneFile : o.loc.file) << ":" << o.loc.line << "\n";
   out << "  position  " << vec(r.hit->position) << (r.hit->backFace ? "  (back face)" : "") << "\n";
+  if (r.clipped) {
+    const scene::DrawOrigin& c = r.clipped->surface;
+    const x3d::FileLoc& at = r.clipped->plane.loc;
+    out << "  clipped   in front of it, " << (c.def.empty() ? "a Shape" : "Shape DEF '" + c.def + "'") << " ("
+        << c.nodeType << ") at " << (c.loc.file.empty() ? sceneFile : c.loc.file) << ":" << c.loc.line
+        << " is cut away here by the ClipPlane at " << (at.file.empty() ? sceneFile : at.file) << ":" << at.line
+        << " (world plane " << vec(glm::vec3(r.clipped->plane.plane)) << " " << r.clipped->plane.plane.w << ")\n";
+  }
   out << "  normal    flat " << vec(r.mode(vkx3d::Shading::Flat).normals[0]) << "  phong "
       << vec(r.mode(vkx3d::Shading::Phong).normals[0]) << "\n";
   const ModeResult& g = r.mode(vkx3d::Shading::Gouraud);
@@ -498,7 +508,15 @@ std::string formatJson(const std::vector<Result>& results) {
       out << ", \"def\": " << jsonString(r.origin.def) << ", \"node\": " << jsonString(r.origin.nodeType)
           << ", \"file\": " << jsonString(r.origin.loc.file) << ", \"line\": " << r.origin.loc.line
           << ", \"position\": " << n.vec("position", r.hit->position)
-          << ", \"back_face\": " << (r.hit->backFace ? "true" : "false")
+          << ", \"back_face\": " << (r.hit->backFace ? "true" : "false");
+      if (r.clipped)
+        out << ", \"clipped\": {\"def\": " << jsonString(r.clipped->surface.def)
+            << ", \"node\": " << jsonString(r.clipped->surface.nodeType)
+            << ", \"file\": " << jsonString(r.clipped->surface.loc.file)
+            << ", \"line\": " << r.clipped->surface.loc.line
+            << ", \"clip_plane_file\": " << jsonString(r.clipped->plane.loc.file)
+            << ", \"clip_plane_line\": " << r.clipped->plane.loc.line << "}";
+      out
           << ", \"textured\": " << (r.textured ? "true" : "false")
           << ", \"vertex_color\": " << (r.vertexColor ? "true" : "false")
           << ", \"fog\": " << (r.fog ? "true" : "false")

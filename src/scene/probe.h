@@ -70,6 +70,12 @@ struct Result {
   // here, and `texel` stands in as white.
   bool texelOnGpu = false;
   bool linesOrPoints = false;     // the scene has lines or points, which the probe ignores
+  // A nearer surface that a ClipPlane cuts away at this pixel (the ray went on to `hit`).
+  struct Clipped {
+    scene::DrawOrigin surface;
+    scene::ClipPlaneInstance plane;
+  };
+  std::optional<Clipped> clipped;
   glm::vec3 emissive{0};
   std::vector<ModeResult> modes;  // flat, Gouraud, Phong
   vkx3d::Shading renderedMode = vkx3d::Shading::Phong;

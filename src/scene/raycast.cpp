@@ -53,12 +53,20 @@ Ray pixelRay(const Camera& camera, uint32_t width, uint32_t height, float x, flo
   return {origin, glm::normalize(unproject(0.5f) - origin)};
 }
 
+std::optional<uint32_t> clippingPlane(const DrawList& list, const Draw& draw, glm::vec3 p) {
+  for (uint32_t c : draw.clipPlanes)
+    if (glm::dot(list.clipPlanes[c].plane, glm::vec4(p, 1.0f)) < 0.0f) return c;
+  return std::nullopt;
+}
+
 std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
                            uint32_t x, uint32_t y) {
   const auto [origin, dir] = pixelRay(camera, width, height, float(x), float(y));
 
   std::optional<Hit> best;
   float bestT = INFINITY;
+  std::optional<Hit::Clipped> clipped;  // the nearest surface cut away so far
+  float clippedT = INFINITY;
   for (size_t d = 0; d < list.draws.size(); ++d) {
     const Draw& draw = list.draws[d];
     const Mesh& mesh = list.meshes[draw.mesh];
@@ -85,6 +93,11 @@ std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t 
       float w = glm::dot(dir, q) / det;
       float t = glm::dot(e2, q) / det;
       if (u < 0 || w < 0 || u + w > 1 || t <= 0 || t >= bestT) continue;
+      if (!draw.clipPlanes.empty())
+        if (std::optional<uint32_t> plane = clippingPlane(list, draw, origin + t * dir)) {
+          if (t < clippedT) clippedT = t, clipped = Hit::Clipped{d, *plane};
+          continue;
+        }
       bestT = t;
       glm::vec3 bary(1 - u - w, u, w);
       const std::array<Vertex, 3> v{mesh.corner(i, 0), mesh.corner(i, 1), mesh.corner(i, 2)};
@@ -99,6 +112,7 @@ std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t 
                  .backFace = !front};
     }
   }
+  if (best && clipped && clippedT < bestT) best->clippedNearer = clipped;
   return best;
 }
 

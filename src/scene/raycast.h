@@ -21,7 +21,17 @@ struct Hit {
   glm::vec3 barycentric;   // of the hit triangle
   std::array<Vertex, 3> triangle;  // its three vertices
   bool backFace = false;   // seen from behind (only for solid FALSE draws)
+  // A nearer surface the ray passed through because a ClipPlane cuts it away there: its draw
+  // and the plane (into DrawList::clipPlanes), the nearest such one.
+  struct Clipped {
+    size_t draw;
+    uint32_t plane;
+  };
+  std::optional<Clipped> clippedNearer;
 };
+
+// The first of a draw's ClipPlanes that cuts world point p away, or none.
+std::optional<uint32_t> clippingPlane(const DrawList& list, const Draw& draw, glm::vec3 p);
 
 // The camera ray through the centre of pixel (x, y) of a width x height view (y down), in
 // world coordinates; `direction` is unit length.

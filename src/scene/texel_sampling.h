@@ -9,11 +9,14 @@
 namespace scene {
 
 // RGBA8 texels of width x height (a texture, or one face of a cube map), rows in memory order
-// as uploaded (gpu_scene.cpp), at st: bilinear between texel centres, repeat or clamp to edge
-// per axis.
-glm::vec4 sampleBilinear(const uint8_t* texels, uint32_t width, uint32_t height, bool repeatS,
-                         bool repeatT, glm::vec2 st);
-glm::vec4 sampleBilinear(const Texture& tex, glm::vec2 st);
+// as uploaded (gpu_scene.cpp), at st: bilinear between texel centres, wrapped per axis as a
+// Vulkan sampler wraps.
+glm::vec4 sampleBilinear(const uint8_t* texels, uint32_t width, uint32_t height, TextureWrap wrapS,
+                         TextureWrap wrapT, glm::vec2 st,
+                         TextureBorder border = TextureBorder::TransparentBlack);
+// A texture at st as its sampler magnifies level 0 (Texture::sampling): bilinear, or the
+// nearest texel.
+glm::vec4 sampleTexture(const Texture& tex, glm::vec2 st);
 
 // A cube map (Texture::cube) along direction d, at level 0, as Vulkan picks the face (the
 // major axis) and its s t; each face lies upside down in the GPU's cube. No seams: a read

@@ -5,11 +5,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "image/png.h"
+#include "scene/texture_sampling.h"
 
 namespace scene {
-namespace {
-
-}  // namespace
 
 std::optional<Texture> loadTexture(const x3d::ImageTexture& node, const std::string& sceneFile,
                                    const base::UrlResolver& urls, x3d::Diagnostics& diag) {
@@ -28,9 +26,8 @@ std::optional<Texture> loadTexture(const x3d::ImageTexture& node, const std::str
         Texture t{.width = texels->width,
                   .height = texels->height,
                   .channels = texels->channels,
-                  .rgba = std::move(texels->rgba),
-                  .repeatS = node.repeatS,
-                  .repeatT = node.repeatT};
+                  .rgba = std::move(texels->rgba)};
+        t.sampling = textureSampling(node, t.width, t.height, diag);
         for (size_t i = 3; i < t.rgba.size() && !t.translucent; i += 4)
           t.translucent = t.rgba[i] != 255;
         return t;
@@ -44,6 +41,59 @@ std::optional<Texture> loadTexture(const x3d::ImageTexture& node, const std::str
                              ? what + " has no url; drawn without a texture"
                              : what + " could not be loaded (" + tried + "); drawn without a texture");
   return std::nullopt;
+}
+
+std::optional<Texture> pixelTexture(const x3d::PixelTexture& node, x3d::Diagnostics& diag) {
+  const std::vector<int32_t>& image = node.image;
+  auto fail = [&](const std::string& why) {
+    diag.warning(node.loc, "<PixelTexture> image " + why + "; drawn without a texture");
+    return std::nullopt;
+  };
+  if (image.size() < 3) return fail("needs width, height and components first");
+  const int64_t width = image[0], height = image[1], components = image[2];
+  // 0 0 0, the default, is no texture at all (X3D 18.4.7), and not worth a warning.
+  if (width == 0 || height == 0) {
+    if (image.size() > 3) return fail("has pixels but a width or height of 0");
+    return std::nullopt;
+  }
+  if (width < 0 || height < 0) return fail("has a negative width or height");
+  if (components < 1 || components > 4) return fail("has " + std::to_string(components) + " components (1 to 4)");
+  const int64_t pixels = int64_t(image.size()) - 3;
+  // Checked before any allocation: a width and height far past the pixels given is an error,
+  // not a huge texture.
+  if (pixels != width * height)
+    return fail("is " + std::to_string(width) + " x " + std::to_string(height) + " but has " +
+                std::to_string(pixels) + " pixels");
+  Texture t{.width = uint32_t(width), .height = uint32_t(height), .channels = uint32_t(components)};
+  t.rgba.resize(size_t(pixels) * 4);
+  // Each pixel's components are its bytes, high to low: intensity, intensity alpha, RGB or
+  // RGBA. The first pixel is the lower left one, which is row 0 here too (see loadTexture).
+  const uint32_t mask = components == 4 ? 0xFFFFFFFFu : (1u << (8 * components)) - 1;
+  bool outOfRange = false;
+  for (int64_t i = 0; i < pixels; ++i) {
+    const uint32_t v = uint32_t(image[size_t(3 + i)]);
+    outOfRange |= (v & ~mask) != 0;
+    auto byte = [&](int k) { return uint8_t(v >> (8 * k)); };  // k = 0: the lowest
+    uint8_t* p = &t.rgba[size_t(i) * 4];
+    switch (components) {
+      case 1: p[0] = p[1] = p[2] = byte(0), p[3] = 255; break;
+      case 2: p[0] = p[1] = p[2] = byte(1), p[3] = byte(0); break;
+      case 3: p[0] = byte(2), p[1] = byte(1), p[2] = byte(0), p[3] = 255; break;
+      default: p[0] = byte(3), p[1] = byte(2), p[2] = byte(1), p[3] = byte(0); break;
+    }
+    t.translucent |= p[3] != 255;
+  }
+  if (outOfRange)
+    diag.warning(node.loc, "<PixelTexture> image has pixel values wider than " +
+                               std::to_string(components) + " byte(s); the higher bytes are ignored");
+  t.sampling = textureSampling(node, t.width, t.height, diag);
+  return t;
+}
+
+std::optional<Texture> decodeTexture(const x3d::Texture2DNode& node, const std::string& sceneFile,
+                                     const base::UrlResolver& urls, x3d::Diagnostics& diag) {
+  if (node.kind == x3d::NodeKind::PixelTexture) return pixelTexture(x3d::as<x3d::PixelTexture>(node), diag);
+  return loadTexture(x3d::as<x3d::ImageTexture>(node), sceneFile, urls, diag);
 }
 
 glm::mat4 textureMatrix(const x3d::TextureTransform& t) {

@@ -362,6 +362,20 @@ std::string parseBools(std::string_view text, std::vector<int32_t>& out) {
   return {};
 }
 
+std::string parseImage(std::string_view text, std::vector<int32_t>& out) {
+  std::vector<int32_t> values;
+  Tokens tokens{text};
+  for (std::string_view token; tokens.next(token);) {
+    // Pixels are unsigned 32-bit numbers (0xFF0000FF, 4278190335): read wider, kept as bits.
+    int64_t value = 0;
+    if (!toNumber(token, value) || value < std::numeric_limits<int32_t>::min() || value > 0xFFFFFFFFll)
+      return "expected an integer of at most 32 bits, got " + quoted(token);
+    values.push_back(static_cast<int32_t>(static_cast<uint32_t>(value)));
+  }
+  out = std::move(values);
+  return {};
+}
+
 std::string parseField(std::string_view text, float& out) {
   std::vector<float> values;
   if (auto err = numbers(text, values); !err.empty()) return err;

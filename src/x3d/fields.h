@@ -33,5 +33,7 @@ std::string parseField(std::string_view text, std::vector<glm::vec4>& out);   //
 std::string parseField(std::string_view text, std::string& out);              // SFString
 std::string parseField(std::string_view text, std::vector<std::string>& out); // MFString
 std::string parseBools(std::string_view text, std::vector<int32_t>& out);      // MFBool as 0 and 1
+// SFImage (width height components, then pixels) as its integers, each up to 0xFFFFFFFF.
+std::string parseImage(std::string_view text, std::vector<int32_t>& out);
 
 }  // namespace x3d

@@ -203,6 +203,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, UnlitMaterial>) return NodeKind::UnlitMaterial;
   else if constexpr (std::is_same_v<N, PhysicalMaterial>) return NodeKind::PhysicalMaterial;
   else if constexpr (std::is_same_v<N, ImageTexture>) return NodeKind::ImageTexture;
+  else if constexpr (std::is_same_v<N, PixelTexture>) return NodeKind::PixelTexture;
   else if constexpr (std::is_same_v<N, TextureTransform>) return NodeKind::TextureTransform;
   else if constexpr (std::is_same_v<N, FontStyle>) return NodeKind::FontStyle;
   else if constexpr (std::is_same_v<N, Box>) return NodeKind::Box;
@@ -245,6 +246,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, PointLight>) return NodeKind::PointLight;
   else if constexpr (std::is_same_v<N, SpotLight>) return NodeKind::SpotLight;
   else if constexpr (std::is_same_v<N, EnvironmentLight>) return NodeKind::EnvironmentLight;
+  else if constexpr (std::is_same_v<N, ClipPlane>) return NodeKind::ClipPlane;
   else if constexpr (std::is_same_v<N, Viewpoint>) return NodeKind::Viewpoint;
   else if constexpr (std::is_same_v<N, OrthoViewpoint>) return NodeKind::OrthoViewpoint;
   else if constexpr (std::is_same_v<N, NavigationInfo>) return NodeKind::NavigationInfo;

@@ -9,6 +9,14 @@ namespace {
 
 using namespace node_tables;
 
+// PixelTexture.image: an SFImage, whose pixels are unsigned (parseImage), held as MFInt32 (a
+// ROUTE or script sees its integers).
+FieldBinding imageField() {
+  FieldBinding b = field("image", &PixelTexture::image);
+  b.parse = [](Node& node, std::string_view text) { return parseImage(text, static_cast<PixelTexture&>(node).image); };
+  return b;
+}
+
 std::vector<NodeType> makeTypes() {
   return {
       // Documentation only: accepted so that it draws no "unknown node" warning.
@@ -24,12 +32,34 @@ std::vector<NodeType> makeTypes() {
        {singleNode("material", &Appearance::material),
         singleNode("backMaterial", &Appearance::backMaterial),
         appearanceTextureSlot(),
-        singleNode("textureTransform", &Appearance::textureTransform)},
+        singleNode("textureTransform", &Appearance::textureTransform),
+        singleNode("lineProperties", &Appearance::lineProperties)},
        {}},
+      {"LineProperties", "lineProperties", creator<LineProperties>(),
+       {field("applied", &LineProperties::applied), field("linetype", &LineProperties::linetype),
+        field("linewidthScaleFactor", &LineProperties::linewidthScaleFactor)},
+       {}, {}},
       {"ImageTexture", "texture", creator<ImageTexture>(),
        {field("url", &ImageTexture::url), field("repeatS", &ImageTexture::repeatS),
         field("repeatT", &ImageTexture::repeatT)},
-       {}, {"description"}},
+       {singleNode("textureProperties", &ImageTexture::textureProperties)}, {"description"}},
+      {"PixelTexture", "texture", creator<PixelTexture>(),
+       {imageField(), field("repeatS", &PixelTexture::repeatS),
+        field("repeatT", &PixelTexture::repeatT)},
+       {singleNode("textureProperties", &PixelTexture::textureProperties)}, {"description"}},
+      {"TextureProperties", "textureProperties", creator<TextureProperties>(),
+       {field("borderColor", &TextureProperties::borderColor, FieldType::SFColorRGBA),
+        field("borderWidth", &TextureProperties::borderWidth),
+        field("anisotropicDegree", &TextureProperties::anisotropicDegree),
+        field("generateMipMaps", &TextureProperties::generateMipMaps),
+        field("minificationFilter", &TextureProperties::minificationFilter),
+        field("magnificationFilter", &TextureProperties::magnificationFilter),
+        field("boundaryModeS", &TextureProperties::boundaryModeS),
+        field("boundaryModeT", &TextureProperties::boundaryModeT),
+        field("boundaryModeR", &TextureProperties::boundaryModeR),
+        field("textureCompression", &TextureProperties::textureCompression),
+        field("texturePriority", &TextureProperties::texturePriority)},
+       {}, {}},
       {"ComposedCubeMapTexture", "texture", creator<ComposedCubeMapTexture>(), {},
        {singleNode("frontTexture", &ComposedCubeMapTexture::frontTexture),
         singleNode("backTexture", &ComposedCubeMapTexture::backTexture),
@@ -43,13 +73,15 @@ std::vector<NodeType> makeTypes() {
         singleNode("left", &ComposedCubeMapTexture::leftTexture),
         singleNode("right", &ComposedCubeMapTexture::rightTexture),
         singleNode("top", &ComposedCubeMapTexture::topTexture),
-        singleNode("bottom", &ComposedCubeMapTexture::bottomTexture)},
-       {"description", "textureProperties"}},
+        singleNode("bottom", &ComposedCubeMapTexture::bottomTexture),
+        singleNode("textureProperties", &ComposedCubeMapTexture::textureProperties)},
+       {"description"}},
       {"ImageCubeMapTexture", "texture", creator<ImageCubeMapTexture>(),
-       {field("url", &ImageCubeMapTexture::url)}, {}, {"description", "textureProperties"}},
+       {field("url", &ImageCubeMapTexture::url)},
+       {singleNode("textureProperties", &ImageCubeMapTexture::textureProperties)}, {"description"}},
       {"GeneratedCubeMapTexture", "texture", creator<GeneratedCubeMapTexture>(),
        {field("update", &GeneratedCubeMapTexture::update), field("size", &GeneratedCubeMapTexture::size)},
-       {}, {"description", "textureProperties"}},
+       {singleNode("textureProperties", &GeneratedCubeMapTexture::textureProperties)}, {"description"}},
       {"TextureTransform", "textureTransform", creator<TextureTransform>(),
        {field("center", &TextureTransform::center), field("rotation", &TextureTransform::rotation),
         field("scale", &TextureTransform::scale),
@@ -252,6 +284,9 @@ std::vector<NodeType> makeTypes() {
        {singleNode("diffuseTexture", &EnvironmentLight::diffuseTexture),
         singleNode("specularTexture", &EnvironmentLight::specularTexture)},
        {"shadowColor", "shadowMapSize"}},
+      {"ClipPlane", "children", creator<ClipPlane>(),
+       {field("enabled", &ClipPlane::enabled), field("plane", &ClipPlane::plane, FieldType::SFVec4f)},
+       {}, {}},
   };
 }
 

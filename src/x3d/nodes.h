@@ -25,7 +25,7 @@ enum class NodeKind : uint8_t {
   // grouping (GroupingNode; CADPart is a Transform)
   Group, StaticGroup, Transform, Switch, LOD, Billboard, Collision, Anchor, Inline, CADAssembly, CADFace, CADLayer, CADPart,
   // shapes and their appearance
-  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, ComposedCubeMapTexture, ImageCubeMapTexture, GeneratedCubeMapTexture, TextureTransform, FontStyle,
+  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, PixelTexture, ComposedCubeMapTexture, ImageCubeMapTexture, GeneratedCubeMapTexture, TextureTransform, FontStyle,
   // geometry: primitives and the rest
   Box, Sphere, Cone, Cylinder, Extrusion, ElevationGrid, Text,
   // geometry: the composed sets (ComposedGeometryNode)
@@ -38,6 +38,8 @@ enum class NodeKind : uint8_t {
   Color, ColorRGBA, Coordinate, Normal, TextureCoordinate, TextureCoordinateGenerator,
   // lights (LightNode; Point and Spot are PositionalLight)
   DirectionalLight, PointLight, SpotLight, EnvironmentLight,
+  // scoped like a light (11.4.1)
+  ClipPlane,
   // bindable nodes
   Viewpoint, OrthoViewpoint, NavigationInfo, Background, TextureBackground, Fog,
   // time and interpolation
@@ -124,18 +126,41 @@ struct Transform : GroupingNode {
 };
 
 // --- Appearance -------------------------------------------------------------------------------
-// X3D 18.4.2. The url list is tried in order, relative to the scene file.
-struct ImageTexture : Node {
-  std::vector<std::string> url;
+// X3D 18.4.9: how the textures that hold it are sampled (scene/texture_sampling.h); its
+// boundary modes replace their repeatS and repeatT. Filters are kept as written, checked there.
+struct TextureProperties : Node {
+  glm::vec4 borderColor{0.0f};
+  int32_t borderWidth = 0;
+  float anisotropicDegree = 1.0f;
+  bool generateMipMaps = false;
+  std::string minificationFilter = "DEFAULT", magnificationFilter = "DEFAULT";
+  std::string boundaryModeS = "REPEAT", boundaryModeT = "REPEAT", boundaryModeR = "REPEAT";
+  std::string textureCompression = "DEFAULT";
+  float texturePriority = 0.0f;
+};
+// X3DTexture2DNode (X3D 18.3.2): what a 2D texture slot holds, ImageTexture or PixelTexture.
+struct Texture2DNode : Node {
   bool repeatS = true;
   bool repeatT = true;
+  std::shared_ptr<TextureProperties> textureProperties;
+};
+// X3D 18.4.2. The url list is tried in order, relative to the scene file.
+struct ImageTexture : Texture2DNode {
+  std::vector<std::string> url;
+};
+// X3D 18.4.7: the texels in the file, an SFImage (width height components, then one integer
+// per pixel, bottom row first), held as its integers.
+struct PixelTexture : Texture2DNode {
+  std::vector<int32_t> image{0, 0, 0};
 };
 // X3DEnvironmentTextureNode (X3D 34.3.1): a cube map, read along a direction.
-struct EnvironmentTextureNode : Node {};
+struct EnvironmentTextureNode : Node {
+  std::shared_ptr<TextureProperties> textureProperties;  // its filters (scene/texture_sampling.h)
+};
 // X3D 4 34.4.1: a cube map of six 2D textures (front +Z, back -Z, left -X, right +X, top +Y,
 // bottom -Y), square and of one size; X3D 3's field names (front, back...) are aliases.
 struct ComposedCubeMapTexture : EnvironmentTextureNode {
-  std::shared_ptr<ImageTexture> frontTexture, backTexture, leftTexture, rightTexture, topTexture,
+  std::shared_ptr<Texture2DNode> frontTexture, backTexture, leftTexture, rightTexture, topTexture,
       bottomTexture;
 };
 // X3D 34.4.3: a cube map from one file. The spec names DDS; vkx3d reads what X_ITE reads from
@@ -163,18 +188,18 @@ struct Material : MaterialNode {
   glm::vec3 emissiveColor{0.0f};
   float shininess = 0.2f;
   glm::vec3 specularColor{0.0f};
-  std::shared_ptr<ImageTexture> diffuseTexture;   // multiplies diffuseColor
-  std::shared_ptr<ImageTexture> emissiveTexture;  // multiplies emissiveColor
-  std::shared_ptr<ImageTexture> normalTexture;    // tangent-space normals, x y scaled
+  std::shared_ptr<Texture2DNode> diffuseTexture;   // multiplies diffuseColor
+  std::shared_ptr<Texture2DNode> emissiveTexture;  // multiplies emissiveColor
+  std::shared_ptr<Texture2DNode> normalTexture;    // tangent-space normals, x y scaled
   float normalScale = 1.0f;
   // Parsed, not drawn (flatten warns): ambient, specular, shininess, occlusion.
-  std::shared_ptr<ImageTexture> ambientTexture, specularTexture, shininessTexture,
+  std::shared_ptr<Texture2DNode> ambientTexture, specularTexture, shininessTexture,
       occlusionTexture;
 };
 // X3D 4 12.4.8: not lit; the colour is emissiveColor (times emissiveTexture).
 struct UnlitMaterial : MaterialNode {
   glm::vec3 emissiveColor{1.0f};
-  std::shared_ptr<ImageTexture> emissiveTexture;
+  std::shared_ptr<Texture2DNode> emissiveTexture;
   float normalScale = 1.0f;
 };
 // X3D 4 12.4.6: glTF's metallic-roughness model.
@@ -185,11 +210,11 @@ struct PhysicalMaterial : MaterialNode {
   float roughness = 1.0f;
   float occlusionStrength = 1.0f;
   float normalScale = 1.0f;
-  std::shared_ptr<ImageTexture> baseTexture;
-  std::shared_ptr<ImageTexture> emissiveTexture;
-  std::shared_ptr<ImageTexture> metallicRoughnessTexture;  // metallic in B, roughness in G
-  std::shared_ptr<ImageTexture> occlusionTexture;
-  std::shared_ptr<ImageTexture> normalTexture;
+  std::shared_ptr<Texture2DNode> baseTexture;
+  std::shared_ptr<Texture2DNode> emissiveTexture;
+  std::shared_ptr<Texture2DNode> metallicRoughnessTexture;  // metallic in B, roughness in G
+  std::shared_ptr<Texture2DNode> occlusionTexture;
+  std::shared_ptr<Texture2DNode> normalTexture;
 };
 // X3D 18.4.8: Tc' = -C * S * R * C * T * Tc.
 struct TextureTransform : Node {
@@ -198,12 +223,19 @@ struct TextureTransform : Node {
   glm::vec2 scale{1.0f};
   glm::vec2 translation{0.0f};
 };
+// X3D 12.4.3: how a Shape's lines are drawn (scene/flatten.cpp: Draw::lineWidth).
+struct LineProperties : Node {
+  bool applied = true;
+  int32_t linetype = 1;  // 1 solid; the patterns 2 to 16 are not drawn (one warning)
+  float linewidthScaleFactor = 0.0f;
+};
 struct Appearance : Node {
   std::shared_ptr<MaterialNode> material;
   std::shared_ptr<MaterialNode> backMaterial;  // X3D 4: the back faces of solid FALSE shapes
-  std::shared_ptr<ImageTexture> texture;
+  std::shared_ptr<Texture2DNode> texture;
   std::shared_ptr<EnvironmentTextureNode> cubeTexture;  // or this in the texture field
   std::shared_ptr<TextureTransform> textureTransform;
+  std::shared_ptr<LineProperties> lineProperties;
   std::string alphaMode = "AUTO";  // X3D 4: AUTO, OPAQUE, MASK or BLEND
   float alphaCutoff = 0.5f;        // MASK: fragments with a lower alpha are discarded
 };
@@ -426,6 +458,13 @@ struct NavigationInfo : Node {
   float speed = 1.0f;  // metres per second (WALK, FLY)
 };
 
+// X3D 11.4.1: keeps what lies where plane . (x y z 1) >= 0 in its own coordinates, of the
+// geometry among its siblings and their descendants (scene/flatten.cpp: Draw::clipPlanes).
+struct ClipPlane : Node {
+  bool enabled = true;
+  glm::vec4 plane{0, 1, 0, 0};
+};
+
 struct LightNode : Node {
   float ambientIntensity = 0.0f;
   glm::vec3 color{1.0f};
@@ -482,7 +521,7 @@ struct Background : Node {
 // X3D 24.4.3: a Background whose faces are texture nodes (drawn with their own repeatS and
 // repeatT, as X_ITE draws them) instead of urls; it shares the Background binding stack.
 struct TextureBackground : Background {
-  std::shared_ptr<ImageTexture> frontTexture, backTexture, leftTexture, rightTexture, topTexture,
+  std::shared_ptr<Texture2DNode> frontTexture, backTexture, leftTexture, rightTexture, topTexture,
       bottomTexture;
 };
 // X3D 24.4.2; the first one met is bound.
