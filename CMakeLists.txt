@@ -54,7 +54,7 @@ set(VKX3D_SCENE_SOURCES
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/tone_mapping.cpp
   src/scene/shadows.cpp src/scene/texture_generation.cpp
-  src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp)
+  src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp src/scene/probe_format.cpp src/scene/clip_planes.cpp)
 
 # VKX3D_TSAN: ThreadSanitizer over everything (`make test-tsan`, build dir build-tsan); the
 # tests without a device run (tests/CMakeLists.txt says why).
@@ -165,7 +165,7 @@ add_library(vkx3d_gpu STATIC
   src/gpu/pipelines.cpp
   src/gpu/shader_features.cpp
   src/gpu/shadow_maps.cpp src/gpu/oit.cpp src/gpu/fullscreen_pipeline.cpp src/gpu/environment_maps.cpp src/gpu/scene_pass.cpp src/gpu/cube_captures.cpp
-  src/gpu/gpu_scene.cpp
+  src/gpu/gpu_scene.cpp src/gpu/texture_upload.cpp
   src/gpu/gpu_vertex.cpp
   src/gpu/renderer.cpp
   src/gpu/offscreen.cpp

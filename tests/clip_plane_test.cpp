@@ -2,6 +2,7 @@
 // what the probe's rays pass through, and the pixels the GPU leaves out.
 #include <gtest/gtest.h>
 
+#include "scene/clip_planes.h"
 #include "scene/probe.h"
 #include "scene/raycast.h"
 #include "test_support.h"

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "scene/background_binding.h"
+#include "scene/clip_planes.h"
 #include "scene/environment_light.h"
 #include "scene/geometry.h"
 #include "scene/grouping.h"
@@ -184,23 +185,12 @@ class Flattener {
   }
 
   [[gnu::noinline]] void addClipPlane(const x3d::ClipPlane& node, const glm::mat4& worldFromLocal) {
-    if (!node.enabled) return;
-    if (clipScope_.size() == kMaxClipPlanes) {
-      if (warnedOnce_.insert(&node).second)
-        diag_.warning(node.loc, "<ClipPlane> is the " + std::to_string(kMaxClipPlanes + 1) +
-                                    "th to clip the same geometry; at most " + std::to_string(kMaxClipPlanes) +
-                                    " do (as in X_ITE), so this one is ignored");
-      return;
+    const bool firstTime = warnedOnce_.insert(&node).second;
+    if (std::optional<ClipPlaneInstance> placed =
+            clipPlaneInWorld(node, worldFromLocal, clipScope_.size(), firstTime ? &diag_ : nullptr)) {
+      clipScope_.push_back(static_cast<uint32_t>(out_.clipPlanes.size()));
+      out_.clipPlanes.push_back(*placed);
     }
-    if (glm::vec3(node.plane) == glm::vec3(0.0f)) {
-      if (warnedOnce_.insert(&node).second)
-        diag_.warning(node.loc, "<ClipPlane> plane has no normal (a b c are 0); ignored");
-      return;
-    }
-    // A plane is a row vector on points: in world space it is the local one times localFromWorld.
-    const glm::vec4 world = glm::transpose(glm::inverse(worldFromLocal)) * node.plane;
-    clipScope_.push_back(static_cast<uint32_t>(out_.clipPlanes.size()));
-    out_.clipPlanes.push_back({.plane = world, .loc = node.loc});
   }
 
   // visit() and visitChildren() recurse once per level of the graph (up to the parser's depth

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "scene/camera.h"
+#include "scene/clip_planes.h"
 
 namespace scene {
 
@@ -51,12 +52,6 @@ Ray pixelRay(const Camera& camera, uint32_t width, uint32_t height, float x, flo
   // depth is reversed), not at the eye.
   glm::vec3 origin = camera.orthographic ? unproject(1.0f) : camera.position();
   return {origin, glm::normalize(unproject(0.5f) - origin)};
-}
-
-std::optional<uint32_t> clippingPlane(const DrawList& list, const Draw& draw, glm::vec3 p) {
-  for (uint32_t c : draw.clipPlanes)
-    if (glm::dot(list.clipPlanes[c].plane, glm::vec4(p, 1.0f)) < 0.0f) return c;
-  return std::nullopt;
 }
 
 std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,

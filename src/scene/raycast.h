@@ -30,8 +30,6 @@ struct Hit {
   std::optional<Clipped> clippedNearer;
 };
 
-// The first of a draw's ClipPlanes that cuts world point p away, or none.
-std::optional<uint32_t> clippingPlane(const DrawList& list, const Draw& draw, glm::vec3 p);
 
 // The camera ray through the centre of pixel (x, y) of a width x height view (y down), in
 // world coordinates; `direction` is unit length.
