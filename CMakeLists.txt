@@ -54,7 +54,7 @@ set(VKX3D_SCENE_SOURCES
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/tone_mapping.cpp
   src/scene/shadows.cpp src/scene/texture_generation.cpp
-  src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp src/scene/probe_format.cpp src/scene/clip_planes.cpp)
+  src/scene/raycast.cpp src/scene/navigation.cpp src/scene/world.cpp src/scene/probe.cpp src/scene/probe_format.cpp src/scene/clip_planes.cpp src/scene/layers.cpp src/scene/placement.cpp)
 
 # VKX3D_TSAN: ThreadSanitizer over everything (`make test-tsan`, build dir build-tsan); the
 # tests without a device run (tests/CMakeLists.txt says why).

@@ -187,11 +187,14 @@ const Measured kOwn[] = {
     {"transforms",        "xite/transforms-flat.png",              Flat,     0.039,  0.070,   0.018},
     {"textures",          "xite/textures.png",                     Phong,    0.130,  0.608,   0.015},
     {"textures",          "xite/textures-flat.png",                Flat,     0.130,  0.608,   0.015},
-    // ClipPlane (make_texture_line_clip_refs.sh). PHONG only: in FLAT, X_ITE leaves the back
+    // ClipPlane (make_node_type_refs.sh). PHONG only: in FLAT, X_ITE leaves the back
     // faces of solid FALSE shapes unlit (black), the insides the planes open on the Sphere and
     // the Box, where the spec lights them as vkx3d does (as two_sided, above).
     {"clip_plane",        "xite/clip_plane.png",                   Phong,    0.112,  0.168,   0.060},
-    // PixelTexture and TextureProperties (make_texture_line_clip_refs.sh).
+    // LayerSet, Layer and Viewport (make_node_type_refs.sh).
+    {"layers",            "xite/layers.png",                       Phong,    0.272,  0.303,   0.217},
+    {"layers",            "xite/layers-flat.png",                  Flat,     0.273,  0.307,   0.216},
+    // PixelTexture and TextureProperties (make_node_type_refs.sh).
     {"pixel_texture",     "xite/pixel_texture.png",                Phong,    0.085,  0.258,   0.034},
     {"pixel_texture",     "xite/pixel_texture-flat.png",           Flat,     0.085,  0.258,   0.034},
     {"transparency",      "xite/transparency.png",                 Phong,    0.099,  0.108,   0.096},
@@ -211,7 +214,7 @@ const Measured kOwn[] = {
     {"geometry2d",        "xite/geometry2d-flat.png",              Flat,     0.148,  0.342,   0.011},
     {"point_line_sets",   "xite/point_line_sets.png",              Phong,    0.308,  0.580,  25.000},
     {"point_line_sets",   "xite/point_line_sets-flat.png",         Flat,     0.308,  0.580,  25.000},
-    // LineProperties (make_texture_line_clip_refs.sh). Most of the difference is the bottom row:
+    // LineProperties (make_node_type_refs.sh). Most of the difference is the bottom row:
     // X_ITE draws a LineProperties line of width 1 (applied FALSE, a factor under 1) thicker
     // than the same line without one; the spec makes them the same, as vkx3d draws them.
     {"line_properties",   "xite/line_properties.png",              Phong,    0.394,  0.960,   0.228},

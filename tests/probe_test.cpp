@@ -114,7 +114,10 @@ INSTANTIATE_TEST_SUITE_P(
                       // Magnified PixelTextures: nearest, bilinear, clamped, mirrored, repeated.
                       Params{"pixel_texture.x3d", gpu::Shading::Phong, true},
                       // Rays through what ClipPlanes cut away, to the surfaces behind.
-                      Params{"clip_plane.x3d", gpu::Shading::Phong}),
+                      Params{"clip_plane.x3d", gpu::Shading::Phong},
+                      // Each layer through its own camera and headlight, in its Viewport.
+                      Params{"layers.x3d", gpu::Shading::Phong},
+                      Params{"layers.x3d", gpu::Shading::Gouraud}),
     paramName);
 
 // Where a texture is magnified the GPU reads level 0 bilinearly, as the probe does: a quad that

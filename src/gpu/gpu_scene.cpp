@@ -249,7 +249,7 @@ bool sameState(const DrawCall& a, const DrawCall& b) {
   return a.firstIndex == b.firstIndex && a.indexCount == b.indexCount &&
          a.vertexOffset == b.vertexOffset && a.topology == b.topology && a.cullMode == b.cullMode &&
          a.frontFace == b.frontFace && a.transparent == b.transparent &&
-         a.textureSet == b.textureSet;  // castsShadow: shadow.vert asks each instance
+         a.textureSet == b.textureSet && a.layer == b.layer;  // castsShadow: shadow.vert asks each instance
 }
 
 // The instance slots: opaque draws in scene order, then transparent ones. A run of opaque draws
@@ -318,7 +318,8 @@ SceneData sceneData(const scene::DrawList& list) {
                        .textureSet = textureSet,
                        .generatedTexture = texture && texture->generated ? draw.texture + 1 : -1,
                        .castsShadow = (d.draws.back().flags & DRAW_CASTS_SHADOW) != 0u,
-                       .worldCenter = glm::vec3(draw.worldFromLocal * glm::vec4(mesh.bounds.center(), 1.0f))});
+                       .worldCenter = glm::vec3(draw.worldFromLocal * glm::vec4(mesh.bounds.center(), 1.0f)),
+                       .layer = draw.layer});
   }
   groupInstances(std::move(perDraw), d);
   for (const scene::LightInstance& l : list.lights) d.lights.push_back(gpuLight(l));
@@ -343,6 +344,9 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
           const GpuSceneOptions& options, GpuScene& s) {
   s.background = list.background;
   s.fog = list.fog;
+  s.layers = list.layers;
+  s.layerOrder = list.layerOrder;
+  s.activeLayer = list.activeLayer;
   s.features = shaderFeatures(list);
   SceneData d = sceneData(list);
   s.calls = std::move(d.calls);
@@ -481,6 +485,9 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   s.shadowMaps.maps = std::move(d.shadowMaps);  // where the lights look now
   s.background = list.background;
   s.fog = list.fog;
+  s.layers = list.layers;
+  s.layerOrder = list.layerOrder;
+  s.activeLayer = list.activeLayer;
   s.features = shaderFeatures(list);
   if (list.environment) {  // how the environment light turns and how bright it is now
     s.environment.cubeFromWorld = list.environment->cubeFromWorld;

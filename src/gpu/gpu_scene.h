@@ -38,6 +38,7 @@ struct DrawCall {
   int32_t generatedTexture = -1;  // into GpuScene::textures: the GeneratedCubeMapTexture it samples
   bool castsShadow;         // some instance has castShadow TRUE (shadow.vert sorts out which)
   glm::vec3 worldCenter;    // the centre of its bounds, for back-to-front sorting
+  uint32_t layer = 0;       // scene::Draw::layer: drawn in that layer's pass only
 };
 
 struct GpuTexture {
@@ -95,6 +96,10 @@ struct GpuScene {
   EnvironmentMaps environment;        // DrawList::environment's, if any
   scene::Background background;
   scene::Fog fog;
+  // DrawList::layers, layerOrder and activeLayer: the passes record() draws (renderer.h).
+  std::vector<scene::Layer> layers;
+  std::vector<uint32_t> layerOrder;
+  uint32_t activeLayer = 0;
   uint32_t features = FEATURES_ALL;  // the shader features its draws need (shader_features.h)
   GpuSceneOptions options;  // kept for a re-creation by updateGpuScene
 };

@@ -1,6 +1,7 @@
 #include "gpu/renderer.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "gpu/cube_captures.h"
 #include "gpu/environment_maps.h"
@@ -8,6 +9,7 @@
 
 #include "scene/camera.h"
 #include "scene/flatten.h"
+#include "scene/layers.h"
 #include "scene/tone_mapping.h"
 #include "shared.h"
 
@@ -52,56 +54,87 @@ void destroyRenderTarget(const Device& device, RenderTarget& t) {
   destroyOitTargets(device, t.oit);
 }
 
-void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipelines,
-            const GpuScene& scene, const FrameParams& params, VkQueryPool timestamps) {
-  const SceneView view = sceneView(scene, params, params.camera, target.extent);
-  const glm::mat4& viewFromWorld = view.viewFromWorld;
+namespace {
 
-  auto stamp = [&](uint32_t query) {
-    if (timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps, query);
-  };
-  if (timestamps) vkCmdResetQueryPool(cmd, timestamps, 0, kPassTimestamps);
-  stamp(0);
-  recordShadowMaps(cmd, pipelines, scene);
-  stamp(1);
-  // An EnvironmentLight's light is filtered before anything drawn reads it.
-  recordEnvironmentFilter(cmd, pipelines, scene.environment);
-  stamp(2);
-  // GeneratedCubeMapTextures see the scene from inside it before the viewer does.
-  recordCubeCaptures(cmd, pipelines, scene, params);
-  stamp(3);
+// One pass of the main picture: a layer of a LayerSet (scene::Layer), or the whole scene.
+struct LayerPass {
+  scene::Camera camera;
+  bool headlight = true;
+  scene::Fog fog;
+  const scene::Background* background = nullptr;  // none: the passes before show through
+  bool drawsBackgroundPass = false;  // a gradient or faces: GpuScene::background, this layer's
+  VkRect2D rect{};
+  std::optional<uint32_t> layer;     // the draws of this layer; none: all of them
+};
+
+// Bottom first. The layer the viewer navigates takes the frame's camera and headlight.
+std::vector<LayerPass> layerPasses(const GpuScene& scene, const FrameParams& params, VkExtent2D extent) {
+  if (scene.layers.empty())
+    return {{.camera = params.camera, .headlight = params.headlight, .fog = scene.fog,
+             .background = &scene.background, .drawsBackgroundPass = true, .rect = {{0, 0}, extent}}};
+  std::vector<LayerPass> passes;
+  for (uint32_t i : scene.layerOrder) {
+    const scene::Layer& layer = scene.layers[i];
+    const scene::PixelRect r = scene::layerPixels(layer.viewport, extent.width, extent.height);
+    if (r.width == 0 || r.height == 0) continue;
+    const bool active = i == scene.activeLayer;
+    passes.push_back({.camera = active ? params.camera : layer.camera,
+                      .headlight = active ? params.headlight : layer.headlight,
+                      .fog = layer.fog,
+                      .background = layer.background ? &*layer.background : nullptr,
+                      .drawsBackgroundPass = active,
+                      .rect = {{int32_t(r.x), int32_t(r.yUp)}, {r.width, r.height}},
+                      .layer = i});
+  }
+  return passes;
+}
+
+glm::vec4 clearColor(const scene::Background& bg, const FrameParams& params) {
+  const glm::vec3 sky = bg.skyColor.empty() ? glm::vec3(0.0f) : bg.skyColor[0];  // X3D default: black
+  if (params.noBackground) return glm::vec4(0.0f);
+  return glm::vec4(scene::toneMapped(sky, params.toneMapping, params.exposure),
+                   params.transparentBackground ? 0.0f : 1.0f - bg.transparency);
+}
+
+// One LayerPass: its background, its opaque draws, then its transparent ones (--oit: into the
+// OIT targets, then composed). The first pass clears the whole target (to its background when
+// it covers all of it, else to transparent black) and every pass clears the depth in its
+// rectangle. Each resolves what it drew; the multisampled colour is kept for the passes after.
+void recordPass(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipelines, const GpuScene& scene,
+                const FrameParams& params, const LayerPass& pass, bool first, bool last) {
+  SceneView view = sceneView(scene, params, pass.camera, pass.rect.extent);
+  view.frame.headlight = glm::vec4(scene::headlightFor(pass.camera).direction, pass.headlight ? 1.0f : 0.0f);
+  view.frame.fog = glm::vec4(pass.fog.color, pass.fog.visibilityRange);
+  view.frame.fogType = static_cast<uint32_t>(pass.fog.type);
+  const glm::mat4& viewFromWorld = view.viewFromWorld;
   updateView(cmd, scene, viewFromWorld);
 
   const bool msaa = target.samples != VK_SAMPLE_COUNT_1_BIT;
   const VkPipelineStageFlags2 colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   const VkPipelineStageFlags2 depthStage =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  for (const Image* img : {msaa ? &target.multisampled : nullptr, &target.resolved})
-    if (img)
-      imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
-                   colorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-                                   VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-  for (const Image* img : {&target.depth, msaa && target.keepsDepth ? &target.depthResolved : nullptr})
-    if (img)
-      imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                   depthStage | VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStage | colorStage,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  if (!first)  // the pass before wrote the colour this one loads, and the depth it clears
+    memoryBarrier(cmd, colorStage | depthStage,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                  colorStage | depthStage,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
 
-  const std::vector<uint32_t> order = drawOrder(scene, viewFromWorld);
+  std::vector<uint32_t> order = drawOrder(scene, viewFromWorld);
+  if (pass.layer)
+    std::erase_if(order, [&](uint32_t i) { return scene.calls[i].layer != *pass.layer; });
   const size_t firstTransparent = size_t(
       std::find_if(order.begin(), order.end(), [&](uint32_t i) { return scene.calls[i].transparent; }) -
       order.begin());
   // --oit: the opaque pass keeps its colour and depth for the two passes after it (oit.h).
   const bool oit = params.oit && target.oit.exists() && firstTransparent < order.size();
 
-  const scene::Background& bg = scene.background;
-  const glm::vec3 sky = bg.skyColor.empty() ? glm::vec3(0.0f) : bg.skyColor[0];  // X3D default: black
-  const glm::vec3 clear = params.noBackground ? glm::vec3(0.0f) : scene::toneMapped(sky, params.toneMapping, params.exposure);
+  const VkRect2D whole{{0, 0}, target.extent};
+  const bool coversAll = pass.rect.extent.width == whole.extent.width && pass.rect.extent.height == whole.extent.height;
+  const bool clearsToBackground = first && coversAll && pass.background;
+  const glm::vec4 clear = clearsToBackground ? clearColor(*pass.background, params) : glm::vec4(0.0f);
+  const bool keepMultisampled = !last || oit;
   VkRenderingAttachmentInfo color{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
       .imageView = msaa ? target.multisampled.view : target.resolved.view,
@@ -109,10 +142,9 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
       .resolveMode = msaa && !oit ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
       .resolveImageView = msaa && !oit ? target.resolved.view : VK_NULL_HANDLE,
       .resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-      .storeOp = msaa && !oit ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
-      .clearValue = {.color = {{clear.r, clear.g, clear.b,
-                                params.transparentBackground || params.noBackground ? 0.0f : 1.0f - bg.transparency}}}};
+      .loadOp = first ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD,
+      .storeOp = msaa && !keepMultisampled ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
+      .clearValue = {.color = {{clear.r, clear.g, clear.b, clear.a}}}};
   // A kept depth buffer: sample 0 of each pixel (a depth that some surface really has there,
   // where an average would invent one between a surface and the far plane).
   const bool resolveDepth = msaa && target.keepsDepth;
@@ -128,20 +160,31 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
                                                      : VK_ATTACHMENT_STORE_OP_DONT_CARE,
       .clearValue = {.depthStencil = {0.0f, 0}}};
   VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-                            .renderArea = {{0, 0}, target.extent},
+                            .renderArea = first ? whole : pass.rect,
                             .layerCount = 1,
                             .colorAttachmentCount = 1,
                             .pColorAttachments = &color,
                             .pDepthAttachment = &depth};
   vkCmdBeginRendering(cmd, &rendering);
-  VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0, 1};
-  VkRect2D scissor{{0, 0}, target.extent};
+  VkViewport viewport{float(pass.rect.offset.x), float(pass.rect.offset.y), float(pass.rect.extent.width),
+                      float(pass.rect.extent.height), 0, 1};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdSetScissor(cmd, 0, 1, &pass.rect);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 0, 1,
                           &scene.sceneSet, 0, nullptr);
-  if (!plainBackground(bg) && !params.noBackground)
-    drawBackground(cmd, pipelines, scene, view, params.camera, target.samples, params);
+  if (pass.background && !params.noBackground) {
+    // A layer's background fills its rectangle, over the layers below.
+    if (!clearsToBackground) {
+      const glm::vec4 c = clearColor(*pass.background, params);
+      VkClearAttachment attachment{.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT,
+                                   .colorAttachment = 0,
+                                   .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
+      VkClearRect area{.rect = pass.rect, .baseArrayLayer = 0, .layerCount = 1};
+      vkCmdClearAttachments(cmd, 1, &attachment, 1, &area);
+    }
+    if (pass.drawsBackgroundPass && !plainBackground(*pass.background))
+      drawBackground(cmd, pipelines, scene, view, pass.camera, target.samples, params);
+  }
 
   VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &scene.vertices.buffer, &offset);
@@ -167,9 +210,9 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
     over.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     over.resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE;
     over.resolveImageView = msaa ? target.resolved.view : VK_NULL_HANDLE;
-    over.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    over.storeOp = msaa && last ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     VkRenderingInfo compose{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-                            .renderArea = {{0, 0}, target.extent},
+                            .renderArea = whole,
                             .layerCount = 1,
                             .colorAttachmentCount = 1,
                             .pColorAttachments = &over};
@@ -181,6 +224,51 @@ void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipeline
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
   }
+}
+
+}  // namespace
+
+void record(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipelines,
+            const GpuScene& scene, const FrameParams& params, VkQueryPool timestamps) {
+  auto stamp = [&](uint32_t query) {
+    if (timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps, query);
+  };
+  if (timestamps) vkCmdResetQueryPool(cmd, timestamps, 0, kPassTimestamps);
+  stamp(0);
+  recordShadowMaps(cmd, pipelines, scene);
+  stamp(1);
+  // An EnvironmentLight's light is filtered before anything drawn reads it.
+  recordEnvironmentFilter(cmd, pipelines, scene.environment);
+  stamp(2);
+  // GeneratedCubeMapTextures see the scene from inside it before the viewer does.
+  recordCubeCaptures(cmd, pipelines, scene, params);
+  stamp(3);
+
+  const bool msaa = target.samples != VK_SAMPLE_COUNT_1_BIT;
+  const VkPipelineStageFlags2 colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  const VkPipelineStageFlags2 depthStage =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  for (const Image* img : {msaa ? &target.multisampled : nullptr, &target.resolved})
+    if (img)
+      imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                   colorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                                   VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+  for (const Image* img : {&target.depth, msaa && target.keepsDepth ? &target.depthResolved : nullptr})
+    if (img)
+      imageBarrier(cmd, img->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                   depthStage | VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthStage | colorStage,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+
+  std::vector<LayerPass> passes = layerPasses(scene, params, target.extent);
+  // A LayerSet that draws nothing still clears the picture: one pass of no draws.
+  if (passes.empty()) passes.push_back({.camera = params.camera, .rect = {{0, 0}, target.extent}, .layer = UINT32_MAX});
+  for (size_t p = 0; p < passes.size(); ++p)
+    recordPass(cmd, target, pipelines, scene, params, passes[p], p == 0, p + 1 == passes.size());
   stamp(4);
 
   imageBarrier(cmd, target.resolved.image, VK_IMAGE_ASPECT_COLOR_BIT,

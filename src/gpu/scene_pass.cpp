@@ -47,9 +47,7 @@ void updateView(VkCommandBuffer cmd, const GpuScene& scene, const glm::mat4& vie
                 VK_ACCESS_2_UNIFORM_READ_BIT);
 }
 
-bool plainBackground(const scene::Background& b) {
-  return b.skyColor.size() <= 1 && b.groundColor.size() <= 1 && !b.hasFaces();
-}
+bool plainBackground(const scene::Background& b) { return b.plain(); }
 
 void drawBackground(VkCommandBuffer cmd, Pipelines& pipelines, const GpuScene& scene, const SceneView& view,
                     const scene::Camera& camera, VkSampleCountFlagBits samples, const FrameParams& params) {

@@ -238,6 +238,7 @@ struct Draw {
   bool castShadow = true;                  // Shape.castShadow: in the lights' shadow maps
   bool environmentLit = false;             // DrawList::environment reaches it
   int32_t pointing = -1;                   // into DrawList::pointingGroups; -1: none senses it
+  uint32_t layer = 0;                      // into DrawList::layers (0 without a LayerSet)
 };
 
 // The pointing device sensors (and Anchors) that sense a Shape (20.2.1): those of its nearest ancestor group that has
@@ -320,6 +321,8 @@ struct Background {
       if (t >= 0) return true;
     return false;
   }
+  // One colour everywhere: drawn by clearing to skyColor[0].
+  bool plain() const { return skyColor.size() <= 1 && groundColor.size() <= 1 && !hasFaces(); }
 };
 
 // X3D Fog (24.4.2): blends towards color with the distance from the viewer.
@@ -335,6 +338,21 @@ struct Fog {
 struct DrawOrigin {
   std::string def, nodeType;
   x3d::FileLoc loc;
+};
+
+// One layer of a LayerSet (35): what it binds, where on the picture it is drawn. The layer the
+// viewer navigates (DrawList::activeLayer) also fills DrawList's own camera, viewpoints,
+// navigation, background and fog, which the window, the probe and the sensors read.
+struct Layer {
+  uint32_t index = 0;  // in its LayerSet: 0 is layer 0 (the root nodes), k is layers[k - 1]
+  Camera camera;
+  bool headlight = true;
+  // Layer 0 always clears to its Background (X3D's default: black); another layer draws one
+  // only when it binds one, and otherwise shows the layers below it.
+  std::optional<Background> background;
+  Fog fog;
+  // Viewport.clipBoundary: left, right, bottom, top as fractions of the picture, in [0, 1].
+  glm::vec4 viewport{0.0f, 1.0f, 0.0f, 1.0f};
 };
 
 struct DrawList {
@@ -368,6 +386,11 @@ struct DrawList {
   bool sensesViewer = false;
   Background background;
   Fog fog;
+  // A LayerSet's layers (Draw::layer), drawn bottom to top in layerOrder (indices into layers,
+  // a layer may be drawn twice). Empty without a LayerSet: the list is one full-picture layer.
+  std::vector<Layer> layers;
+  std::vector<uint32_t> layerOrder;
+  uint32_t activeLayer = 0;  // into layers
 };
 
 }  // namespace scene

@@ -38,6 +38,11 @@ struct Walker {
                                               : worldFromLocal});
     if (x3d::isViewpoint(node.kind) && !places.boundCamera)
       places.boundCamera = viewpointCamera(static_cast<const x3d::Viewpoint&>(node), worldFromLocal);
+    if (node.kind == K::LayerSet) {  // each layer's children, in its own world (35.2)
+      for (const auto& layer : static_cast<const x3d::LayerSet&>(node).layers)
+        if (layer) visit(*layer, glm::mat4(1.0f));
+      return;
+    }
     if (!x3d::isGrouping(node.kind)) return;
     const auto& group = static_cast<const x3d::GroupingNode&>(node);
     switch (node.kind) {

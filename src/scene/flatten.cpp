@@ -11,8 +11,10 @@
 #include "scene/environment_light.h"
 #include "scene/geometry.h"
 #include "scene/grouping.h"
+#include "scene/layers.h"
 #include "scene/materials.h"
 #include "scene/navigation.h"
+#include "scene/placement.h"
 #include "scene/shadows.h"
 #include "scene/text.h"
 #include "scene/flatten_textures.h"
@@ -22,13 +24,6 @@
 
 namespace scene {
 namespace {
-
-bool isFinite(const glm::mat4& m) {
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r)
-      if (!std::isfinite(m[c][r])) return false;
-  return true;
-}
 
 // Whether every corner of `b` is finite in world space (the points are finite when parsed).
 bool finiteInWorld(const Bounds& b, const glm::mat4& worldFromLocal) {
@@ -48,18 +43,6 @@ struct LimitExceeded {
   std::string message;
 };
 
-// Light-space distance per world-space distance (exact for uniform scale).
-float lightFromWorldScale(const glm::mat4& worldFromLight) {
-  float det = std::abs(glm::determinant(glm::mat3(worldFromLight)));
-  return det > 0.0f ? 1.0f / std::cbrt(det) : 1.0f;
-}
-
-glm::vec3 worldDirection(const glm::mat4& worldFromLocal, glm::vec3 direction) {
-  glm::vec3 d = glm::mat3(worldFromLocal) * direction;
-  float length = glm::length(d);
-  return length > 0.0f ? d / length : glm::vec3(0, 0, -1);
-}
-
 // Whether `node` or a node in its fields (recursively) is in `changed`.
 bool touches(const x3d::Node& node, const std::unordered_set<const x3d::Node*>& changed) {
   if (changed.count(&node)) return true;
@@ -78,18 +61,23 @@ class Flattener {
             const Camera& viewer, std::unordered_set<const x3d::Node*>& built)
       : out_(out), diag_(diag), cache_(options.cache), changed_(options.changed),
         maxTriangles_(options.maxTriangles), maxInstances_(options.maxInstances),
-        urls_(options.urls), fonts_(options.urls), viewer_(viewer), built_(built),
+        urls_(options.urls), fonts_(options.urls), headlightOption_(options.headlight),
+        viewer_(viewer), built_(built),
         textures_(out, diag, options.cache ? &options.cache->textures : nullptr, options.changed,
                   options.urls) {}
 
   void run(const x3d::Scene& scene) {
     sceneFile_ = scene.file;
     textures_.setSceneFile(scene.file);
+    if (const x3d::LayerSet* set = sceneLayerSet(scene.roots)) return runLayers(*set, scene.roots);
     visitChildren(scene.roots, glm::mat4(1.0f), {});
   }
 
   const x3d::NavigationInfo* navigationInfo = nullptr;
   std::vector<uint32_t> globalLights;
+  // Where each layer's LOD and Billboard see the viewer from (DrawList::layers order); none
+  // given: the viewer flatten() was made with.
+  std::vector<Camera> layerViewers;
   std::vector<const x3d::Node*> meshGeometry;  // parallel to out_.meshes
 
  private:
@@ -141,6 +129,52 @@ class Flattener {
     }
     out_.environment = environmentLighting(node, worldFromLocal, textures_, diag_);
     return out_.environment.has_value();
+  }
+
+  // Each layer a scene of its own (35.2): its own bound nodes, its global lights lighting it
+  // alone. The active layer's bindings end in DrawList's own fields, as a scene's without
+  // layers do.
+  void runLayers(const x3d::LayerSet& set, const std::vector<x3d::NodePtr>& roots) {
+    const LayerPlan plan = planLayers(set, diag_);
+    struct Bound {
+      const x3d::NavigationInfo* navigationInfo;
+      std::vector<Camera> viewpoints;
+      std::vector<std::string> viewpointNames;
+    };
+    std::vector<Bound> bound;
+    for (uint32_t i = 0; i < plan.layers.size(); ++i) {
+      const uint32_t k = plan.layers[i];
+      if (i < layerViewers.size()) viewer_ = layerViewers[i];
+      layer_ = i;
+      const size_t firstDraw = out_.draws.size();
+      visitChildren(layerChildren(set, k, roots), glm::mat4(1.0f), {});
+      for (size_t d = firstDraw; d < out_.draws.size(); ++d)
+        out_.draws[d].lights.insert(out_.draws[d].lights.end(), globalLights.begin(), globalLights.end());
+      Layer layer{.index = k,
+                  .camera = out_.camera,
+                  .headlight = headlightOption_.value_or(navigationInfo ? navigationInfo->headlight : true),
+                  .fog = out_.fog,
+                  .viewport = layerViewport(k > 0 ? set.layers[k - 1].get() : nullptr)};
+      if (backgroundBound_ || k == 0) layer.background = out_.background;
+      if (i != plan.active && backgroundBound_ && !out_.background.plain())
+        diag_.warning(set.loc, "vkx3d draws a sky or ground gradient or a panorama in the active layer only; "
+                               "layer " + std::to_string(k) + "'s Background is its first sky colour");
+      out_.layers.push_back(std::move(layer));
+      bound.push_back({navigationInfo, std::move(out_.viewpoints), std::move(out_.viewpointNames)});
+      out_.camera = Camera{}, out_.background = Background{}, out_.fog = Fog{};
+      out_.viewpoints.clear(), out_.viewpointNames.clear(), globalLights.clear();
+      navigationInfo = nullptr;
+      viewpointBound_ = backgroundBound_ = fogBound_ = false;
+    }
+    const Layer& active = out_.layers[plan.active];
+    out_.camera = active.camera;
+    out_.background = active.background.value_or(Background{});
+    out_.fog = active.fog;
+    out_.viewpoints = bound[plan.active].viewpoints;
+    out_.viewpointNames = bound[plan.active].viewpointNames;
+    navigationInfo = bound[plan.active].navigationInfo;
+    out_.layerOrder = plan.order;
+    out_.activeLayer = plan.active;
   }
 
   // X3D 17.2.1: a light with global FALSE lights the siblings of its parent group and their
@@ -237,7 +271,7 @@ class Flattener {
         pointing_ = outerPointing;
         return;
       }
-      case K::Group: case K::StaticGroup: case K::Collision: case K::Inline:
+      case K::Group: case K::StaticGroup: case K::Collision: case K::Inline: case K::Viewport:
       case K::CADAssembly: case K::CADFace: case K::CADLayer:
         return visitChildren(static_cast<const x3d::GroupingNode&>(node).children, worldFromLocal, scopedLights);
       case K::Shape:
@@ -392,6 +426,7 @@ class Flattener {
                        mesh.hasColorAlpha;
     draw.transparent = draw.alphaMode == AlphaMode::Blend ||
                        (draw.alphaMode == AlphaMode::Auto && translucent);
+    draw.layer = layer_;
     out_.draws.push_back(std::move(draw));
     out_.origins.push_back(std::move(origin));
   }
@@ -485,6 +520,7 @@ class Flattener {
   }
   std::string sceneFile_;
   int32_t pointing_ = -1;  // the pointing group of the Shapes visited now
+  uint32_t layer_ = 0;     // into DrawList::layers: the layer visited now
   bool viewpointBound_ = false, backgroundBound_ = false, fogBound_ = false;
   std::unordered_map<const x3d::GeometryNode*, uint32_t> meshOfGeometry_;
   FlattenCache* cache_;
@@ -496,50 +532,14 @@ class Flattener {
   std::unordered_set<const x3d::Node*> warnedOnce_;
   const base::UrlResolver& urls_;
   Fonts fonts_;
-  const Camera& viewer_;
+  std::optional<bool> headlightOption_;  // FlattenOptions::headlight
+  Camera viewer_;
   std::unordered_set<const x3d::Node*>& built_;  // geometry whose mesh this flatten() built
   TextureGatherer textures_;
   std::vector<uint32_t> clipScope_;  // the ClipPlanes (into DrawList::clipPlanes) in force
 };
 
 }  // namespace
-
-glm::mat4 rotationMatrix(const glm::vec4& axisAngle) {
-  glm::vec3 axis(axisAngle);
-  // Divided by its largest component first: the length of an axis like (1e30 0 0) overflows
-  // a float, and normalize() would make it NaN.
-  float largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
-  if (largest == 0.0f || axisAngle.w == 0.0f) return glm::mat4(1.0f);
-  return glm::rotate(glm::mat4(1.0f), axisAngle.w, glm::normalize(axis / largest));
-}
-
-std::optional<Camera> viewpointCamera(const x3d::Viewpoint& v, const glm::mat4& worldFromLocal) {
-  glm::mat4 worldFromView = worldFromLocal * glm::translate(glm::mat4(1.0f), v.position) * rotationMatrix(v.orientation);
-  if (!isFinite(worldFromView)) return std::nullopt;
-  Camera camera{.worldFromView = worldFromView, .fieldOfView = v.fieldOfView};
-  if (v.kind == x3d::NodeKind::OrthoViewpoint) {
-    camera.orthographic = true;
-    const std::vector<float>& box = static_cast<const x3d::OrthoViewpoint&>(v).orthoFieldOfView;
-    if (box.size() == 4 && box[2] > box[0] && box[3] > box[1]) camera.orthoBox = {box[0], box[1], box[2], box[3]};
-  } else if (!(v.fieldOfView > 0.0f && v.fieldOfView < x3d::kPi)) {
-    camera.fieldOfView = x3d::kPi / 4;
-  }
-  return camera;
-}
-
-glm::mat4 transformMatrix(const x3d::Transform& t) {
-  const glm::mat4 I(1.0f);
-  glm::mat4 scaleOrientation = rotationMatrix(t.scaleOrientation);
-  return glm::translate(I, t.translation) * glm::translate(I, t.center) * rotationMatrix(t.rotation) *
-         scaleOrientation * glm::scale(I, t.scale) * glm::transpose(scaleOrientation) *
-         glm::translate(I, -t.center);
-}
-
-LightInstance headlightFor(const Camera& camera) {
-  // X3D 23.4.4: a directional light of intensity 1 along the viewer's -Z, no ambient.
-  return LightInstance{.type = LightType::Directional,
-                       .direction = worldDirection(camera.worldFromView, {0, 0, -1})};
-}
 
 DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,
                  x3d::Diagnostics& diagnostics) {
@@ -553,11 +553,18 @@ DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,
     // LOD and Billboard met before the Viewpoint that binds saw the default camera: once
     // the bound camera is known, a view-dependent list is made again for it. Its warnings
     // were all given by the first pass.
-    if (out.viewDependent && !options.viewer && out.camera.worldFromView != guess.worldFromView) {
+    // A layer's LOD and Billboard see that layer's camera; the active layer's is the viewer's
+    // when one is given.
+    const bool layered = !out.layers.empty();
+    if (out.viewDependent && (layered || (!options.viewer && out.camera.worldFromView != guess.worldFromView))) {
       const Camera bound = out.camera;
+      std::vector<Camera> layerViewers;
+      for (uint32_t i = 0; i < out.layers.size(); ++i)
+        layerViewers.push_back(i == out.activeLayer && options.viewer ? *options.viewer : out.layers[i].camera);
       x3d::Diagnostics again;
       out = DrawList{};
       flattener.emplace(out, again, options, bound, built);
+      flattener->layerViewers = std::move(layerViewers);
       flattener->run(scene);
       for (const x3d::Diagnostic& d : again.items)
         if (d.severity == x3d::Severity::Error) diagnostics.items.push_back(d);

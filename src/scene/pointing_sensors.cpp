@@ -20,15 +20,26 @@ void sendHit(x3d::TouchSensor& s, const PointerInput& input,
     s.hitTexCoord_changed = input.hitTexCoord, sent(s, "hitTexCoord_changed");
 }
 
+// The topmost layer drawn that has a Shape under a pointing device sensor; without layers 0.
+uint32_t sensingLayer(const DrawList& list) {
+  for (auto it = list.layerOrder.rbegin(); it != list.layerOrder.rend(); ++it)
+    for (const Draw& draw : list.draws)
+      if (draw.layer == *it && draw.pointing >= 0) return *it;
+  return list.activeLayer;
+}
+
 }  // namespace
 
 PointerInput pick(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height, uint32_t x,
                   uint32_t y) {
   PointerInput input;
   if (list.pointingGroups.empty() || x >= width || y >= height) return input;
-  const Ray ray = pixelRay(camera, width, height, float(x), float(y));
-  input.rayOrigin = ray.origin, input.rayDirection = ray.direction;
   std::optional<Hit> hit = castRay(list, camera, width, height, x, y);
+  // With layers, the ray of the layer hit, or where nothing is hit of the layer that senses the
+  // topmost layer that has pointing sensors (a drag off a HUD's slider stays in the HUD).
+  const uint32_t layer = hit ? list.draws[hit->draw].layer : sensingLayer(list);
+  const Ray ray = layerRay(list, camera, width, height, x, y, layer);
+  input.rayOrigin = ray.origin, input.rayDirection = ray.direction;
   if (!hit || list.draws[hit->draw].pointing < 0) return input;
   const PointingGroup& group = list.pointingGroups[size_t(list.draws[hit->draw].pointing)];
   input.over = group.sensors;

@@ -15,12 +15,25 @@ namespace probe {
 
 namespace {
 
+// What the layer of a draw binds: the DrawList's own (a scene without layers, or the active
+// layer), or those of another layer of a LayerSet.
+struct Seen {
+  const scene::Camera& camera;
+  bool headlight;
+  const scene::Fog& fog;
+};
+Seen seenBy(const scene::DrawList& list, const scene::Draw& draw) {
+  if (list.layers.empty() || draw.layer == list.activeLayer) return {list.camera, list.headlight, list.fog};
+  const scene::Layer& layer = list.layers[draw.layer];
+  return {layer.camera, layer.headlight, layer.fog};
+}
+
 // The lights as the renderer applies them to this draw: its scoped lights, then the headlight.
 std::vector<std::pair<int, scene::LightInstance>> lightsOf(const scene::DrawList& list,
-                                                           const scene::Draw& draw) {
+                                                           const scene::Draw& draw, const Seen& seen) {
   std::vector<std::pair<int, scene::LightInstance>> out;
   for (uint32_t i : draw.lights) out.emplace_back(int(i), list.lights[i]);
-  if (list.headlight) out.emplace_back(-1, scene::headlightFor(list.camera));
+  if (seen.headlight) out.emplace_back(-1, scene::headlightFor(seen.camera));
   return out;
 }
 
@@ -102,7 +115,8 @@ namespace {
 // make them: the same in every shading mode but for the flat normal.
 void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
                 glm::vec3 vertexColor, glm::vec2 uv, float side,
-                const std::vector<std::pair<int, scene::LightInstance>>& lights, glm::vec3 eye) {
+                const std::vector<std::pair<int, scene::LightInstance>>& lights, glm::vec3 eye,
+                const scene::Fog& fog) {
   const scene::MaterialParams& m = *r.material;
   const bool physical = m.model == scene::MaterialModel::Physical;
   const glm::vec2 st = glm::vec2(draw.textureFromLocalTexCoord * glm::vec4(uv, 0.0f, 1.0f));
@@ -139,7 +153,7 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
     glm::vec3 N = side * (s == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal);
     mode.normals.push_back(N);
     if (!physical) {
-      mode.color = fogged(list.fog, base, hit.position, eye);
+      mode.color = fogged(fog, base, hit.position, eye);
     } else {
       glm::vec3 V = glm::normalize(eye - hit.position);
       glm::vec3 linear = r.emissive;
@@ -165,7 +179,7 @@ void otherModel(Result& r, const scene::DrawList& list, const scene::Draw& draw,
         linear += e.diffuse + e.specular;
       }
       // Fog in linear colour, then X_ITE's gamma 1/2.2.
-      mode.color = scene::encodeGamma(fogged(list.fog, linear, hit.position, eye));
+      mode.color = scene::encodeGamma(fogged(fog, linear, hit.position, eye));
     }
     r.modes.push_back(std::move(mode));
   }
@@ -198,8 +212,10 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
   r.lit = draw.material.has_value();
   r.vertexColor = mesh.hasColor;
   r.textured = draw.texture >= 0;
-  r.fog = list.fog.type != scene::FogType::None && list.fog.visibilityRange > 0.0f;
-  const glm::vec3 eye = list.camera.position();
+  const Seen seen = seenBy(list, draw);
+  if (!list.layers.empty()) r.layer = list.layers[draw.layer].index;
+  r.fog = seen.fog.type != scene::FogType::None && seen.fog.visibilityRange > 0.0f;
+  const glm::vec3 eye = seen.camera.position();
   const glm::vec3 b = hit.barycentric;
   glm::vec4 vertexColor =
       b.x * hit.triangle[0].color + b.y * hit.triangle[1].color + b.z * hit.triangle[2].color;
@@ -219,7 +235,7 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
     direction = scene::generatedTexCoord(draw.texGen, {.worldPosition = hit.position,
                                                        .worldNormal = hit.backFace ? -normal : normal,
                                                        .worldFromLocal = draw.worldFromLocal,
-                                                       .viewFromWorld = glm::inverse(list.camera.worldFromView)});
+                                                       .viewFromWorld = glm::inverse(seen.camera.worldFromView)});
     uv = glm::vec2(direction);
   }
   if (r.textured && size_t(draw.texture) < list.textures.size()) {
@@ -234,9 +250,9 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
   }
   // Back faces of solid FALSE geometry are lit from their own side (mesh.frag flips N).
   const float side = hit.backFace ? -1.0f : 1.0f;
-  const auto lights = lightsOf(list, draw);
+  const auto lights = lightsOf(list, draw, seen);
   if (r.material && r.material->model != scene::MaterialModel::Phong) {
-    otherModel(r, list, draw, glm::vec3(vertexColor), uv, side, lights, eye);
+    otherModel(r, list, draw, glm::vec3(vertexColor), uv, side, lights, eye, seen.fog);
     return r;
   }
 
@@ -291,7 +307,7 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
       m.lights = terms(list, *draw.material, fragmentOD, hit.position, N, eye, lights);
       m.color = sumOf(*draw.material, m.lights);
     }
-    m.color = fogged(list.fog, m.color, hit.position, eye);
+    m.color = fogged(seen.fog, m.color, hit.position, eye);
     r.modes.push_back(std::move(m));
   }
   r.diffuseColor = fragmentOD;

@@ -76,6 +76,9 @@ struct Result {
     scene::ClipPlaneInstance plane;
   };
   std::optional<Clipped> clipped;
+  // The scene has a LayerSet: the layer of the surface hit (its LayerSet index, 0 the root
+  // nodes), which was seen through that layer's own camera and lit by its headlight.
+  std::optional<uint32_t> layer;
   glm::vec3 emissive{0};
   std::vector<ModeResult> modes;  // flat, Gouraud, Phong
   vkx3d::Shading renderedMode = vkx3d::Shading::Phong;

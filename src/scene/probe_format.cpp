@@ -111,6 +111,7 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
   const scene::DrawOrigin& o = r.origin;
   out << (o.def.empty() ? "a Shape" : "Shape DEF '" + o.def + "'") << " (" << o.nodeType << ") at "
       << (o.loc.file.empty() ? sceneFile : o.loc.file) << ":" << o.loc.line << "\n";
+  if (r.layer) out << "  layer     " << *r.layer << " of the LayerSet" << (*r.layer == 0 ? " (the root nodes)" : "") << "\n";
   out << "  position  " << vec(r.hit->position) << (r.hit->backFace ? "  (back face)" : "") << "\n";
   if (r.clipped) {
     const scene::DrawOrigin& c = r.clipped->surface;
@@ -217,6 +218,7 @@ std::string formatJson(const std::vector<Result>& results) {
           << ", \"file\": " << jsonString(r.origin.loc.file) << ", \"line\": " << r.origin.loc.line
           << ", \"position\": " << n.vec("position", r.hit->position)
           << ", \"back_face\": " << (r.hit->backFace ? "true" : "false");
+      if (r.layer) out << ", \"layer\": " << *r.layer;
       if (r.clipped)
         out << ", \"clipped\": {\"def\": " << jsonString(r.clipped->surface.def)
             << ", \"node\": " << jsonString(r.clipped->surface.nodeType)

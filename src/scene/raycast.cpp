@@ -5,6 +5,7 @@
 
 #include "scene/camera.h"
 #include "scene/clip_planes.h"
+#include "scene/layers.h"
 
 namespace scene {
 
@@ -54,8 +55,11 @@ Ray pixelRay(const Camera& camera, uint32_t width, uint32_t height, float x, flo
   return {origin, glm::normalize(unproject(0.5f) - origin)};
 }
 
-std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
-                           uint32_t x, uint32_t y) {
+namespace {
+
+// The nearest hit among the draws of one layer (every draw when `layer` is none).
+std::optional<Hit> castRayInLayer(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
+                                  uint32_t x, uint32_t y, std::optional<uint32_t> layer) {
   const auto [origin, dir] = pixelRay(camera, width, height, float(x), float(y));
 
   std::optional<Hit> best;
@@ -65,7 +69,7 @@ std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t 
   for (size_t d = 0; d < list.draws.size(); ++d) {
     const Draw& draw = list.draws[d];
     const Mesh& mesh = list.meshes[draw.mesh];
-    if (mesh.topology != Topology::Triangles) continue;
+    if (mesh.topology != Topology::Triangles || (layer && draw.layer != *layer)) continue;
     // A mesh made by hand (in tests) may have no bounds: then every triangle is tried.
     if (!mesh.bounds.empty() && !rayMeetsBox(transformed(mesh.bounds, draw.worldFromLocal), origin, dir))
       continue;
@@ -109,6 +113,33 @@ std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t 
   }
   if (best && clipped && clippedT < bestT) best->clippedNearer = clipped;
   return best;
+}
+
+}  // namespace
+
+Ray layerRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height, uint32_t x,
+             uint32_t y, uint32_t layer) {
+  if (list.layers.empty() || layer >= list.layers.size()) return pixelRay(camera, width, height, float(x), float(y));
+  const Layer& seen = list.layers[layer];
+  const PixelRect rect = layerPixels(seen.viewport, width, height);
+  return pixelRay(layer == list.activeLayer ? camera : seen.camera, std::max(rect.width, 1u),
+                  std::max(rect.height, 1u), float(x) - float(rect.x), float(y) - float(rect.yDown));
+}
+
+std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
+                           uint32_t x, uint32_t y) {
+  if (list.layers.empty()) return castRayInLayer(list, camera, width, height, x, y, std::nullopt);
+  // The topmost layer drawn at the pixel that has a surface there; a layer with a Background
+  // hides the ones below it even where it has none.
+  for (auto it = list.layerOrder.rbegin(); it != list.layerOrder.rend(); ++it) {
+    const Layer& layer = list.layers[*it];
+    const PixelRect rect = layerPixels(layer.viewport, width, height);
+    if (x < rect.x || x >= rect.x + rect.width || y < rect.yDown || y >= rect.yDown + rect.height) continue;
+    const Camera& seen = *it == list.activeLayer ? camera : layer.camera;
+    if (auto hit = castRayInLayer(list, seen, rect.width, rect.height, x - rect.x, y - rect.yDown, *it)) return hit;
+    if (layer.background) return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 }  // namespace scene

@@ -38,6 +38,11 @@ struct Ray {
 };
 Ray pixelRay(const Camera& camera, uint32_t width, uint32_t height, float x, float y);
 
+// The same ray seen by one layer of a LayerSet (DrawList::layers): through its own camera (the
+// active layer's is `camera`), from its own rectangle. Without layers: pixelRay(camera, ...).
+Ray layerRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height, uint32_t x,
+             uint32_t y, uint32_t layer);
+
 // A local box's corners moved by m, and the axis-aligned box around them.
 Bounds transformed(const Bounds& box, const glm::mat4& m);
 // Whether the ray from origin along dir (t >= 0) meets the box, widened a little for rounding.

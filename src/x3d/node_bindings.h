@@ -196,6 +196,9 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, CADAssembly>) return NodeKind::CADAssembly;
   else if constexpr (std::is_same_v<N, CADFace>) return NodeKind::CADFace;
   else if constexpr (std::is_same_v<N, CADLayer>) return NodeKind::CADLayer;
+  else if constexpr (std::is_same_v<N, Layer>) return NodeKind::Layer;
+  else if constexpr (std::is_same_v<N, Viewport>) return NodeKind::Viewport;
+  else if constexpr (std::is_same_v<N, LayerSet>) return NodeKind::LayerSet;
   else if constexpr (std::is_same_v<N, CADPart>) return NodeKind::CADPart;
   else if constexpr (std::is_same_v<N, Shape>) return NodeKind::Shape;
   else if constexpr (std::is_same_v<N, Appearance>) return NodeKind::Appearance;
@@ -377,6 +380,7 @@ std::vector<NodeType> scriptTypes();  // script_node.cpp
 std::vector<NodeType> followerTypes();
 std::vector<NodeType> textTypes();
 std::vector<NodeType> groupingTypes();
+std::vector<NodeType> layeringTypes();
 std::vector<NodeType> noPictureTypes();
 
 }  // namespace x3d::node_tables

@@ -317,6 +317,38 @@ std::vector<NodeType> groupingTypes() {
   };
 }
 
+// LayerSet.layers: Layers only (a LayoutLayer is a type vkx3d does not have yet).
+SlotBinding layersSlot() {
+  return {"layers",
+          [](Node& node, const NodePtr& child) {
+            auto layer = std::dynamic_pointer_cast<Layer>(child);
+            if (!layer) return false;
+            static_cast<LayerSet&>(node).layers.push_back(layer);
+            return true;
+          },
+          [](const Node& node) {
+            const auto& layers = static_cast<const LayerSet&>(node).layers;
+            return std::vector<NodePtr>(layers.begin(), layers.end());
+          },
+          [](Node& node) { static_cast<LayerSet&>(node).layers.clear(); }};
+}
+
+std::vector<NodeType> layeringTypes() {
+  return {
+      // A LayerSet's containerField is children: it is one of the root nodes.
+      {"LayerSet", "children", creator<LayerSet>(),
+       {field("activeLayer", &LayerSet::activeLayer), field("order", &LayerSet::order)},
+       {layersSlot()}, {}},
+      {"Layer", "layers", creator<Layer>(),
+       {field("isPickable", &Layer::isPickable), field("pickable", &Layer::isPickable),
+        field("visible", &Layer::visible)},
+       {childrenSlot(), singleNode("viewport", &Layer::viewport)}, {"objectType", "pointerEvents"}},
+      {"Viewport", "viewport", creator<Viewport>(),
+       {field("clipBoundary", &Viewport::clipBoundary)}, {childrenSlot()},
+       {"visible", "bboxDisplay", "bboxSize", "bboxCenter"}},
+  };
+}
+
 // Nodes with nothing to draw: accepted without a word (7 Metadata; 16 Sound).
 std::vector<NodeType> noPictureTypes() {
   std::vector<NodeType> out;

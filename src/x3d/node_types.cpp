@@ -302,6 +302,7 @@ const NodeType* findNodeType(std::string_view name) {
     for (NodeType& t : followerTypes()) all.push_back(std::move(t));
     for (NodeType& t : textTypes()) all.push_back(std::move(t));
     for (NodeType& t : groupingTypes()) all.push_back(std::move(t));
+    for (NodeType& t : layeringTypes()) all.push_back(std::move(t));
     for (NodeType& t : noPictureTypes()) all.push_back(std::move(t));
     return all;
   }();

@@ -23,7 +23,9 @@ constexpr float kPi = 3.14159265358979f;
 enum class NodeKind : uint8_t {
   Other,  // a node with no picture (a sensor, Metadata...) or a stand-in for an unsupported one
   // grouping (GroupingNode; CADPart is a Transform)
-  Group, StaticGroup, Transform, Switch, LOD, Billboard, Collision, Anchor, Inline, CADAssembly, CADFace, CADLayer, CADPart,
+  Group, StaticGroup, Transform, Switch, LOD, Billboard, Collision, Anchor, Inline, Layer, Viewport, CADAssembly, CADFace, CADLayer, CADPart,
+  // layering (35): a LayerSet holds Layers; it is no child of a group
+  LayerSet,
   // shapes and their appearance
   Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, PixelTexture, ComposedCubeMapTexture, ImageCubeMapTexture, GeneratedCubeMapTexture, TextureTransform, FontStyle,
   // geometry: primitives and the rest

@@ -48,4 +48,22 @@ struct Inline : GroupingNode {
   bool load = true;
 };
 
+// Layering (35). A LayerSet among the root nodes draws layers in `order`: index 0 is the root
+// nodes themselves (layer 0), k is layers[k - 1]. Each layer binds its own Viewpoint,
+// NavigationInfo, Background and Fog, lights only itself, and is drawn over the ones before it
+// with its depth cleared, inside its Viewport.
+struct Viewport : GroupingNode {  // 35.4.4: also a group; clipBoundary is left right bottom top
+  std::vector<float> clipBoundary{0.0f, 1.0f, 0.0f, 1.0f};
+};
+struct Layer : GroupingNode {
+  bool isPickable = true;
+  bool visible = true;  // X3D 4: FALSE draws nothing of it
+  std::shared_ptr<Viewport> viewport;
+};
+struct LayerSet : Node {
+  int32_t activeLayer = 0;  // the layer the viewer navigates (0: layer 0)
+  std::vector<int32_t> order{0};
+  std::vector<std::shared_ptr<Layer>> layers;
+};
+
 }  // namespace x3d
