@@ -177,3 +177,13 @@ TEST(OrthoViewpoint, ABadBoxWarnsAndKeepsTheDefault) {
 }
 
 }  // namespace
+
+TEST(Grouping, AViewpointGroupsViewpointsAreTheScenes) {
+  Flattened f = flattenXml("<ViewpointGroup description='views' center='0 0 0' size='10 10 10'>"
+                           "<Viewpoint position='1 2 3'/><ViewpointGroup><Viewpoint DEF='Inner'/></ViewpointGroup>"
+                           "</ViewpointGroup>");
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_EQ(f.list.camera.position(), glm::vec3(1, 2, 3));
+  ASSERT_EQ(f.list.viewpointNames.size(), 2u);
+  EXPECT_EQ(f.list.viewpointNames[1], "Inner");
+}

@@ -155,3 +155,14 @@ TEST(Layers, TheProbeNamesTheLayerAndUsesItsHeadlight) {
   ASSERT_EQ(sphere.layer, std::optional<uint32_t>(2u));
   EXPECT_EQ(sphere.mode(vkx3d::Shading::Phong).lights.size(), 1u) << "layer 2's headlight only";
 }
+
+TEST(Layers, PointingSensorsPassThroughALayerThatIsNotPickable) {
+  Flattened f = flattenXml(box("1 0 0") + "<LayerSet order='0 1'><Layer isPickable='false'>" + box("0 1 0") +
+                           "</Layer></LayerSet>");
+  auto seen = castRay(f.list, 64, 64, 32, 32);
+  ASSERT_TRUE(seen.has_value());
+  EXPECT_EQ(f.list.draws[seen->draw].layer, 1u) << "the probe sees the layer drawn on top";
+  auto picked = scene::castPickRay(f.list, f.list.camera, 64, 64, 32, 32);
+  ASSERT_TRUE(picked.has_value());
+  EXPECT_EQ(f.list.draws[picked->draw].layer, 0u) << "a pointing sensor, the layer below";
+}

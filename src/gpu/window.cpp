@@ -519,7 +519,8 @@ void Window::lookAtClicked(const std::vector<Input::PointerEvent>& events) {
     if (!at) continue;
     const uint32_t width = swapchain_.extent.width, height = swapchain_.extent.height;
     std::optional<scene::Hit> hit = scene::castRay(*shown_, frame_.camera, width, height, uint32_t(at->x), uint32_t(at->y));
-    if (!hit) continue;
+    // Only a shape of the layer the camera belongs to (the active layer of a LayerSet).
+    if (!hit || (!shown_->layers.empty() && shown_->draws[hit->draw].layer != shown_->activeLayer)) continue;
     const scene::Bounds box = scene::drawBounds(*shown_, hit->draw);
     scene::lookAt(frame_.camera, box, scene::verticalFieldOfView(frame_.camera.fieldOfView, width, height));
     examine_.center = box.center();

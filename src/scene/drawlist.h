@@ -353,6 +353,7 @@ struct Layer {
   Fog fog;
   // Viewport.clipBoundary: left, right, bottom, top as fractions of the picture, in [0, 1].
   glm::vec4 viewport{0.0f, 1.0f, 0.0f, 1.0f};
+  bool pickable = true;  // Layer.isPickable: FALSE hides it from pointing sensors
 };
 
 struct DrawList {

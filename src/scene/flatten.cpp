@@ -154,7 +154,8 @@ class Flattener {
                   .camera = out_.camera,
                   .headlight = headlightOption_.value_or(navigationInfo ? navigationInfo->headlight : true),
                   .fog = out_.fog,
-                  .viewport = layerViewport(k > 0 ? set.layers[k - 1].get() : nullptr)};
+                  .viewport = layerViewport(k > 0 ? set.layers[k - 1].get() : nullptr),
+                  .pickable = k == 0 || set.layers[k - 1]->isPickable};
       if (backgroundBound_ || k == 0) layer.background = out_.background;
       if (i != plan.active && backgroundBound_ && !out_.background.plain())
         diag_.warning(set.loc, "vkx3d draws a sky or ground gradient or a panorama in the active layer only; "

@@ -24,7 +24,7 @@ void sendHit(x3d::TouchSensor& s, const PointerInput& input,
 uint32_t sensingLayer(const DrawList& list) {
   for (auto it = list.layerOrder.rbegin(); it != list.layerOrder.rend(); ++it)
     for (const Draw& draw : list.draws)
-      if (draw.layer == *it && draw.pointing >= 0) return *it;
+      if (draw.layer == *it && draw.pointing >= 0 && list.layers[*it].pickable) return *it;
   return list.activeLayer;
 }
 
@@ -34,7 +34,7 @@ PointerInput pick(const DrawList& list, const Camera& camera, uint32_t width, ui
                   uint32_t y) {
   PointerInput input;
   if (list.pointingGroups.empty() || x >= width || y >= height) return input;
-  std::optional<Hit> hit = castRay(list, camera, width, height, x, y);
+  std::optional<Hit> hit = castPickRay(list, camera, width, height, x, y);
   // With layers, the ray of the layer hit, or where nothing is hit of the layer that senses the
   // topmost layer that has pointing sensors (a drag off a HUD's slider stays in the HUD).
   const uint32_t layer = hit ? list.draws[hit->draw].layer : sensingLayer(list);

@@ -126,13 +126,16 @@ Ray layerRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_
                   std::max(rect.height, 1u), float(x) - float(rect.x), float(y) - float(rect.yDown));
 }
 
-std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
-                           uint32_t x, uint32_t y) {
+namespace {
+
+// The topmost layer drawn at the pixel that has a surface there; a layer with a Background
+// hides the ones below it even where it has none. Unpickable layers are passed through.
+std::optional<Hit> castRayThroughLayers(const DrawList& list, const Camera& camera, uint32_t width,
+                                        uint32_t height, uint32_t x, uint32_t y, bool pickableOnly) {
   if (list.layers.empty()) return castRayInLayer(list, camera, width, height, x, y, std::nullopt);
-  // The topmost layer drawn at the pixel that has a surface there; a layer with a Background
-  // hides the ones below it even where it has none.
   for (auto it = list.layerOrder.rbegin(); it != list.layerOrder.rend(); ++it) {
     const Layer& layer = list.layers[*it];
+    if (pickableOnly && !layer.pickable) continue;
     const PixelRect rect = layerPixels(layer.viewport, width, height);
     if (x < rect.x || x >= rect.x + rect.width || y < rect.yDown || y >= rect.yDown + rect.height) continue;
     const Camera& seen = *it == list.activeLayer ? camera : layer.camera;
@@ -140,6 +143,18 @@ std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t 
     if (layer.background) return std::nullopt;
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Hit> castRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
+                           uint32_t x, uint32_t y) {
+  return castRayThroughLayers(list, camera, width, height, x, y, false);
+}
+
+std::optional<Hit> castPickRay(const DrawList& list, const Camera& camera, uint32_t width, uint32_t height,
+                               uint32_t x, uint32_t y) {
+  return castRayThroughLayers(list, camera, width, height, x, y, true);
 }
 
 }  // namespace scene

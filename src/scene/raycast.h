@@ -54,5 +54,8 @@ std::optional<Hit> castRay(const DrawList& drawList, uint32_t width, uint32_t he
 // The same through `camera` (the window's navigated one) instead of the list's.
 std::optional<Hit> castRay(const DrawList& drawList, const Camera& camera, uint32_t width, uint32_t height,
                            uint32_t x, uint32_t y);
+// What pointing device sensors see: the same, through the layers with isPickable TRUE only.
+std::optional<Hit> castPickRay(const DrawList& drawList, const Camera& camera, uint32_t width,
+                               uint32_t height, uint32_t x, uint32_t y);
 
 }  // namespace scene

@@ -293,6 +293,10 @@ std::vector<NodeType> groupingTypes() {
         field("parameter", &Anchor::parameter)},
        {childrenSlot()}, with({"autoRefresh", "autoRefreshTimeLimit", "load"})},
       {"StaticGroup", "children", creator<StaticGroup>(), {}, {childrenSlot()}, kBounds},
+      // 23.4.6: its Viewpoints (and ViewpointGroups) are the scene's, bound and listed as any
+      // other; the menu it describes and its proximity box (center, size) are not used.
+      {"ViewpointGroup", "children", creator<Group>(), {}, {childrenSlot()},
+       {"center", "description", "displayed", "retainUserOffsets", "size"}},
       {"Switch", "children", creator<Switch>(), {field("whichChoice", &Switch::whichChoice)},
        {childrenSlot(), childrenSlotNamed("choice")}, kBounds},
       {"LOD", "children", creator<LOD>(),
