@@ -394,6 +394,36 @@ TEST(Geometry, TriangulatePolygonHandlesManyCorners) {
   EXPECT_NEAR(area, 300.0, 1e-3);
 }
 
+TEST(Geometry, TriangulatePolygonDropsRepeatedCorners) {
+  // A gear of 60 teeth (inner radius 0.47, outer 0.52), counter-clockwise, each tooth's first
+  // corner written twice and the first corner again at the end, as an exporter wrote a real
+  // Extrusion's crossSection: its cap came out empty while the repeats stalled the ear search.
+  std::vector<glm::vec3> gear;
+  double expected = 0;
+  std::vector<glm::dvec2> ring;
+  for (int t = 0; t < 60; ++t)
+    for (int k = 0; k < 4; ++k) {
+      const double a = (t + k / 4.0) * 2 * 3.14159265358979 / 60, r = k == 1 || k == 2 ? 0.52 : 0.47;
+      ring.push_back({r * std::cos(a), r * std::sin(a)});
+      gear.push_back({float(ring.back().x), float(ring.back().y), 0.0f});
+      if (k == 0) gear.push_back(gear.back());
+    }
+  gear.push_back(gear.front());
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const glm::dvec2 &p = ring[i], &q = ring[(i + 1) % ring.size()];
+    expected += (p.x * q.y - q.x * p.y) / 2;
+  }
+  std::vector<uint32_t> tris = triangulatePolygon(gear);
+  double area = 0;
+  for (size_t i = 0; i < tris.size(); i += 3) {
+    glm::vec3 c = glm::cross(gear[tris[i + 1]] - gear[tris[i]], gear[tris[i + 2]] - gear[tris[i]]);
+    EXPECT_GE(c.z, 0.0f);
+    area += c.z / 2;
+  }
+  EXPECT_NEAR(area, expected, 1e-4);
+  EXPECT_EQ(tris.size(), 3 * (ring.size() - 2)) << "a triangle for each corner that remains, less two";
+}
+
 TEST(Geometry, DegenerateFacesAreDroppedWithOneWarning) {
   // A good triangle, three points on a line, a face with only two distinct points, a point thrice.
   Built b = build(R"(<IndexedFaceSet coordIndex="0 1 2 -1 0 1 3 -1 0 1 0 1 -1 2 2 2 -1">

@@ -119,7 +119,17 @@ std::vector<uint32_t> triangulatePolygon(const std::vector<glm::vec3>& points, u
     prev[next[b]] = prev[b];
   };
 
+  // A corner at the same place as the one after it (a zero-length edge, as exporters repeat
+  // points) adds no area, but its zero turns stall the search for ears: a gear's cap of 714
+  // corners with 42 repeats came out empty. Such corners are dropped first.
   uint32_t remaining = n, corner = 0, tried = 0;
+  for (uint32_t i = 0; i < n && remaining > 3; ++i)
+    if (q[i] == q[next[i]]) {
+      next[prev[i]] = next[i];
+      prev[next[i]] = prev[i];
+      --remaining;
+      if (corner == i) corner = next[i];
+    }
   while (remaining > 3) {
     if (budget && *budget == 0) return {};
     if (isEar(corner)) {
