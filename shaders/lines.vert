@@ -24,6 +24,7 @@ layout(location = 5) out vec3 outFrontRest;
 layout(location = 6) out vec3 outBackFactor;
 layout(location = 7) out vec3 outBackRest;
 layout(location = 8) flat out uint outDrawIndex;
+layout(location = 9) flat out float outPointSize;  // mesh.frag's input; lines have none
 
 // GpuVertex (shared.h): position 3 floats, the two packed normals, RGBA16 colour, texCoord 2 floats.
 
@@ -34,6 +35,7 @@ vec3 positionOf(uint v) {
 
 void main() {
   outDrawIndex = instanceDraws[gl_InstanceIndex];
+  outPointSize = 0.0;
   GpuDraw draw = draws[outDrawIndex];
   uint segment = uint(gl_VertexIndex) / 6u;
   uint corner = uint(gl_VertexIndex) % 6u;

@@ -17,6 +17,7 @@ layout(location = 5) in vec3 inFrontRest;
 layout(location = 6) in vec3 inBackFactor;
 layout(location = 7) in vec3 inBackRest;
 layout(location = 8) flat in uint inDrawIndex;
+layout(location = 9) flat in float inPointSize;  // mesh.vert: a point of PointProperties
 
 #ifdef OIT
 // --oit (gpu/oit.h): weighted blended order-independent transparency as X_ITE draws it. The
@@ -37,6 +38,11 @@ void writeColor(vec4 c) { outColor = c; }
 #endif
 
 void main() {
+#ifndef OIT
+  // Written (all samples kept) for every fragment, since a shader that writes the mask for
+  // some leaves it undefined for the others; round points narrow it below.
+  gl_SampleMask[0] = -1;
+#endif
   // Inputs the scene does not need are not read, so the driver does not interpolate them.
   vec3 P = HAS_POSITION ? inWorldPosition : vec3(0.0);
   vec4 vertexColor = HAS_VERTEX_COLOR ? inColor : vec4(1.0);
@@ -50,6 +56,9 @@ void main() {
   float side = gl_FrontFacing ? 1.0 : -1.0;
   vec3 N = side * normalize(inWorldNormal);
   vec2 texCoord = inTexCoord;
+  // A point of PointProperties is a sprite: its texture spans it, upright (the framebuffer is
+  // upside down, so Vulkan's top-left gl_PointCoord origin is the picture's bottom left).
+  if (inPointSize > 0.0) texCoord = gl_PointCoord;
   // A cube map without a generator reads (s, t, 0), as X_ITE's.
   vec3 direction = vec3(inTexCoord, 0.0), dDdx = vec3(dTdx, 0.0), dDdy = vec3(dTdy, 0.0);
   if (HAS_TEXTURE_GENERATION && draw.texGen != TEXGEN_NONE) {
@@ -76,6 +85,23 @@ void main() {
     base.a = 1.0;
   }
   if (HAS_ALPHA_MODE && (draw.flags & DRAW_ALPHA_OPAQUE) != 0u) base.a = 1.0;
+  if (inPointSize > 0.0 && (draw.flags & DRAW_TEXTURE) == 0u) {
+    // X_ITE's getPointColor: round, its edge fading over a pixel; under a pixel, faint. An
+    // opaque point covers that share of the pixel's samples, as X_ITE's alpha to coverage
+    // does, and stays opaque. A textured point is its whole square sprite, as X_ITE shows it.
+    float coverage = inPointSize > 1.0 ? clamp(inPointSize * (0.5 - distance(vec2(0.5), gl_PointCoord)), 0.0, 1.0)
+                                       : inPointSize;
+#ifndef OIT
+    if (base.a >= 1.0) {
+      uint covered = uint(coverage * float(view.samples) + 0.5);
+      if (covered == 0u) discard;
+      gl_SampleMask[0] = int((1u << covered) - 1u);
+    } else
+#endif
+    {
+      base.a *= coverage;
+    }
+  }
   vec3 color = base.rgb;
   bool lit = HAS_LIT && (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
   // Flat: the face normal at every fragment (as interpolated it is constant); Phong: the

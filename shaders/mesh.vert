@@ -22,6 +22,7 @@ layout(location = 5) out vec3 outFrontRest;
 layout(location = 6) out vec3 outBackFactor;
 layout(location = 7) out vec3 outBackRest;
 layout(location = 8) flat out uint outDrawIndex;
+layout(location = 9) flat out float outPointSize;  // pixels; 0: not a point of PointProperties
 
 // The octahedral encoding's inverse (shared.h GpuVertex); the length is normalized later.
 vec3 unpackNormal(uint packed) {
@@ -62,4 +63,14 @@ void main() {
   }
   gl_Position = frame.clipFromWorld * world;
   gl_PointSize = 1.0;
+  outPointSize = 0.0;
+  if ((draw.flags & DRAW_POINT_SIZE) != 0u) {  // X_ITE's getPointSize
+    float d = distance(world.xyz, frame.eyeWorld.xyz);
+    vec3 attenuation = vec3(draw.physical.xy, draw.physical.w);
+    float size = clamp(draw.specular.x / max(dot(attenuation, vec3(1.0, d, d * d)), 1e-30),
+                       draw.specular.y, draw.specular.z);
+    // Untextured, X_ITE draws a point wider than one pixel one pixel wider still.
+    if ((draw.flags & DRAW_TEXTURE) == 0u && size > 1.0) size += 1.0;
+    gl_PointSize = outPointSize = size;
+  }
 }

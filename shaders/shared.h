@@ -35,6 +35,7 @@ using uint = uint32_t;
 #define DRAW_CUBE_TEXTURE 2048u   // the surface texture is a cube map (texture binding 4)
 #define DRAW_ENVIRONMENT_LIGHT 4096u  // a PhysicalMaterial the EnvironmentLight reaches
 #define DRAW_OCCLUSION_TEXTURE 8192u  // binding 5: R darkens the EnvironmentLight's light
+#define DRAW_POINT_SIZE 16384u    // points with PointProperties: specular and physical hold it
 
 // Shader features a scene may need (gpu/shader_features.h): each is a specialization constant
 // of the mesh shaders (bindings.glsl), so a pipeline made for scenes without one has none of
@@ -117,6 +118,8 @@ struct GpuView {
   // The EnvironmentLight (gpu/environment_maps.h): world directions -> its cube's (upper 3x3),
   mat4 cubeFromWorld;
   vec4 environment;  // rgb: colour times intensity, a: the specular cube's last level
+  uint samples;      // the target's samples per pixel (a round point's coverage, mesh.frag)
+  uint viewPad0, viewPad1, viewPad2;
 };
 
 // The background pass reads the same push-constant range with this layout.
@@ -207,7 +210,9 @@ struct GpuDraw {
   float occlusionStrength;  // Physical, with DRAW_OCCLUSION_TEXTURE
   vec4 physical;         // x: metallic, y: roughness (Physical), z: alphaCutoff (MASK),
                          // w: normalScale; lines (DRAW_POINTS_LINES, never lit): x is the
-                         // width in pixels (scene::Draw::lineWidth)
+                         // width in pixels (scene::Draw::lineWidth); points with
+                         // DRAW_POINT_SIZE: x y w the attenuation, and specular holds
+                         // scaleFactor, minValue, maxValue (scene::Draw::PointSize)
   uint firstClipPlane;   // into the clip plane buffer (bindings.glsl): the ClipPlanes that
   uint clipPlaneCount;   // cut it (FEATURE_CLIP_PLANES), world-space planes
   uint clipPad0, clipPad1;

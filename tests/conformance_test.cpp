@@ -194,6 +194,8 @@ const Measured kOwn[] = {
     // LayerSet, Layer and Viewport (make_node_type_refs.sh).
     {"layers",            "xite/layers.png",                       Phong,    0.272,  0.303,   0.217},
     {"layers",            "xite/layers-flat.png",                  Flat,     0.273,  0.307,   0.216},
+    // PointProperties (make_node_type_refs.sh). PHONG only: points are unlit.
+    {"point_properties",  "xite/point_properties.png",             Phong,    0.610,  0.940,   0.072},
     // PixelTexture and TextureProperties (make_node_type_refs.sh).
     {"pixel_texture",     "xite/pixel_texture.png",                Phong,    0.085,  0.258,   0.034},
     {"pixel_texture",     "xite/pixel_texture-flat.png",           Flat,     0.085,  0.258,   0.034},

@@ -94,7 +94,7 @@ void recordCapture(VkCommandBuffer cmd, Pipelines& pipelines, const GpuScene& sc
   for (uint32_t layer = 0; layer < 6; ++layer) {
     camera.worldFromView = worldFromFaceView(capture.worldFromCube, layer);
     const SceneView view = sceneView(scene, params, camera, extent);
-    updateView(cmd, scene, view.viewFromWorld);
+    updateView(cmd, scene, view.viewFromWorld, VK_SAMPLE_COUNT_1_BIT);
     // The depth buffer is the last face's (or, at the first, unused).
     imageBarrier(cmd, capture.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStage,

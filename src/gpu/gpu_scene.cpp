@@ -71,6 +71,13 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   if (pointsOrLines) {
     g.flags |= DRAW_POINTS_LINES;
     g.physical.x = d.lineWidth;  // no metallic for an unlit line (shared.h)
+    if (mesh.topology == scene::Topology::Points && d.pointSize) {  // nor specular for points
+      g.flags |= DRAW_POINT_SIZE;
+      g.specular = glm::vec4(d.pointSize->scaleFactor, d.pointSize->minValue, d.pointSize->maxValue, 0.0f);
+      g.physical.x = d.pointSize->attenuation.x;
+      g.physical.y = d.pointSize->attenuation.y;
+      g.physical.w = d.pointSize->attenuation.z;
+    }
   }
   if (texture) {
     g.flags |= DRAW_TEXTURE;

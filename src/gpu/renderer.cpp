@@ -107,7 +107,7 @@ void recordPass(VkCommandBuffer cmd, const RenderTarget& target, Pipelines& pipe
   view.frame.fog = glm::vec4(pass.fog.color, pass.fog.visibilityRange);
   view.frame.fogType = static_cast<uint32_t>(pass.fog.type);
   const glm::mat4& viewFromWorld = view.viewFromWorld;
-  updateView(cmd, scene, viewFromWorld);
+  updateView(cmd, scene, viewFromWorld, target.samples);
 
   const bool msaa = target.samples != VK_SAMPLE_COUNT_1_BIT;
   const VkPipelineStageFlags2 colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;

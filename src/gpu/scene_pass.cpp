@@ -34,11 +34,13 @@ SceneView sceneView(const GpuScene& scene, const FrameParams& params, const scen
   return v;
 }
 
-void updateView(VkCommandBuffer cmd, const GpuScene& scene, const glm::mat4& viewFromWorld) {
+void updateView(VkCommandBuffer cmd, const GpuScene& scene, const glm::mat4& viewFromWorld,
+                VkSampleCountFlagBits samples) {
   const EnvironmentMaps& env = scene.environment;
   const GpuView view{.viewFromWorld = viewFromWorld,
                      .cubeFromWorld = glm::mat4(env.cubeFromWorld),
-                     .environment = glm::vec4(env.color, env.specularLevels ? float(env.specularLevels - 1) : 0.0f)};
+                     .environment = glm::vec4(env.color, env.specularLevels ? float(env.specularLevels - 1) : 0.0f),
+                     .samples = static_cast<uint32_t>(samples)};
   const VkPipelineStageFlags2 shaders =
       VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
   memoryBarrier(cmd, shaders, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);

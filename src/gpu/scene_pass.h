@@ -26,7 +26,8 @@ SceneView sceneView(const GpuScene& scene, const FrameParams& params, const scen
 // The per-view uniform buffer, written in the command stream: after every earlier view's
 // shaders have read it (a frame in flight may still be drawing), before this view's read it.
 // It holds the view's viewFromWorld and the scene's environment light.
-void updateView(VkCommandBuffer cmd, const GpuScene& scene, const glm::mat4& viewFromWorld);
+void updateView(VkCommandBuffer cmd, const GpuScene& scene, const glm::mat4& viewFromWorld,
+                VkSampleCountFlagBits samples);
 
 // A single sky colour is the clear colour; a gradient or faces are drawn by drawBackground.
 bool plainBackground(const scene::Background& b);

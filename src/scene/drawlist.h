@@ -234,6 +234,14 @@ struct Draw {
   // Lines: pixels across (LineProperties linewidthScaleFactor, at least 1); wider than 1, each
   // segment is a quad perpendicular to it, as X_ITE draws wide lines (shaders/lines.vert).
   float lineWidth = 1.0f;
+  // Points with PointProperties: pixels across, scaleFactor / (a + b d + c d^2) for d the
+  // distance to the viewer, clamped to [minValue, maxValue], round, as X_ITE draws them
+  // (shaders/mesh.vert); none: one pixel, square.
+  struct PointSize {
+    float scaleFactor = 1.0f, minValue = 1.0f, maxValue = 1.0f;
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};
+  };
+  std::optional<PointSize> pointSize;
   bool transparent = false;                // blended after the opaque draws
   bool castShadow = true;                  // Shape.castShadow: in the lights' shadow maps
   bool environmentLit = false;             // DrawList::environment reaches it

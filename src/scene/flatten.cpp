@@ -455,6 +455,13 @@ class Flattener {
       draw.textureFromLocalTexCoord = textureMatrix(*appearance.textureTransform);
     draw.alphaMode = alphaMode(appearance, diag_);
     draw.alphaCutoff = appearance.alphaCutoff;
+    if (const x3d::PointProperties* points = appearance.pointProperties.get()) {
+      // As X_ITE reads them: no negative size or attenuation term.
+      draw.pointSize = Draw::PointSize{.scaleFactor = std::max(points->pointSizeScaleFactor, 0.0f),
+                                       .minValue = std::max(points->pointSizeMinValue, 0.0f),
+                                       .maxValue = std::max(points->pointSizeMaxValue, 0.0f),
+                                       .attenuation = glm::max(points->attenuation, glm::vec3(0.0f))};
+    }
     if (const x3d::LineProperties* lines = appearance.lineProperties.get(); lines && lines->applied) {
       // X_ITE: max(1, linewidthScaleFactor) pixels (its ContentScale is 1 here).
       draw.lineWidth = std::max(1.0f, lines->linewidthScaleFactor);

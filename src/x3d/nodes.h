@@ -231,6 +231,11 @@ struct LineProperties : Node {
   int32_t linetype = 1;  // 1 solid; the patterns 2 to 16 are not drawn (one warning)
   float linewidthScaleFactor = 0.0f;
 };
+// X3D 4 12.4.5: how big a Shape's points are, in pixels (scene::Draw::pointSize).
+struct PointProperties : Node {
+  float pointSizeScaleFactor = 1.0f, pointSizeMinValue = 1.0f, pointSizeMaxValue = 1.0f;
+  glm::vec3 attenuation{1.0f, 0.0f, 0.0f};
+};
 struct Appearance : Node {
   std::shared_ptr<MaterialNode> material;
   std::shared_ptr<MaterialNode> backMaterial;  // X3D 4: the back faces of solid FALSE shapes
@@ -238,6 +243,7 @@ struct Appearance : Node {
   std::shared_ptr<EnvironmentTextureNode> cubeTexture;  // or this in the texture field
   std::shared_ptr<TextureTransform> textureTransform;
   std::shared_ptr<LineProperties> lineProperties;
+  std::shared_ptr<PointProperties> pointProperties;
   std::string alphaMode = "AUTO";  // X3D 4: AUTO, OPAQUE, MASK or BLEND
   float alphaCutoff = 0.5f;        // MASK: fragments with a lower alpha are discarded
 };

@@ -2,8 +2,9 @@
 # The X_ITE references (300x200) of scenes/pixel_texture.x3d (PHONG and FLAT:
 # pixel_texture.png, pixel_texture-flat.png), scenes/line_properties.x3d (PHONG: its lines are
 # unlit, the shading mode does not change them), scenes/clip_plane.x3d (PHONG: X_ITE's FLAT
-# leaves the solid FALSE insides the planes open unlit, against the spec) and scenes/layers.x3d
-# (PHONG and FLAT: layers.png, layers-flat.png), made with ../shared/tools/xite.
+# leaves the solid FALSE insides the planes open unlit, against the spec), scenes/layers.x3d
+# (PHONG and FLAT: layers.png, layers-flat.png) and scenes/point_properties.x3d (PHONG: points
+# are unlit, and its Box is the same in FLAT), made with ../shared/tools/xite.
 # Usage: tests/refs/xite/make_node_type_refs.sh XITE_DIR   (run from the repository
 # root; XITE_DIR is a copy of ../shared/tools/xite where `npm ci` has run)
 set -eu
@@ -22,3 +23,4 @@ render line_properties line_properties
 render clip_plane clip_plane
 render layers layers
 render layers layers-flat --shading FLAT
+render point_properties point_properties
