@@ -123,16 +123,23 @@ foreach(shader mesh.vert mesh.frag lines.vert background.vert background.frag sh
     COMMENT "Compiling shader ${shader}")
   list(APPEND SHADER_HEADERS ${out})
 endforeach()
-# mesh.frag again with OIT defined: its fragments into --oit's two targets (gpu/oit.h).
-set(out ${SHADER_HEADERS_DIR}/mesh_oit_frag.h)
-add_custom_command(
-  OUTPUT ${out}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${SHADER_HEADERS_DIR}
-  COMMAND Vulkan::glslangValidator -V --target-env vulkan1.3 --quiet -DOIT -S frag
-          --vn mesh_oit_frag_spv -o ${out} ${CMAKE_SOURCE_DIR}/shaders/mesh.frag
-  DEPENDS shaders/mesh.frag ${SHADER_INCLUDES}
-  COMMENT "Compiling shader mesh.frag for OIT")
-list(APPEND SHADER_HEADERS ${out})
+# mesh.frag again with a define: OIT, its fragments into --oit's two targets (gpu/oit.h);
+# POINT_SPRITES, points of PointProperties covering a share of each pixel's samples
+# (gl_SampleMask), which only their pipelines pay for.
+foreach(build oit:OIT points:POINT_SPRITES)
+  string(REPLACE ":" ";" parts ${build})
+  list(GET parts 0 stem)
+  list(GET parts 1 define)
+  set(out ${SHADER_HEADERS_DIR}/mesh_${stem}_frag.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SHADER_HEADERS_DIR}
+    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.3 --quiet -D${define} -S frag
+            --vn mesh_${stem}_frag_spv -o ${out} ${CMAKE_SOURCE_DIR}/shaders/mesh.frag
+    DEPENDS shaders/mesh.frag ${SHADER_INCLUDES}
+    COMMENT "Compiling shader mesh.frag with ${define}")
+  list(APPEND SHADER_HEADERS ${out})
+endforeach()
 # The mesh shaders again, precompiled for common feature sets (cmake/mesh_variants.cmake says
 # why). Without spirv-opt (Debian: spirv-tools) the table is empty and every pipeline uses
 # the full shaders with specialization constants: slower to make on lavapipe, same pictures.

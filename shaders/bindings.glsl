@@ -20,6 +20,7 @@ layout(constant_id = 13) const bool HAS_SHADOWS = true;
 layout(constant_id = 14) const bool HAS_TEXTURE_GENERATION = true;
 layout(constant_id = 15) const bool HAS_ENVIRONMENT_LIGHT = true;
 layout(constant_id = 16) const bool HAS_CLIP_PLANES = true;
+layout(constant_id = 17) const bool HAS_POINT_SIZE = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };

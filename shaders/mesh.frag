@@ -38,9 +38,12 @@ void writeColor(vec4 c) { outColor = c; }
 #endif
 
 void main() {
-#ifndef OIT
+#ifdef POINT_SPRITES
   // Written (all samples kept) for every fragment, since a shader that writes the mask for
-  // some leaves it undefined for the others; round points narrow it below.
+  // some leaves it undefined for the others; round points narrow it below. Only this build
+  // (gpu/pipelines.cpp: points of PointProperties) has the output at all: a shader that has it
+  // cost a tenth of the 1M-triangle grid at 1080p on lavapipe, and one whose writes the
+  // constants had removed left the mask undefined and drew nothing.
   gl_SampleMask[0] = -1;
 #endif
   // Inputs the scene does not need are not read, so the driver does not interpolate them.
@@ -58,7 +61,7 @@ void main() {
   vec2 texCoord = inTexCoord;
   // A point of PointProperties is a sprite: its texture spans it, upright (the framebuffer is
   // upside down, so Vulkan's top-left gl_PointCoord origin is the picture's bottom left).
-  if (inPointSize > 0.0) texCoord = gl_PointCoord;
+  if (HAS_POINT_SIZE && inPointSize > 0.0) texCoord = gl_PointCoord;
   // A cube map without a generator reads (s, t, 0), as X_ITE's.
   vec3 direction = vec3(inTexCoord, 0.0), dDdx = vec3(dTdx, 0.0), dDdy = vec3(dTdy, 0.0);
   if (HAS_TEXTURE_GENERATION && draw.texGen != TEXGEN_NONE) {
@@ -85,13 +88,13 @@ void main() {
     base.a = 1.0;
   }
   if (HAS_ALPHA_MODE && (draw.flags & DRAW_ALPHA_OPAQUE) != 0u) base.a = 1.0;
-  if (inPointSize > 0.0 && (draw.flags & DRAW_TEXTURE) == 0u) {
+  if (HAS_POINT_SIZE && inPointSize > 0.0 && (draw.flags & DRAW_TEXTURE) == 0u) {
     // X_ITE's getPointColor: round, its edge fading over a pixel; under a pixel, faint. An
     // opaque point covers that share of the pixel's samples, as X_ITE's alpha to coverage
     // does, and stays opaque. A textured point is its whole square sprite, as X_ITE shows it.
     float coverage = inPointSize > 1.0 ? clamp(inPointSize * (0.5 - distance(vec2(0.5), gl_PointCoord)), 0.0, 1.0)
                                        : inPointSize;
-#ifndef OIT
+#ifdef POINT_SPRITES
     if (base.a >= 1.0) {
       uint covered = uint(coverage * float(view.samples) + 0.5);
       if (covered == 0u) discard;

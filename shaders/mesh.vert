@@ -64,7 +64,7 @@ void main() {
   gl_Position = frame.clipFromWorld * world;
   gl_PointSize = 1.0;
   outPointSize = 0.0;
-  if ((draw.flags & DRAW_POINT_SIZE) != 0u) {  // X_ITE's getPointSize
+  if (HAS_POINT_SIZE && (draw.flags & DRAW_POINT_SIZE) != 0u) {  // X_ITE's getPointSize
     float d = distance(world.xyz, frame.eyeWorld.xyz);
     vec3 attenuation = vec3(draw.physical.xy, draw.physical.w);
     float size = clamp(draw.specular.x / max(dot(attenuation, vec3(1.0, d, d * d)), 1e-30),

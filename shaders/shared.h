@@ -62,8 +62,11 @@ using uint = uint32_t;
 #define FEATURE_TEXTURE_GENERATION 8192u  // GpuDraw::texGen: a TextureCoordinateGenerator
 #define FEATURE_ENVIRONMENT_LIGHT 16384u  // DRAW_ENVIRONMENT_LIGHT (gpu/environment_maps.h)
 #define FEATURE_CLIP_PLANES 32768u  // GpuDraw::clipPlaneCount: ClipPlanes discard fragments
-#define FEATURE_COUNT 16
-#define FEATURES_ALL 65535u
+// DRAW_POINT_SIZE: points of PointProperties, round (the pipelines of such points take
+// mesh.frag built with POINT_SPRITES, which writes gl_SampleMask).
+#define FEATURE_POINT_SIZE 65536u
+#define FEATURE_COUNT 17
+#define FEATURES_ALL 131071u
 
 // GpuLight::shadowMap of a light without one.
 #define NO_SHADOW_MAP 0xffffffffu

@@ -18,6 +18,7 @@
 #include "gpu/oit.h"
 #include "mesh_frag.h"
 #include "mesh_oit_frag.h"
+#include "mesh_points_frag.h"
 #include "mesh_variants.h"
 #include "mesh_vert.h"
 #include "shadow_vert.h"
@@ -315,12 +316,16 @@ VkPipeline Pipelines::create(const PipelineKey& key) {
       : lines    ? createShaderModule(device_.device, lines_vert_spv, sizeof(lines_vert_spv))
       : variant  ? createShaderModule(device_.device, variant->vert, variant->vertBytes)
                  : createShaderModule(device_.device, mesh_vert_spv, sizeof(mesh_vert_spv));
+  // Points of PointProperties: mesh.frag built to write gl_SampleMask (shared.h).
+  const bool sprites = !background && key.topology == scene::Topology::Points &&
+                       (key.features & FEATURE_POINT_SIZE) != 0u;
   VkShaderModule frag = VK_NULL_HANDLE;
   try {
     frag = background
                ? createShaderModule(device_.device, background_frag_spv, sizeof(background_frag_spv))
            : variant ? createShaderModule(device_.device, variant->frag, variant->fragBytes)
            : key.oit ? createShaderModule(device_.device, mesh_oit_frag_spv, sizeof(mesh_oit_frag_spv))
+           : sprites ? createShaderModule(device_.device, mesh_points_frag_spv, sizeof(mesh_points_frag_spv))
                      : createShaderModule(device_.device, mesh_frag_spv, sizeof(mesh_frag_spv));
   } catch (...) {
     vkDestroyShaderModule(device_.device, vert, nullptr);

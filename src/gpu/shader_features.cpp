@@ -24,6 +24,8 @@ uint32_t shaderFeatures(const scene::DrawList& list) {
     if (d.texGen != scene::TextureGeneration::None)
       features |= FEATURE_TEXTURE_GENERATION | FEATURE_POSITION;
     if (!d.clipPlanes.empty()) features |= FEATURE_CLIP_PLANES | FEATURE_POSITION;
+    if (d.pointSize && d.mesh < list.meshes.size() && list.meshes[d.mesh].topology == scene::Topology::Points)
+      features |= FEATURE_POINT_SIZE;
     if (d.mesh < list.meshes.size() && list.meshes[d.mesh].hasColor)
       features |= FEATURE_VERTEX_COLOR;
     // lightSurface() needs the eye vector only for a specular colour; lights beyond the
