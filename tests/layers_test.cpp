@@ -166,3 +166,13 @@ TEST(Layers, PointingSensorsPassThroughALayerThatIsNotPickable) {
   ASSERT_TRUE(picked.has_value());
   EXPECT_EQ(f.list.draws[picked->draw].layer, 0u) << "a pointing sensor, the layer below";
 }
+
+TEST(Layers, AnOrderOfThousandsDrawsTheFirst64WithAWarning) {
+  std::string order;
+  for (int i = 0; i < 5000; ++i) order += "1 ";
+  Flattened f = flattenXml("\n<LayerSet order='" + order + "'><Layer>" + box("1 0 0") + "</Layer></LayerSet>");
+  EXPECT_EQ(f.list.layerOrder.size(), scene::kMaxDrawnLayers);
+  ASSERT_EQ(f.parsed.diagnostics.items.size(), 1u) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_EQ(f.parsed.diagnostics.items[0].format(),
+            "test.x3d:5: warning: <LayerSet> order draws more than 64 layers; the rest are not drawn");
+}

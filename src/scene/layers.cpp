@@ -31,6 +31,11 @@ LayerPlan planLayers(const x3d::LayerSet& set, x3d::Diagnostics& diagnostics) {
       continue;
     }
     if (index > 0 && !set.layers[index - 1]->visible) continue;
+    if (plan.order.size() == kMaxDrawnLayers) {
+      diagnostics.warning(set.loc, "<LayerSet> order draws more than " + std::to_string(kMaxDrawnLayers) +
+                                       " layers; the rest are not drawn");
+      break;
+    }
     plan.order.push_back(slotOf(static_cast<uint32_t>(index)));
   }
   if (set.activeLayer >= 0 && set.activeLayer <= count) {

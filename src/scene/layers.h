@@ -1,6 +1,7 @@
 // Layering (X3D 35) for flatten: which of a LayerSet's layers are drawn, in what order, and
 // which one the viewer navigates; and where on the picture a layer is drawn.
 #pragma once
+#include <cstddef>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -17,6 +18,7 @@ const x3d::LayerSet* sceneLayerSet(const std::vector<x3d::NodePtr>& roots);
 // What flatten makes of a LayerSet. A layer is named by its LayerSet index: 0 is layer 0 (the
 // root nodes), k is layers[k - 1]; `layers` lists each one flattened once, in order of first
 // use, and DrawList::layers follows it.
+inline constexpr size_t kMaxDrawnLayers = 64;
 struct LayerPlan {
   std::vector<uint32_t> layers;  // LayerSet indices
   std::vector<uint32_t> order;   // into layers, bottom first
@@ -24,7 +26,9 @@ struct LayerPlan {
 };
 
 // Entries of `order` out of range and activeLayer out of range warn at the LayerSet's line; a
-// layer with visible FALSE is not drawn. An activeLayer that names no layer leaves the viewer
+// layer with visible FALSE is not drawn. Each entry is a pass over the picture (a layer may be
+// drawn twice), so past kMaxDrawnLayers entries the rest are skipped with one warning: 20,000
+// entries took 5 s to draw. An activeLayer that names no layer leaves the viewer
 // on the topmost layer drawn (X_ITE then navigates none).
 LayerPlan planLayers(const x3d::LayerSet& set, x3d::Diagnostics& diagnostics);
 
