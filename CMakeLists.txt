@@ -50,7 +50,7 @@ set(VKX3D_SCENE_SOURCES
   src/scene/triangulate.cpp src/scene/flatten.cpp src/scene/interpolators.cpp
   src/scene/animation.cpp src/scene/event_utilities.cpp src/scene/event_stepping.cpp src/scene/followers.cpp
   src/scene/environment_sensors.cpp src/scene/pointing_sensors.cpp src/scene/drag_sensors.cpp src/scene/key_sensors.cpp
-  src/scene/script_runtime.cpp src/scene/script_browser.cpp src/scene/script_nodes.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/cube_maps.cpp src/scene/flatten_textures.cpp src/scene/environment_light.cpp src/scene/background_binding.cpp src/scene/image_based_light.cpp src/scene/texel_sampling.cpp src/scene/texture_sampling.cpp src/scene/materials.cpp src/scene/camera.cpp
+  src/scene/script_runtime.cpp src/scene/script_browser.cpp src/scene/script_nodes.cpp src/scene/script_values.cpp src/scene/script_prelude.cpp src/scene/textures.cpp src/scene/cube_maps.cpp src/scene/flatten_textures.cpp src/scene/environment_light.cpp src/scene/background_binding.cpp src/scene/image_based_light.cpp src/scene/texel_sampling.cpp src/scene/texture_sampling.cpp src/scene/materials.cpp src/scene/multi_texture.cpp src/scene/camera.cpp
   src/scene/text.cpp src/scene/text_layout.cpp src/scene/fonts.cpp src/scene/outline.cpp
   src/scene/tone_mapping.cpp
   src/scene/shadows.cpp src/scene/texture_generation.cpp

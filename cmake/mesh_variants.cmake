@@ -15,7 +15,7 @@ foreach(base 1 5 65 69 453)
   math(EXPR both "${base} | 1536")
   list(APPEND FEATURE_SETS ${base} ${color} ${position} ${both})
 endforeach()
-set(FEATURE_COUNT 17)
+set(FEATURE_COUNT 18)
 
 set(body "")
 set(table "")

@@ -21,6 +21,7 @@ layout(constant_id = 14) const bool HAS_TEXTURE_GENERATION = true;
 layout(constant_id = 15) const bool HAS_ENVIRONMENT_LIGHT = true;
 layout(constant_id = 16) const bool HAS_CLIP_PLANES = true;
 layout(constant_id = 17) const bool HAS_POINT_SIZE = true;
+layout(constant_id = 18) const bool HAS_MULTI_TEXTURE = true;
 
 layout(std430, set = 0, binding = 0) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, set = 0, binding = 1) readonly buffer LightBlock { GpuLight lights[]; };
@@ -38,6 +39,8 @@ layout(set = 0, binding = 10) uniform samplerCube environmentSpecular;
 layout(set = 0, binding = 11) uniform sampler2D brdfTable;
 // World-space ClipPlanes (GpuDraw::firstClipPlane): a point p with dot(plane, (p, 1)) < 0 is cut.
 layout(std430, set = 0, binding = 12) readonly buffer ClipPlaneBlock { vec4 clipPlanes[]; };
+// The MultiTextures' stages (GpuDraw::multiTexture, DRAW_MULTI_TEXTURE).
+layout(std430, set = 0, binding = 13) readonly buffer MultiTextureBlock { GpuMultiTexture multiTextures[]; };
 
 // Whether a ClipPlane of the draw cuts world point P away (X3D 11.4.1).
 bool clippedAway(GpuDraw draw, vec3 P) {
@@ -53,5 +56,9 @@ layout(set = 1, binding = 2) uniform sampler2D metallicRoughnessTexture;
 layout(set = 1, binding = 3) uniform sampler2D normalTexture;
 layout(set = 1, binding = 4) uniform samplerCube surfaceCube;  // DRAW_CUBE_TEXTURE
 layout(set = 1, binding = 5) uniform sampler2D occlusionTexture;  // DRAW_OCCLUSION_TEXTURE
+// A MultiTexture's stages 1 to 3 (stage 0 is surfaceTexture).
+layout(set = 1, binding = 6) uniform sampler2D stageTexture1;
+layout(set = 1, binding = 7) uniform sampler2D stageTexture2;
+layout(set = 1, binding = 8) uniform sampler2D stageTexture3;
 
 layout(push_constant) uniform FrameBlock { GpuFrame frame; };

@@ -163,17 +163,20 @@ vec3 litColor(Lit lit, vec3 OD) {
 // and a cube map's direction (s t p) with its derivatives: set by mesh.frag's main() before
 // anything samples, outside any branch on `draw`.
 vec2 texCoordDx = vec2(0.0), texCoordDy = vec2(0.0);
+// The same of the mesh's own coordinate, before any TextureCoordinateGenerator (MultiTexture
+// stages without one read it).
+vec2 meshTexCoordDx = vec2(0.0), meshTexCoordDy = vec2(0.0);
 vec3 cubeDirection = vec3(0.0, 0.0, 1.0), cubeDx = vec3(0.0), cubeDy = vec3(0.0);
 
 // A TextureCoordinateGenerator's coordinates (draw.texGen) at world point P with normal N (the
 // interpolated one, turned towards a back face's viewer), as X_ITE's getTexCoord() makes them;
 // scene/texture_generation.cpp is the CPU twin. A 2D texture reads the vector's x and y, a
 // cube map all three.
-vec3 generatedTexCoord(GpuDraw draw, vec3 P, vec3 N) {
+vec3 generatedTexCoord(uint mode, GpuDraw draw, vec3 P, vec3 N) {
   mat3 viewRotation = mat3(view.viewFromWorld);
   vec3 viewN = viewRotation * N;
   vec3 viewP = (view.viewFromWorld * vec4(P, 1.0)).xyz;
-  switch (draw.texGen) {
+  switch (mode) {
     case TEXGEN_SPHERE: return vec3(normalize(viewN).xy * 0.5 + 0.5, 0.0);
     case TEXGEN_CAMERASPACENORMAL: return viewN;
     case TEXGEN_CAMERASPACEPOSITION:
@@ -188,6 +191,7 @@ vec3 generatedTexCoord(GpuDraw draw, vec3 P, vec3 N) {
   }
   return vec3(0.0);
 }
+vec3 generatedTexCoord(GpuDraw draw, vec3 P, vec3 N) { return generatedTexCoord(draw.texGen, draw, P, N); }
 #endif
 
 // A texture of the draw's set at its TextureTransform-mapped coordinate.
@@ -271,6 +275,85 @@ vec4 baseColor(GpuDraw draw, vec4 vertexColor, vec2 texCoord) {
   }
   return c;
 }
+
+#ifndef VERTEX_STAGE
+// Stage i's texture of a MultiTexture (bindings.glsl).
+vec4 stageTexel(uint i, vec2 st, vec2 dx, vec2 dy) {
+  switch (i) {
+    case 0u: return textureGrad(surfaceTexture, st, dx, dy);
+    case 1u: return textureGrad(stageTexture1, st, dx, dy);
+    case 2u: return textureGrad(stageTexture2, st, dx, dy);
+  }
+  return textureGrad(stageTexture3, st, dx, dy);
+}
+
+// The two arguments of a stage combined by `mode` (TEXTURE_MODE_*), as X_ITE's
+// getTextureColor() combines them, lane by lane: the rgb lanes of one call are a stage's
+// colour, the alpha lane of another (its alpha mode) its alpha. scene/multi_texture.cpp is the
+// CPU twin.
+vec4 stageCombined(uint mode, vec4 a1, vec4 a2, vec4 diffuse, vec4 factor, vec4 current) {
+  vec4 alpha1 = vec4(a1.a), alpha2 = vec4(a2.a);
+  switch (mode) {
+    case TEXTURE_MODE_REPLACE: return a1;
+    case TEXTURE_MODE_MODULATE: return a1 * a2;
+    case TEXTURE_MODE_MODULATE2X: return a1 * a2 * 2.0;
+    case TEXTURE_MODE_MODULATE4X: return a1 * a2 * 4.0;
+    case TEXTURE_MODE_ADD: return a1 + a2;
+    case TEXTURE_MODE_ADDSIGNED: return a1 + a2 - 0.5;
+    case TEXTURE_MODE_ADDSIGNED2X: return (a1 + a2 - 0.5) * 2.0;
+    case TEXTURE_MODE_ADDSMOOTH: return a1 + (1.0 - a1) * a2;
+    case TEXTURE_MODE_SUBTRACT: return a1 - a2;
+    case TEXTURE_MODE_BLENDDIFFUSEALPHA: return mix(a2, a1, diffuse.a);
+    case TEXTURE_MODE_BLENDTEXTUREALPHA: return mix(a2, a1, alpha1);
+    case TEXTURE_MODE_BLENDFACTORALPHA: return mix(a2, a1, factor.a);
+    case TEXTURE_MODE_BLENDCURRENTALPHA: return mix(a2, a1, alpha2);
+    case TEXTURE_MODE_MODULATEALPHA_ADDCOLOR: return a1 + alpha1 * a2;
+    case TEXTURE_MODE_MODULATEINVALPHA_ADDCOLOR: return (1.0 - alpha1) * a2 + a1;
+    case TEXTURE_MODE_MODULATEINVCOLOR_ADDALPHA: return (1.0 - a1) * a2 + alpha1;
+    case TEXTURE_MODE_DOTPRODUCT3: return vec4(dot(a1.rgb * 2.0 - 1.0, a2.rgb * 2.0 - 1.0));
+    case TEXTURE_MODE_SELECTARG1: return a1;
+    case TEXTURE_MODE_SELECTARG2: return a2;
+  }
+  return current;  // OFF
+}
+
+// X3D 18.4.3 MultiTexture: `current` (the colour before lighting, or Gouraud's lit colour, as
+// X_ITE applies it) through each stage in order. P, N: the fragment's world position and
+// normal turned to the viewer; Px, Nx, Py, Ny: the same at the neighbouring pixels, for a
+// generator stage's derivatives (see mesh.frag). specular: the SPECULAR source; texCoord: the
+// mesh's interpolated coordinate.
+vec4 multiTextureColor(GpuDraw draw, vec4 current, vec4 specular, vec2 texCoord, vec3 P, vec3 N,
+                       vec3 Px, vec3 Nx, vec3 Py, vec3 Ny) {
+  GpuMultiTexture mt = multiTextures[draw.multiTexture];
+  bool physical = HAS_PHYSICAL && draw.model == MODEL_PHYSICAL && (draw.flags & DRAW_LIT) != 0u;
+  vec4 diffuse = current;
+  for (uint i = 0u; i < min(mt.stageCount, MAX_TEXTURE_STAGES); ++i) {
+    vec3 uv = vec3(texCoord, 0.0), dx = vec3(meshTexCoordDx, 0.0), dy = vec3(meshTexCoordDy, 0.0);
+    if (HAS_TEXTURE_GENERATION && mt.texGen[i] != TEXGEN_NONE) {
+      uv = generatedTexCoord(mt.texGen[i], draw, P, N);
+      dx = generatedTexCoord(mt.texGen[i], draw, Px, Nx) - uv;
+      dy = generatedTexCoord(mt.texGen[i], draw, Py, Ny) - uv;
+    }
+    vec4 row0 = mt.textureRows[2u * i], row1 = mt.textureRows[2u * i + 1u];
+    mat2 m = mat2(row0.x, row1.x, row0.y, row1.y);
+    vec2 st = vec2(dot(row0.xyw, vec3(uv.xy, 1.0)), dot(row1.xyw, vec3(uv.xy, 1.0)));
+    vec4 texel = stageTexel(i, st, m * dx.xy, m * dy.xy);
+    if (physical) texel.rgb = decodeGamma(texel.rgb);
+    uint stage = mt.stages[i];
+    uint source = (stage >> 16) & 255u, function = stage >> 24;
+    vec4 arg1 = source == TEXTURE_SOURCE_DIFFUSE    ? diffuse
+                : source == TEXTURE_SOURCE_SPECULAR ? specular
+                : source == TEXTURE_SOURCE_FACTOR   ? mt.factor
+                                                    : texel;
+    vec4 arg2 = current;
+    if (function == TEXTURE_FUNCTION_COMPLEMENT) arg1 = 1.0 - arg1;
+    else if (function == TEXTURE_FUNCTION_ALPHAREPLICATE) arg1.a = arg2.a;
+    current = vec4(stageCombined(stage & 255u, arg1, arg2, diffuse, mt.factor, current).rgb,
+                   stageCombined((stage >> 8) & 255u, arg1, arg2, diffuse, mt.factor, current).a);
+  }
+  return current;
+}
+#endif
 
 // OE: emissiveColor, times the emissive texture (linear for PhysicalMaterial).
 vec3 emissiveColor(GpuDraw draw, vec2 texCoord) {

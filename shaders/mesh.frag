@@ -52,6 +52,7 @@ void main() {
   // Derivatives first, where every lane of the quad takes part (see mappedNormal()).
   vec3 dPdx = dFdx(P), dPdy = dFdy(P);
   vec2 dTdx = dFdx(inTexCoord), dTdy = dFdy(inTexCoord);
+  meshTexCoordDx = dTdx, meshTexCoordDy = dTdy;
   vec3 dNdx = HAS_TEXTURE_GENERATION ? dFdx(inWorldNormal) : vec3(0.0);
   vec3 dNdy = HAS_TEXTURE_GENERATION ? dFdy(inWorldNormal) : vec3(0.0);
   GpuDraw draw = draws[inDrawIndex];
@@ -80,6 +81,15 @@ void main() {
                        dot(draw.textureRow1.xyw, vec3(direction.xy, 1.0)), direction.z);
   cubeDx = vec3(m * dDdx.xy, dDdx.z), cubeDy = vec3(m * dDdy.xy, dDdy.z);
   vec4 base = baseColor(draw, vertexColor, texCoord);
+  bool lit = HAS_LIT && (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
+  bool multiTextured = HAS_MULTI_TEXTURE && (draw.flags & DRAW_MULTI_TEXTURE) != 0u;
+  // X_ITE combines a MultiTexture with the colour before lighting, and in Gouraud with the
+  // lit colour (below). The neighbours' position and normal give a generator's derivatives.
+  vec3 Nx = side * normalize(inWorldNormal + dNdx), Ny = side * normalize(inWorldNormal + dNdy);
+  vec4 multiSpecular = vec4(lit && draw.model == MODEL_PHONG ? draw.specular.rgb : vec3(1.0), draw.diffuse.a);
+  if (multiTextured && !(lit && SHADING == SHADING_GOURAUD))
+    base = multiTextureColor(draw, base, multiSpecular, inTexCoord, P, N, P + dPdx, Nx, P + dPdy, Ny);
+  if (multiTextured) base.a = clamp(base.a, 0.0, 1.0);  // an ADD may pass 1
   // After every derivative above, as alphaMode MASK's discard below.
   if (clippedAway(draw, P)) discard;
   // X3D 4 Appearance.alphaMode (X_ITE applies it to the lit colour; alpha is the same).
@@ -106,7 +116,6 @@ void main() {
     }
   }
   vec3 color = base.rgb;
-  bool lit = HAS_LIT && (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
   // Flat: the face normal at every fragment (as interpolated it is constant); Phong: the
   // interpolated smooth normal. Back faces (only drawn when solid is FALSE) are lit from
   // their own side.
@@ -132,6 +141,12 @@ void main() {
                                                                 : vec3(0.0);
     color = gl_FrontFacing ? clamp(inFrontRest + emissive + inFrontFactor * base.rgb, 0.0, 1.0)
                            : clamp(inBackRest + emissive + inBackFactor * base.rgb, 0.0, 1.0);
+    if (multiTextured) {
+      vec4 c = multiTextureColor(draw, vec4(color, base.a), multiSpecular, inTexCoord, P, N, P + dPdx,
+                                 Nx, P + dPdy, Ny);
+      color = clamp(c.rgb, 0.0, 1.0);
+      if ((draw.flags & DRAW_ALPHA_OPAQUE) == 0u) base.a = clamp(c.a, 0.0, 1.0);
+    }
   } else if (lit) {
     color = litColor(lightSurface(draw, P, N, emissiveColor(draw, texCoord)),
                      base.rgb);

@@ -36,6 +36,7 @@ using uint = uint32_t;
 #define DRAW_ENVIRONMENT_LIGHT 4096u  // a PhysicalMaterial the EnvironmentLight reaches
 #define DRAW_OCCLUSION_TEXTURE 8192u  // binding 5: R darkens the EnvironmentLight's light
 #define DRAW_POINT_SIZE 16384u    // points with PointProperties: specular and physical hold it
+#define DRAW_MULTI_TEXTURE 32768u  // a MultiTexture: GpuDraw::multiTexture, texture bindings 0, 6-8
 
 // Shader features a scene may need (gpu/shader_features.h): each is a specialization constant
 // of the mesh shaders (bindings.glsl), so a pipeline made for scenes without one has none of
@@ -65,8 +66,9 @@ using uint = uint32_t;
 // DRAW_POINT_SIZE: points of PointProperties, round (the pipelines of such points take
 // mesh.frag built with POINT_SPRITES, which writes gl_SampleMask).
 #define FEATURE_POINT_SIZE 65536u
-#define FEATURE_COUNT 17
-#define FEATURES_ALL 131071u
+#define FEATURE_MULTI_TEXTURE 131072u  // DRAW_MULTI_TEXTURE
+#define FEATURE_COUNT 18
+#define FEATURES_ALL 262143u
 
 // GpuLight::shadowMap of a light without one.
 #define NO_SHADOW_MAP 0xffffffffu
@@ -96,6 +98,37 @@ using uint = uint32_t;
 #define TEXGEN_COORD_EYE 7u
 #define TEXGEN_WORLDSPACENORMAL 8u
 #define TEXGEN_WORLDSPACEREFLECTIONVECTOR 9u
+
+// GpuMultiTexture::stages (scene::TextureMode, TextureSource, TextureFunction): a stage's RGB
+// mode in bits 0-7, its alpha mode in 8-15, source in 16-23, function in 24-31.
+#define TEXTURE_MODE_REPLACE 0u
+#define TEXTURE_MODE_MODULATE 1u
+#define TEXTURE_MODE_MODULATE2X 2u
+#define TEXTURE_MODE_MODULATE4X 3u
+#define TEXTURE_MODE_ADD 4u
+#define TEXTURE_MODE_ADDSIGNED 5u
+#define TEXTURE_MODE_ADDSIGNED2X 6u
+#define TEXTURE_MODE_ADDSMOOTH 7u
+#define TEXTURE_MODE_SUBTRACT 8u
+#define TEXTURE_MODE_BLENDDIFFUSEALPHA 9u
+#define TEXTURE_MODE_BLENDTEXTUREALPHA 10u
+#define TEXTURE_MODE_BLENDFACTORALPHA 11u
+#define TEXTURE_MODE_BLENDCURRENTALPHA 12u
+#define TEXTURE_MODE_MODULATEALPHA_ADDCOLOR 13u
+#define TEXTURE_MODE_MODULATEINVALPHA_ADDCOLOR 14u
+#define TEXTURE_MODE_MODULATEINVCOLOR_ADDALPHA 15u
+#define TEXTURE_MODE_DOTPRODUCT3 16u
+#define TEXTURE_MODE_SELECTARG1 17u
+#define TEXTURE_MODE_SELECTARG2 18u
+#define TEXTURE_MODE_OFF 19u
+#define TEXTURE_SOURCE_DEFAULT 0u  // the stage's texel
+#define TEXTURE_SOURCE_DIFFUSE 1u
+#define TEXTURE_SOURCE_SPECULAR 2u
+#define TEXTURE_SOURCE_FACTOR 3u
+#define TEXTURE_FUNCTION_DEFAULT 0u
+#define TEXTURE_FUNCTION_COMPLEMENT 1u
+#define TEXTURE_FUNCTION_ALPHAREPLICATE 2u
+#define MAX_TEXTURE_STAGES 4u  // scene::kMaxTextureStages
 
 #define FOG_NONE 0u
 #define FOG_LINEAR 1u
@@ -218,7 +251,18 @@ struct GpuDraw {
                          // scaleFactor, minValue, maxValue (scene::Draw::PointSize)
   uint firstClipPlane;   // into the clip plane buffer (bindings.glsl): the ClipPlanes that
   uint clipPlaneCount;   // cut it (FEATURE_CLIP_PLANES), world-space planes
-  uint clipPad0, clipPad1;
+  uint multiTexture;     // DRAW_MULTI_TEXTURE: into the multi-texture buffer
+  uint drawPad0;
+};
+
+// A MultiTexture's stages (scene/multi_texture.h), in the multi-texture buffer (bindings.glsl).
+struct GpuMultiTexture {
+  vec4 factor;           // color, alpha: the FACTOR source and BLENDFACTORALPHA
+  vec4 textureRows[8];   // stage i's TextureTransform: rows 2i and 2i + 1 (as GpuDraw's)
+  uint stages[4];        // TEXTURE_MODE_* | alpha mode << 8 | TEXTURE_SOURCE_* << 16 | function << 24
+  uint texGen[4];        // TEXGEN_*: the stage's MultiTextureCoordinate generator
+  uint stageCount;
+  uint multiPad0, multiPad1, multiPad2;
 };
 
 #ifdef __cplusplus
@@ -229,6 +273,7 @@ static_assert(sizeof(GpuFilterFrame) == 32);
 static_assert(sizeof(GpuLight) == 160);
 static_assert(sizeof(GpuView) % 16 == 0);
 static_assert(sizeof(GpuDraw) == 272 && offsetof(GpuDraw, firstLight) == 208);
+static_assert(sizeof(GpuMultiTexture) == 192);
 static_assert(sizeof(GpuVertex) == GPU_VERTEX_UINTS * 4 && offsetof(GpuVertex, color) == 20 &&
               offsetof(GpuVertex, texCoord) == 28);  // as lines.vert reads it
 }  // namespace gpu

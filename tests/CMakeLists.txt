@@ -11,7 +11,7 @@ set(CPU_TESTS fields long_attributes parser encodings options world url_root gro
     geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer events scripts sensors drag_sensors key_sensors xml_writer shadows pixel_texture layers)
 set(DEVICE_TESTS appearance materials render conformance cli animation probe tools window
     bad_input instancing batch shader_features encoding_render tone_mapping oit cube_captures environment_light
-    line_properties clip_plane layer_render point_properties)
+    line_properties clip_plane layer_render point_properties multi_texture)
 if(VKX3D_TSAN)
   set(DEVICE_TESTS)
 endif()

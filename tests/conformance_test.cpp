@@ -196,6 +196,11 @@ const Measured kOwn[] = {
     {"layers",            "xite/layers-flat.png",                  Flat,     0.273,  0.307,   0.216},
     // PointProperties (make_node_type_refs.sh). PHONG only: points are unlit.
     {"point_properties",  "xite/point_properties.png",             Phong,    0.610,  0.940,   0.072},
+    // MultiTexture, MultiTextureTransform and MultiTextureCoordinate (make_node_type_refs.sh:
+    // X_ITE renders each shape alone, in the mode named). No GOURAUD: X_ITE lights an X3D 4
+    // Material per pixel in every mode.
+    {"multi_texture",     "xite/multi_texture.png",                Phong,    0.114,  0.232,   0.026},
+    {"multi_texture",     "xite/multi_texture-flat.png",           Flat,     0.116,  0.233,   0.029},
     // PixelTexture and TextureProperties (make_node_type_refs.sh).
     {"pixel_texture",     "xite/pixel_texture.png",                Phong,    0.085,  0.258,   0.034},
     {"pixel_texture",     "xite/pixel_texture-flat.png",           Flat,     0.085,  0.258,   0.034},

@@ -38,7 +38,7 @@ scene::DrawList drawListOfFile(const std::string& name) {
 bool probeable(const scene::DrawList& list, const probe::Result& r, gpu::Shading shading,
                bool textures) {
   if (!r.hit || list.draws[r.hit->draw].transparent) return false;
-  if (!textures && (r.textured || !r.lit)) return false;
+  if (!textures && (r.textured || !r.stageTexels.empty() || !r.lit)) return false;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       auto n = scene::castRay(list, kWidth, kHeight, r.x + dx, r.y + dy);

@@ -22,15 +22,49 @@ VkDeviceSize bytes(const std::vector<T, A>& v) {
 
 // The textures a draw samples, as indices into GpuScene::textures (0: the white texel; the
 // last one, 1 + the list's textures: a white cube): the surface, emissive,
-// metallic-roughness, normal, cube-map and occlusion bindings of its texture set.
-using TextureSetKey = std::array<uint32_t, 6>;
+// metallic-roughness, normal, cube-map and occlusion bindings of its texture set, then a
+// MultiTexture's stages 1 to 3 (its stage 0 takes the surface binding).
+using TextureSetKey = std::array<uint32_t, 9>;
 
 TextureSetKey textureSetKey(const scene::DrawList& list, const scene::Draw& d) {
   auto slot = [](int32_t texture) { return texture >= 0 ? static_cast<uint32_t>(texture) + 1 : 0u; };
   const uint32_t whiteCube = static_cast<uint32_t>(list.textures.size()) + 1;
   const bool cube = d.texture >= 0 && list.textures[size_t(d.texture)].cube;
-  return {cube ? 0u : slot(d.texture), slot(d.emissiveTexture), slot(d.metallicRoughnessTexture),
-          slot(d.normalTexture), cube ? slot(d.texture) : whiteCube, slot(d.occlusionTexture)};
+  TextureSetKey key{cube ? 0u : slot(d.texture), slot(d.emissiveTexture), slot(d.metallicRoughnessTexture),
+                    slot(d.normalTexture), cube ? slot(d.texture) : whiteCube, slot(d.occlusionTexture),
+                    0u, 0u, 0u};
+  if (d.multiTexture) {
+    const std::vector<scene::TextureStage>& stages = d.multiTexture->stages;
+    for (size_t i = 0; i < stages.size() && i < scene::kMaxTextureStages; ++i)
+      key[i == 0 ? 0 : 5 + i] = slot(stages[i].texture);
+  }
+  return key;
+}
+
+static_assert(uint32_t(scene::TextureMode::Off) == TEXTURE_MODE_OFF &&
+              uint32_t(scene::TextureMode::DotProduct3) == TEXTURE_MODE_DOTPRODUCT3 &&
+              uint32_t(scene::TextureSource::Factor) == TEXTURE_SOURCE_FACTOR &&
+              uint32_t(scene::TextureFunction::AlphaReplicate) == TEXTURE_FUNCTION_ALPHAREPLICATE &&
+              scene::kMaxTextureStages == MAX_TEXTURE_STAGES);
+
+// (s, t, 1) -> (s', t'): the rows of a TextureTransform's affine part, translation in w.
+std::array<glm::vec4, 2> textureRows(const glm::mat4& m) {
+  return {glm::vec4(m[0][0], m[1][0], 0.0f, m[3][0]), glm::vec4(m[0][1], m[1][1], 0.0f, m[3][1])};
+}
+
+GpuMultiTexture gpuMultiTexture(const scene::MultiTextureParams& params) {
+  GpuMultiTexture g{.factor = params.factor};
+  g.stageCount = static_cast<uint32_t>(std::min(params.stages.size(), scene::kMaxTextureStages));
+  for (uint32_t i = 0; i < MAX_TEXTURE_STAGES; ++i) {
+    const scene::TextureStage stage = i < g.stageCount ? params.stages[i] : scene::TextureStage{};
+    const std::array<glm::vec4, 2> rows = textureRows(stage.textureFromTexCoord);
+    g.textureRows[2 * i] = rows[0];
+    g.textureRows[2 * i + 1] = rows[1];
+    g.stages[i] = uint32_t(stage.mode) | uint32_t(stage.alphaMode) << 8 |
+                  uint32_t(stage.source) << 16 | uint32_t(stage.function) << 24;
+    g.texGen[i] = static_cast<uint32_t>(stage.texGen);
+  }
+  return g;
 }
 
 static_assert(uint32_t(scene::TextureGeneration::Sphere) == TEXGEN_SPHERE &&
@@ -95,12 +129,14 @@ GpuDraw gpuDraw(const scene::Draw& d, const scene::Mesh& mesh, uint32_t firstLig
   // A backMaterial twin's faces are its front twin's: the front draw casts for both.
   if (d.castShadow && !d.backFacesOnly && mesh.topology == scene::Topology::Triangles)
     g.flags |= DRAW_CASTS_SHADOW;
+  if (d.multiTexture) g.flags |= DRAW_MULTI_TEXTURE;
+  // An opaque MultiTexture's stages may still make an alpha (flatten.cpp): it is drawn 1.
+  if (d.multiTexture && !d.transparent) g.flags |= DRAW_ALPHA_OPAQUE;
   if (texture || d.emissiveTexture >= 0 || d.metallicRoughnessTexture >= 0 ||
       d.normalTexture >= 0 || d.occlusionTexture >= 0) {
-    // (s, t, 1) -> (s', t'): rows of the affine part, translation in w.
-    const glm::mat4& m = d.textureFromLocalTexCoord;
-    g.textureRow0 = glm::vec4(m[0][0], m[1][0], 0.0f, m[3][0]);
-    g.textureRow1 = glm::vec4(m[0][1], m[1][1], 0.0f, m[3][1]);
+    const std::array<glm::vec4, 2> rows = textureRows(d.textureFromLocalTexCoord);
+    g.textureRow0 = rows[0];
+    g.textureRow1 = rows[1];
   }
   return g;
 }
@@ -135,7 +171,7 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   const uint32_t textureSets = static_cast<uint32_t>(s.textureSetKeys.size());
   constexpr uint32_t kBindings = std::tuple_size_v<TextureSetKey>;
   std::array<VkDescriptorPoolSize, 3> sizes{
-      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 8},
+      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9},
        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
        // + the shadow maps and environment light in the scene set, and the background's faces
        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textureSets * kBindings + 4 + kBackgroundFaces}}};
@@ -158,22 +194,24 @@ void allocateSets(const Device& device, const Pipelines& pipelines, GpuScene& s)
   s.backgroundSet = sets.back();
   s.textureSets.assign(sets.begin() + 1, sets.end() - 1);
 
-  // The storage buffers by binding (bindings.glsl): 0 to 6, then the clip planes at 12.
-  std::array<VkDescriptorBufferInfo, 8> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
+  // The storage buffers by binding (bindings.glsl): 0 to 6, then the clip planes at 12 and
+  // the multi-textures at 13.
+  std::array<VkDescriptorBufferInfo, 9> buffers{{{s.draws.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lights.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.lightIndices.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.backgroundColors.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.vertices.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.indices.buffer, 0, VK_WHOLE_SIZE},
                                                  {s.instances.buffer, 0, VK_WHOLE_SIZE},
-                                                 {s.clipPlanes.buffer, 0, VK_WHOLE_SIZE}}};
+                                                 {s.clipPlanes.buffer, 0, VK_WHOLE_SIZE},
+                                                 {s.multiTextures.buffer, 0, VK_WHOLE_SIZE}}};
   std::vector<VkDescriptorImageInfo> images;
   images.reserve(textureSets * kBindings);
   std::vector<VkWriteDescriptorSet> writes;
   for (uint32_t i = 0; i < buffers.size(); ++i)
     writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                       .dstSet = s.sceneSet,
-                      .dstBinding = i < 7 ? i : 12u,
+                      .dstBinding = i < 7 ? i : i + 5u,
                       .descriptorCount = 1,
                       .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                       .pBufferInfo = &buffers[i]});
@@ -244,6 +282,7 @@ struct SceneData {
   std::vector<GpuDraw> draws;
   std::vector<uint32_t> lightIndices;
   std::vector<glm::vec4> clipPlanes;  // each draw's, one after another
+  std::vector<GpuMultiTexture> multiTextures;  // the MultiTextured draws'
   std::vector<GpuLight> lights;
   std::vector<glm::vec4> background;
   std::vector<uint32_t> instances;
@@ -309,6 +348,10 @@ SceneData sceneData(const scene::DrawList& list) {
     d.draws.back().firstClipPlane = static_cast<uint32_t>(d.clipPlanes.size());
     d.draws.back().clipPlaneCount = static_cast<uint32_t>(draw.clipPlanes.size());
     for (uint32_t c : draw.clipPlanes) d.clipPlanes.push_back(list.clipPlanes[c].plane);
+    if (draw.multiTexture) {
+      d.draws.back().multiTexture = static_cast<uint32_t>(d.multiTextures.size());
+      d.multiTextures.push_back(gpuMultiTexture(*draw.multiTexture));
+    }
     // A mirroring transform turns counter-clockwise faces clockwise on screen.
     bool mirrored = glm::determinant(glm::mat3(draw.worldFromLocal)) < 0.0f;
     bool culled = draw.solid && mesh.topology == scene::Topology::Triangles;
@@ -371,6 +414,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   s.lights = createDeviceBuffer(device, bytes(d.lights), storage);
   s.lightIndices = createDeviceBuffer(device, bytes(d.lightIndices), storage);
   s.clipPlanes = createDeviceBuffer(device, bytes(d.clipPlanes), storage);
+  s.multiTextures = createDeviceBuffer(device, bytes(d.multiTextures), storage);
   s.backgroundColors = createDeviceBuffer(device, bytes(d.background), storage);
   s.instances = createDeviceBuffer(device, bytes(d.instances), storage);
   s.view = createDeviceBuffer(device, sizeof(GpuView), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
@@ -380,6 +424,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
                          {&s.lights, d.lights.data(), bytes(d.lights)},
                          {&s.lightIndices, d.lightIndices.data(), bytes(d.lightIndices)},
                          {&s.clipPlanes, d.clipPlanes.data(), bytes(d.clipPlanes)},
+                         {&s.multiTextures, d.multiTextures.data(), bytes(d.multiTextures)},
                          {&s.backgroundColors, d.background.data(), bytes(d.background)},
                          {&s.instances, d.instances.data(), bytes(d.instances)}});
   uploadBuffers(device, uploads);
@@ -387,6 +432,7 @@ void fill(const Device& device, const Pipelines& pipelines, const scene::DrawLis
   s.lightData = std::move(d.lights);
   s.lightIndexData = std::move(d.lightIndices);
   s.clipPlaneData = std::move(d.clipPlanes);
+  s.multiTextureData = std::move(d.multiTextures);
   s.backgroundData = std::move(d.background);
   s.instanceData = std::move(d.instances);
 
@@ -427,6 +473,7 @@ bool sameLayout(const GpuScene& s, const SceneData& d, const scene::DrawList& li
   if (s.meshes.size() != d.meshes.size() || s.drawData.size() != d.draws.size() ||
       s.lightData.size() != d.lights.size() || s.lightIndexData.size() != d.lightIndices.size() ||
       s.clipPlaneData.size() != d.clipPlanes.size() ||
+      s.multiTextureData.size() != d.multiTextures.size() ||
       s.backgroundData.size() != d.background.size() || s.textures.size() != list.textures.size() + 2 ||
       list.texelsChanged ||
       s.textureSetKeys != d.textureSets || s.shadowMaps.maps.size() != d.shadowMaps.size() ||
@@ -484,6 +531,7 @@ GpuUpdate updateGpuScene(const Device& device, const Pipelines& pipelines, GpuSc
   replace(s.lights, s.lightData, d.lights, update.lights);
   replace(s.lightIndices, s.lightIndexData, d.lightIndices, update.lightIndices);
   replace(s.clipPlanes, s.clipPlaneData, d.clipPlanes, update.clipPlanes);
+  replace(s.multiTextures, s.multiTextureData, d.multiTextures, update.multiTextures);
   replace(s.backgroundColors, s.backgroundData, d.background, update.background);
   replace(s.instances, s.instanceData, d.instances, update.instances);
   for (const BufferUpload& u : uploads) update.bytes += u.size;
@@ -517,7 +565,7 @@ void destroyGpuScene(const Device& device, GpuScene& s) {
   destroyCubeCaptures(device, s.captures);
   destroyEnvironmentMaps(device, s.environment);
   for (Buffer* b : {&s.vertices, &s.indices, &s.draws, &s.lights, &s.lightIndices,
-                    &s.clipPlanes, &s.backgroundColors, &s.instances, &s.view})
+                    &s.clipPlanes, &s.multiTextures, &s.backgroundColors, &s.instances, &s.view})
     destroyBuffer(device, *b);
   s = {};
 }

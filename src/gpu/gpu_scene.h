@@ -72,7 +72,8 @@ struct GpuSceneOptions {
 };
 
 struct GpuScene {
-  Buffer vertices, indices, draws, lights, lightIndices, clipPlanes, backgroundColors, instances;
+  Buffer vertices, indices, draws, lights, lightIndices, clipPlanes, multiTextures, backgroundColors,
+      instances;
   Buffer view;  // GpuView, written by record() for each frame (vkCmdUpdateBuffer)
   std::vector<MeshRange> meshes;
   // What the draw, light and background buffers hold, to upload only what a frame changes.
@@ -80,12 +81,13 @@ struct GpuScene {
   std::vector<GpuLight> lightData;
   std::vector<uint32_t> lightIndexData;
   std::vector<glm::vec4> clipPlaneData;
+  std::vector<GpuMultiTexture> multiTextureData;
   std::vector<glm::vec4> backgroundData;
   std::vector<uint32_t> instanceData;  // instance slot -> draw, one slot per draw
   std::vector<GpuTexture> textures;  // 0: one white texel, for bindings a draw does not use
   // A draw's texture set binds its surface, emissive, metallic-roughness and normal textures
   // (indices into `textures`); one set per distinct combination.
-  std::vector<std::array<uint32_t, 6>> textureSetKeys;  // ... its cube map and occlusion
+  std::vector<std::array<uint32_t, 9>> textureSetKeys;  // ... its cube map, occlusion, stages 1-3
   std::vector<VkDescriptorSet> textureSets;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet sceneSet = VK_NULL_HANDLE;
@@ -112,8 +114,8 @@ void destroyGpuScene(const Device& device, GpuScene& scene);
 struct GpuUpdate {
   bool recreated = false;  // the layout changed: everything made again
   uint32_t meshes = 0;     // meshes re-uploaded in place
-  bool draws = false, lights = false, lightIndices = false, clipPlanes = false, background = false,
-       instances = false;
+  bool draws = false, lights = false, lightIndices = false, clipPlanes = false,
+       multiTextures = false, background = false, instances = false;
   VkDeviceSize bytes = 0;  // uploaded in place
 };
 

@@ -103,8 +103,9 @@ std::filesystem::path pipelineCacheFile(const VkPhysicalDeviceProperties& props)
 Pipelines::Pipelines(const Device& device) : device_(device) {
   try {
     // Storage buffers 0-6 (bindings.glsl), the shadow maps, the per-frame uniform buffer, the
-    // environment light's two cubes and BRDF table, and the clip planes' storage buffer.
-    std::array<VkDescriptorSetLayoutBinding, 13> scene{};
+    // environment light's two cubes and BRDF table, and the clip planes' and multi-textures'
+    // storage buffers.
+    std::array<VkDescriptorSetLayoutBinding, 14> scene{};
     for (uint32_t i = 0; i < scene.size(); ++i)
       scene[i] = {.binding = i,
                   .descriptorType = i == 8                ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
@@ -117,9 +118,10 @@ Pipelines::Pipelines(const Device& device) : device_(device) {
         .bindingCount = static_cast<uint32_t>(scene.size()),
         .pBindings = scene.data()};
     VK_CHECK(vkCreateDescriptorSetLayout(device_.device, &sceneInfo, nullptr, &sceneSetLayout));
-    // The surface, emissive, metallic-roughness and normal textures, the surface cube map and
-    // the occlusion texture (bindings.glsl); the vertex stage too: Gouraud shares baseColor().
-    std::array<VkDescriptorSetLayoutBinding, 6> textures{};
+    // The surface, emissive, metallic-roughness and normal textures, the surface cube map, the
+    // occlusion texture and a MultiTexture's stages 1-3 (bindings.glsl); the vertex stage too:
+    // Gouraud shares baseColor().
+    std::array<VkDescriptorSetLayoutBinding, 9> textures{};
     for (uint32_t i = 0; i < textures.size(); ++i)
       textures[i] = {.binding = i,
                      .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,

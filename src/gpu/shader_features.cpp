@@ -21,6 +21,13 @@ uint32_t shaderFeatures(const scene::DrawList& list) {
     if (d.alphaMode != scene::AlphaMode::Auto) features |= FEATURE_ALPHA_MODE;
     if (d.environmentLit && d.material && d.material->model == scene::MaterialModel::Physical)
       features |= FEATURE_ENVIRONMENT_LIGHT;
+    if (d.multiTexture) {
+      features |= FEATURE_MULTI_TEXTURE;
+      if (!d.transparent) features |= FEATURE_ALPHA_MODE;  // DRAW_ALPHA_OPAQUE (gpu_scene.cpp)
+      for (const scene::TextureStage& stage : d.multiTexture->stages)
+        if (stage.texGen != scene::TextureGeneration::None)
+          features |= FEATURE_TEXTURE_GENERATION | FEATURE_POSITION;
+    }
     if (d.texGen != scene::TextureGeneration::None)
       features |= FEATURE_TEXTURE_GENERATION | FEATURE_POSITION;
     if (!d.clipPlanes.empty()) features |= FEATURE_CLIP_PLANES | FEATURE_POSITION;

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "scene/multi_texture.h"
 #include "scene/texture_generation.h"
 #include "x3d/diagnostics.h"
 
@@ -227,6 +228,8 @@ struct Draw {
   // Physical: R darkens the EnvironmentLight's light (X_ITE: only that), by occlusionStrength.
   int32_t occlusionTexture = -1;
   glm::mat4 textureFromLocalTexCoord{1.0f};  // TextureTransform (2D affine in a 4x4)
+  // Appearance.texture's MultiTexture: its stages take texture's place (which stays -1).
+  std::optional<MultiTextureParams> multiTexture;
   // A TextureCoordinateGenerator's: the texture coordinates are made per fragment.
   TextureGeneration texGen = TextureGeneration::None;
   AlphaMode alphaMode = AlphaMode::Auto;

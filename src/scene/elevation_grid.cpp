@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scene/geometry.h"
+#include "scene/multi_texture.h"
 
 namespace scene {
 
@@ -63,16 +64,17 @@ Polygons elevationGridPolygons(const x3d::ElevationGrid& node, x3d::Diagnostics&
                                  "; normals are generated instead");
   }
   bool givenTexCoords = false;
-  if (node.texCoord) {
-    givenTexCoords = node.texCoord->point.size() >= points;
+  const x3d::TextureCoordinate* texCoord = explicitTexCoord(node);  // or a MultiTextureCoordinate's
+  if (texCoord) {
+    givenTexCoords = texCoord->point.size() >= points;
     if (!givenTexCoords)
       diag.warning(node.loc, name + ": the TextureCoordinate node has " +
-                                 std::to_string(node.texCoord->point.size()) + " points for " +
+                                 std::to_string(texCoord->point.size()) + " points for " +
                                  std::to_string(points) +
                                  "; default texture coordinates are used instead");
   }
   if (givenTexCoords) {
-    out.texCoords = node.texCoord->point;
+    out.texCoords = texCoord->point;
   } else {
     out.texCoords.reserve(points);
     for (uint64_t z = 0; z < zs; ++z)

@@ -390,15 +390,15 @@ class Flattener {
       Draw back = draw;
       x3d::Appearance backAppearance = *appearance;
       backAppearance.material = appearance->backMaterial;
-      addAppearance(backAppearance, back);
+      addAppearance(backAppearance, *shape.geometry, back);
       back.backFacesOnly = true;
       draw.solid = true;
-      addAppearance(*appearance, draw);
+      addAppearance(*appearance, *shape.geometry, draw);
       pushDraw(std::move(draw), mesh, origin);
       pushDraw(std::move(back), mesh, origin);
       return;
     }
-    if (appearance) addAppearance(*appearance, draw);
+    if (appearance) addAppearance(*appearance, *shape.geometry, draw);
     pushDraw(std::move(draw), mesh, std::move(origin));
   }
 
@@ -412,17 +412,49 @@ class Flattener {
       generator = static_cast<const x3d::ElevationGrid&>(geometry).texCoordGenerator.get();
     if (!generator) return TextureGeneration::None;
     std::optional<TextureGeneration> mode = textureGenerationNamed(generator->mode);
-    if (!mode && warnedOnce_.insert(generator).second)
-      diag_.warning(generator->loc, "<TextureCoordinateGenerator> mode '" + generator->mode +
-                                        "' is not supported (SPHERE, SPHERE-LOCAL, CAMERASPACENORMAL, "
-                                        "CAMERASPACEPOSITION, CAMERASPACEREFLECTIONVECTOR, COORD, "
-                                        "COORD-EYE, WORLDSPACENORMAL and WORLDSPACEREFLECTIONVECTOR "
-                                        "are); the geometry's own texture coordinates are used");
+    if (!mode) warnUnknownGenerator(*generator);
     return mode.value_or(TextureGeneration::None);
+  }
+
+  void warnUnknownGenerator(const x3d::TextureCoordinateGenerator& generator) {
+    if (warnedOnce_.insert(&generator).second)
+      diag_.warning(generator.loc, "<TextureCoordinateGenerator> mode '" + generator.mode +
+                                       "' is not supported (SPHERE, SPHERE-LOCAL, CAMERASPACENORMAL, "
+                                       "CAMERASPACEPOSITION, CAMERASPACEREFLECTIONVECTOR, COORD, "
+                                       "COORD-EYE, WORLDSPACENORMAL and WORLDSPACEREFLECTIONVECTOR "
+                                       "are); the geometry's own texture coordinates are used");
+  }
+
+  // A MultiTexture's stages, their transforms and texture coordinates (multi_texture.h).
+  void addMultiTexture(const x3d::MultiTexture& node, const x3d::Appearance& appearance,
+                       const x3d::GeometryNode& geometry, Draw& draw) {
+    x3d::Diagnostics quiet;  // the node's warnings, once
+    x3d::Diagnostics& diag = warnedOnce_.insert(&node).second ? diag_ : quiet;
+    MultiTextureParams params = multiTextureParams(
+        node, [&](const x3d::Texture2DNode& t) { return textures_.textureFor(t); }, diag);
+    setStageTransforms(params, appearance);
+    const bool anotherSet = setStageCoordinates(params, geometry);
+    if (const x3d::MultiTextureCoordinate* coordinates = multiTexCoordOf(geometry)) {
+      for (const x3d::NodePtr& entry : coordinates->texCoord)
+        if (entry && entry->kind == x3d::NodeKind::TextureCoordinateGenerator) {
+          const auto& generator = static_cast<const x3d::TextureCoordinateGenerator&>(*entry);
+          if (!textureGenerationNamed(generator.mode)) warnUnknownGenerator(generator);
+        }
+      if (anotherSet && warnedOnce_.insert(coordinates).second)
+        diag_.warning(coordinates->loc, "<MultiTextureCoordinate> holds more than one "
+                                        "TextureCoordinate; vkx3d keeps one set per geometry, so "
+                                        "every stage reads the first one");
+    }
+    draw.multiTexture = std::move(params);
   }
 
   void pushDraw(Draw draw, const Mesh& mesh, DrawOrigin origin) {
     bool textureAlpha = draw.texture >= 0 && out_.textures[draw.texture].translucent;
+    // X_ITE's rule: a MultiTexture is translucent when one of its textures is; the alpha of
+    // an opaque one's stages (a FACTOR alpha, an ADD past 1) is not drawn (gpu_scene.cpp).
+    if (draw.multiTexture)
+      for (const TextureStage& stage : draw.multiTexture->stages)
+        textureAlpha |= stage.texture >= 0 && out_.textures[stage.texture].translucent;
     bool translucent = (draw.material && draw.material->transparency > 0.0f) || textureAlpha ||
                        mesh.hasColorAlpha;
     draw.transparent = draw.alphaMode == AlphaMode::Blend ||
@@ -433,9 +465,11 @@ class Flattener {
   }
 
   // The material, its textures and the alpha mode (materials.h).
-  [[gnu::noinline]] void addAppearance(const x3d::Appearance& appearance, Draw& draw) {
+  [[gnu::noinline]] void addAppearance(const x3d::Appearance& appearance,
+                                       const x3d::GeometryNode& geometry, Draw& draw) {
     draw.material = materialParams(appearance, diag_);
     AppearanceTextures textures = appearanceTextures(appearance);
+    if (textures.multi) addMultiTexture(*textures.multi, appearance, geometry, draw);
     if (textures.cube || textures.surface) {
       draw.texture = textures.cube ? textures_.textureFor(*textures.cube, draw.worldFromLocal)
                                    : textures_.textureFor(*textures.surface);

@@ -8,6 +8,7 @@
 
 #include "base/huge_pages.h"
 #include "base/parallel.h"
+#include "scene/multi_texture.h"
 
 namespace scene {
 namespace {
@@ -59,7 +60,7 @@ void boundingBoxTexCoords(Polygons& p) {
 class ComposedBuilder {
  public:
   ComposedBuilder(const x3d::ComposedGeometryNode& node, x3d::Diagnostics& diag)
-      : node_(node), diag_(diag) {
+      : node_(node), diag_(diag), texCoord_(explicitTexCoord(node)) {
     if (node.coord) {
       reserveHuge(out_.points, node.coord->point.size());
       out_.points = node.coord->point;
@@ -69,13 +70,13 @@ class ComposedBuilder {
       out_.colors = node.color->color;
       out_.colorAlpha = node.color->kind == x3d::NodeKind::ColorRGBA;
     }
-    if (node.texCoord) out_.texCoords = node.texCoord->point;
+    if (texCoord_) out_.texCoords = texCoord_->point;
     out_.normalPerVertex = node.normalPerVertex;
     // Only the indices of what the node gives; the default texture coordinates go like the points.
-    out_.corners.keepIndices(node.normal != nullptr, node.color != nullptr, node.texCoord != nullptr);
+    out_.corners.keepIndices(node.normal != nullptr, node.color != nullptr, texCoord_ != nullptr);
   }
 
-  bool hasTexCoord() const { return node_.texCoord != nullptr; }
+  bool hasTexCoord() const { return texCoord_ != nullptr; }
 
   // Room for what an index list of `entries` can make, so a big mesh is not grown and copied.
   void reserve(size_t entries) {
@@ -169,6 +170,7 @@ class ComposedBuilder {
 
   const x3d::ComposedGeometryNode& node_;
   x3d::Diagnostics& diag_;
+  const x3d::TextureCoordinate* texCoord_;  // texCoord, or a MultiTextureCoordinate's first set
   Polygons out_;
   size_t shortFaces_ = 0, badCoordFaces_ = 0;
   bool badNormal_ = false, badColor_ = false, badTexCoord_ = false;

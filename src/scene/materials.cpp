@@ -50,11 +50,14 @@ AppearanceTextures appearanceTextures(const x3d::Appearance& appearance) {
 
 AppearanceTextures appearanceTextures(const x3d::Appearance& appearance,
                                       const x3d::MaterialNode* node) {
-  AppearanceTextures t{.surface = appearance.texture.get(), .cube = appearance.cubeTexture.get()};
+  AppearanceTextures t{.surface = appearance.texture.get(),
+                       .cube = appearance.cubeTexture.get(),
+                       .multi = appearance.multiTexture.get()};
   auto own = [&](const std::shared_ptr<x3d::Texture2DNode>& texture) {
     if (texture) {
       t.surface = texture.get();
       t.cube = nullptr;
+      t.multi = nullptr;
       t.surfaceFromMaterial = true;
     }
   };

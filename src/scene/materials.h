@@ -13,12 +13,15 @@ namespace scene {
 struct AppearanceTextures {
   const x3d::Texture2DNode* surface = nullptr;  // multiplies (or replaces) the base colour
   const x3d::EnvironmentTextureNode* cube = nullptr;  // Appearance.texture, when a cube map
+  const x3d::MultiTexture* multi = nullptr;           // ... when a MultiTexture
   bool surfaceFromMaterial = false;  // diffuseTexture or baseTexture: always multiplies
   const x3d::Texture2DNode* emissive = nullptr;
   const x3d::Texture2DNode* metallicRoughness = nullptr;
   const x3d::Texture2DNode* normal = nullptr;
   const x3d::Texture2DNode* occlusion = nullptr;  // PhysicalMaterial's
-  bool any() const { return surface || cube || emissive || metallicRoughness || normal || occlusion; }
+  bool any() const {
+    return surface || cube || multi || emissive || metallicRoughness || normal || occlusion;
+  }
 };
 
 // The material's parameters, or none (no material node: unlit, white or the vertex colours).

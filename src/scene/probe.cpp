@@ -248,6 +248,39 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
     r.textureModulates = draw.textureModulates;
     fragmentOD = r.textureModulates ? fragmentOD * glm::vec3(r.texel) : glm::vec3(r.texel);
   }
+  // A MultiTexture (scene/multi_texture.h): each stage's texel at its coordinates, combined
+  // with OD before lighting, and in Gouraud with the lit colour (mesh.frag).
+  const scene::MultiTextureParams* multi = draw.multiTexture ? &*draw.multiTexture : nullptr;
+  glm::vec4 multiSpecular(1.0f);
+  float alpha = 1.0f;
+  if (multi) {
+    const glm::vec3 normal = rendered == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal;
+    const glm::vec2 meshUv = b.x * hit.triangle[0].texCoord + b.y * hit.triangle[1].texCoord +
+                             b.z * hit.triangle[2].texCoord;
+    for (const scene::TextureStage& stage : multi->stages) {
+      glm::vec2 st = meshUv;
+      if (stage.texGen != scene::TextureGeneration::None)
+        st = glm::vec2(scene::generatedTexCoord(stage.texGen, {.worldPosition = hit.position,
+                                                               .worldNormal = hit.backFace ? -normal : normal,
+                                                               .worldFromLocal = draw.worldFromLocal,
+                                                               .viewFromWorld = glm::inverse(seen.camera.worldFromView)}));
+      st = glm::vec2(stage.textureFromTexCoord * glm::vec4(st, 0.0f, 1.0f));
+      glm::vec4 texel(1.0f);
+      if (size_t(stage.texture) < list.textures.size()) {
+        const scene::Texture& tex = list.textures[stage.texture];
+        r.texelOnGpu |= tex.generated;
+        if (!tex.generated && !tex.cube) texel = scene::sampleTexture(tex, st);
+      }
+      r.stageTexels.push_back(texel);
+    }
+    if (r.material) {
+      alpha = 1.0f - r.material->transparency;
+      if (r.material->model == scene::MaterialModel::Phong) multiSpecular = glm::vec4(r.material->specularColor, alpha);
+      else multiSpecular.a = alpha;
+    }
+    if (!draw.material || draw.material->model == scene::MaterialModel::Phong)
+      fragmentOD = glm::vec3(scene::combineStages(*multi, r.stageTexels, glm::vec4(fragmentOD, alpha), multiSpecular));
+  }
   // Back faces of solid FALSE geometry are lit from their own side (mesh.frag flips N).
   const float side = hit.backFace ? -1.0f : 1.0f;
   const auto lights = lightsOf(list, draw, seen);
@@ -300,6 +333,11 @@ Result probe(const scene::DrawList& list, const image::Image& picture, vkx3d::Sh
         for (LightTerm& t : m.lights) t.ambient *= fragmentOD, t.diffuse *= fragmentOD;
         color = sumOf(*draw.material, m.lights);
       }
+      if (multi)  // the stages combine with the lit colour, which was lit with the untextured OD
+        color = glm::clamp(glm::vec3(scene::combineStages(*multi, r.stageTexels,
+                                                          glm::vec4(glm::clamp(color, 0.0f, 1.0f), alpha),
+                                                          multiSpecular)),
+                           0.0f, 1.0f);
       m.color = color;
     } else {
       glm::vec3 N = side * (s == vkx3d::Shading::Flat ? hit.faceNormal : hit.normal);

@@ -69,6 +69,9 @@ struct Result {
   // The texture is a GeneratedCubeMapTexture's, drawn on the GPU: its texels are not known
   // here, and `texel` stands in as white.
   bool texelOnGpu = false;
+  // A MultiTexture's stages, combined into OD (Gouraud: into the lit colour, as X_ITE does);
+  // each stage's texel at the point, bilinear at level 0 like `texel`.
+  std::vector<glm::vec4> stageTexels;
   bool linesOrPoints = false;     // the scene has lines or points, which the probe ignores
   // A nearer surface that a ClipPlane cuts away at this pixel (the ray went on to `hit`).
   struct Clipped {

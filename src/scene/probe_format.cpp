@@ -161,6 +161,11 @@ std::string formatText(const Result& r, const std::string& sceneFile) {
                 ? "            st made by a TextureCoordinateGenerator from this point's "
                   "position or normal\n"
                 : "");
+  if (!r.stageTexels.empty()) {
+    out << "  MultiTexture " << r.stageTexels.size() << " stages, texels";
+    for (const glm::vec4& t : r.stageTexels) out << " " << vec(glm::vec3(t)) << " alpha " << t.a << ";";
+    out << " (bilinear at level 0, the GPU uses mipmaps) combined into OD (in Gouraud into the lit colour)\n";
+  }
   if (r.fog) out << "  fog       applied to the equation's colours\n";
   const ModeResult& shown = r.mode(r.renderedMode);
   if (r.lit && r.material->model == scene::MaterialModel::Physical) {
@@ -238,6 +243,14 @@ std::string formatJson(const std::vector<Result>& results) {
             << ", \"alpha\": " << n.number("texture.alpha", r.texel.a)
             << ", \"modulates\": " << (r.textureModulates ? "true" : "false")
             << ", \"texel_on_gpu\": " << (r.texelOnGpu ? "true" : "false") << "}";
+      if (!r.stageTexels.empty()) {
+        out << ", \"texture_stages\": [";
+        for (size_t i = 0; i < r.stageTexels.size(); ++i)
+          out << (i ? ", " : "") << "{\"texel\": "
+              << n.vec("texture_stages.texel", glm::vec3(r.stageTexels[i]))
+              << ", \"alpha\": " << n.number("texture_stages.alpha", r.stageTexels[i].a) << "}";
+        out << "]";
+      }
       if (r.material) {
         const scene::MaterialParams& m = *r.material;
         const char* model = m.model == scene::MaterialModel::Unlit      ? "unlit"

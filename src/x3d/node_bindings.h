@@ -133,41 +133,54 @@ SlotBinding singleNode(std::string_view name, std::shared_ptr<C> N::*member) {
           [member](Node& node) { (static_cast<N&>(node).*member).reset(); }};
 }
 
-// A field that holds one node of either of two types, kept in one of two members (the other
-// emptied): a texCoord's TextureCoordinate or TextureCoordinateGenerator, an Appearance
-// texture's ImageTexture or cube map.
-template <class N, class A, class B>
-SlotBinding eitherNode(std::string_view name, std::shared_ptr<A> N::*first, std::shared_ptr<B> N::*second) {
+// A field that holds one node of one of several types, kept in the member of its type (the
+// others emptied): a texCoord's TextureCoordinate, TextureCoordinateGenerator or
+// MultiTextureCoordinate, an Appearance texture's 2D texture, cube map or MultiTexture.
+template <class N, class... C>
+SlotBinding oneOfNodes(std::string_view name, std::shared_ptr<C> N::*... members) {
   return {name,
-          [first, second](Node& node, const NodePtr& child) {
+          [=](Node& node, const NodePtr& child) {
+            if (!(... || bool(std::dynamic_pointer_cast<C>(child)))) return false;
             auto& n = static_cast<N&>(node);
-            if (auto a = std::dynamic_pointer_cast<A>(child)) {
-              n.*first = a, (n.*second).reset();
-              return true;
-            }
-            if (auto b = std::dynamic_pointer_cast<B>(child)) {
-              n.*second = b, (n.*first).reset();
-              return true;
-            }
-            return false;
+            bool placed = false;  // the first member that fits takes it
+            ((n.*members = placed ? nullptr : std::dynamic_pointer_cast<C>(child),
+              placed = placed || n.*members != nullptr),
+             ...);
+            return true;
           },
-          [first, second](const Node& node) {
+          [=](const Node& node) {
             const auto& n = static_cast<const N&>(node);
-            if (n.*first) return std::vector<NodePtr>{n.*first};
-            if (n.*second) return std::vector<NodePtr>{n.*second};
-            return std::vector<NodePtr>{};
+            std::vector<NodePtr> held;
+            ((n.*members ? held.push_back(n.*members) : void()), ...);
+            return held;
           },
-          [first, second](Node& node) {
+          [=](Node& node) {
             auto& n = static_cast<N&>(node);
-            (n.*first).reset(), (n.*second).reset();
+            ((n.*members).reset(), ...);
           }};
+}
+// An MFNode field whose nodes are all of type C.
+template <class N, class C>
+SlotBinding nodeList(std::string_view name, std::vector<std::shared_ptr<C>> N::*member) {
+  return {name,
+          [member](Node& node, const NodePtr& child) {
+            auto typed = std::dynamic_pointer_cast<C>(child);
+            if (!typed) return false;
+            (static_cast<N&>(node).*member).push_back(typed);
+            return true;
+          },
+          [member](const Node& node) {
+            const auto& list = static_cast<const N&>(node).*member;
+            return std::vector<NodePtr>(list.begin(), list.end());
+          },
+          [member](Node& node) { (static_cast<N&>(node).*member).clear(); }};
 }
 template <class N>
 SlotBinding texCoordSlot() {
-  return eitherNode("texCoord", &N::texCoord, &N::texCoordGenerator);
+  return oneOfNodes("texCoord", &N::texCoord, &N::texCoordGenerator, &N::multiTexCoord);
 }
 inline SlotBinding appearanceTextureSlot() {
-  return eitherNode("texture", &Appearance::texture, &Appearance::cubeTexture);
+  return oneOfNodes("texture", &Appearance::texture, &Appearance::cubeTexture, &Appearance::multiTexture);
 }
 
 inline SlotBinding childrenSlot() {
@@ -299,6 +312,9 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, ScalarChaser>) return NodeKind::ScalarChaser;
   else if constexpr (std::is_same_v<N, TexCoordChaser2D>) return NodeKind::TexCoordChaser2D;
   else if constexpr (std::is_same_v<N, Script>) return NodeKind::Script;
+  else if constexpr (std::is_same_v<N, MultiTexture>) return NodeKind::MultiTexture;
+  else if constexpr (std::is_same_v<N, MultiTextureTransform>) return NodeKind::MultiTextureTransform;
+  else if constexpr (std::is_same_v<N, MultiTextureCoordinate>) return NodeKind::MultiTextureCoordinate;
   else return NodeKind::Other;  // Node itself: the nodes with no picture
 }
 

@@ -17,6 +17,20 @@ FieldBinding imageField() {
   return b;
 }
 
+// MultiTextureCoordinate.texCoord: TextureCoordinate and TextureCoordinateGenerator nodes.
+SlotBinding multiTexCoordSlot() {
+  return {"texCoord",
+          [](Node& node, const NodePtr& child) {
+            if (!child || (child->kind != NodeKind::TextureCoordinate &&
+                           child->kind != NodeKind::TextureCoordinateGenerator))
+              return false;
+            static_cast<MultiTextureCoordinate&>(node).texCoord.push_back(child);
+            return true;
+          },
+          [](const Node& node) { return static_cast<const MultiTextureCoordinate&>(node).texCoord; },
+          [](Node& node) { static_cast<MultiTextureCoordinate&>(node).texCoord.clear(); }};
+}
+
 std::vector<NodeType> makeTypes() {
   return {
       // Documentation only: accepted so that it draws no "unknown node" warning.
@@ -32,7 +46,8 @@ std::vector<NodeType> makeTypes() {
        {singleNode("material", &Appearance::material),
         singleNode("backMaterial", &Appearance::backMaterial),
         appearanceTextureSlot(),
-        singleNode("textureTransform", &Appearance::textureTransform),
+        oneOfNodes("textureTransform", &Appearance::textureTransform,
+                   &Appearance::multiTextureTransform),
         singleNode("lineProperties", &Appearance::lineProperties),
         singleNode("pointProperties", &Appearance::pointProperties)},
        {}},
@@ -89,6 +104,13 @@ std::vector<NodeType> makeTypes() {
       {"GeneratedCubeMapTexture", "texture", creator<GeneratedCubeMapTexture>(),
        {field("update", &GeneratedCubeMapTexture::update), field("size", &GeneratedCubeMapTexture::size)},
        {singleNode("textureProperties", &GeneratedCubeMapTexture::textureProperties)}, {"description"}},
+      {"MultiTexture", "texture", creator<MultiTexture>(),
+       {field("mode", &MultiTexture::mode), field("source", &MultiTexture::source),
+        field("function", &MultiTexture::function),
+        field("color", &MultiTexture::color, FieldType::SFColor), field("alpha", &MultiTexture::alpha)},
+       {nodeList("texture", &MultiTexture::texture)}, {"description"}},
+      {"MultiTextureTransform", "textureTransform", creator<MultiTextureTransform>(), {},
+       {nodeList("textureTransform", &MultiTextureTransform::textureTransform)}, {}},
       {"TextureTransform", "textureTransform", creator<TextureTransform>(),
        {field("center", &TextureTransform::center), field("rotation", &TextureTransform::rotation),
         field("scale", &TextureTransform::scale),
@@ -139,6 +161,8 @@ std::vector<NodeType> makeTypes() {
        {field("mode", &TextureCoordinateGenerator::mode),
         field("parameter", &TextureCoordinateGenerator::parameter)},
        {}, {}},
+      {"MultiTextureCoordinate", "texCoord", creator<MultiTextureCoordinate>(), {},
+       {multiTexCoordSlot()}, {}},
       {"TriangleSet", "geometry", creator<TriangleSet>(), composedFields(), composedSlots(), {}},
       {"TriangleStripSet", "geometry", creator<TriangleStripSet>(),
        concat(composedFields(), {field("stripCount", &TriangleStripSet::stripCount)}),

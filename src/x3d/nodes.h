@@ -27,7 +27,7 @@ enum class NodeKind : uint8_t {
   // layering (35): a LayerSet holds Layers; it is no child of a group
   LayerSet,
   // shapes and their appearance
-  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, PixelTexture, ComposedCubeMapTexture, ImageCubeMapTexture, GeneratedCubeMapTexture, TextureTransform, FontStyle,
+  Shape, Appearance, Material, UnlitMaterial, PhysicalMaterial, ImageTexture, PixelTexture, ComposedCubeMapTexture, ImageCubeMapTexture, GeneratedCubeMapTexture, MultiTexture, TextureTransform, MultiTextureTransform, FontStyle,
   // geometry: primitives and the rest
   Box, Sphere, Cone, Cylinder, Extrusion, ElevationGrid, Text,
   // geometry: the composed sets (ComposedGeometryNode)
@@ -37,7 +37,7 @@ enum class NodeKind : uint8_t {
   // geometry 2D
   Arc2D, ArcClose2D, Circle2D, Disk2D, Polyline2D, Polypoint2D, Rectangle2D, TriangleSet2D,
   // geometry properties
-  Color, ColorRGBA, Coordinate, Normal, TextureCoordinate, TextureCoordinateGenerator,
+  Color, ColorRGBA, Coordinate, Normal, TextureCoordinate, TextureCoordinateGenerator, MultiTextureCoordinate,
   // lights (LightNode; Point and Spot are PositionalLight)
   DirectionalLight, PointLight, SpotLight, EnvironmentLight,
   // scoped like a light (11.4.1)
@@ -155,6 +155,14 @@ struct ImageTexture : Texture2DNode {
 struct PixelTexture : Texture2DNode {
   std::vector<int32_t> image{0, 0, 0};
 };
+// X3D 18.4.3: up to four 2D textures (stages) combined in order, each with its own mode
+// (RGB and alpha, "RGBMODE,ALPHAMODE"), source and function (scene/multi_texture.h).
+struct MultiTexture : Node {
+  std::vector<std::shared_ptr<Texture2DNode>> texture;
+  std::vector<std::string> mode, source, function;
+  glm::vec3 color{1.0f};
+  float alpha = 1.0f;
+};
 // X3DEnvironmentTextureNode (X3D 34.3.1): a cube map, read along a direction.
 struct EnvironmentTextureNode : Node {
   std::shared_ptr<TextureProperties> textureProperties;  // its filters (scene/texture_sampling.h)
@@ -225,6 +233,11 @@ struct TextureTransform : Node {
   glm::vec2 scale{1.0f};
   glm::vec2 translation{0.0f};
 };
+// X3D 18.4.5: one TextureTransform per MultiTexture stage; a stage past the last takes the
+// last one (X_ITE's rule).
+struct MultiTextureTransform : Node {
+  std::vector<std::shared_ptr<TextureTransform>> textureTransform;
+};
 // X3D 12.4.3: how a Shape's lines are drawn (scene/flatten.cpp: Draw::lineWidth).
 struct LineProperties : Node {
   bool applied = true;
@@ -241,7 +254,9 @@ struct Appearance : Node {
   std::shared_ptr<MaterialNode> backMaterial;  // X3D 4: the back faces of solid FALSE shapes
   std::shared_ptr<Texture2DNode> texture;
   std::shared_ptr<EnvironmentTextureNode> cubeTexture;  // or this in the texture field
+  std::shared_ptr<MultiTexture> multiTexture;           // or this
   std::shared_ptr<TextureTransform> textureTransform;
+  std::shared_ptr<MultiTextureTransform> multiTextureTransform;  // or this in textureTransform
   std::shared_ptr<LineProperties> lineProperties;
   std::shared_ptr<PointProperties> pointProperties;
   std::string alphaMode = "AUTO";  // X3D 4: AUTO, OPAQUE, MASK or BLEND
@@ -270,6 +285,11 @@ struct TextureCoordinateGenerator : Node {
   std::string mode = "SPHERE";
   std::vector<float> parameter;
 };
+// X3D 18.4.4: one texture coordinate set per MultiTexture stage, each a TextureCoordinate or
+// a TextureCoordinateGenerator; a stage past the last takes the last (X_ITE's rule).
+struct MultiTextureCoordinate : Node {
+  std::vector<NodePtr> texCoord;
+};
 
 // --- Geometry ---------------------------------------------------------------------------------
 struct GeometryNode : Node {
@@ -284,6 +304,7 @@ struct ComposedGeometryNode : GeometryNode {
   std::shared_ptr<ColorNode> color;
   std::shared_ptr<TextureCoordinate> texCoord;
   std::shared_ptr<TextureCoordinateGenerator> texCoordGenerator;  // or this in texCoord
+  std::shared_ptr<MultiTextureCoordinate> multiTexCoord;          // or this
 };
 struct TriangleSet : ComposedGeometryNode {};
 struct TriangleStripSet : ComposedGeometryNode {
@@ -347,6 +368,7 @@ struct ElevationGrid : GeometryNode {
   std::shared_ptr<Normal> normal;
   std::shared_ptr<TextureCoordinate> texCoord;
   std::shared_ptr<TextureCoordinateGenerator> texCoordGenerator;  // or this in texCoord
+  std::shared_ptr<MultiTextureCoordinate> multiTexCoord;          // or this
 };
 // X3D 13.3.5: crossSection swept along spine, scaled and rotated at each spine point.
 struct Extrusion : GeometryNode {
