@@ -201,6 +201,9 @@ const Measured kOwn[] = {
     // Material per pixel in every mode.
     {"multi_texture",     "xite/multi_texture.png",                Phong,    0.114,  0.232,   0.026},
     {"multi_texture",     "xite/multi_texture-flat.png",           Flat,     0.116,  0.233,   0.029},
+    // TwoSidedMaterial (make_node_type_refs.sh). PHONG only: X_ITE's FLAT leaves the back
+    // faces of solid FALSE shapes unlit (see clip_plane).
+    {"two_sided_material", "xite/two_sided_material.png",          Phong,    0.058,  0.173,   0.050},
     // PixelTexture and TextureProperties (make_node_type_refs.sh).
     {"pixel_texture",     "xite/pixel_texture.png",                Phong,    0.085,  0.258,   0.034},
     {"pixel_texture",     "xite/pixel_texture-flat.png",           Flat,     0.085,  0.258,   0.034},

@@ -240,6 +240,35 @@ TEST(Materials, BackMaterialDrawsTheBackFacesOfATwoSidedShape) {
   EXPECT_EQ(f.list.origins.size(), f.list.draws.size());
 }
 
+TEST(Materials, TwoSidedMaterialDrawsItsBackFieldsOnTheBackFaces) {
+  auto draws = [](const std::string& material) {
+    return flattenFile(tempDir() / "s.x3d",
+                       "<Shape><Appearance>" + material + "</Appearance><IndexedFaceSet solid='false' "
+                       "coordIndex='0 1 2 3'><Coordinate point='-1 -1 0 1 -1 0 1 1 0 -1 1 0'/>"
+                       "</IndexedFaceSet></Shape>");
+  };
+  Flattened f = draws("<TwoSidedMaterial separateBackColor='true' diffuseColor='1 0 0' "
+                      "backDiffuseColor='0 0 1' backShininess='0.7' backAmbientIntensity='0.4' "
+                      "backSpecularColor='0.5 0.5 0.5' backEmissiveColor='0 0.1 0' backTransparency='0.25'/>");
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+  ASSERT_EQ(f.list.draws.size(), 2u);
+  EXPECT_EQ(f.list.draws[0].material->diffuseColor, glm::vec3(1, 0, 0));
+  const MaterialParams& back = *f.list.draws[1].material;
+  EXPECT_TRUE(f.list.draws[1].backFacesOnly);
+  EXPECT_EQ(back.diffuseColor, glm::vec3(0, 0, 1));
+  EXPECT_EQ(back.shininess, 0.7f);
+  EXPECT_EQ(back.ambientIntensity, 0.4f);
+  EXPECT_EQ(back.specularColor, glm::vec3(0.5f));
+  EXPECT_EQ(back.emissiveColor, glm::vec3(0, 0.1f, 0));
+  EXPECT_EQ(back.transparency, 0.25f);
+  EXPECT_TRUE(f.list.draws[1].transparent);
+  EXPECT_FALSE(f.list.draws[0].transparent);
+  // Without separateBackColor, both sides take the front fields: one draw, lit from both sides.
+  Flattened same = draws("<TwoSidedMaterial diffuseColor='1 0 0' backDiffuseColor='0 0 1'/>");
+  ASSERT_EQ(same.list.draws.size(), 1u);
+  EXPECT_EQ(same.list.draws[0].material->diffuseColor, glm::vec3(1, 0, 0));
+}
+
 TEST(MaterialsRender, BackMaterialColoursTheBackFaces) {
   REQUIRE_DEVICE(device);
   auto pixel = [&](const char* rotation) {

@@ -385,11 +385,14 @@ class Flattener {
                       .loc = shape.loc};
     // X3D 4 backMaterial: a solid FALSE shape is drawn twice, its front faces with `material`
     // and its back faces with `backMaterial` (X_ITE does the same in one pass).
-    if (appearance && appearance->backMaterial && !draw.solid &&
-        mesh.topology == Topology::Triangles) {
+    std::shared_ptr<x3d::MaterialNode> backMaterial =
+        !appearance                ? nullptr
+        : appearance->backMaterial ? appearance->backMaterial
+                                   : twoSidedBack(appearance->material.get());
+    if (backMaterial && !draw.solid && mesh.topology == Topology::Triangles) {
       Draw back = draw;
       x3d::Appearance backAppearance = *appearance;
-      backAppearance.material = appearance->backMaterial;
+      backAppearance.material = backMaterial;
       addAppearance(backAppearance, *shape.geometry, back);
       back.backFacesOnly = true;
       draw.solid = true;
@@ -400,6 +403,25 @@ class Flattener {
     }
     if (appearance) addAppearance(*appearance, *shape.geometry, draw);
     pushDraw(std::move(draw), mesh, std::move(origin));
+  }
+
+  // A TwoSidedMaterial's back faces with separateBackColor, as a Material of its back* fields.
+  static std::shared_ptr<x3d::MaterialNode> twoSidedBack(const x3d::MaterialNode* node) {
+    if (!node || node->typeName != "TwoSidedMaterial") return nullptr;
+    const auto& twoSided = static_cast<const x3d::TwoSidedMaterial&>(*node);
+    if (!twoSided.separateBackColor) return nullptr;
+    auto back = std::make_shared<x3d::Material>();
+    back->typeName = twoSided.typeName;  // its name and place in the file, for messages
+    back->kind = x3d::NodeKind::Material;
+    back->loc = twoSided.loc;
+    back->version = twoSided.version;
+    back->ambientIntensity = twoSided.backAmbientIntensity;
+    back->diffuseColor = twoSided.backDiffuseColor;
+    back->emissiveColor = twoSided.backEmissiveColor;
+    back->shininess = twoSided.backShininess;
+    back->specularColor = twoSided.backSpecularColor;
+    back->transparency = twoSided.backTransparency;
+    return back;
   }
 
   // The texCoord field's TextureCoordinateGenerator, if any; a mode vkx3d does not make is one

@@ -312,6 +312,7 @@ constexpr NodeKind kindOf() {
   else if constexpr (std::is_same_v<N, ScalarChaser>) return NodeKind::ScalarChaser;
   else if constexpr (std::is_same_v<N, TexCoordChaser2D>) return NodeKind::TexCoordChaser2D;
   else if constexpr (std::is_same_v<N, Script>) return NodeKind::Script;
+  else if constexpr (std::is_same_v<N, TwoSidedMaterial>) return NodeKind::Material;
   else if constexpr (std::is_same_v<N, MultiTexture>) return NodeKind::MultiTexture;
   else if constexpr (std::is_same_v<N, MultiTextureTransform>) return NodeKind::MultiTextureTransform;
   else if constexpr (std::is_same_v<N, MultiTextureCoordinate>) return NodeKind::MultiTextureCoordinate;

@@ -206,6 +206,18 @@ struct Material : MaterialNode {
   std::shared_ptr<Texture2DNode> ambientTexture, specularTexture, shininessTexture,
       occlusionTexture;
 };
+// X3D 3.2 12.4.6 (deprecated in X3D 4 for Appearance.backMaterial): a Material whose back
+// faces, with separateBackColor, take the back* fields (scene/flatten.cpp draws them as a
+// backMaterial). Its kind is Material's.
+struct TwoSidedMaterial : Material {
+  bool separateBackColor = false;
+  float backAmbientIntensity = 0.2f;
+  glm::vec3 backDiffuseColor{0.8f};
+  glm::vec3 backEmissiveColor{0.0f};
+  float backShininess = 0.2f;
+  glm::vec3 backSpecularColor{0.0f};
+  float backTransparency = 0.0f;
+};
 // X3D 4 12.4.8: not lit; the colour is emissiveColor (times emissiveTexture).
 struct UnlitMaterial : MaterialNode {
   glm::vec3 emissiveColor{1.0f};

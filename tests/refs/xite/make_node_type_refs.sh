@@ -25,6 +25,9 @@ render clip_plane clip_plane
 render layers layers
 render layers layers-flat --shading FLAT
 render point_properties point_properties
+# TwoSidedMaterial, PHONG only (X_ITE's FLAT leaves back faces unlit), the mode named: X_ITE's
+# default GOURAUD differs from it.
+render two_sided_material two_sided_material --shading PHONG
 # scenes/multi_texture.x3d (PHONG and FLAT: multi_texture.png, multi_texture-flat.png), each
 # mode named: X_ITE's default is GOURAUD, which for a Material of an X3D 3 file lights per
 # vertex and applies a MultiTexture after lighting (an X3D 4 file's, as this one, is lit per
