@@ -83,11 +83,13 @@ void main() {
   vec4 base = baseColor(draw, vertexColor, texCoord);
   bool lit = HAS_LIT && (draw.flags & (DRAW_LIT | DRAW_POINTS_LINES)) == DRAW_LIT;
   bool multiTextured = HAS_MULTI_TEXTURE && (draw.flags & DRAW_MULTI_TEXTURE) != 0u;
-  // X_ITE combines a MultiTexture with the colour before lighting, and in Gouraud with the
-  // lit colour (below). The neighbours' position and normal give a generator's derivatives.
+  // X_ITE combines a MultiTexture with the colour before lighting, and in Gouraud (a Material
+  // lit per vertex) with the lit colour (below). The neighbours' position and normal give a
+  // generator's derivatives.
   vec3 Nx = side * normalize(inWorldNormal + dNdx), Ny = side * normalize(inWorldNormal + dNdy);
   vec4 multiSpecular = vec4(lit && draw.model == MODEL_PHONG ? draw.specular.rgb : vec3(1.0), draw.diffuse.a);
-  if (multiTextured && !(lit && SHADING == SHADING_GOURAUD))
+  bool vertexLit = lit && SHADING == SHADING_GOURAUD && draw.model == MODEL_PHONG;
+  if (multiTextured && !vertexLit)
     base = multiTextureColor(draw, base, multiSpecular, inTexCoord, P, N, P + dPdx, Nx, P + dPdy, Ny);
   if (multiTextured) base.a = clamp(base.a, 0.0, 1.0);  // an ADD may pass 1
   // After every derivative above, as alphaMode MASK's discard below.

@@ -174,3 +174,16 @@ TEST(MultiTexture, TheProbeSaysWhatTheGpuDraws) {
     EXPECT_LE(std::max({gap.x, gap.y, gap.z}), 2) << probe::formatText(r, "box");
   }
 }
+
+TEST(MultiTexture, APhysicalMaterialCombinesBeforeLightingInEveryMode) {
+  REQUIRE_DEVICE(device);
+  // Lit per pixel in every mode (X_ITE has no per-vertex physical lighting): a black REPLACE
+  // stage leaves the white base colour black in GOURAUD too.
+  Flattened f = flattenXml(box("<MultiTexture mode='\"REPLACE\"'><PixelTexture image='1 1 3 0x000000'/></MultiTexture>",
+                               "<PhysicalMaterial baseColor='1 1 1' metallic='0' roughness='1'/>"));
+  Flattened plain = flattenXml(box("", "<PhysicalMaterial baseColor='1 1 1' metallic='0' roughness='1'/>"));
+  for (gpu::Shading shading : {gpu::Shading::Phong, gpu::Shading::Gouraud, gpu::Shading::Flat}) {
+    EXPECT_LT(pixelAt(render(*device, f.list, 32, 32, shading, 1), 16, 16).g, 20);
+    EXPECT_GT(pixelAt(render(*device, plain.list, 32, 32, shading, 1), 16, 16).g, 100) << "the test's premise";
+  }
+}
