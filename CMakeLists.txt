@@ -36,13 +36,13 @@ endif()
 
 # Sources of the layers without Vulkan (base, image, x3d, scene): the libraries below and the
 # fuzz target build them.
-set(VKX3D_BASE_SOURCES src/base/huge_pages.cpp src/base/url_resolver.cpp)
+set(VKX3D_BASE_SOURCES src/base/data_url.cpp src/base/huge_pages.cpp src/base/url_resolver.cpp)
 set(VKX3D_IMAGE_SOURCES
   src/image/png.cpp src/image/png_encode.cpp src/image/deflate_runs.cpp src/image/icc.cpp
   src/image/mipmaps.cpp src/image/compare.cpp src/image/font.cpp src/image/sheet.cpp)
 set(VKX3D_SCENE_SOURCES
   src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp src/x3d/node_tables.cpp
-  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
+  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/gltf_front_end.cpp src/x3d/gltf_accessors.cpp src/x3d/gltf_animations.cpp src/x3d/gltf_materials.cpp src/x3d/gltf_tree.cpp src/x3d/tiny_gltf.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
   src/x3d/scene_builder_protos.cpp src/x3d/scene_builder_inline.cpp
   src/x3d/script_node.cpp src/x3d/scene_builder_script.cpp src/x3d/xml_writer.cpp
   src/scene/geometry.cpp src/scene/grouping.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
@@ -76,6 +76,7 @@ if(VKX3D_FUZZ)
   pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
   find_package(Freetype REQUIRED)
   find_package(nlohmann_json 3.10 REQUIRED)
+  find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${VKX3D_BASE_SOURCES} ${VKX3D_IMAGE_SOURCES}
                  ${VKX3D_SCENE_SOURCES} $<TARGET_OBJECTS:vkx3d_duktape>)
@@ -102,6 +103,7 @@ pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
 # Text: glyph outlines (libfreetype-dev); the fonts themselves are read at run time.
 find_package(Freetype REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # the JSON front end (header only)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # the glTF front end (libtinygltf-dev)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
 # Shaders: GLSL -> SPIR-V -> C header (uint32_t array) in the build tree, at build time.

@@ -5,7 +5,7 @@
 # make test-asan : every test again, built with AddressSanitizer + UBSan (in build-asan)
 # make test-tsan : the tests without a device again, built with ThreadSanitizer (in build-tsan)
 # make fuzz : the libFuzzer target over parse/animate/flatten for FUZZ_SECONDS (needs clang),
-#             then over the ClassicVRML and JSON front ends for FUZZ_FRONT_END_SECONDS each
+#             then over the ClassicVRML, JSON and glTF front ends for FUZZ_FRONT_END_SECONDS each
 # make bench : vkx3d, view3dscene and the floor side by side on the issue-8 cases (not in CI)
 # make bench-scaling : vkx3d's end-to-end time against triangle count and resolution
 BUILD    ?= build
@@ -13,7 +13,7 @@ JOBS     ?= $(shell nproc)
 PACKAGES := cmake ninja-build g++ make pkg-config \
             mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers glslang-tools spirv-tools \
             libglm-dev libglfw3-dev libtinyxml2-dev libstb-dev libgtest-dev zlib1g-dev xvfb xauth xdotool \
-            liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra nlohmann-json3-dev duktape-dev \
+            liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra nlohmann-json3-dev libtinygltf-dev duktape-dev \
             python3-dev python3-venv
 
 ASAN_BUILD   ?= build-asan
@@ -106,7 +106,7 @@ test-tsan: deps
 
 # clang is only needed here, so `make test` does not install it.
 deps-fuzz:
-	@$(MAKE) --no-print-directory deps PACKAGES="clang nlohmann-json3-dev duktape-dev libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
+	@$(MAKE) --no-print-directory deps PACKAGES="clang nlohmann-json3-dev libtinygltf-dev duktape-dev libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
 
 # New inputs go to $(FUZZ_BUILD)/corpus, findings (crash-*, timeout-*, oom-*) to
 # $(FUZZ_BUILD)/findings/; libFuzzer exits non-zero on a finding, so this target fails.
@@ -126,6 +126,14 @@ fuzz: deps-fuzz
 	$(FUZZ_BUILD)/fuzz_scene -max_total_time=$(FUZZ_FRONT_END_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	  -max_len=65536 -dict=tests/fuzz/x3d.dict -print_final_stats=1 \
 	  -artifact_prefix=$(FUZZ_BUILD)/findings/json- $(FUZZ_BUILD)/corpus-json tests/encodings/json
+	@mkdir -p $(FUZZ_BUILD)/corpus-gltf $(FUZZ_BUILD)/seeds-gltf
+	cp tests/bad/gltf_*.gltf $(FUZZ_BUILD)/seeds-gltf/
+	-cp $(CURDIR)/../shared/gltf/Box/Box.glb $(CURDIR)/../shared/gltf/AnimatedTriangle/AnimatedTriangle.gltf \
+	  $(CURDIR)/../shared/gltf/SimpleSkin/SimpleSkin.gltf $(CURDIR)/../shared/gltf/BoxAnimated/BoxAnimated.glb \
+	  $(FUZZ_BUILD)/seeds-gltf/ 2>/dev/null
+	$(FUZZ_BUILD)/fuzz_scene -max_total_time=$(FUZZ_FRONT_END_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  -max_len=65536 -dict=tests/fuzz/x3d.dict -print_final_stats=1 \
+	  -artifact_prefix=$(FUZZ_BUILD)/findings/gltf- $(FUZZ_BUILD)/corpus-gltf $(FUZZ_BUILD)/seeds-gltf
 
 floor: configure
 	cmake -S $(FLOOR_SRC) -B $(BUILD)/floor -G Ninja -DCMAKE_BUILD_TYPE=Release

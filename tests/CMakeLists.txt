@@ -8,10 +8,10 @@ get_filename_component(REFS_DIR ${CMAKE_SOURCE_DIR}/../shared/refs ABSOLUTE)
 # parsing and triangulation); lavapipe is not instrumented, so its threads would only add
 # noise. Every other build runs them all.
 set(CPU_TESTS fields long_attributes parser encodings options world url_root grouping inline prototypes geometry
-    geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer events scripts sensors drag_sensors key_sensors xml_writer shadows pixel_texture layers)
+    geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer events scripts sensors drag_sensors key_sensors xml_writer shadows pixel_texture layers gltf)
 set(DEVICE_TESTS appearance materials render conformance cli animation probe tools window
     bad_input instancing batch shader_features encoding_render tone_mapping oit cube_captures environment_light
-    line_properties clip_plane layer_render point_properties multi_texture)
+    line_properties clip_plane layer_render point_properties multi_texture gltf_conformance)
 if(VKX3D_TSAN)
   set(DEVICE_TESTS)
 endif()

@@ -216,3 +216,13 @@ TEST(Flatten, TextureCoordinatesAreMadeOnlyForTexturedDraws) {
     }
   }
 }
+
+// X3D 23.4.4: the near plane is avatarSize[0] / 2 and the far one visibilityLimit (0: none).
+TEST(Flatten, NavigationInfoSetsTheNearAndFarPlanes) {
+  DrawList plain = flattenXml(kTri);
+  EXPECT_FLOAT_EQ(plain.camera.zNear, 0.125f);
+  EXPECT_FLOAT_EQ(plain.camera.zFar, 1e5f);
+  DrawList small = flattenXml(std::string("<NavigationInfo avatarSize='0.002 1.6 0.75' visibilityLimit='0.5'/>") + kTri);
+  EXPECT_FLOAT_EQ(small.camera.zNear, 0.001f);
+  EXPECT_FLOAT_EQ(small.camera.zFar, 0.5f);
+}

@@ -44,7 +44,7 @@ TEST(Options, HelpListsEveryOptionAndABatchLineTakesTheMarkedOnes) {
     EXPECT_EQ(refused, !option.perScene) << line.error;
     perScene += option.perScene;
   }
-  EXPECT_EQ(perScene, 19) << "-w --width -h --height --size --shading --msaa --headlight "
+  EXPECT_EQ(perScene, 20) << "-w --width -h --height --size --shading --msaa --view-all --headlight "
                              "--tone-mapping --background --oit --exposure --texture-filter --time --step --frames "
                              "--fps --max-triangles --max-instances";
   const char* unknown[] = {"vkx3d", "--bogus"};

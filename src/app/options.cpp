@@ -135,6 +135,10 @@ const std::vector<OptionSpec>& optionTable() {
        }},
       {{"--probe-json"}, "", "print the probes as JSON", false,
        [](O& o, S, S) { return o.probeJson = true, std::string(); }},
+      {{"--view-all"}, "", "move the bound Viewpoint back along its direction until the\n"
+       "whole scene fits the view (a glTF model without a camera is\n"
+       "framed so by itself)", true,
+       [](O& o, S, S) { return o.viewAll = true, std::string(); }},
       {{"--headlight"}, "on|off", "override the scene's NavigationInfo headlight", true,
        [](O& o, S option, S v) {
          if (v != "on" && v != "off") return needsOneOf(option, "on or off", v);
@@ -494,5 +498,6 @@ scene::WorldSettings worldSettings(const Options& o) {
           .step = o.step,
           .viewport = {o.width, o.height},
           .flattensAgain = !o.offscreen || o.frames > 1,
-          .urls = o.root.empty() ? base::UrlResolver() : base::UrlResolver(o.root)};
+          .urls = o.root.empty() ? base::UrlResolver() : base::UrlResolver(o.root),
+          .viewAll = o.viewAll};
 }

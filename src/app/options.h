@@ -28,6 +28,7 @@ struct Options {
   vkx3d::Shading shading = vkx3d::Shading::Phong;
   uint32_t msaa = 4;
   std::optional<bool> headlight;  // --headlight on|off overrides NavigationInfo
+  bool viewAll = false;           // --view-all: the camera frames the scene's bounds
   vkx3d::ToneMapping toneMapping = vkx3d::ToneMapping::None;  // --tone-mapping
   float exposure = 1.0f;                                      // --exposure
   bool transparentBackground = false;  // --background transparent: RGBA PNGs, alpha 0 where no surface

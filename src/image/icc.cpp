@@ -15,7 +15,7 @@ uint32_t bigEndian32(const uint8_t* p) {
 
 // PNG: the iCCP chunk holds a name, a 0 byte, the compression method (0) and zlib data. An
 // sRGB chunk says the data is sRGB whatever else is there.
-std::vector<uint8_t> pngProfile(const std::vector<uint8_t>& f) {
+std::vector<uint8_t> pngProfile(std::span<const uint8_t> f) {
   size_t at = 8;
   std::vector<uint8_t> profile;
   while (at + 12 <= f.size()) {
@@ -43,7 +43,7 @@ std::vector<uint8_t> pngProfile(const std::vector<uint8_t>& f) {
 }
 
 // JPEG: APP2 segments "ICC_PROFILE\0" + sequence number + count + a piece of the profile.
-std::vector<uint8_t> jpegProfile(const std::vector<uint8_t>& f) {
+std::vector<uint8_t> jpegProfile(std::span<const uint8_t> f) {
   std::vector<uint8_t> profile;
   size_t at = 2;
   while (at + 4 <= f.size() && f[at] == 0xFF) {
@@ -61,7 +61,7 @@ std::vector<uint8_t> jpegProfile(const std::vector<uint8_t>& f) {
 
 }  // namespace
 
-std::vector<uint8_t> embeddedIccProfile(const std::vector<uint8_t>& file) {
+std::vector<uint8_t> embeddedIccProfile(std::span<const uint8_t> file) {
   static const uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   if (file.size() > 8 && std::memcmp(file.data(), kPng, 8) == 0) return pngProfile(file);
   if (file.size() > 4 && file[0] == 0xFF && file[1] == 0xD8) return jpegProfile(file);

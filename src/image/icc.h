@@ -3,12 +3,13 @@
 // sRGB chunk, the bytes are taken as sRGB already.
 #pragma once
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace image {
 
 // The embedded RGB ICC profile of a PNG or JPEG file, or empty.
-std::vector<uint8_t> embeddedIccProfile(const std::vector<uint8_t>& file);
+std::vector<uint8_t> embeddedIccProfile(std::span<const uint8_t> file);
 
 // Converts RGBA8 texels from `profile` to sRGB in place; false (texels untouched) when the
 // profile is unusable.

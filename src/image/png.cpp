@@ -116,6 +116,14 @@ std::optional<Texels> readTexels(const std::string& path, std::string* why) {
     return std::nullopt;
   }
   std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return decodeTexels(file, why);
+}
+
+std::optional<Texels> decodeTexels(std::span<const uint8_t> file, std::string* why) {
+  if (file.size() > size_t(INT32_MAX)) {  // stb's length is an int
+    if (why) *why = "larger than 2 GiB";
+    return std::nullopt;
+  }
   int w = 0, h = 0, channels = 0;
   stbi_uc* data = stbi_load_from_memory(file.data(), int(file.size()), &w, &h, &channels, 4);
   if (!data) {

@@ -1,5 +1,6 @@
 #pragma once
 #include <optional>
+#include <span>
 #include <string>
 
 #include "image/image.h"
@@ -25,5 +26,7 @@ struct Texels {
 };
 // nullopt with `why` set when the file cannot be read or decoded.
 std::optional<Texels> readTexels(const std::string& path, std::string* why);
+// The same for a file's bytes already in memory (a data: url, an image inside a .glb).
+std::optional<Texels> decodeTexels(std::span<const uint8_t> file, std::string* why);
 
 }  // namespace image

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "scene/drawlist.h"
 
@@ -14,5 +15,14 @@ glm::mat4 clipFromView(const Camera& camera, uint32_t width, uint32_t height);
 
 // Vertical field of view for a viewport of width x height.
 float verticalFieldOfView(float fieldOfView, uint32_t width, uint32_t height);
+
+// The world-space box around every draw (each mesh's box through its transform); nullopt
+// when nothing is drawn.
+std::optional<Bounds> drawBounds(const DrawList& list);
+
+// `camera` moved along its own viewing direction until the sphere around `box` fits its
+// fieldOfView (an orthographic one: its box grown to the sphere), looking at the box's
+// centre, with the near and far planes around the sphere. The orientation is kept.
+Camera framedToBounds(const Camera& camera, const Bounds& box);
 
 }  // namespace scene

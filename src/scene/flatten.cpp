@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "scene/background_binding.h"
+#include "scene/camera.h"
 #include "scene/clip_planes.h"
 #include "scene/environment_light.h"
 #include "scene/geometry.h"
@@ -651,11 +652,17 @@ DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,
   if (const x3d::NavigationInfo* info = flattener->navigationInfo) {
     out.navigation = navigationType(info->type);
     out.navigationSpeed = info->speed;
+    // X3D 23.4.4; X_ITE does the same. A model a centimetre across is clipped away by the
+    // default near plane (0.125 m) unless its NavigationInfo says how small the avatar is.
+    if (!info->avatarSize.empty() && info->avatarSize[0] > 0.0f) out.camera.zNear = info->avatarSize[0] / 2.0f;
+    if (info->visibilityLimit > 0.0f) out.camera.zFar = std::max(info->visibilityLimit, out.camera.zNear * 2.0f);
   }
   for (Draw& draw : out.draws)
     draw.lights.insert(draw.lights.end(), flattener->globalLights.begin(),
                        flattener->globalLights.end());
   takeEnvironmentLight(out.draws);
+  if (options.viewAll || (scene.frameByBounds && out.viewpoints.empty()))
+    if (std::optional<Bounds> box = drawBounds(out)) out.camera = framedToBounds(out.camera, *box);
   return out;
 }
 

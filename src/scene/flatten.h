@@ -40,6 +40,9 @@ struct FlattenOptions {
   uint64_t maxInstances = 2'000'000;
   // Where ImageTexture urls and FontStyle font files may be read from (--root).
   base::UrlResolver urls;
+  // --view-all: the camera moved back along its own direction until the scene's bounds fit
+  // the view (as x3d-image -a); also done for a Scene::frameByBounds file without Viewpoints.
+  bool viewAll = false;
 };
 
 DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/data_url.h"
 #include "image/png.h"
 #include "scene/texture_sampling.h"
 
@@ -13,27 +14,34 @@ std::optional<Texture> loadTexture(const x3d::ImageTexture& node, const std::str
                                    const base::UrlResolver& urls, x3d::Diagnostics& diag) {
   std::string tried;
   for (const std::string& url : node.url) {
-    // Only local files: vkx3d never fetches from the network, and says so.
-    base::ResolvedUrl path = urls.resolve(url, sceneFile);
-    std::string why = path.why(urls.rootShown());
-    if (path.ok()) {
-      if (auto texels = image::readTexels(path.path, &why)) {
-        // X3D puts t = 0 at the bottom of the image; Vulkan's first row is v = 0.
-        const size_t row = size_t(texels->width) * 4;
-        for (uint32_t y = 0; y < texels->height / 2; ++y)
-          std::swap_ranges(texels->rgba.begin() + y * row, texels->rgba.begin() + (y + 1) * row,
-                           texels->rgba.end() - (y + 1) * row);
-        Texture t{.width = texels->width,
-                  .height = texels->height,
-                  .channels = texels->channels,
-                  .rgba = std::move(texels->rgba)};
-        t.sampling = textureSampling(node, t.width, t.height, diag);
-        for (size_t i = 3; i < t.rgba.size() && !t.translucent; i += 4)
-          t.translucent = t.rgba[i] != 255;
-        return t;
-      }
+    // Only local files and data: urls: vkx3d never fetches from the network, and says so.
+    std::optional<image::Texels> texels;
+    std::string why;
+    if (base::isDataUrl(url)) {
+      if (auto bytes = base::decodeDataUrl(url, nullptr, &why)) texels = image::decodeTexels(*bytes, &why);
+    } else if (base::ResolvedUrl path = urls.resolve(url, sceneFile); path.ok()) {
+      texels = image::readTexels(path.path, &why);
+    } else {
+      why = path.why(urls.rootShown());
     }
-    tried += (tried.empty() ? "" : "; ") + ("'" + url + "': " + why);
+    if (texels) {
+      // X3D puts t = 0 at the bottom of the image; Vulkan's first row is v = 0.
+      const size_t row = size_t(texels->width) * 4;
+      for (uint32_t y = 0; y < texels->height / 2; ++y)
+        std::swap_ranges(texels->rgba.begin() + y * row, texels->rgba.begin() + (y + 1) * row,
+                         texels->rgba.end() - (y + 1) * row);
+      Texture t{.width = texels->width,
+                .height = texels->height,
+                .channels = texels->channels,
+                .rgba = std::move(texels->rgba)};
+      t.sampling = textureSampling(node, t.width, t.height, diag);
+      for (size_t i = 3; i < t.rgba.size() && !t.translucent; i += 4)
+        t.translucent = t.rgba[i] != 255;
+      return t;
+    }
+    // A data: url is shown by its start, not its whole (often megabytes of) base64.
+    const std::string shown = base::isDataUrl(url) && url.size() > 40 ? url.substr(0, 32) + "..." : url;
+    tried += (tried.empty() ? "" : "; ") + ("'" + shown + "': " + why);
   }
   // A Background face's stand-in node names its field ("Background frontUrl").
   const std::string what = "<" + std::string(node.typeName.empty() ? "ImageTexture" : node.typeName) + ">";

@@ -64,7 +64,8 @@ FlattenOptions World::flattenOptions(const std::unordered_set<const x3d::Node*>*
           .viewer = viewer_,
           .maxTriangles = settings_.maxTriangles,
           .maxInstances = settings_.maxInstances,
-          .urls = settings_.urls};
+          .urls = settings_.urls,
+          .viewAll = settings_.viewAll};
 }
 
 WorldUpdate World::flattenAgain(const std::unordered_set<const x3d::Node*>* changed) {

@@ -37,6 +37,7 @@ struct WorldSettings {
   bool flattensAgain = true;
   // Where the files the scene names (Inline, textures, fonts...) may be read from (--root).
   base::UrlResolver urls;
+  bool viewAll = false;  // FlattenOptions::viewAll (--view-all)
 };
 
 // What a flatten after the first did.

@@ -10,6 +10,7 @@
 
 #include "base/huge_pages.h"
 #include "x3d/classic_front_end.h"
+#include "x3d/gltf_front_end.h"
 #include "x3d/json_front_end.h"
 #include "x3d/xml_front_end.h"
 
@@ -83,7 +84,8 @@ Encoding encodingOf(std::string_view bytes) {
 }
 
 std::optional<syntax::Document> readDocument(std::string&& text, const std::string& fileName,
-                                             Diagnostics& diagnostics, Severity severity) {
+                                             const base::UrlResolver& urls, Diagnostics& diagnostics,
+                                             Severity severity) {
   auto refuse = [&](std::string message) -> std::optional<syntax::Document> {
     diagnostics.add({fileName, 1}, severity, std::move(message));
     return std::nullopt;
@@ -103,10 +105,14 @@ std::optional<syntax::Document> readDocument(std::string&& text, const std::stri
     case Encoding::Vrml97:
       return readClassic(std::move(text), fileName, diagnostics, severity, true);
     case Encoding::Glb:
-      return refuse("this is binary glTF (.glb), not X3D; vkx3d does not read glTF yet");
+      return readGltf(std::move(text), fileName, urls, diagnostics, severity);
     case Encoding::Vrml1:
       return refuse("this file is VRML 1.0, which neither X3D nor vkx3d reads");
     case Encoding::Json:
+      // Every X3D JSON file has the key "X3D"; a glTF file has "asset" and (nearly always)
+      // not that string, so the cheap test spares parsing a large .gltf twice.
+      if (text.find("\"X3D\"") == std::string::npos && text.find("\"asset\"") != std::string::npos)
+        return readGltf(std::move(text), fileName, urls, diagnostics, severity);
       return readJson(std::move(text), fileName, diagnostics, severity);
     default:  // XML, or what tinyxml2 will say is not XML
       return readXml(std::move(text), fileName, diagnostics, severity);

@@ -1,11 +1,12 @@
 // Reading a scene file into the neutral tree (syntax.h): the bytes decide which front end
 // reads them, whatever the file's name: XML (xml_front_end), ClassicVRML and VRML 97
-// (classic_front_end), JSON (json_front_end); gzip is inflated first. VRML 1.0 is recognised
+// (classic_front_end), JSON (json_front_end), glTF (gltf_front_end); gzip is inflated first. VRML 1.0 is recognised
 // and refused with a message that says it is VRML 1.0.
 #pragma once
 #include <optional>
 #include <string>
 
+#include "base/url_resolver.h"
 #include "x3d/diagnostics.h"
 #include "x3d/syntax.h"
 
@@ -19,14 +20,15 @@ inline constexpr int kMaxNodeNesting = 250;
 // The encodings a file's first bytes show (after a UTF-8 byte order mark and white space):
 // "<" XML; "#X3D" ClassicVRML; "#VRML V2.0" VRML 97; "#VRML V1.0" VRML 1.0; "{" JSON;
 // 1f 8b gzip.
-// "glTF" binary glTF (.glb), refused for now.
+// "glTF" binary glTF (.glb); JSON without an "X3D" key is taken as glTF (.gltf).
 enum class Encoding { Xml, ClassicVrml, Vrml97, Vrml1, Json, Gzip, Glb, Unknown };
 Encoding encodingOf(std::string_view bytes);
 
 // `text` (used up) as a tree; nullopt, with a diagnostic of `severity` naming `fileName`,
-// when it is not a scene this front end can read.
+// when it is not a scene this front end can read. `urls` reads the files a glTF file names.
 std::optional<syntax::Document> readDocument(std::string&& text, const std::string& fileName,
-                                             Diagnostics& diagnostics, Severity severity);
+                                             const base::UrlResolver& urls, Diagnostics& diagnostics,
+                                             Severity severity);
 
 // Reads a scene file within the size limits; false (with a diagnostic) if it cannot.
 bool readSceneFile(const std::string& path, std::string& text, Diagnostics& diagnostics,

@@ -32,9 +32,6 @@ class JsonReader {
   explicit JsonReader(JsonFile& file) : file_(file) {}
 
   syntax::Element read(const Json& document) {
-    // glTF is JSON too (an Inline of a .gltf): named, as vkx3d does not read it yet.
-    if (document.is_object() && document.contains("asset") && !document.contains("X3D"))
-      throw JsonError{0, "this is glTF (JSON with an \"asset\" object), not X3D; vkx3d does not read glTF yet"};
     if (!document.is_object() || !document.contains("X3D") || !document["X3D"].is_object())
       throw JsonError{0, "an X3D JSON document is an object with an \"X3D\" object; this one has none"};
     return element("X3D", document["X3D"], -1);  // -1: the Scene is 0, its nodes count from 1, as in classic

@@ -498,6 +498,10 @@ struct NavigationInfo : Node {
   bool headlight = true;
   std::vector<std::string> type{"EXAMINE", "ANY"};
   float speed = 1.0f;  // metres per second (WALK, FLY)
+  // X3D 23.4.4: the near clipping plane is avatarSize[0] / 2 away, the far one visibilityLimit
+  // (0: as far as the renderer goes); scene/flatten.cpp sets Camera::zNear and zFar by them.
+  std::vector<float> avatarSize{0.25f, 1.6f, 0.75f};
+  float visibilityLimit = 0.0f;
 };
 
 // X3D 11.4.1: keeps what lies where plane . (x y z 1) >= 0 in its own coordinates, of the
@@ -593,6 +597,9 @@ struct Scene {
   // DEF name -> node (the last DEF of a name, as later USEs see it): what ROUTEs, Inline
   // IMPORT/EXPORT and tools address nodes by.
   std::unordered_map<std::string, NodePtr> defs;
+  // The file asks to be framed by its bounds when it binds no Viewpoint (a glTF model
+  // without a camera: syntax::Document::frameByBounds); flatten() then does so.
+  bool frameByBounds = false;
 };
 
 }  // namespace x3d

@@ -16,9 +16,10 @@ ParseResult parseText(std::string&& text, const std::string& fileName, const Par
   ParseResult result;
   result.scene.file = fileName;
   std::optional<syntax::Document> document =
-      detail::readDocument(std::move(text), fileName, result.diagnostics, Severity::Error);
+      detail::readDocument(std::move(text), fileName, options.urls, result.diagnostics, Severity::Error);
   if (!document) return result;
   detail::SceneBuilder(result.diagnostics, options.urls).build(*document, result.scene);
+  result.scene.frameByBounds = document->frameByBounds;
   return result;
 }
 

@@ -231,6 +231,34 @@ NodePtr SceneBuilder::resolveUse(const syntax::Element& e, const char* use) {
   return it->second;
 }
 
+namespace {
+
+// A front end's binary numbers (syntax::Numbers) as a value of `type`, or nullopt when they do
+// not make one (a count that is not a whole number of tuples, floats for an MFInt32).
+std::optional<FieldValue> fieldValueOf(FieldType type, const syntax::Numbers& n) {
+  auto tuples = [&](auto tag, size_t width) -> std::optional<FieldValue> {
+    using T = decltype(tag);
+    if (!n.floats || n.count % width != 0) return std::nullopt;
+    std::vector<T> out(n.count / width);
+    if (n.count > 0) std::memcpy(out.data(), n.floats, n.count * sizeof(float));  // (out.data() may be null)
+    return FieldValue(std::move(out));
+  };
+  switch (type) {
+    case FieldType::MFInt32:
+      if (!n.ints) return std::nullopt;
+      return FieldValue(std::vector<int32_t>(n.ints, n.ints + n.count));
+    case FieldType::MFFloat: return tuples(float{}, 1);
+    case FieldType::MFVec2f: return tuples(glm::vec2{}, 2);
+    case FieldType::MFVec3f:
+    case FieldType::MFColor: return tuples(glm::vec3{}, 3);
+    case FieldType::MFColorRGBA:
+    case FieldType::MFRotation: return tuples(glm::vec4{}, 4);
+    default: return std::nullopt;
+  }
+}
+
+}  // namespace
+
 void SceneBuilder::parseFields(const syntax::Element& e, const NodeType& type, Node& node) {
   for (const syntax::Attribute& a : e.attributes) {
     std::string_view name = a.name;
@@ -241,6 +269,12 @@ void SceneBuilder::parseFields(const syntax::Element& e, const NodeType& type, N
       warn(e, "field '" + std::string(name) + "' of <" + e.name + "> is " +
                   (binding->access == Access::OutputOnly ? "outputOnly" : "inputOnly") +
                   ": only events set it; ignored");
+    } else if (binding != type.fields.end() && a.numbers.given()) {
+      if (std::optional<FieldValue> value = fieldValueOf(binding->type, a.numbers); value && binding->set)
+        binding->set(node, *value);
+      else
+        warn(e, "field '" + std::string(name) + "' of <" + e.name + ">: " + std::to_string(a.numbers.count) +
+                    " numbers do not make a " + std::string(fieldTypeName(binding->type)) + "; default kept");
     } else if (binding != type.fields.end()) {
       std::string scaled;
       std::string err = binding->parse(node, inDefaultUnits(type, *binding, a.value, scaled));

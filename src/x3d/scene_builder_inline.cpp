@@ -36,7 +36,7 @@ const syntax::Element* SceneBuilder::loadDocument(const syntax::Element& from, c
     warn(from, std::string(what) + ": '" + path + "' could not be read");
     return nullptr;
   }
-  std::optional<syntax::Document> document = readDocument(std::move(text), path, diag_, Severity::Warning);
+  std::optional<syntax::Document> document = readDocument(std::move(text), path, urls_, diag_, Severity::Warning);
   if (!document) {
     warn(from, std::string(what) + ": '" + path + "' is not a scene vkx3d can read");
     return nullptr;

@@ -10,6 +10,7 @@
 // Script (XML's CDATA, JSON's "#sourceCode") is the attribute "#sourceCode", and the line it
 // starts on "#sourceLine" (decimal digits).
 #pragma once
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <string_view>
@@ -17,9 +18,22 @@
 
 namespace x3d::syntax {
 
+// Numbers a front end holds already, as binary (glTF's accessors): the value of an MF field
+// of floats (MFFloat, MFVec2f, MFVec3f, MFColor, MFColorRGBA, MFRotation: `floats`, every
+// component in order) or of MFInt32 (`ints`), given without a round trip through text,
+// which would cost more than the rest of reading a large mesh. The attribute's text is then
+// empty. Only for files without UNIT statements (the SceneBuilder scales text, not these).
+struct Numbers {
+  const float* floats = nullptr;
+  const int32_t* ints = nullptr;
+  size_t count = 0;
+  bool given() const { return floats || ints; }
+};
+
 struct Attribute {
   const char* name = "";
   std::string_view value;  // NUL-terminated: value.data()[value.size()] == '\0'
+  Numbers numbers;         // given by a front end instead of the text (see above)
 };
 
 struct Element;
@@ -92,6 +106,9 @@ inline bool isStatement(std::string_view name) {
 struct Document {
   Element root;  // <X3D>
   std::shared_ptr<const void> storage;
+  // A model that brings no camera of its own (glTF without one in its scene): opened by
+  // itself, it is framed by its bounds rather than seen from X3D's default Viewpoint.
+  bool frameByBounds = false;
 };
 
 }  // namespace x3d::syntax

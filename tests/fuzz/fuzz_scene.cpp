@@ -3,7 +3,8 @@
 // and run once per front end: XML seeded with scenes/ and tests/bad/; ClassicVRML with
 // VKX3D_FUZZ_ENCODING=classic, every input behind a "#X3D V4.0 utf8" line so that no mutation
 // leaves the classic reader, seeded with tests/encodings/classic and vrml97; JSON seeded with
-// tests/encodings/json. A crash, a sanitizer report, a timeout or running out of memory is a
+// tests/encodings/json; glTF seeded with tests/bad/gltf_* and a few of ../shared/gltf's models
+// (.gltf and .glb: the bytes pick the front end). A crash, a sanitizer report, a timeout or running out of memory is a
 // finding: each one becomes a case in tests/bad/cases.txt.
 #include <cstddef>
 #include <cstdint>
