@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Generated benchmark scenes, each with its twin for the floor (../shared/tools/floor).
 
-  make_mesh.py grid TRIANGLES OUT.x3d OUT.raw [OUT.x3dv]
+  make_mesh.py grid TRIANGLES OUT.x3d OUT.raw [OUT.x3dv [OUT.glb]]
       A wavy grid of about TRIANGLES triangles as one IndexedFaceSet (faceted: creaseAngle 0),
       and the same triangles as the floor's --obj-raw file (float32 xyz, 9 per triangle), so
       both programs are given the same mesh; the scene's OrthoViewpoint frames it as the floor
       does, so both also cover the same pixels. OUT.x3dv: the same scene in ClassicVRML, the
-      same numbers in the same text (bench/encodings.py reads both).
+      same numbers in the same text (bench/encodings.py reads both). OUT.glb: the same mesh as
+      binary glTF (the points as float32, indices as uint32, no normals: flat, as creaseAngle
+      0 is), with an orthographic camera where the OrthoViewpoint is.
   make_mesh.py uses COUNT USES.x3d ONE_MESH.x3d ONE_MESH.raw
       COUNT Transforms in a grid, each USE-ing one DEF'd Box; and one IndexedFaceSet holding
       the same triangles (12 per box, at the same places), plus its raw twin.
@@ -92,6 +94,44 @@ def grid_classic(triangles, path):
         out.write("]\ncoord Coordinate { point [\n")
         out.writelines(grid_point_rows(nx, ny))
         out.write("] } } }\n")
+
+
+def grid_glb(triangles, path):
+    import json
+    nx, ny = grid_size(triangles)
+    lo, hi = grid_bounds(nx, ny)
+    view = floor_view(lo, hi)
+    position = [float(v) for v in view.split('position="')[1].split('"')[0].split()]
+    fov = [float(v) for v in view.split('fieldOfView="')[1].split('"')[0].split()]
+    # The XML's numbers (%.5f), so that both files hold the same points.
+    points = [float("%.5f" % c) for j in range(ny + 1) for i in range(nx + 1) for c in grid_point(i, j, nx, ny)]
+    index = []
+    for j in range(ny):
+        for i in range(nx):
+            a = j * (nx + 1) + i
+            index += [a, a + 1, a + nx + 2, a, a + nx + 2, a + nx + 1]
+    binary = struct.pack("<%df" % len(points), *points) + struct.pack("<%dI" % len(index), *index)
+    gltf = {
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1]}],
+        "nodes": [{"mesh": 0}, {"camera": 0, "translation": position}],
+        "cameras": [{"type": "orthographic",
+                     "orthographic": {"xmag": fov[2], "ymag": fov[3], "znear": 0.01, "zfar": 1000}}],
+        "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.6, 0.3, 1], "metallicFactor": 0}}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+        "buffers": [{"byteLength": len(binary)}],
+        "bufferViews": [{"buffer": 0, "byteLength": len(points) * 4},
+                        {"buffer": 0, "byteOffset": len(points) * 4, "byteLength": len(index) * 4}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": len(points) // 3, "type": "VEC3",
+             "min": [min(points[k::3]) for k in range(3)], "max": [max(points[k::3]) for k in range(3)]},
+            {"bufferView": 1, "componentType": 5125, "count": len(index), "type": "SCALAR"}],
+    }
+    text = json.dumps(gltf).encode()
+    text += b" " * (-len(text) % 4)
+    with open(path, "wb") as out:
+        out.write(struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(text) + 8 + len(binary)))
+        out.write(struct.pack("<I4s", len(text), b"JSON") + text)
+        out.write(struct.pack("<I4s", len(binary), b"BIN\0") + binary)
 
 
 def grid(triangles, x3d_path, raw_path):
@@ -185,10 +225,12 @@ def uses(count, uses_path, mesh_path, raw_path):
 
 
 def main(argv):
-    if len(argv) in (5, 6) and argv[1] == "grid":
+    if len(argv) in (5, 6, 7) and argv[1] == "grid":
         n = grid(int(argv[2]), argv[3], argv[4])
-        if len(argv) == 6:
+        if len(argv) >= 6:
             grid_classic(int(argv[2]), argv[5])
+        if len(argv) == 7:
+            grid_glb(int(argv[2]), argv[6])
     elif len(argv) == 6 and argv[1] == "uses":
         n = uses(int(argv[2]), argv[3], argv[4], argv[5])
     else:
