@@ -42,7 +42,7 @@ set(VKX3D_IMAGE_SOURCES
   src/image/mipmaps.cpp src/image/compare.cpp src/image/font.cpp src/image/sheet.cpp)
 set(VKX3D_SCENE_SOURCES
   src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp src/x3d/node_tables.cpp
-  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/gltf_front_end.cpp src/x3d/gltf_accessors.cpp src/x3d/gltf_animations.cpp src/x3d/gltf_materials.cpp src/x3d/gltf_tree.cpp src/x3d/tiny_gltf.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
+  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/gltf_front_end.cpp src/x3d/gltf_accessors.cpp src/x3d/gltf_animations.cpp src/x3d/gltf_decompress.cpp src/x3d/gltf_materials.cpp src/x3d/gltf_tree.cpp src/x3d/tiny_gltf.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
   src/x3d/scene_builder_protos.cpp src/x3d/scene_builder_inline.cpp
   src/x3d/script_node.cpp src/x3d/scene_builder_script.cpp src/x3d/xml_writer.cpp
   src/scene/geometry.cpp src/scene/grouping.cpp src/scene/primitives.cpp src/scene/extrusion.cpp
@@ -77,6 +77,8 @@ if(VKX3D_FUZZ)
   find_package(Freetype REQUIRED)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+  find_package(draco REQUIRED)
+  find_package(meshoptimizer REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
   add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp ${VKX3D_BASE_SOURCES} ${VKX3D_IMAGE_SOURCES}
                  ${VKX3D_SCENE_SOURCES} $<TARGET_OBJECTS:vkx3d_duktape>)
@@ -88,7 +90,7 @@ if(VKX3D_FUZZ)
                          -fno-sanitize-recover=all)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_scene PRIVATE tinyxml2::tinyxml2 PkgConfig::LCMS2 ZLIB::ZLIB Freetype::Freetype
-                        nlohmann_json::nlohmann_json)
+                        nlohmann_json::nlohmann_json draco::draco meshoptimizer::meshoptimizer)
   return()
 endif()
 
@@ -104,6 +106,9 @@ pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
 find_package(Freetype REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # the JSON front end (header only)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # the glTF front end (libtinygltf-dev)
+# glTF's compressed geometry (x3d/gltf_decompress.h): libdraco-dev, libmeshoptimizer-dev.
+find_package(draco REQUIRED)
+find_package(meshoptimizer REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
 # Shaders: GLSL -> SPIR-V -> C header (uint32_t array) in the build tree, at build time.
@@ -205,7 +210,8 @@ target_link_libraries(vkx3d_image PUBLIC vkx3d_base PRIVATE PkgConfig::LCMS2 ZLI
 target_sources(vkx3d_scene PRIVATE $<TARGET_OBJECTS:vkx3d_duktape>)
 target_include_directories(vkx3d_scene BEFORE PRIVATE ${DUKTAPE_DIR})
 target_link_libraries(vkx3d_scene PUBLIC vkx3d_image tinyxml2::tinyxml2 Freetype::Freetype
-                      PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+                      PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                      $<BUILD_INTERFACE:draco::draco> $<BUILD_INTERFACE:meshoptimizer::meshoptimizer>)
 add_dependencies(vkx3d_gpu shaders)
 target_include_directories(vkx3d_gpu PUBLIC shaders ${SHADER_HEADERS_DIR})
 target_link_libraries(vkx3d_gpu PUBLIC vkx3d_scene Vulkan::Vulkan)

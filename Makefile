@@ -13,7 +13,7 @@ JOBS     ?= $(shell nproc)
 PACKAGES := cmake ninja-build g++ make pkg-config \
             mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers glslang-tools spirv-tools \
             libglm-dev libglfw3-dev libtinyxml2-dev libstb-dev libgtest-dev zlib1g-dev xvfb xauth xdotool \
-            liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra nlohmann-json3-dev libtinygltf-dev duktape-dev \
+            liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra nlohmann-json3-dev libtinygltf-dev libdraco-dev libmeshoptimizer-dev duktape-dev \
             python3-dev python3-venv
 
 ASAN_BUILD   ?= build-asan
@@ -106,7 +106,7 @@ test-tsan: deps
 
 # clang is only needed here, so `make test` does not install it.
 deps-fuzz:
-	@$(MAKE) --no-print-directory deps PACKAGES="clang nlohmann-json3-dev libtinygltf-dev duktape-dev libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
+	@$(MAKE) --no-print-directory deps PACKAGES="clang nlohmann-json3-dev libtinygltf-dev libdraco-dev libmeshoptimizer-dev duktape-dev libtinyxml2-dev liblcms2-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra zlib1g-dev libglm-dev libstb-dev cmake ninja-build pkg-config"
 
 # New inputs go to $(FUZZ_BUILD)/corpus, findings (crash-*, timeout-*, oom-*) to
 # $(FUZZ_BUILD)/findings/; libFuzzer exits non-zero on a finding, so this target fails.
@@ -130,6 +130,7 @@ fuzz: deps-fuzz
 	cp tests/bad/gltf_*.gltf $(FUZZ_BUILD)/seeds-gltf/
 	-cp $(CURDIR)/../shared/gltf/Box/Box.glb $(CURDIR)/../shared/gltf/AnimatedTriangle/AnimatedTriangle.gltf \
 	  $(CURDIR)/../shared/gltf/SimpleSkin/SimpleSkin.gltf $(CURDIR)/../shared/gltf/BoxAnimated/BoxAnimated.glb \
+	  $(CURDIR)/../shared/gltf/BoxMeshopt/BoxMeshopt.glb \
 	  $(FUZZ_BUILD)/seeds-gltf/ 2>/dev/null
 	$(FUZZ_BUILD)/fuzz_scene -max_total_time=$(FUZZ_FRONT_END_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	  -max_len=65536 -dict=tests/fuzz/x3d.dict -print_final_stats=1 \

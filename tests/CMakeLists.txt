@@ -8,7 +8,8 @@ get_filename_component(REFS_DIR ${CMAKE_SOURCE_DIR}/../shared/refs ABSOLUTE)
 # parsing and triangulation); lavapipe is not instrumented, so its threads would only add
 # noise. Every other build runs them all.
 set(CPU_TESTS fields long_attributes parser encodings options world url_root grouping inline prototypes geometry
-    geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer events scripts sensors drag_sensors key_sensors xml_writer shadows pixel_texture layers gltf)
+    geometry2d text flatten lighting compare navigation limits png gpu_vertex frame_writer events scripts sensors drag_sensors key_sensors xml_writer shadows pixel_texture layers gltf
+    gltf_compression)
 set(DEVICE_TESTS appearance materials render conformance cli animation probe tools window
     bad_input instancing batch shader_features encoding_render tone_mapping oit cube_captures environment_light
     line_properties clip_plane layer_render point_properties multi_texture gltf_conformance)
@@ -30,6 +31,8 @@ if(VKX3D_TSAN)
 endif()
 # The probe's JSON is checked with a strict parser (nlohmann-json3-dev).
 find_package(nlohmann_json 3 REQUIRED)
+# The compression tests compress their meshes with the encoders of the decoders' libraries.
+target_link_libraries(gltf_compression_test PRIVATE draco::draco meshoptimizer::meshoptimizer)
 target_link_libraries(probe_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test vkx3d)
 add_dependencies(tools_test vkx3d)

@@ -49,6 +49,8 @@ const Measured kGltf[] = {
     {"refs/BoxAnimated.png", 0.002, 0.000, 0.000},
     {"refs/BoxAnimated-play-t0.png", 0.002, 0.000, 0.000},
     {"refs/BoxAnimated-play-t0.5.png", 0.014, 0.043, 0.004},
+    {"refs/BoxDraco.png", 0.009, 0.000, 0.000},
+    {"refs/BoxMeshopt.png", 0.075, 0.476, 0.000},
     {"refs/BoxTextured.png", 0.161, 0.476, 0.009},
     {"refs/Duck.png", 0.026, 0.048, 0.019},
     {"refs/EmissiveStrengthTest.png", 0.395, 0.380, 0.157},
@@ -99,8 +101,6 @@ struct NotYet {
   const char* why;
 };
 const NotYet kNotYet[] = {
-    {"refs/BoxDraco.png", "KHR_draco_mesh_compression", "Draco compression"},
-    {"refs/BoxMeshopt.png", "EXT_meshopt_compression", "meshopt compression"},
     {"refs/MultiUVTest.png", "TEXCOORD_1", "a second texture coordinate set"},
     {"refs/RiggedSimple-play-t0.5.png", "skinned", "skins"},
     {"refs/SimpleSkin.png", "skinned", "skins (and no material)"},
@@ -237,9 +237,10 @@ TEST_P(GltfConformance, MatchesXiteOrSaysWhyNot) {
     for (int channel = 0; channel < 3; ++channel)
       EXPECT_LT(d.bias[channel], -10.0) << c.image << " (" << differs->why << "): not darker than X_ITE's metallic 0";
   } else {
-    if (*notYet->warning)
+    if (*notYet->warning) {
       EXPECT_NE(allDiagnostics(parsed.diagnostics).find(notYet->warning), std::string::npos)
           << c.image << " should warn about " << notYet->why << ":\n" << allDiagnostics(parsed.diagnostics);
+    }
     EXPECT_FALSE(overLimits(d, global).empty())
         << c.image << " meets the global limits now (" << notYet->why << "): move it to kGltf as " << line;
   }

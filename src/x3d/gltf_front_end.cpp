@@ -18,6 +18,7 @@
 #include "x3d/front_end.h"
 #include "x3d/gltf_accessors.h"
 #include "x3d/gltf_animations.h"
+#include "x3d/gltf_decompress.h"
 #include "x3d/gltf_materials.h"
 #include "x3d/gltf_tree.h"
 
@@ -32,6 +33,7 @@ using gltf::numbers;
 struct FileAccess {
   const base::UrlResolver* urls;
   std::string namingFile;
+  gltf::DecodedBuffers decoded;  // what gltf_decompress.cpp decoded, by the uris it gave them
 };
 
 constexpr uintmax_t kMaxExternalFile = uintmax_t(1) << 30;  // as for scene files
@@ -39,6 +41,7 @@ constexpr uintmax_t kMaxExternalFile = uintmax_t(1) << 30;  // as for scene file
 // A file outside --root "exists" here, so that readWholeFile says why it is not read.
 bool fileExists(const std::string& path, void* user) {
   const auto& access = *static_cast<const FileAccess*>(user);
+  if (access.decoded.count(path)) return true;
   base::ResolvedUrl resolved = access.urls->resolvePath(path, access.namingFile);
   std::error_code ec;
   return (resolved.ok() || resolved.kind == base::ResolvedUrl::Kind::Outside) &&
@@ -49,6 +52,10 @@ std::string expandFilePath(const std::string& path, void*) { return path; }  // 
 
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   const auto& access = *static_cast<const FileAccess*>(user);
+  if (auto decoded = access.decoded.find(path); decoded != access.decoded.end()) {
+    *out = decoded->second;
+    return true;
+  }
   base::ResolvedUrl resolved = access.urls->resolvePath(path, access.namingFile);
   if (!resolved.ok()) {
     *err += "'" + path + "': " + resolved.why(access.urls->rootShown()) + "\n";
@@ -323,10 +330,6 @@ class GltfMapper {
 
   std::optional<Element> shape(const tinygltf::Primitive& primitive, const tinygltf::Mesh& mesh, int meshIndex,
                                const std::string& path) {
-    if (primitive.extensions.count("KHR_draco_mesh_compression") || primitive.extensions.count("EXT_meshopt_compression")) {
-      warn(path, "is compressed (" + primitive.extensions.begin()->first + "), which vkx3d does not read yet; left out");
-      return std::nullopt;
-    }
     std::optional<std::vector<float>> positions = attribute(primitive, "POSITION", 3, path);
     if (!positions) {
       if (!primitive.attributes.count("POSITION")) warn(path, "has no POSITION; left out");
@@ -504,7 +507,7 @@ std::optional<syntax::Document> readGltf(std::string&& bytes, const std::string&
                                          const base::UrlResolver& urls, Diagnostics& diagnostics,
                                          Severity severity) {
   tinygltf::TinyGLTF loader;
-  FileAccess access{&urls, fileName};
+  FileAccess access{&urls, fileName, {}};
   loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &access});
   loader.SetImageLoader(&keepImageBytes, nullptr);
   tinygltf::Model model;
@@ -515,6 +518,19 @@ std::optional<syntax::Document> readGltf(std::string&& bytes, const std::string&
   const bool binary = encodingOf(bytes) == Encoding::Glb;
   if (bytes.size() > UINT32_MAX) {
     diagnostics.add({fileName, 1}, severity, "glTF: the file is larger than 4 GiB; not read");
+    return std::nullopt;
+  }
+  // Draco and meshopt data are decoded first, into a plain glTF file (gltf_decompress.h).
+  const gltf::BufferReader readBuffer = [&access](const std::string& uri,
+                                                 std::string* why) -> std::optional<std::vector<uint8_t>> {
+    std::vector<unsigned char> bytes;
+    std::string err;
+    if (readWholeFile(&bytes, &err, uri, &access)) return bytes;
+    *why = err.substr(0, err.find_last_not_of('\n') + 1);
+    return std::nullopt;
+  };
+  if (std::string why; !gltf::decompressFile(bytes, binary, readBuffer, &access.decoded, &why)) {
+    diagnostics.add({fileName, 1}, severity, "glTF " + why + "; not read");
     return std::nullopt;
   }
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
@@ -534,10 +550,6 @@ std::optional<syntax::Document> readGltf(std::string&& bytes, const std::string&
   if (!ok) {
     std::string message = "glTF: not read";
     lines(error, [&](const std::string& line) { message += (message.back() == 'd' ? ": " : "; ") + line; });
-    // tinygltf fails on compressed buffers before saying why; the extension's name does.
-    for (const char* compression : {"KHR_draco_mesh_compression", "EXT_meshopt_compression"})
-      if (bytes.find(compression) != std::string::npos)
-        message += std::string(" (the file uses ") + compression + ", which vkx3d does not read yet)";
     diagnostics.add({fileName, 1}, severity, message);
     return std::nullopt;
   }
