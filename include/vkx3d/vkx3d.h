@@ -78,6 +78,8 @@ struct LoadOptions {
   // Past either limit the scene does not load (or a later time draws nothing), with an error.
   uint64_t maxTriangles = 50'000'000, maxInstances = 2'000'000;
   std::string root;  // when set, no file outside this folder is read for the scene's urls
+  // Frame the scene by its bounds, seen from the bound Viewpoint's direction (--view-all).
+  bool viewAll = false;
 };
 
 // One loaded scene: the node graph, its animation and what the renderer draws of it.

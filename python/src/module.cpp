@@ -61,9 +61,9 @@ nb::object arrayOfImage(vkx3d::Image&& image) {
 }
 
 vkx3d::LoadOptions loadOptions(double time, double step, std::optional<bool> headlight, uint64_t maxTriangles,
-                               uint64_t maxInstances, const std::string& root) {
+                               uint64_t maxInstances, const std::string& root, bool viewAll) {
   return {.time = time, .step = step, .headlight = headlight, .maxTriangles = maxTriangles,
-          .maxInstances = maxInstances, .root = root};
+          .maxInstances = maxInstances, .root = root, .viewAll = viewAll};
 }
 
 }  // namespace
@@ -77,20 +77,24 @@ NB_MODULE(_vkx3d, m) {
       .def_static(
           "load_file",
           [](const std::string& path, double time, double step, std::optional<bool> headlight,
-             uint64_t maxTriangles, uint64_t maxInstances, const std::string& root) {
+             uint64_t maxTriangles, uint64_t maxInstances, const std::string& root, bool viewAll) {
             nb::gil_scoped_release released;
-            return vkx3d::World::loadFile(path, loadOptions(time, step, headlight, maxTriangles, maxInstances, root));
+            return vkx3d::World::loadFile(path,
+                                          loadOptions(time, step, headlight, maxTriangles, maxInstances, root, viewAll));
           },
-          "path"_a, "time"_a, "step"_a, "headlight"_a.none(), "max_triangles"_a, "max_instances"_a, "root"_a)
+          "path"_a, "time"_a, "step"_a, "headlight"_a.none(), "max_triangles"_a, "max_instances"_a, "root"_a,
+          "view_all"_a)
       .def_static(
           "load_string",
           [](const std::string& text, const std::string& fileName, double time, double step,
-             std::optional<bool> headlight, uint64_t maxTriangles, uint64_t maxInstances, const std::string& root) {
+             std::optional<bool> headlight, uint64_t maxTriangles, uint64_t maxInstances, const std::string& root,
+             bool viewAll) {
             nb::gil_scoped_release released;
-            return vkx3d::World::loadString(text, fileName,
-                                            loadOptions(time, step, headlight, maxTriangles, maxInstances, root));
+            return vkx3d::World::loadString(
+                text, fileName, loadOptions(time, step, headlight, maxTriangles, maxInstances, root, viewAll));
           },
-          "text"_a, "file_name"_a, "time"_a, "step"_a, "headlight"_a.none(), "max_triangles"_a, "max_instances"_a, "root"_a)
+          "text"_a, "file_name"_a, "time"_a, "step"_a, "headlight"_a.none(), "max_triangles"_a, "max_instances"_a, "root"_a,
+          "view_all"_a)
       .def_prop_ro("ok", &vkx3d::World::ok)
       .def_prop_ro("animates", &vkx3d::World::animates)
       .def_prop_ro("time", &vkx3d::World::time)

@@ -343,41 +343,48 @@ def _step(value: Any) -> float:
 
 
 def _load_keywords(time: Any, step: Any, headlight: Any, root: Any, max_triangles: Any,
-                   max_instances: Any) -> dict:
+                   max_instances: Any, view_all: Any) -> dict:
+    if not isinstance(view_all, (bool, np.bool_)):
+        raise ValueError(f"view_all must be True or False, not {view_all!r}")
     return {"time": _time(time), "step": _step(step), "headlight": _optional_bool("headlight", headlight),
             "max_triangles": _positive_int("max_triangles", max_triangles),
             "max_instances": _positive_int("max_instances", max_instances),
-            "root": "" if root is None else os.fspath(root)}
+            "root": "" if root is None else os.fspath(root), "view_all": bool(view_all)}
 
 
 def load(path: PathLike, *, time: float = 0.0, step: float = 1 / 60, headlight: Optional[bool] = None,
          root: Optional[PathLike] = None, max_triangles: int = 50_000_000,
-         max_instances: int = 2_000_000) -> Scene:
-    """Reads an X3D file (XML, ClassicVRML, VRML 97 or JSON, plain or gzip-compressed: its
-    bytes decide) into a ``Scene`` at simulation time ``time``. A scene whose state builds up
+         max_instances: int = 2_000_000, view_all: bool = False) -> Scene:
+    """Reads an X3D file (XML, ClassicVRML, VRML 97 or JSON, plain or gzip-compressed) or a
+    glTF 2.0 model (``.gltf``, ``.glb``; its bytes decide) into a ``Scene`` at simulation time
+    ``time``. A scene whose state builds up
     over events (a BooleanToggle...) is run from 0 in steps of ``step`` seconds (from 0.0001 to
     1), as the command line's ``--step``. ``headlight`` overrides
     NavigationInfo's; ``root``: no file outside that folder is read for the scene's urls; past
-    either limit the scene does not load. A missing file raises ``FileNotFoundError``, a scene
-    with errors ``SceneError``; warnings go to ``warnings`` as ``SceneWarning``."""
+    either limit the scene does not load. ``view_all``: the bound Viewpoint is moved back
+    along its direction until the whole scene fits the view (the command line's
+    ``--view-all``; a glTF model without a camera is framed so anyway). A missing file raises
+    ``FileNotFoundError``, a scene with errors ``SceneError``; warnings go to ``warnings`` as
+    ``SceneWarning``."""
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise FileNotFoundError(2, "No such file", path)
-    kw = _load_keywords(time, step, headlight, root, max_triangles, max_instances)
+    kw = _load_keywords(time, step, headlight, root, max_triangles, max_instances, view_all)
     return _loaded(_vkx3d.World.load_file(path, **kw), path)
 
 
 def loads(text: str, base_dir: Optional[PathLike] = None, *, name: str = "<string>",
           time: float = 0.0, step: float = 1 / 60, headlight: Optional[bool] = None,
           root: Optional[PathLike] = None, max_triangles: int = 50_000_000,
-          max_instances: int = 2_000_000) -> Scene:
-    """A ``Scene`` from X3D text in any encoding (its first characters decide). Relative urls (Inline, textures) are relative to
-    ``base_dir`` (default: the working directory); messages call the text ``name``."""
+          max_instances: int = 2_000_000, view_all: bool = False) -> Scene:
+    """A ``Scene`` from X3D text in any encoding, or glTF JSON (its first characters decide),
+    with ``load``'s keywords. Relative urls (Inline, textures) are relative to ``base_dir``
+    (default: the working directory); messages call the text ``name``."""
     if not isinstance(text, str):
         raise ValueError(f"loads takes the scene's text as a str, not {type(text).__name__}")
     # A relative name is relative to the working directory, as the urls then are.
     file_name = name if base_dir is None else os.path.join(os.fspath(base_dir), name)
-    kw = _load_keywords(time, step, headlight, root, max_triangles, max_instances)
+    kw = _load_keywords(time, step, headlight, root, max_triangles, max_instances, view_all)
     return _loaded(_vkx3d.World.load_string(text, file_name, **kw), file_name)
 
 

@@ -111,7 +111,8 @@ scene::WorldSettings settingsOf(const LoadOptions& o) {
           .time = o.time,
           .step = o.step,
           .flattensAgain = true,  // a library user may render again after goTo or setField
-          .urls = o.root.empty() ? base::UrlResolver() : base::UrlResolver(o.root)};
+          .urls = o.root.empty() ? base::UrlResolver() : base::UrlResolver(o.root),
+          .viewAll = o.viewAll};
 }
 
 }  // namespace

@@ -215,3 +215,29 @@ def test_tone_mapping_and_exposure_are_the_command_lines(renderer, cli, tmp_path
         renderer.render(scene, exposure=-1)
     with pytest.raises(ValueError, match="probe explains pictures without tone mapping"):
         scene.probe(10, 10, tone_mapping="aces_hill")
+
+
+GLTF_MODELS = REPO / "tests" / "gltf"
+
+
+@pytest.mark.parametrize("model", ["hierarchy.gltf", "materials.gltf", "textures.gltf"])
+def test_a_gltf_model_is_the_command_lines_picture(renderer, cli, tmp_path, model):
+    expected = cli_picture(cli, tmp_path, GLTF_MODELS / model, model)
+    got = renderer.render(vkx3d.load(GLTF_MODELS / model), width=SIZE[0], height=SIZE[1])
+    assert got[..., :3].any(), f"{model}: nothing drawn"
+    assert np.array_equal(got, expected), f"{model}: differs from the command line"
+
+
+def test_view_all_frames_the_scene_as_the_command_line_does(renderer, cli, tmp_path):
+    # A small red box off to the side of a far Viewpoint: a few pixels, until view_all frames it.
+    scene = tmp_path / "far.x3d"
+    scene.write_text("<X3D><Scene><Viewpoint position='0 0 50'/><Transform translation='3 0 0'><Shape>"
+                     "<Appearance><Material diffuseColor='1 0 0'/></Appearance><Box size='0.5 0.5 0.5'/>"
+                     "</Shape></Transform></Scene></X3D>")
+    plain = renderer.render(vkx3d.load(scene), width=SIZE[0], height=SIZE[1])
+    framed = renderer.render(vkx3d.load(scene, view_all=True), width=SIZE[0], height=SIZE[1])
+    assert np.array_equal(framed, cli_picture(cli, tmp_path, scene, "far", "--view-all"))
+    red = lambda picture: int((picture[..., 0] > 60).sum())
+    assert red(framed) > 20 * max(1, red(plain)), (red(plain), red(framed))
+    with pytest.raises(ValueError, match="view_all must be True or False, not 1"):
+        vkx3d.load(scene, view_all=1)
