@@ -7,8 +7,12 @@ Each case is run --runs times (default 5) per program, the programs alternating,
 untimed warm-up each (the pipeline cache and the file cache are warm, as a user's second run
 is). A run is one whole process (a list of processes for view3dscene's batch: one per scene),
 measured with os.wait4: wall time, CPU time (user + system, children included) and peak RSS.
-The table shows medians and the ratios vkx3d / view3dscene and vkx3d / floor of the wall
-times (CPU-time ratios in brackets). All at 4x MSAA.
+The table shows medians with the spread [min-max] and the ratios vkx3d / view3dscene and
+vkx3d / floor: the ratio of the wall-time medians, in brackets the lowest and highest ratio of
+one run to its pair (run i of one program against run i of the other, side by side in time),
+and the CPU-time ratio. All at 4x MSAA. After it, issue 25's targets, each with a "met"
+column: the ratios, the parse + flatten times, peak RSS, and the rate and RSS of a batch of
+10,000 course scenes (run once: it takes minutes).
 
 --scaling prints vkx3d's end-to-end time (and the floor's, given the same mesh) against the
 triangle count (1k ... 4M at 600x400) and against the resolution (a 100k-triangle mesh at
@@ -99,6 +103,54 @@ def run_all(commands, cwd, env, timeout):
     return Run(sum(r.wall for r in runs), sum(r.cpu for r in runs), max(r.rss_mb for r in runs), phases)
 
 
+def pair_spread(runs, others):
+    """The lowest and highest wall-time ratio of run i to its pair, run i of the other program."""
+    ratios = [a.wall / b.wall for a, b in zip(runs, others)]
+    return min(ratios), max(ratios)
+
+
+# Issue 25's targets: (what, case, how it is measured, at most / at least, the target).
+TARGETS = [
+    ("1M triangles at 1920x1080, vkx3d / floor", "mesh1m", "floor", "<=", 1.2),
+    ("4M triangles at 600x400, vkx3d / floor", "mesh4m", "floor", "<=", 1.5),
+    ("mineiro 600x400, vkx3d / floor", "mineiro", "floor", "<=", 1.0),
+    ("coelho 600x400, vkx3d / view3dscene", "coelho", "view3dscene", "<=", 0.18),
+    ("coelho 600x400, vkx3d / floor", "coelho", "floor", "<=", 1.1),
+    ("parse + flatten, coelho (ms)", "coelho", "parse+flatten", "<=", 25.0),
+    ("parse + flatten, 1M grid (ms)", "mesh1m", "parse+flatten", "<=", 300.0),
+    ("peak RSS 1M, vkx3d / floor", "mesh1m", "rss/floor", "<=", 1.2),
+    ("10,000 course scenes in one batch, 300x200 (scenes/s)", "batch10k", "rate", ">=", 150.0),
+    ("peak RSS after 10,000 / after 100 scenes", "batch10k", "rss/first 100", "<=", 1.2),
+]
+
+
+def print_targets(figures):
+    """The targets table: each figure measured now (a ratio of medians) and whether it is met."""
+    print("\nTargets (issue 25):\n")
+    print("| target | measured | wanted | met |")
+    print("| --- | --- | --- | --- |")
+    for what, case, how, sense, wanted in TARGETS:
+        value = None
+        if case in figures:
+            med, results, phases = figures[case]
+            vk = med.get("vkx3d")
+            if vk and how in ("floor", "view3dscene") and how in med:
+                value = vk.wall / med[how].wall
+            elif how == "parse+flatten" and phases:
+                value = phases["parse+flatten"]
+            elif vk and how == "rss/floor" and "floor" in med:
+                value = vk.rss_mb / med["floor"].rss_mb
+            elif vk and how == "rate":
+                value = 10000 / vk.wall
+            elif vk and how == "rss/first 100" and "vkx3d, first 100" in med:
+                value = vk.rss_mb / med["vkx3d, first 100"].rss_mb
+        if value is None:
+            print("| %s | not measured | %s %g | — |" % (what, sense, wanted))
+            continue
+        met = value <= wanted if sense == "<=" else value >= wanted
+        print("| %s | %.2f | %s %g | %s |" % (what, value, sense, wanted, "yes" if met else "no"))
+
+
 class Bench:
     def __init__(self, args):
         self.args = args
@@ -185,6 +237,9 @@ class Bench:
         c["mesh1m"] = ("IndexedFaceSet 1M triangles 1920x1080",
                        {"vkx3d": self.vk(grid, 1920, 1080), "view3dscene": self.v3d(grid, 1920, 1080),
                         "floor": self.fl(1920, 1080, raw=grid_raw)}, "", 1)
+        grid4m, grid4m_raw = self.generated("grid", 4000000)
+        c["mesh4m"] = ("IndexedFaceSet 4M triangles 600x400",
+                       {"vkx3d": self.vk(grid4m, 600, 400), "floor": self.fl(600, 400, raw=grid4m_raw)}, "", 1)
 
         def onda_v3d(out):
             return [[self.view3dscene, onda, "--geometry", "300x200", "--anti-alias", "4",
@@ -213,6 +268,19 @@ class Bench:
                      os.path.join(out, os.path.basename(s)[:-4] + ".png")] for s in scenes]
         c["batch"] = ("batch of %d scenes 300x200" % len(scenes), {"vkx3d": batch_vk, "view3dscene": batch_v3d},
                       "scenes/s", len(scenes))
+
+        def big_batch(count):
+            def commands(out):
+                own = os.path.join(out, "batch.list")
+                with open(own, "w") as f:
+                    for i in range(count):
+                        s = scenes[i % len(scenes)]
+                        f.write('"%s" "%05d_%s"\n' % (s, i, os.path.basename(s)[:-4] + ".png"))
+                return [[self.vkx3d, "--offscreen", "--quiet", "--msaa", "4", "--size", "300x200", "--batch", own]]
+            return commands
+        # The same batch at 100 and at 10,000 scenes: the rate, and whether RSS stays flat.
+        c["batch10k"] = ("batch of 10,000 course scenes 300x200",
+                         {"vkx3d": big_batch(10000), "vkx3d, first 100": big_batch(100)}, "scenes/s", 10000)
         uses, uses_mesh, uses_raw = self.generated("uses", 20000)
         c["uses"] = ("20,000 USEs of one Box 600x400",
                      {"vkx3d": self.vk(uses, 600, 400), "view3dscene": self.v3d(uses, 600, 400),
@@ -257,40 +325,48 @@ class Bench:
     def table(self):
         cases = self.cases()
         wanted = self.args.cases.split(",") if self.args.cases else list(cases)
-        print("| case | program | wall (s) | CPU (s) | peak RSS (MB) | per second | vkx3d / view3dscene | vkx3d / floor |")
+        print("| case | program | wall (s) [min-max] | CPU (s) | peak RSS (MB) | per second | vkx3d / view3dscene "
+              "[pairs] (CPU) | vkx3d / floor [pairs] (CPU) |")
         print("| --- | --- | --- | --- | --- | --- | --- | --- |")
         phase_rows = []  # (case, {phase: median ms}) of vkx3d's single pictures
+        figures = {}  # case -> (medians, runs) for the targets
         for key in wanted:
             desc, programs, unit, count = cases[key]
             programs = self.available(programs)
             if "view3dscene" in programs:
                 self.start_xvfb()
-            results = self.measure(programs, self.args.runs)
+            results = self.measure(programs, 1 if key == "batch10k" else self.args.runs)
             med = {}
             for name, runs in results.items():
                 if runs:
                     med[name] = Run(statistics.median(r.wall for r in runs), statistics.median(r.cpu for r in runs),
                                     statistics.median(r.rss_mb for r in runs))
             vk_runs = results.get("vkx3d") or []
+            phases = {}
             if vk_runs and all("parse" in r.phases for r in vk_runs):
                 phases = {p: statistics.median(r.phases.get(p, 0.0) for r in vk_runs) for p in PHASES}
                 phases["parse+flatten"] = statistics.median(
                     r.phases.get("parse", 0.0) + r.phases.get("flatten", 0.0) for r in vk_runs)
                 phase_rows.append((desc, phases))
+            figures[key] = (med, results, phases)
 
             def ratio(other):
                 if "vkx3d" not in med or other not in med:
                     return "—"
-                return "%.2f (%.2f)" % (med["vkx3d"].wall / med[other].wall, med["vkx3d"].cpu / med[other].cpu)
+                low, high = pair_spread(results["vkx3d"], results[other])
+                return "%.2f [%.2f-%.2f] (%.2f)" % (med["vkx3d"].wall / med[other].wall, low, high,
+                                                    med["vkx3d"].cpu / med[other].cpu)
             for name in programs:
                 m = med.get(name)
                 if not m:
                     print("| %s | %s | failed | | | | | |" % (desc, name))
                     continue
-                rate = "%.1f %s" % (count / m.wall, unit) if unit else ""
+                walls = [r.wall for r in results[name]]
+                items = 100 if name.endswith("first 100") else count
+                rate = "%.1f %s" % (items / m.wall, unit) if unit else ""
                 first = name == "vkx3d"
-                print("| %s | %s | %.3f | %.3f | %.0f | %s | %s | %s |" % (
-                    desc, name, m.wall, m.cpu, m.rss_mb, rate,
+                print("| %s | %s | %.3f [%.3f-%.3f] | %.3f | %.0f | %s | %s | %s |" % (
+                    desc, name, m.wall, min(walls), max(walls), m.cpu, m.rss_mb, rate,
                     ratio("view3dscene") if first else "", ratio("floor") if first else ""))
             sys.stdout.flush()
         if phase_rows:
@@ -302,6 +378,7 @@ class Bench:
             print("| --- |" + " --- |" * len(columns))
             for desc, phases in phase_rows:
                 print("| %s | %s |" % (desc, " | ".join("%.1f" % phases[c] for c in columns)))
+        print_targets(figures)
 
     def scaling(self):
         runs = max(1, self.args.runs)
@@ -330,7 +407,8 @@ class Bench:
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--runs", type=int, default=5)
-    p.add_argument("--cases", default="", help="comma-separated: mineiro,coelho,mesh1m,sequence,batch,uses,uses-mesh")
+    p.add_argument("--cases", default="",
+                   help="comma-separated: mineiro,coelho,mesh1m,mesh4m,sequence,batch,batch10k,uses,uses-mesh")
     p.add_argument("--scaling", action="store_true", help="the scaling tables instead of the cases")
     p.add_argument("--quick", action="store_true", help="vkx3d on mineiro once (a test of the driver)")
     p.add_argument("--vkx3d", default=os.path.join(ROOT, "build", "vkx3d"))

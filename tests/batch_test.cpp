@@ -223,8 +223,8 @@ TEST(Batch, StatsPrintEveryPhasePerSceneAndInTotal) {
   EXPECT_NE(single.output.find("vkx3d: stats: wall "), std::string::npos) << single.output;
 }
 
-// `make bench`'s driver, cheaply: one vkx3d run of one case, and its two markdown tables (the
-// times, vkx3d's --stats phases) parse.
+// `make bench`'s driver, cheaply: one vkx3d run of one case, and its three markdown tables (the
+// times, vkx3d's --stats phases, the targets) parse.
 TEST(Bench, QuickRunPrintsATable) {
   REQUIRE_DEVICE(device);
   CommandResult r = runCommand(std::string(VKX3D_PYTHON) + " '" VKX3D_SOURCE_DIR "/bench/bench.py' --quick --vkx3d '" +
@@ -244,7 +244,7 @@ TEST(Bench, QuickRunPrintsATable) {
     tables.back().push_back(cells);
   }
   if (tables.back().empty()) tables.pop_back();
-  ASSERT_EQ(tables.size(), 2u) << r.output;
+  ASSERT_EQ(tables.size(), 3u) << r.output;
   const auto& rows = tables[0];
   ASSERT_EQ(rows.size(), 3u) << r.output;  // header, rule, mineiro
   EXPECT_EQ(rows[0].size(), 8u);
@@ -268,6 +268,18 @@ TEST(Bench, QuickRunPrintsATable) {
   EXPECT_GT(column("device"), 0.0);
   EXPECT_GT(column("wall"), column("first-frame"));
   EXPECT_LT(column("wall"), wall * 1000.0) << "main's time is inside the process's";
+  // The targets: issue 25's ten, each measured or "not measured" (--quick runs no floor and
+  // no other case), never met without a figure.
+  const auto& targets = tables[2];
+  ASSERT_EQ(targets.size(), 12u) << r.output;
+  for (size_t i = 2; i < targets.size(); ++i) {
+    ASSERT_EQ(targets[i].size(), 4u) << r.output;
+    const bool measured = targets[i][1] != " not measured ";
+    EXPECT_TRUE(measured ? targets[i][3] == " yes " || targets[i][3] == " no " : targets[i][3] == " — ")
+        << r.output;
+  }
+  EXPECT_NE(targets[4][0].find("mineiro"), std::string::npos) << r.output;
+  EXPECT_EQ(targets[4][1], " not measured ") << r.output;
 }
 
 TEST(Batch, AListWithNoScenesRendersNothingAndSucceeds) {
