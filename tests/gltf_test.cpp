@@ -249,6 +249,43 @@ TEST(Gltf, SamplersBecomeTheTexturesFiltersAndWrapModes) {
   EXPECT_EQ(s.wrapT, scene::TextureWrap::MirroredRepeat);
 }
 
+// A material whose textures read TEXCOORD_1 gets that set as the shape's coordinates; one
+// texture on another set than the first is a warning naming both.
+TEST(Gltf, TheTexturesCoordinateSetIsTheOneTheShapeReads) {
+  const std::string sets = bytesOf<float>({0, 0, 1, 0, 0, 1}) + bytesOf<float>({0.5f, 0.25f, 1, 0.25f, 0.5f, 1});
+  auto model = [&](const std::string& material) {
+    return triangleGltf(
+        R"("attributes": {"POSITION": 0, "TEXCOORD_0": 2, "TEXCOORD_1": 3}, "indices": 1, "material": 0)", R"(
+        {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+        {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"},
+        {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"},
+        {"bufferView": 3, "componentType": 5126, "count": 3, "type": "VEC2"})",
+        R"(, "materials": [)" + material + R"(], "textures": [{"source": 0}],
+          "images": [{"uri": "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAIAAACQd1PeAAAADElEQVR4nGP4//8/AAX+Av4N70a4AAAAAElFTkSuQmCC"}])",
+        R"("mesh": 0)", R"(, {"byteLength": 48, "uri": ")" + dataUri(sets) + R"("})",
+        R"(, {"buffer": 1, "byteLength": 24}, {"buffer": 1, "byteOffset": 24, "byteLength": 24})");
+  };
+  Flat f = flattened(model(R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1}},
+                               "emissiveTexture": {"index": 0, "texCoord": 1}})"));
+  ASSERT_TRUE(f.parsed.ok()) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+  ASSERT_EQ(f.list.draws.size(), 1u);
+  const scene::Mesh& mesh = f.list.meshes[f.list.draws[0].mesh];
+  ASSERT_EQ(mesh.texCoords.size(), mesh.vertices.size());
+  for (size_t i = 0; i < mesh.indices.size(); ++i) {
+    const glm::vec3 p = mesh.vertices[mesh.indices[i]].position;
+    // TEXCOORD_1 of the corner, v flipped: (0.5, 0.75), (1, 0.75), (0.5, 0).
+    const glm::vec2 expected = p.x > 0.5f ? glm::vec2(1, 0.75f) : p.y > 0.5f ? glm::vec2(0.5f, 0) : glm::vec2(0.5f, 0.75f);
+    EXPECT_EQ(mesh.texCoords[mesh.indices[i]], expected) << "corner " << i;
+  }
+  Flat mixed = flattened(model(R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}},
+                                   "emissiveTexture": {"index": 0, "texCoord": 1}})"));
+  EXPECT_NE(allDiagnostics(mixed.parsed.diagnostics)
+                .find("materials[0].emissiveTexture: uses TEXCOORD_1, the material's first texture TEXCOORD_0"),
+            std::string::npos)
+      << allDiagnostics(mixed.parsed.diagnostics);
+}
+
 // Broken files: a message with the JSON path, the rest of the file still read.
 struct BadCase {
   const char* name;

@@ -474,8 +474,9 @@ class GltfMapper {
     }
 
     if (gltf::usesTextures(material)) {
-      std::optional<std::vector<float>> uv = attribute(primitive, "TEXCOORD_0", 2, path);
-      if (checkCount(uv, 2, "TEXCOORD_0")) {
+      const std::string set = "TEXCOORD_" + std::to_string(gltf::texCoordSet(material));
+      std::optional<std::vector<float>> uv = attribute(primitive, set.c_str(), 2, path);
+      if (checkCount(uv, 2, set.c_str())) {
         // glTF's v runs down the image, X3D's t up it (X_ITE does the same with a TextureTransform).
         for (size_t i = 1; i < uv->size(); i += 2) (*uv)[i] = 1.0f - (*uv)[i];
         Element texCoord = element("TextureCoordinate");

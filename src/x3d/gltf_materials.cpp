@@ -15,6 +15,29 @@ bool usesTextures(const tinygltf::Material* m) {
                m->occlusionTexture.index >= 0 || m->emissiveTexture.index >= 0);
 }
 
+namespace {
+
+// The set a texture reads: KHR_texture_transform's texCoord overrides the textureInfo's.
+template <class Info>
+int setOf(const Info& info) {
+  if (auto t = info.extensions.find("KHR_texture_transform"); t != info.extensions.end() && t->second.Has("texCoord"))
+    return t->second.Get("texCoord").GetNumberAsInt();
+  return info.texCoord;
+}
+
+}  // namespace
+
+int texCoordSet(const tinygltf::Material* m) {
+  if (!m) return 0;
+  const tinygltf::PbrMetallicRoughness& pbr = m->pbrMetallicRoughness;
+  if (pbr.baseColorTexture.index >= 0) return setOf(pbr.baseColorTexture);
+  if (pbr.metallicRoughnessTexture.index >= 0) return setOf(pbr.metallicRoughnessTexture);
+  if (m->normalTexture.index >= 0) return setOf(m->normalTexture);
+  if (m->occlusionTexture.index >= 0) return setOf(m->occlusionTexture);
+  if (m->emissiveTexture.index >= 0) return setOf(m->emissiveTexture);
+  return 0;
+}
+
 // The Appearance of material `index` (-1: glTF's default material), DEF'd once and USEd by
 // every other primitive of that material.
 Element MaterialMapper::appearance(int index) {
@@ -47,18 +70,18 @@ Element MaterialMapper::appearance(int index) {
   if (base.size() == 4) tree_.set(material, unlit ? "emissiveColor" : "baseColor", numbers({base[0], base[1], base[2]}));
   if (alpha != 1.0) tree_.set(material, "transparency", numbers({1.0 - alpha}));
   const tinygltf::Value* textureTransform = nullptr;
-  auto addTexture = [&](const char* field, int texture, int texCoord, const tinygltf::ExtensionMap& extensions,
-                        const std::string& where) {
-    if (texture < 0) return;
-    if (texCoord != 0) tree_.warnOnce("texcoord", where, "uses TEXCOORD_" + std::to_string(texCoord) +
-                                               "; vkx3d reads one set, TEXCOORD_0, for every texture");
-    if (auto t = extensions.find("KHR_texture_transform"); t != extensions.end() && !textureTransform)
+  const int set = texCoordSet(m);
+  auto addTexture = [&](const char* field, const auto& info, const std::string& where) {
+    if (info.index < 0) return;
+    if (setOf(info) != set)
+      tree_.warnOnce("texcoord", where, "uses TEXCOORD_" + std::to_string(setOf(info)) + ", the material's first texture TEXCOORD_" +
+                                            std::to_string(set) + "; vkx3d reads that one set for every texture");
+    if (auto t = info.extensions.find("KHR_texture_transform"); t != info.extensions.end() && !textureTransform)
       textureTransform = &t->second;
-    if (std::optional<Element> image = imageTexture(texture, field)) material.children.push_back(std::move(*image));
+    if (std::optional<Element> image = imageTexture(info.index, field)) material.children.push_back(std::move(*image));
   };
   if (unlit) {
-    addTexture("emissiveTexture", pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-               pbr.baseColorTexture.extensions, path + ".pbrMetallicRoughness.baseColorTexture");
+    addTexture("emissiveTexture", pbr.baseColorTexture, path + ".pbrMetallicRoughness.baseColorTexture");
   } else {
     tree_.set(material, "metallic", numbers({pbr.metallicFactor}));
     tree_.set(material, "roughness", numbers({pbr.roughnessFactor}));
@@ -70,16 +93,12 @@ Element MaterialMapper::appearance(int index) {
           numbers({m->emissiveFactor[0] * strength, m->emissiveFactor[1] * strength, m->emissiveFactor[2] * strength}));
     if (m->normalTexture.index >= 0) tree_.set(material, "normalScale", numbers({m->normalTexture.scale}));
     if (m->occlusionTexture.index >= 0) tree_.set(material, "occlusionStrength", numbers({m->occlusionTexture.strength}));
-    addTexture("baseTexture", pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions,
-               path + ".pbrMetallicRoughness.baseColorTexture");
-    addTexture("metallicRoughnessTexture", pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-               pbr.metallicRoughnessTexture.extensions, path + ".pbrMetallicRoughness.metallicRoughnessTexture");
-    addTexture("normalTexture", m->normalTexture.index, m->normalTexture.texCoord, m->normalTexture.extensions,
-               path + ".normalTexture");
-    addTexture("occlusionTexture", m->occlusionTexture.index, m->occlusionTexture.texCoord,
-               m->occlusionTexture.extensions, path + ".occlusionTexture");
-    addTexture("emissiveTexture", m->emissiveTexture.index, m->emissiveTexture.texCoord, m->emissiveTexture.extensions,
-               path + ".emissiveTexture");
+    addTexture("baseTexture", pbr.baseColorTexture, path + ".pbrMetallicRoughness.baseColorTexture");
+    addTexture("metallicRoughnessTexture", pbr.metallicRoughnessTexture,
+               path + ".pbrMetallicRoughness.metallicRoughnessTexture");
+    addTexture("normalTexture", m->normalTexture, path + ".normalTexture");
+    addTexture("occlusionTexture", m->occlusionTexture, path + ".occlusionTexture");
+    addTexture("emissiveTexture", m->emissiveTexture, path + ".emissiveTexture");
   }
   for (const auto& [name, value] : m->extensions)
     if (name != "KHR_materials_unlit" && name != "KHR_materials_emissive_strength")
@@ -101,7 +120,6 @@ void MaterialMapper::addTextureTransform(Element& appearance, const tinygltf::Va
   };
   const glm::dvec2 offset = vec2("offset", glm::dvec2(0.0)), scale = vec2("scale", glm::dvec2(1.0));
   const double rotation = t.Has("rotation") ? t.Get("rotation").GetNumberAsDouble() : 0.0;
-  if (t.Has("texCoord")) tree_.warnOnce("texcoord", path, "KHR_texture_transform names a texCoord; TEXCOORD_0 is used");
   if (rotation != 0.0 && std::abs(scale.x - scale.y) > 1e-9 * std::max(std::abs(scale.x), std::abs(scale.y)))
     tree_.warn(path, "KHR_texture_transform rotates a non-uniform scale, which X3D's TextureTransform cannot; "
                "drawn as scale after rotation");

@@ -12,8 +12,13 @@
 
 namespace x3d::detail::gltf {
 
-// Whether the material samples any texture (its primitive then needs TEXCOORD_0).
+// Whether the material samples any texture (its primitive then needs texture coordinates).
 bool usesTextures(const tinygltf::Material* material);
+// The texture coordinate set (N of TEXCOORD_N) its textures read: the first texture's (base
+// colour, metallic-roughness, normal, occlusion, emissive), its KHR_texture_transform's
+// texCoord if that names one. vkx3d gives a shape one set, so a texture that reads another
+// gets a warning (MaterialMapper::appearance).
+int texCoordSet(const tinygltf::Material* material);
 
 class MaterialMapper {
  public:
