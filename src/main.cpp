@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/batch.h"
+#include "app/frame_writer.h"
 #include "app/diff_command.h"
 #include "app/options.h"
 #include "app/preview.h"
@@ -49,6 +50,10 @@ static int run(int argc, char** argv, bool& stats) {
   if (o.help) return std::cout << helpText(), kExitOk;
   if (o.version) return std::cout << "vkx3d " VKX3D_VERSION "\n", kExitOk;
   if (o.batch()) return runBatch(o);
+  if (o.skipExisting && outputComplete(o.output, o.frames)) {
+    if (!o.quiet) std::cerr << "vkx3d: " << o.output << " exists, not rendered (--skip-existing)\n";
+    return kExitOk;
+  }
 
   // The device starts on a thread while the scene is read; a scene error still comes first
   // (the future's destructor waits for the thread, and drops what it threw).

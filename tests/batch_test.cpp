@@ -289,3 +289,88 @@ TEST(Batch, AListWithNoScenesRendersNothingAndSucceeds) {
   EXPECT_EQ(r.exitCode, 0) << "no scene needs no device: " << r.output;
   EXPECT_NE(r.output.find("no scenes"), std::string::npos) << r.output;
 }
+
+// Issue 25: a batch killed half way leaves only whole pictures (each PNG is written by a
+// rename), and the same batch again with --skip-existing renders only the rest.
+TEST(Batch, AKilledBatchLeavesWholePicturesAndSkipExistingRendersTheRest) {
+  REQUIRE_DEVICE(device);
+  fs::path dir = tempDir();
+  fs::remove_all(dir);  // no pictures of an earlier run
+  writeFile(dir / "sphere.x3d", shapeScene("Sphere", "1 0.5 0"));
+  const int kScenes = 200;  // at 640x480, about 2 s here: long enough to be stopped part way
+  std::string lines;
+  for (int i = 0; i < kScenes; ++i) lines += "sphere.x3d out" + std::to_string(i) + ".png\n";
+  std::string list = writeFile(dir / "list.txt", lines);
+  CommandResult single = cli("--offscreen --quiet " + kDevice + "--size 640x480 " + (dir / "sphere.x3d").string() +
+                             " " + (dir / "single.png").string());
+  ASSERT_EQ(single.exitCode, 0) << single.output;
+  const std::string whole = readBytes(dir / "single.png");
+
+  auto outputs = [&] {
+    int n = 0;
+    for (int i = 0; i < kScenes; ++i) n += fs::exists(dir / ("out" + std::to_string(i) + ".png"));
+    return n;
+  };
+  // Started in the background and killed (SIGKILL: no clean-up) once a few pictures are there.
+  const std::string batch = std::string(VKX3D_BINARY) + " --offscreen --quiet " + kDevice +
+                            "--size 640x480 --batch " + list;
+  CommandResult killed = runCommand("cd " + dir.string() + " && (" + batch + " & pid=$!; " +
+                                    "for t in $(seq 3000); do [ $(ls out*.png 2>/dev/null | wc -l) -ge 5 ] && break; "
+                                    "sleep 0.01; done; kill -9 $pid; wait $pid; echo status=$?) 2>&1");
+  EXPECT_NE(killed.output.find("status=137"), std::string::npos) << "killed by SIGKILL: " << killed.output;
+  const int before = outputs();
+  ASSERT_GE(before, 5) << killed.output;
+  ASSERT_LT(before, kScenes) << "the batch ended before it was killed; nothing was tested";
+  for (int i = 0; i < kScenes; ++i) {
+    fs::path out = dir / ("out" + std::to_string(i) + ".png");
+    if (fs::exists(out)) {
+      EXPECT_EQ(readBytes(out), whole) << out << " is not the whole picture";
+    }
+  }
+
+  // A picture already there is not written again: mark one to see it.
+  std::ofstream(dir / "out0.png", std::ios::trunc) << "left alone";
+  CommandResult rest = cli("--offscreen " + kDevice + "--size 640x480 --skip-existing --batch " + list);
+  ASSERT_EQ(rest.exitCode, 0) << rest.output;
+  EXPECT_NE(rest.output.find("vkx3d: batch: " + std::to_string(before) + " scene(s) skipped"), std::string::npos)
+      << rest.output;
+  EXPECT_NE(rest.output.find("vkx3d: batch: " + std::to_string(kScenes - before) + " scenes in"), std::string::npos)
+      << rest.output;
+  EXPECT_EQ(readBytes(dir / "out0.png"), "left alone");
+  for (int i = 1; i < kScenes; ++i)
+    EXPECT_EQ(readBytes(dir / ("out" + std::to_string(i) + ".png")), whole) << i;
+
+  // Everything there: nothing renders, not even the device starts.
+  CommandResult none = cli("--offscreen --device no-such-gpu --skip-existing --batch " + list);
+  EXPECT_EQ(none.exitCode, 0) << none.output;
+  EXPECT_NE(none.output.find(std::to_string(kScenes) + " scene(s) skipped"), std::string::npos) << none.output;
+}
+
+TEST(Batch, SkipExistingOnOneSceneAndItsUsage) {
+  fs::path dir = tempDir();
+  fs::remove_all(dir);
+  std::string scene = writeFile(dir / "a.x3d", shapeScene("Box", "0.8 0.8 0.8"));
+  writeFile(dir / "a.png", "already here");
+  CommandResult one = cli("--offscreen --device no-such-gpu --skip-existing " + scene + " " + (dir / "a.png").string());
+  EXPECT_EQ(one.exitCode, 0) << one.output;
+  EXPECT_NE(one.output.find("exists, not rendered (--skip-existing)"), std::string::npos) << one.output;
+  EXPECT_EQ(readBytes(dir / "a.png"), "already here");
+  // An empty file is not a picture: it renders (and here fails, with no such device).
+  writeFile(dir / "empty.png", "");
+  EXPECT_EQ(cli("--offscreen --device no-such-gpu --skip-existing " + scene + " " + (dir / "empty.png").string())
+                .exitCode, 3);
+  // A pattern is complete when its last frame is there.
+  writeFile(dir / "f_0002.png", "last frame");
+  EXPECT_EQ(cli("--offscreen --device no-such-gpu --skip-existing --frames 3 " + scene + " " +
+                (dir / "f_%04d.png").string()).exitCode, 0);
+  EXPECT_EQ(cli("--offscreen --device no-such-gpu --skip-existing --frames 4 " + scene + " " +
+                (dir / "f_%04d.png").string()).exitCode, 3)
+      << "frame 3 is missing";
+  CommandResult window = cli("--skip-existing " + scene);
+  EXPECT_EQ(window.exitCode, 1) << window.output;
+  EXPECT_NE(window.output.find("--skip-existing needs --offscreen"), std::string::npos) << window.output;
+  CommandResult line = cli("--offscreen --batch " + writeFile(dir / "l.txt", "a.x3d b.png --skip-existing\n"));
+  EXPECT_EQ(line.exitCode, 1) << "process-wide, not per line: " << line.output;
+  EXPECT_NE(line.output.find("l.txt:1: error:"), std::string::npos) << line.output;
+  EXPECT_NE(line.output.find("--skip-existing"), std::string::npos) << line.output;
+}

@@ -210,6 +210,15 @@ int runBatch(const Options& o) {
     if (!o.quiet) std::cerr << "vkx3d: batch: no scenes in '" << o.batchList << "'\n";
     return kExitOk;
   }
+  size_t skipped = 0;
+  if (o.skipExisting) {  // a bad LIST line stays, to be reported in its turn
+    skipped = size_t(std::erase_if(jobs, [](const BatchJob& job) {
+      return job.error.empty() && outputComplete(job.options.output, job.options.frames);
+    }));
+    if (!o.quiet && skipped)
+      std::cerr << "vkx3d: batch: " << skipped << " scene(s) skipped, their outputs exist (--skip-existing)\n";
+    if (jobs.empty()) return kExitOk;
+  }
   std::vector<int> codes(jobs.size(), kExitOk);
   const size_t cores = std::max(1u, std::thread::hardware_concurrency());
   // One core stays with the GPU thread (and lavapipe's own threads); more than 4 parsers

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -32,6 +33,13 @@ std::string framePath(const std::string& pattern, uint32_t index) {
   size_t width = m[2].length() ? std::stoul(m[2].str()) : 0;
   if (digits.size() < width) digits.insert(0, width - digits.size(), m[1].length() ? '0' : ' ');
   return m.prefix().str() + digits + m.suffix().str();
+}
+
+bool outputComplete(const std::string& output, uint32_t frames) {
+  if (output == "-" || isVideoOutput(output)) return false;
+  const std::string last = isFramePattern(output) ? framePath(output, std::max(frames, 1u) - 1) : output;
+  struct stat info;
+  return ::stat(last.c_str(), &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0;
 }
 
 std::string findOnPath(const std::string& program) {

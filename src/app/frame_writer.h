@@ -15,6 +15,12 @@
 // `pattern` with its %d, %4d or %04d replaced by `index`.
 std::string framePath(const std::string& pattern, uint32_t index);
 
+// Whether `output` already holds the whole of what `frames` frames (0: one picture) would
+// write: a picture file, or a pattern's last frame (frames are written in order, each by a
+// rename, so a killed run leaves none half written). A video or stdout ("-") is never
+// complete: ffmpeg's file is written as it goes. For --skip-existing.
+bool outputComplete(const std::string& output, uint32_t frames);
+
 // The full path of an executable found on PATH, or "".
 std::string findOnPath(const std::string& program);
 

@@ -260,6 +260,11 @@ const std::vector<OptionSpec>& optionTable() {
        "LIST's folder (stdin: the working directory); a line may set\n"
        "the options marked *",
        false, [](O& o, S, S v) { return o.batchList = v, std::string(); }},
+      {{"--skip-existing"}, "",
+       "offscreen: leave out a scene whose output is already there\n"
+       "(a picture, or a pattern's last frame; videos render again):\n"
+       "rerun a batch that was stopped to render only the rest",
+       false, [](O& o, S, S) { return o.skipExisting = true, std::string(); }},
       {{"--stats"}, "",
        "print the phase times to stderr, one line each:\n"
        "\"vkx3d: stats: PHASE MS ms SCENE|total\" (README)",
@@ -438,6 +443,7 @@ ParsedOptions parseOptions(int argc, const char* const* argv) {
                                      /*perScene=*/false);
   if (!error.empty()) return fail(error);
   if (o.help || o.version) return result;
+  if (o.skipExisting && !o.offscreen) return fail("--skip-existing needs --offscreen");
   if (!o.batchList.empty()) {
     if (!o.offscreen) return fail("--batch needs --offscreen");
     if (!positional.empty())

@@ -57,6 +57,7 @@ struct Options {
   // command line (`jobs`, in order; o.scene/o.output hold the first).
   std::string batchList;
   std::vector<std::pair<std::string, std::string>> jobs;
+  bool skipExisting = false;  // --skip-existing: outputs already written whole are not rendered
   bool batch() const { return !batchList.empty() || jobs.size() > 1; }
 };
 

@@ -26,26 +26,34 @@ namespace image {
 // PNGs come from encodePng (png_encode.h: a 1920x1080 picture in 6 to 14 ms on two cores,
 // where stb_image_write took 90 to 150 ms even with zlib's fastest level under it); stb
 // writes JPEGs and reads both.
-//
+namespace {
+
 // Written to a temporary file beside `path`, then renamed over it: a run that fails or is
-// killed midway never leaves a partial image, and a reader never sees half a file.
-bool writePng(const std::string& path, const Image& img) {
+// killed midway never leaves a partial image, and a reader never sees half a file
+// (--skip-existing trusts a picture that is there).
+bool writeWhole(const std::string& path, const std::vector<uint8_t>& bytes) {
   const std::string temporary = path + ".tmp" + std::to_string(::getpid());
+  FILE* file = std::fopen(temporary.c_str(), "wb");
+  bool ok = file != nullptr;
+  if (file) {
+    ok = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+    ok = std::fclose(file) == 0 && ok;
+  }
+  if (ok) ok = std::rename(temporary.c_str(), path.c_str()) == 0;
+  if (!ok) std::remove(temporary.c_str());
+  return ok;
+}
+
+}  // namespace
+
+bool writePng(const std::string& path, const Image& img) {
   std::vector<uint8_t> png;
   try {
     png = encodePng(img);
   } catch (const std::exception&) {  // out of memory: not written
     return false;
   }
-  FILE* file = std::fopen(temporary.c_str(), "wb");
-  bool ok = file != nullptr;
-  if (file) {
-    ok = std::fwrite(png.data(), 1, png.size(), file) == png.size();
-    ok = std::fclose(file) == 0 && ok;
-  }
-  if (ok) ok = std::rename(temporary.c_str(), path.c_str()) == 0;
-  if (!ok) std::remove(temporary.c_str());
-  return ok;
+  return writeWhole(path, png);
 }
 
 FileFormat formatForPath(const std::string& path) {
@@ -62,7 +70,18 @@ FileFormat formatForPath(const std::string& path) {
 }
 
 bool writeJpeg(const std::string& path, const Image& img, int quality) {
-  return stbi_write_jpg(path.c_str(), int(img.width), int(img.height), 3, img.rgb.data(), quality) != 0;
+  std::vector<uint8_t> jpeg;
+  auto append = [](void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<uint8_t>*>(context);
+    out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
+  };
+  try {
+    if (!stbi_write_jpg_to_func(append, &jpeg, int(img.width), int(img.height), 3, img.rgb.data(), quality))
+      return false;
+  } catch (const std::exception&) {  // out of memory: not written
+    return false;
+  }
+  return writeWhole(path, jpeg);
 }
 
 bool writeImage(const std::string& path, const Image& img) {
