@@ -144,11 +144,15 @@ floor: configure
 bench: floor
 	cmake --build $(BUILD) -j $(JOBS) --target vkx3d
 	@command -v view3dscene > /dev/null || echo "note: view3dscene is not installed (apt-get install view3dscene); its column stays empty"
-	python3 bench/bench.py --vkx3d $(BUILD)/vkx3d --floor $(BUILD)/floor/floor $(BENCH_ARGS)
+	@$(MAKE) --no-print-directory deps PACKAGES=python3-matplotlib
+	$(PYTHON) bench/bench.py --vkx3d $(BUILD)/vkx3d --floor $(BUILD)/floor/floor --rss-curve docs/batch_rss.png $(BENCH_ARGS)
+	@if $(PY_VENV)/bin/python -c 'import vkx3d' 2> /dev/null; then \
+	  $(PY_VENV)/bin/python bench/python_batch.py --vkx3d $(BUILD)/vkx3d; \
+	else echo "note: no Python package in $(PY_VENV) (make test-python builds it); the Python loop is not measured"; fi
 
 bench-scaling: floor
 	cmake --build $(BUILD) -j $(JOBS) --target vkx3d
-	python3 bench/bench.py --scaling --vkx3d $(BUILD)/vkx3d --floor $(BUILD)/floor/floor $(BENCH_ARGS)
+	$(PYTHON) bench/bench.py --scaling --vkx3d $(BUILD)/vkx3d --floor $(BUILD)/floor/floor $(BENCH_ARGS)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) $(FUZZ_BUILD) out

@@ -12,7 +12,9 @@ vkx3d / floor: the ratio of the wall-time medians, in brackets the lowest and hi
 one run to its pair (run i of one program against run i of the other, side by side in time),
 and the CPU-time ratio. All at 4x MSAA. After it, issue 25's targets, each with a "met"
 column: the ratios, the parse + flatten times, peak RSS, and the rate and RSS of a batch of
-10,000 course scenes (run once: it takes minutes).
+10,000 course scenes (run once: it takes minutes). With --rss-curve PNG, that batch is run
+once more, sampled as it goes (bench/rss_curve.py), and its resident set is plotted against
+the scenes written (`make bench` writes docs/batch_rss.png and its CSV).
 
 --scaling prints vkx3d's end-to-end time (and the floor's, given the same mesh) against the
 triangle count (1k ... 4M at 600x400) and against the resolution (a 100k-triangle mesh at
@@ -20,7 +22,7 @@ triangle count (1k ... 4M at 600x400) and against the resolution (a 100k-triangl
 
 view3dscene needs an X server: an Xvfb is started once, before any timing, when one is needed.
 --quick (for the test suite) runs vkx3d alone on mineiro, once, and prints the same table.
-Standard library only.
+Standard library only, but for the plot (python3-matplotlib).
 """
 import argparse
 import os
@@ -32,6 +34,8 @@ import subprocess
 import sys
 import tempfile
 import time
+
+import rss_curve
 
 # vkx3d --stats phases (README, Phase times), in the order they happen.
 PHASES = ["parse", "flatten", "device", "pipelines", "upload", "first-frame", "later-frames",
@@ -312,6 +316,23 @@ class Bench:
                 shutil.rmtree(out, ignore_errors=True)
         return {p: (results[p] if p not in failed else None) for p in programs}
 
+    def plot_rss_curve(self, commands, first100):
+        out = self.path("out", "rss-curve", "x")[:-2]
+        shutil.rmtree(out, ignore_errors=True)
+        os.makedirs(out)
+        [argv] = commands(out)
+        samples = rss_curve.sample(argv, out, self.env, timeout=self.args.timeout)
+        shutil.rmtree(out, ignore_errors=True)
+        path = self.args.rss_curve
+        rss_curve.write_csv(samples, os.path.splitext(path)[0] + ".csv")
+        peak = max(r for _, _, r in samples)
+        title = "vkx3d --batch of 10,000 course scenes at 300x200 (%s)" % time.strftime("%Y-%m-%d")
+        drawn = rss_curve.plot(samples, path, title, first100.rss_mb if first100 else None)
+        print("bench: RSS curve: %d samples, %.0f MB after %d scenes, %.0f MB at the end (peak %.0f): %s" % (
+            len(samples), next((r for _, n, r in samples if n >= 100), samples[0][2]), 100,
+            samples[-1][2], peak, path if drawn else "not drawn (no matplotlib: apt-get install python3-matplotlib)"),
+            file=sys.stderr)
+
     def available(self, programs):
         keep = {}
         for name, commands in programs.items():
@@ -349,6 +370,8 @@ class Bench:
                     r.phases.get("parse", 0.0) + r.phases.get("flatten", 0.0) for r in vk_runs)
                 phase_rows.append((desc, phases))
             figures[key] = (med, results, phases)
+            if key == "batch10k" and self.args.rss_curve and "vkx3d" in med:
+                self.plot_rss_curve(programs["vkx3d"], med.get("vkx3d, first 100"))
 
             def ratio(other):
                 if "vkx3d" not in med or other not in med:
@@ -415,6 +438,8 @@ def main():
     p.add_argument("--floor", default=os.path.join(ROOT, "build", "floor", "floor"))
     p.add_argument("--work", default="", help="folder for generated scenes and outputs (default: a temporary one)")
     p.add_argument("--timeout", type=int, default=300, help="seconds per process")
+    p.add_argument("--rss-curve", default="", metavar="PNG",
+                   help="plot the 10,000-scene batch's resident set against the scenes written (and PNG's .csv)")
     args = p.parse_args()
     if args.quick:
         args.runs, args.floor = 1, ""

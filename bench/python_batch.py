@@ -97,6 +97,10 @@ def main():
     print("the Python loop in a running interpreter (the Renderer's device start included)"
           " against the whole cli process:")
     report(walls["cli"], loops)
+    # Issue 25's target: the Python loop renders at 90% or more of the command line's rate.
+    share = statistics.median(walls["cli"]) / statistics.median(loops["python"])
+    print(f"target (issue 25): the Python loop at >= 90% of the batch's rate: {share * 100:.1f}%"
+          f" ({'met' if share >= 0.9 else 'not met'})")
 
 
 def report(cli, table):
