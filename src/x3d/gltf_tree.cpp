@@ -1,23 +1,11 @@
 #include "x3d/gltf_tree.h"
 
 #include <cctype>
-#include <charconv>
+
+#include "x3d/number_text.h"
 
 namespace x3d::detail::gltf {
 namespace {
-
-
-void appendNumber(std::string& out, double v) {
-  char buffer[32];
-  auto written = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, written.ptr);
-}
-
-void appendNumber(std::string& out, float v) {
-  char buffer[32];
-  auto written = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, written.ptr);
-}
 
 template <typename T>
 std::string joined(const std::vector<T>& values) {

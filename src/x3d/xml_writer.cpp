@@ -1,19 +1,12 @@
 #include "x3d/xml_writer.h"
 
-#include <charconv>
 #include <unordered_set>
 
+#include "x3d/number_text.h"
 #include "x3d/script_node.h"
 
 namespace x3d {
 namespace {
-
-template <class T>
-void appendNumber(std::string& out, T v) {
-  char buffer[32];
-  auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
-  out.append(buffer, error == std::errc() ? end : buffer);
-}
 
 template <int N>
 void appendVector(std::string& out, const glm::vec<N, float>& v) {
