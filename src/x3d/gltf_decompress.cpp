@@ -4,6 +4,7 @@
 #include <meshoptimizer.h>
 
 #include <cstring>
+#include <span>
 #include <limits>
 #include <map>
 #include <memory>
@@ -16,6 +17,7 @@ namespace {
 
 // ordered_json keeps the file's key order, so that tinygltf reads what the file wrote.
 using Json = nlohmann::ordered_json;
+using Bytes = std::span<const uint8_t>;  // bytes that lie elsewhere (the .glb, a buffer read)
 
 constexpr const char* kDraco = "KHR_draco_mesh_compression";
 constexpr const char* kMeshopt = "EXT_meshopt_compression";
@@ -81,7 +83,7 @@ void eraseName(Json& gltf, const char* list, const char* name) {
 
 class Decompressor {
  public:
-  Decompressor(Json& gltf, const std::vector<uint8_t>* glbBinary, const BufferReader& readBuffer,
+  Decompressor(Json& gltf, std::optional<Bytes> glbBinary, const BufferReader& readBuffer,
                DecodedBuffers& decoded)
       : gltf_(gltf), glbBinary_(glbBinary), readBuffer_(readBuffer), decodedBuffers_(decoded) {}
 
@@ -110,8 +112,9 @@ class Decompressor {
     return list[index];
   }
 
-  // The bytes of buffers[index]: the .glb's BIN chunk, a data: url, or a file.
-  const std::vector<uint8_t>& bufferBytes(size_t index) {
+  // The bytes of buffers[index]: the .glb's BIN chunk (where it lies in the file, not
+  // copied), a data: url, or a file.
+  Bytes bufferBytes(size_t index) {
     if (auto it = bytes_.find(index); it != bytes_.end()) return it->second;
     const Json& buffer = element("buffers", index);
     const std::string path = at("buffers", index);
@@ -119,7 +122,7 @@ class Decompressor {
     auto uri = buffer.find("uri");
     if (uri == buffer.end()) {
       if (!glbBinary_ || index != 0) refuse(path, "has no uri and no data");
-      bytes = *glbBinary_;
+      return *glbBinary_;
     } else if (!uri->is_string()) {
       refuse(path + ".uri", "is not a string");
     } else {
@@ -135,7 +138,7 @@ class Decompressor {
 
   // The `length` bytes at `offset` in buffers[buffer], checked against its end.
   const uint8_t* bufferRange(size_t buffer, size_t offset, size_t length, const std::string& path) {
-    const std::vector<uint8_t>& bytes = bufferBytes(buffer);
+    const Bytes bytes = bufferBytes(buffer);
     if (offset > bytes.size() || length > bytes.size() - offset)
       refuse(path, std::to_string(length) + " bytes at offset " + std::to_string(offset) + " do not fit in " +
                        at("buffers", buffer) + " (" + std::to_string(bytes.size()) + " bytes)");
@@ -399,7 +402,7 @@ class Decompressor {
   }
 
   Json& gltf_;
-  const std::vector<uint8_t>* glbBinary_;
+  std::optional<Bytes> glbBinary_;
   const BufferReader& readBuffer_;
   DecodedBuffers& decodedBuffers_;
   std::map<size_t, std::vector<uint8_t>> bytes_;  // buffers read so far
@@ -411,7 +414,7 @@ bool mayBeCompressed(std::string_view json) {
   return json.find(kDraco) != std::string_view::npos || json.find(kMeshopt) != std::string_view::npos;
 }
 
-std::optional<std::string> decompress(std::string_view json, const std::vector<uint8_t>* glbBinary,
+std::optional<std::string> decompress(std::string_view json, std::optional<Bytes> glbBinary,
                                       const BufferReader& readBuffer, DecodedBuffers* decoded, std::string* error) {
   Json gltf = Json::parse(json, nullptr, /*allow_exceptions=*/false);
   if (gltf.is_discarded()) {
@@ -446,7 +449,7 @@ bool decompressFile(std::string& file, bool binary, const BufferReader& readBuff
                     std::string* error) {
   if (!binary) {
     if (!mayBeCompressed(file)) return true;
-    std::optional<std::string> json = decompress(file, nullptr, readBuffer, decoded, error);
+    std::optional<std::string> json = decompress(file, std::nullopt, readBuffer, decoded, error);
     if (!json) return false;
     file = std::move(*json);
     return true;
@@ -459,14 +462,14 @@ bool decompressFile(std::string& file, bool binary, const BufferReader& readBuff
   const std::string_view json = std::string_view(file).substr(20, jsonLength);
   if (!mayBeCompressed(json)) return true;
   size_t next = 20 + ((jsonLength + 3) & ~size_t(3));
-  std::optional<std::vector<uint8_t>> bin;
+  std::optional<Bytes> bin;  // in `file`, which is replaced only at the end
   if (next <= file.size() && file.size() - next >= 8 && readUint32(file, next + 4) == kBinChunk) {
     const size_t binLength = readUint32(file, next);
     if (binLength > file.size() - next - 8) return true;
     const auto* data = reinterpret_cast<const uint8_t*>(file.data()) + next + 8;
-    bin.emplace(data, data + binLength);
+    bin.emplace(data, binLength);
   }
-  std::optional<std::string> rewritten = decompress(json, bin ? &*bin : nullptr, readBuffer, decoded, error);
+  std::optional<std::string> rewritten = decompress(json, bin, readBuffer, decoded, error);
   if (!rewritten) return false;
   rewritten->resize((rewritten->size() + 3) & ~size_t(3), ' ');  // chunks end on 4 bytes
   std::string out = file.substr(0, 8);
