@@ -327,6 +327,9 @@ TEST(Batch, AKilledBatchLeavesWholePicturesAndSkipExistingRendersTheRest) {
       EXPECT_EQ(readBytes(out), whole) << out << " is not the whole picture";
     }
   }
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
+        << entry.path() << ": the picture being written when the batch was killed left a file behind";
 
   // A picture already there is not written again: mark one to see it.
   std::ofstream(dir / "out0.png", std::ios::trunc) << "left alone";

@@ -3,8 +3,13 @@
 // (deflate_runs.h) is checked against zlib's inflate, the strictest common decoder.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <random>
+#include <thread>
 
 #include <zlib.h>
 
@@ -165,6 +170,40 @@ TEST(Png, WritePngWritesWhatReadPngReads) {
   ASSERT_TRUE(back);
   EXPECT_TRUE(back->rgb == img.rgb);
   EXPECT_FALSE(image::writePng("/nonexistent-dir/x.png", img));
+}
+
+// A picture is written whole or not at all, and nothing else is left beside it: a new one, one
+// written over another, and JPEGs alike. A FIFO named like a picture is written into, not
+// replaced by a file (a pipe to another program).
+TEST(Png, WritingLeavesOnlyThePictureAndWritesIntoAFifo) {
+  auto dir = testing_support::testTempDir("vkx3d_png_test") / "whole";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  image::Image first = pattern(64, 48, 1), second = pattern(64, 48, 2);
+  const std::string png = (dir / "a.png").string(), jpg = (dir / "b.jpg").string();
+  ASSERT_TRUE(image::writePng(png, first));
+  ASSERT_TRUE(image::writePng(png, second));
+  auto back = image::readPng(png);
+  ASSERT_TRUE(back);
+  EXPECT_TRUE(back->rgb == second.rgb) << "the second picture replaced the first";
+  ASSERT_TRUE(image::writeJpeg(jpg, first, 90));
+  ASSERT_TRUE(image::writeJpeg(jpg, second, 90));
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"a.png", "b.jpg"})) << "no temporary file left beside them";
+
+  const std::string fifo = (dir / "pipe.png").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::vector<uint8_t> read;
+  std::thread reader([&] {
+    std::ifstream in(fifo, std::ios::binary);
+    read.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  });
+  EXPECT_TRUE(image::writePng(fifo, first));
+  reader.join();
+  EXPECT_EQ(read, image::encodePng(first)) << "the PNG went through the pipe";
+  EXPECT_EQ(std::filesystem::status(fifo).type(), std::filesystem::file_type::fifo) << "still a FIFO";
 }
 
 // A picture with alpha is an RGBA PNG (colour type 6) that decodes to its colours and alpha,

@@ -1,5 +1,6 @@
 #include "image/png.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,10 +29,73 @@ namespace image {
 // writes JPEGs and reads both.
 namespace {
 
-// Written to a temporary file beside `path`, then renamed over it: a run that fails or is
-// killed midway never leaves a partial image, and a reader never sees half a file
-// (--skip-existing trusts a picture that is there).
+bool writeAll(int fd, const std::vector<uint8_t>& bytes) {
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += size_t(n);
+  }
+  return true;
+}
+
+enum class Linked { Yes, No, Unsupported };
+
+// Linux: the bytes go to an unnamed file (O_TMPFILE) in the picture's directory, which gets
+// its name only once it is complete. A run killed while writing leaves nothing behind, where
+// a named temporary file would stay (kill -9 runs no clean-up).
+Linked writeUnnamedThenLink(const std::string& path, const std::vector<uint8_t>& bytes) {
+#ifdef O_TMPFILE
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (fd < 0) return Linked::Unsupported;  // a filesystem without O_TMPFILE, or no such dir
+  const std::string self = "/proc/self/fd/" + std::to_string(fd);
+  auto linkAs = [&](const std::string& name) {
+    return ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0;
+  };
+  Linked result = Linked::No;
+  if (writeAll(fd, bytes)) {
+    if (linkAs(path)) {
+      result = Linked::Yes;  // a new picture is named in one step
+    } else if (errno == EEXIST) {
+      // A picture replaced: link cannot overwrite, so a named temporary file exists only
+      // between these two calls.
+      const std::string temporary = path + ".tmp" + std::to_string(::getpid());
+      std::remove(temporary.c_str());
+      if (linkAs(temporary)) {
+        if (std::rename(temporary.c_str(), path.c_str()) == 0) result = Linked::Yes;
+        else std::remove(temporary.c_str());
+      }
+    } else {
+      result = Linked::Unsupported;  // no /proc, say: written the portable way instead
+    }
+  }
+  ::close(fd);
+  return result;
+#else
+  (void)path, (void)bytes;
+  return Linked::Unsupported;
+#endif
+}
+
+// Written whole or not at all: a run that fails or is killed midway never leaves a partial
+// image, and a reader never sees half a file (--skip-existing trusts a picture that is there).
+// Where O_TMPFILE is missing, through a temporary file OUT.tmpPID renamed over OUT.
 bool writeWhole(const std::string& path, const std::vector<uint8_t>& bytes) {
+  std::error_code error;
+  using std::filesystem::file_type;
+  const file_type type = std::filesystem::status(path, error).type();
+  if (type == file_type::fifo || type == file_type::character || type == file_type::block) {
+    // A FIFO or a device named like a picture is written into, never replaced by a file.
+    FILE* file = std::fopen(path.c_str(), "wb");
+    if (!file) return false;
+    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+    return std::fclose(file) == 0 && ok;
+  }
+  const Linked linked = writeUnnamedThenLink(path, bytes);
+  if (linked != Linked::Unsupported) return linked == Linked::Yes;
   const std::string temporary = path + ".tmp" + std::to_string(::getpid());
   FILE* file = std::fopen(temporary.c_str(), "wb");
   bool ok = file != nullptr;
