@@ -189,6 +189,7 @@ add_library(vkx3d_window STATIC
   src/gpu/swapchain.cpp
   src/gpu/window.cpp
   src/gpu/window_input.cpp
+  src/gpu/window_controls.cpp
 )
 add_library(vkx3d_diff STATIC src/app/diff_command.cpp)
 add_library(vkx3d_app STATIC
