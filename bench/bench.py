@@ -12,7 +12,8 @@ vkx3d / floor: the ratio of the wall-time medians, in brackets the lowest and hi
 one run to its pair (run i of one program against run i of the other, side by side in time),
 and the CPU-time ratio. All at 4x MSAA. After it, issue 25's targets, each with a "met"
 column: the ratios, the parse + flatten times, peak RSS, and the rate and RSS of a batch of
-10,000 course scenes (run once: it takes minutes). With --rss-curve PNG, that batch is run
+10,000 course scenes, and of 10,000 with a 100k-triangle mesh among them (each run once: they
+take minutes). With --rss-curve PNG, that batch is run
 once more, sampled as it goes (bench/rss_curve.py), and its resident set is plotted against
 the scenes written (`make bench` writes docs/batch_rss.png and its CSV).
 
@@ -125,6 +126,8 @@ TARGETS = [
     ("peak RSS 1M, vkx3d / floor", "mesh1m", "rss/floor", "<=", 1.2),
     ("10,000 course scenes in one batch, 300x200 (scenes/s)", "batch10k", "rate", ">=", 150.0),
     ("peak RSS after 10,000 / after 100 scenes", "batch10k", "rss/first 100", "<=", 1.2),
+    ("the same with a 100k mesh every 49th scene: peak RSS after 10,000 / after 100", "batch10k-mix",
+     "rss/first 100", "<=", 1.2),
 ]
 
 
@@ -273,18 +276,24 @@ class Bench:
         c["batch"] = ("batch of %d scenes 300x200" % len(scenes), {"vkx3d": batch_vk, "view3dscene": batch_v3d},
                       "scenes/s", len(scenes))
 
-        def big_batch(count):
+        def big_batch(count, cycle=scenes):
             def commands(out):
                 own = os.path.join(out, "batch.list")
                 with open(own, "w") as f:
                     for i in range(count):
-                        s = scenes[i % len(scenes)]
+                        s = cycle[i % len(cycle)]
                         f.write('"%s" "%05d_%s"\n' % (s, i, os.path.basename(s)[:-4] + ".png"))
                 return [[self.vkx3d, "--offscreen", "--quiet", "--msaa", "4", "--size", "300x200", "--batch", own]]
             return commands
         # The same batch at 100 and at 10,000 scenes: the rate, and whether RSS stays flat.
         c["batch10k"] = ("batch of 10,000 course scenes 300x200",
                          {"vkx3d": big_batch(10000), "vkx3d, first 100": big_batch(100)}, "scenes/s", 10000)
+        # And with a 100,000-triangle mesh after each pass over the 48 scenes (every 49th
+        # scene): its meshes must be freed before the next scene, or RSS climbs.
+        mix = scenes + [self.generated("grid", 100000)[0]]
+        c["batch10k-mix"] = ("batch of 10,000: the course scenes and a 100k mesh 300x200",
+                             {"vkx3d": big_batch(10000, mix), "vkx3d, first 100": big_batch(100, mix)},
+                             "scenes/s", 10000)
         uses, uses_mesh, uses_raw = self.generated("uses", 20000)
         c["uses"] = ("20,000 USEs of one Box 600x400",
                      {"vkx3d": self.vk(uses, 600, 400), "view3dscene": self.v3d(uses, 600, 400),
@@ -356,7 +365,7 @@ class Bench:
             programs = self.available(programs)
             if "view3dscene" in programs:
                 self.start_xvfb()
-            results = self.measure(programs, 1 if key == "batch10k" else self.args.runs)
+            results = self.measure(programs, 1 if key.startswith("batch10k") else self.args.runs)
             med = {}
             for name, runs in results.items():
                 if runs:
@@ -431,7 +440,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--cases", default="",
-                   help="comma-separated: mineiro,coelho,mesh1m,mesh4m,sequence,batch,batch10k,uses,uses-mesh")
+                   help="comma-separated: mineiro,coelho,mesh1m,mesh4m,sequence,batch,batch10k,batch10k-mix,uses,uses-mesh")
     p.add_argument("--scaling", action="store_true", help="the scaling tables instead of the cases")
     p.add_argument("--quick", action="store_true", help="vkx3d on mineiro once (a test of the driver)")
     p.add_argument("--vkx3d", default=os.path.join(ROOT, "build", "vkx3d"))

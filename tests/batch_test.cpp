@@ -268,10 +268,10 @@ TEST(Bench, QuickRunPrintsATable) {
   EXPECT_GT(column("device"), 0.0);
   EXPECT_GT(column("wall"), column("first-frame"));
   EXPECT_LT(column("wall"), wall * 1000.0) << "main's time is inside the process's";
-  // The targets: issue 25's ten, each measured or "not measured" (--quick runs no floor and
+  // The targets: issue 25's eleven, each measured or "not measured" (--quick runs no floor and
   // no other case), never met without a figure.
   const auto& targets = tables[2];
-  ASSERT_EQ(targets.size(), 12u) << r.output;
+  ASSERT_EQ(targets.size(), 13u) << r.output;
   for (size_t i = 2; i < targets.size(); ++i) {
     ASSERT_EQ(targets[i].size(), 4u) << r.output;
     const bool measured = targets[i][1] != " not measured ";
