@@ -83,30 +83,7 @@ class Flattener {
 
  private:
   [[gnu::noinline]] uint32_t addLight(const x3d::LightNode& node, const glm::mat4& worldFromLocal) {
-    LightInstance light{.color = node.color,
-                        .intensity = node.intensity,
-                        .ambientIntensity = node.ambientIntensity};
-    if (node.kind == x3d::NodeKind::DirectionalLight) {
-      light.type = LightType::Directional;
-      light.direction = worldDirection(worldFromLocal, static_cast<const x3d::DirectionalLight&>(node).direction);
-    } else {  // PointLight, SpotLight
-      const auto& p = static_cast<const x3d::PositionalLight&>(node);
-      light.type = LightType::Point;
-      light.location = glm::vec3(worldFromLocal * glm::vec4(p.location, 1.0f));
-      light.attenuation = p.attenuation;
-      light.radius = p.radius;
-      if (node.kind == x3d::NodeKind::SpotLight) {
-        const auto& s = static_cast<const x3d::SpotLight&>(node);
-        light.type = LightType::Spot;
-        light.direction = worldDirection(worldFromLocal, s.direction);
-        light.beamWidth = s.beamWidth;
-        light.cutOffAngle = s.cutOffAngle;
-      }
-    }
-    light.lightFromWorldScale = lightFromWorldScale(worldFromLocal);
-    // As X_ITE clamps them; shadows FALSE is intensity 0.
-    light.shadowIntensity = node.shadows ? std::clamp(node.shadowIntensity, 0.0f, 1.0f) : 0.0f;
-    light.shadowBias = std::clamp(node.shadowBias, 0.0f, 1.0f);
+    LightInstance light = lightInstance(node, worldFromLocal);
     // Each shadow map is 4 MiB and a layer of one image (gpu/shadow_maps.h): past the limit a
     // light lights without shadows, said once.
     if (light.shadowIntensity > 0.0f && ++shadowLights_ > kMaxShadowLights) {
@@ -318,37 +295,13 @@ class Flattener {
 
   [[gnu::noinline]] void bindFog(const x3d::Fog& f, const glm::mat4& worldFromLocal) {
     fogBound_ = true;
-    if (f.visibilityRange <= 0.0f) return;  // X3D: 0 disables fog
-    Fog& out = out_.fog;
-    if (f.fogType == "LINEAR") out.type = FogType::Linear;
-    else if (f.fogType == "EXPONENTIAL") out.type = FogType::Exponential;
-    else {
-      diag_.warning(f.loc, "<Fog> fogType '" + f.fogType +
-                               "' is neither LINEAR nor EXPONENTIAL; using LINEAR");
-      out.type = FogType::Linear;
-    }
-    out.color = f.color;
-    // visibilityRange is in the Fog's coordinate system; distances are measured in the world.
-    out.visibilityRange = f.visibilityRange / lightFromWorldScale(worldFromLocal);
+    out_.fog = fogInWorld(f, worldFromLocal, diag_);
   }
 
   // The first Viewpoint is bound; all of them are listed for the window to step through.
   [[gnu::noinline]] void addViewpoint(const x3d::Viewpoint& v, const glm::mat4& worldFromLocal) {
-    std::optional<Camera> camera = viewpointCamera(v, worldFromLocal);
-    if (!camera) {
-      diag_.warning(v.loc, "Viewpoint position or orientation makes inf or NaN; using the "
-                           "default viewpoint");
-      return;
-    }
-    if (v.kind == x3d::NodeKind::OrthoViewpoint) {
-      const std::vector<float>& box = static_cast<const x3d::OrthoViewpoint&>(v).orthoFieldOfView;
-      if (box.size() != 4 || camera->orthoBox != glm::vec4(box[0], box[1], box[2], box[3]))
-        diag_.warning(v.loc, "OrthoViewpoint fieldOfView needs minX minY maxX maxY with min < "
-                             "max; using -1 -1 1 1");
-    } else if (camera->fieldOfView != v.fieldOfView) {
-      diag_.warning(v.loc, "Viewpoint fieldOfView " + std::to_string(v.fieldOfView) +
-                               " is outside (0, pi); using pi/4");
-    }
+    std::optional<Camera> camera = viewpointCamera(v, worldFromLocal, &diag_);
+    if (!camera) return;
     out_.viewpoints.push_back(*camera);
     out_.viewpointNames.push_back(v.defName);
     if (!viewpointBound_) out_.camera = *camera;
@@ -389,7 +342,7 @@ class Flattener {
     std::shared_ptr<x3d::MaterialNode> backMaterial =
         !appearance                ? nullptr
         : appearance->backMaterial ? appearance->backMaterial
-                                   : twoSidedBack(appearance->material.get());
+                                   : twoSidedBackMaterial(appearance->material.get());
     if (backMaterial && !draw.solid && mesh.topology == Topology::Triangles) {
       Draw back = draw;
       x3d::Appearance backAppearance = *appearance;
@@ -404,25 +357,6 @@ class Flattener {
     }
     if (appearance) addAppearance(*appearance, *shape.geometry, draw);
     pushDraw(std::move(draw), mesh, std::move(origin));
-  }
-
-  // A TwoSidedMaterial's back faces with separateBackColor, as a Material of its back* fields.
-  static std::shared_ptr<x3d::MaterialNode> twoSidedBack(const x3d::MaterialNode* node) {
-    if (!node || node->typeName != "TwoSidedMaterial") return nullptr;
-    const auto& twoSided = static_cast<const x3d::TwoSidedMaterial&>(*node);
-    if (!twoSided.separateBackColor) return nullptr;
-    auto back = std::make_shared<x3d::Material>();
-    back->typeName = twoSided.typeName;  // its name and place in the file, for messages
-    back->kind = x3d::NodeKind::Material;
-    back->loc = twoSided.loc;
-    back->version = twoSided.version;
-    back->ambientIntensity = twoSided.backAmbientIntensity;
-    back->diffuseColor = twoSided.backDiffuseColor;
-    back->emissiveColor = twoSided.backEmissiveColor;
-    back->shininess = twoSided.backShininess;
-    back->specularColor = twoSided.backSpecularColor;
-    back->transparency = twoSided.backTransparency;
-    return back;
   }
 
   // The texCoord field's TextureCoordinateGenerator, if any; a mode vkx3d does not make is one

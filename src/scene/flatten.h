@@ -52,13 +52,22 @@ DrawList flatten(const x3d::Scene& scene, const FlattenOptions& options,
 // frame (DrawList::headlight), so it follows a moving camera without a new flatten.
 LightInstance headlightFor(const Camera& camera);
 
+// A DirectionalLight, PointLight or SpotLight placed by worldFromLocal, with its shadow
+// fields clamped as X_ITE clamps them (shadows FALSE: shadowIntensity 0).
+LightInstance lightInstance(const x3d::LightNode& light, const glm::mat4& worldFromLocal);
+
 // An SFRotation (axis, angle) as a matrix; identity for a zero axis or angle.
 glm::mat4 rotationMatrix(const glm::vec4& axisAngle);
 
 // The camera of a Viewpoint or OrthoViewpoint placed by worldFromLocal (23.4.5): a fieldOfView
 // outside (0, pi) becomes pi/4, an OrthoViewpoint box without min < max -1 -1 1 1; nullopt when
-// the position or orientation makes inf or NaN. flatten() warns about each.
-std::optional<Camera> viewpointCamera(const x3d::Viewpoint& viewpoint, const glm::mat4& worldFromLocal);
+// the position or orientation makes inf or NaN. Each is a warning in `diag` when one is given.
+std::optional<Camera> viewpointCamera(const x3d::Viewpoint& viewpoint, const glm::mat4& worldFromLocal,
+                                      x3d::Diagnostics* diag = nullptr);
+
+// A Fog in the world (24.4.2): its visibilityRange in world units; visibilityRange 0 is no fog,
+// an unknown fogType LINEAR with a warning.
+Fog fogInWorld(const x3d::Fog& fog, const glm::mat4& worldFromLocal, x3d::Diagnostics& diag);
 
 // X3D Transform: T * C * R * SR * S * -SR * -C (10.4.4).
 glm::mat4 transformMatrix(const x3d::Transform& t);

@@ -98,4 +98,22 @@ AlphaMode alphaMode(const x3d::Appearance& appearance, x3d::Diagnostics& diag) {
   return AlphaMode::Auto;
 }
 
+std::shared_ptr<x3d::MaterialNode> twoSidedBackMaterial(const x3d::MaterialNode* node) {
+  if (!node || node->typeName != "TwoSidedMaterial") return nullptr;
+  const auto& twoSided = static_cast<const x3d::TwoSidedMaterial&>(*node);
+  if (!twoSided.separateBackColor) return nullptr;
+  auto back = std::make_shared<x3d::Material>();
+  back->typeName = twoSided.typeName;  // its name and place in the file, for messages
+  back->kind = x3d::NodeKind::Material;
+  back->loc = twoSided.loc;
+  back->version = twoSided.version;
+  back->ambientIntensity = twoSided.backAmbientIntensity;
+  back->diffuseColor = twoSided.backDiffuseColor;
+  back->emissiveColor = twoSided.backEmissiveColor;
+  back->shininess = twoSided.backShininess;
+  back->specularColor = twoSided.backSpecularColor;
+  back->transparency = twoSided.backTransparency;
+  return back;
+}
+
 }  // namespace scene

@@ -1,6 +1,7 @@
 // X3D 4 appearance -> draw state: which material model (Material, UnlitMaterial,
 // PhysicalMaterial) with its parameters, which textures feed it, and the alpha mode.
 #pragma once
+#include <memory>
 #include <optional>
 
 #include "scene/drawlist.h"
@@ -41,5 +42,9 @@ bool samplesTextures(const x3d::Appearance& appearance);
 
 // Appearance.alphaMode; an unknown value is AUTO with a warning.
 AlphaMode alphaMode(const x3d::Appearance& appearance, x3d::Diagnostics& diag);
+
+// A TwoSidedMaterial's back faces with separateBackColor, as a Material of its back* fields
+// (flatten draws them as a backMaterial); nullptr for any other material.
+std::shared_ptr<x3d::MaterialNode> twoSidedBackMaterial(const x3d::MaterialNode* material);
 
 }  // namespace scene

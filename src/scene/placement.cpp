@@ -1,6 +1,7 @@
-// Where nodes place things in the world: Transform matrices, Viewpoint cameras and the
-// headlight (declared in flatten.h).
+// Where nodes place things in the world: Transform matrices, Viewpoint cameras, lights, fog
+// and the headlight (declared in flatten.h).
 #include <algorithm>
+#include <string>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scene/flatten.h"
@@ -17,7 +18,9 @@ glm::mat4 rotationMatrix(const glm::vec4& axisAngle) {
   return glm::rotate(glm::mat4(1.0f), axisAngle.w, glm::normalize(axis / largest));
 }
 
-std::optional<Camera> viewpointCamera(const x3d::Viewpoint& v, const glm::mat4& worldFromLocal) {
+namespace {
+
+std::optional<Camera> placedCamera(const x3d::Viewpoint& v, const glm::mat4& worldFromLocal) {
   glm::mat4 worldFromView = worldFromLocal * glm::translate(glm::mat4(1.0f), v.position) * rotationMatrix(v.orientation);
   if (!isFinite(worldFromView)) return std::nullopt;
   Camera camera{.worldFromView = worldFromView, .fieldOfView = v.fieldOfView};
@@ -31,12 +34,74 @@ std::optional<Camera> viewpointCamera(const x3d::Viewpoint& v, const glm::mat4& 
   return camera;
 }
 
+}  // namespace
+
+std::optional<Camera> viewpointCamera(const x3d::Viewpoint& v, const glm::mat4& worldFromLocal,
+                                      x3d::Diagnostics* diag) {
+  std::optional<Camera> camera = placedCamera(v, worldFromLocal);
+  if (!diag) return camera;
+  if (!camera) {
+    diag->warning(v.loc, "Viewpoint position or orientation makes inf or NaN; using the "
+                         "default viewpoint");
+  } else if (v.kind == x3d::NodeKind::OrthoViewpoint) {
+    const std::vector<float>& box = static_cast<const x3d::OrthoViewpoint&>(v).orthoFieldOfView;
+    if (box.size() != 4 || camera->orthoBox != glm::vec4(box[0], box[1], box[2], box[3]))
+      diag->warning(v.loc, "OrthoViewpoint fieldOfView needs minX minY maxX maxY with min < "
+                           "max; using -1 -1 1 1");
+  } else if (camera->fieldOfView != v.fieldOfView) {
+    diag->warning(v.loc, "Viewpoint fieldOfView " + std::to_string(v.fieldOfView) +
+                             " is outside (0, pi); using pi/4");
+  }
+  return camera;
+}
+
+Fog fogInWorld(const x3d::Fog& f, const glm::mat4& worldFromLocal, x3d::Diagnostics& diag) {
+  Fog out;
+  if (f.visibilityRange <= 0.0f) return out;  // X3D: 0 disables fog
+  if (f.fogType == "LINEAR") out.type = FogType::Linear;
+  else if (f.fogType == "EXPONENTIAL") out.type = FogType::Exponential;
+  else {
+    diag.warning(f.loc, "<Fog> fogType '" + f.fogType + "' is neither LINEAR nor EXPONENTIAL; using LINEAR");
+    out.type = FogType::Linear;
+  }
+  out.color = f.color;
+  // visibilityRange is in the Fog's coordinate system; distances are measured in the world.
+  out.visibilityRange = f.visibilityRange / lightFromWorldScale(worldFromLocal);
+  return out;
+}
+
 glm::mat4 transformMatrix(const x3d::Transform& t) {
   const glm::mat4 I(1.0f);
   glm::mat4 scaleOrientation = rotationMatrix(t.scaleOrientation);
   return glm::translate(I, t.translation) * glm::translate(I, t.center) * rotationMatrix(t.rotation) *
          scaleOrientation * glm::scale(I, t.scale) * glm::transpose(scaleOrientation) *
          glm::translate(I, -t.center);
+}
+
+LightInstance lightInstance(const x3d::LightNode& node, const glm::mat4& worldFromLocal) {
+  LightInstance light{.color = node.color, .intensity = node.intensity, .ambientIntensity = node.ambientIntensity};
+  if (node.kind == x3d::NodeKind::DirectionalLight) {
+    light.type = LightType::Directional;
+    light.direction = worldDirection(worldFromLocal, static_cast<const x3d::DirectionalLight&>(node).direction);
+  } else {  // PointLight, SpotLight
+    const auto& p = static_cast<const x3d::PositionalLight&>(node);
+    light.type = LightType::Point;
+    light.location = glm::vec3(worldFromLocal * glm::vec4(p.location, 1.0f));
+    light.attenuation = p.attenuation;
+    light.radius = p.radius;
+    if (node.kind == x3d::NodeKind::SpotLight) {
+      const auto& s = static_cast<const x3d::SpotLight&>(node);
+      light.type = LightType::Spot;
+      light.direction = worldDirection(worldFromLocal, s.direction);
+      light.beamWidth = s.beamWidth;
+      light.cutOffAngle = s.cutOffAngle;
+    }
+  }
+  light.lightFromWorldScale = lightFromWorldScale(worldFromLocal);
+  // As X_ITE clamps them; shadows FALSE is intensity 0.
+  light.shadowIntensity = node.shadows ? std::clamp(node.shadowIntensity, 0.0f, 1.0f) : 0.0f;
+  light.shadowBias = std::clamp(node.shadowBias, 0.0f, 1.0f);
+  return light;
 }
 
 LightInstance headlightFor(const Camera& camera) {
