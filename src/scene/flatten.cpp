@@ -21,6 +21,7 @@
 #include "scene/flatten_textures.h"
 #include "scene/textures.h"
 #include "x3d/node_types.h"
+#include "x3d/nodes_flat_geometry.h"
 #include "x3d/nodes_grouping.h"
 
 namespace scene {

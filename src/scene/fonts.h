@@ -12,7 +12,7 @@
 #include "base/url_resolver.h"
 #include "scene/outline.h"
 #include "x3d/diagnostics.h"
-#include "x3d/nodes.h"
+#include "x3d/nodes_flat_geometry.h"
 
 namespace scene {
 

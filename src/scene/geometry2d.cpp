@@ -8,6 +8,7 @@
 
 #include "scene/geometry.h"
 #include "scene/mesh_builder.h"
+#include "x3d/nodes_flat_geometry.h"
 
 namespace scene {
 namespace {

@@ -8,7 +8,7 @@
 #include "scene/drawlist.h"
 #include "scene/fonts.h"
 #include "x3d/diagnostics.h"
-#include "x3d/nodes.h"
+#include "x3d/nodes_flat_geometry.h"
 
 namespace scene {
 

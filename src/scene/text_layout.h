@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "x3d/nodes.h"
+#include "x3d/nodes_flat_geometry.h"
 
 namespace scene {
 

@@ -11,6 +11,7 @@
 #include "x3d/fields.h"
 #include "x3d/node_types.h"
 #include "x3d/nodes_animation.h"
+#include "x3d/nodes_flat_geometry.h"
 #include "x3d/nodes_grouping.h"
 #include "x3d/nodes_sensors.h"
 #include "x3d/script_node.h"
