@@ -40,6 +40,23 @@ bool writeAll(int fd, const std::vector<uint8_t>& bytes) {
   return true;
 }
 
+// Opens (creating or truncating) the file at path and writes every byte.
+bool writeNamed(const std::string& path, const std::vector<uint8_t>& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return false;
+  const bool ok = writeAll(fd, bytes);
+  return ::close(fd) == 0 && ok;
+}
+
+// Out of memory gives nullopt: the picture is not written.
+std::optional<std::vector<uint8_t>> encodedPng(const Image& img) {
+  try {
+    return encodePng(img);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 enum class Linked { Yes, No, Unsupported };
 
 // Linux: the bytes go to an unnamed file (O_TMPFILE) in the picture's directory, which gets
@@ -89,20 +106,12 @@ bool writeWhole(const std::string& path, const std::vector<uint8_t>& bytes) {
   const file_type type = std::filesystem::status(path, error).type();
   if (type == file_type::fifo || type == file_type::character || type == file_type::block) {
     // A FIFO or a device named like a picture is written into, never replaced by a file.
-    FILE* file = std::fopen(path.c_str(), "wb");
-    if (!file) return false;
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-    return std::fclose(file) == 0 && ok;
+    return writeNamed(path, bytes);
   }
   const Linked linked = writeUnnamedThenLink(path, bytes);
   if (linked != Linked::Unsupported) return linked == Linked::Yes;
   const std::string temporary = path + ".tmp" + std::to_string(::getpid());
-  FILE* file = std::fopen(temporary.c_str(), "wb");
-  bool ok = file != nullptr;
-  if (file) {
-    ok = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-    ok = std::fclose(file) == 0 && ok;
-  }
+  bool ok = writeNamed(temporary, bytes);
   if (ok) ok = std::rename(temporary.c_str(), path.c_str()) == 0;
   if (!ok) std::remove(temporary.c_str());
   return ok;
@@ -111,13 +120,8 @@ bool writeWhole(const std::string& path, const std::vector<uint8_t>& bytes) {
 }  // namespace
 
 bool writePng(const std::string& path, const Image& img) {
-  std::vector<uint8_t> png;
-  try {
-    png = encodePng(img);
-  } catch (const std::exception&) {  // out of memory: not written
-    return false;
-  }
-  return writeWhole(path, png);
+  const std::optional<std::vector<uint8_t>> png = encodedPng(img);
+  return png && writeWhole(path, *png);
 }
 
 FileFormat formatForPath(const std::string& path) {
@@ -150,14 +154,9 @@ bool writeJpeg(const std::string& path, const Image& img, int quality) {
 
 bool writeImage(const std::string& path, const Image& img) {
   if (path == "-") {
-    std::vector<uint8_t> png;
-    try {
-      png = encodePng(img);
-    } catch (const std::exception&) {
-      return false;
-    }
-    bool ok = std::fwrite(png.data(), 1, png.size(), stdout) == png.size();
-    return std::fflush(stdout) == 0 && ok;
+    const std::optional<std::vector<uint8_t>> png = encodedPng(img);
+    // Whatever stdio holds for stdout goes first, then the picture, unbuffered.
+    return png && std::fflush(stdout) == 0 && writeAll(STDOUT_FILENO, *png);
   }
   if (formatForPath(path) == FileFormat::Jpeg) return writeJpeg(path, img);
   return writePng(path, img);
