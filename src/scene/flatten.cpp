@@ -27,19 +27,6 @@
 namespace scene {
 namespace {
 
-// Whether every corner of `b` is finite in world space (the points are finite when parsed).
-bool finiteInWorld(const Bounds& b, const glm::mat4& worldFromLocal) {
-  if (b.empty()) return true;
-  for (int k = 0; k < 8; ++k) {
-    glm::vec3 p((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y,
-                (k & 4) ? b.max.z : b.min.z);
-    glm::vec4 w = worldFromLocal * glm::vec4(p, 1.0f);
-    if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z) || !std::isfinite(w.w))
-      return false;
-  }
-  return true;
-}
-
 // Thrown out of the traversal when a limit is reached; flatten() turns it into an error.
 struct LimitExceeded {
   std::string message;

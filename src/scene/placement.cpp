@@ -1,6 +1,7 @@
 // Where nodes place things in the world: Transform matrices, Viewpoint cameras, lights, fog
-// and the headlight (declared in flatten.h).
+// and the headlight (declared in flatten.h); whether a shape's box stays finite there (placement.h).
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -8,6 +9,18 @@
 #include "scene/placement.h"
 
 namespace scene {
+
+bool finiteInWorld(const Bounds& b, const glm::mat4& worldFromLocal) {
+  if (b.empty()) return true;
+  for (int k = 0; k < 8; ++k) {
+    glm::vec3 p((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y,
+                (k & 4) ? b.max.z : b.min.z);
+    glm::vec4 w = worldFromLocal * glm::vec4(p, 1.0f);
+    if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z) || !std::isfinite(w.w))
+      return false;
+  }
+  return true;
+}
 
 glm::mat4 rotationMatrix(const glm::vec4& axisAngle) {
   glm::vec3 axis(axisAngle);

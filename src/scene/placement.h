@@ -1,11 +1,13 @@
 // Small geometry shared by flatten and the functions that place nodes in the world
-// (placement.cpp): whether a matrix is finite, a direction moved into the world, and the scale
+// (placement.cpp): whether a matrix or a box in the world is finite, a direction moved into the world, and the scale
 // from world distances to a light's own.
 #pragma once
 #include <cmath>
 #include <glm/glm.hpp>
 
 namespace scene {
+
+struct Bounds;
 
 // Every entry finite (no inf or NaN).
 inline bool isFinite(const glm::mat4& m) {
@@ -14,6 +16,9 @@ inline bool isFinite(const glm::mat4& m) {
       if (!std::isfinite(m[c][r])) return false;
   return true;
 }
+
+// Whether every corner of `b` is finite in world space (the points are finite when parsed).
+bool finiteInWorld(const Bounds& b, const glm::mat4& worldFromLocal);
 
 // Light-space distance per world-space distance (exact for uniform scale).
 inline float lightFromWorldScale(const glm::mat4& worldFromLight) {
