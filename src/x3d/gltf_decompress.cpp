@@ -182,10 +182,11 @@ class Decompressor {
       if (!views[v].is_object() || !views[v].contains("extensions")) continue;
       const Json& extensions = views[v]["extensions"];
       if (!extensions.is_object() || !extensions.contains(kMeshopt)) continue;
-      const std::string path = at("bufferViews", v) + ".extensions." + kMeshopt;
+      const std::string viewPath = at("bufferViews", v);
+      const std::string path = viewPath + ".extensions." + kMeshopt;
       const Json& ext = extensions[kMeshopt];
       if (!ext.is_object()) refuse(path, "is not an object");
-      const size_t target = member(views[v], "buffer", at("bufferViews", v));
+      const size_t target = member(views[v], "buffer", viewPath);
       if (isFallback(target)) {
         size_t length = member(element("buffers", target), "byteLength", at("buffers", target));
         auto [it, added] = filled.try_emplace(target);
@@ -193,7 +194,7 @@ class Decompressor {
           addDecoded(length, at("buffers", target));
           it->second.resize(length);
         }
-        decodeMeshoptView(views[v], ext, it->second, path);
+        decodeMeshoptView(views[v], viewPath, ext, path, it->second);
       }
       // A view into a buffer with data of its own keeps that data: it is the same, uncompressed.
       eraseExtension(views[v], kMeshopt);
@@ -205,7 +206,9 @@ class Decompressor {
     }
   }
 
-  void decodeMeshoptView(const Json& view, const Json& ext, std::vector<uint8_t>& into, const std::string& path) {
+  // Decodes one view into its place in the fallback buffer `into`; `path` names `ext`.
+  void decodeMeshoptView(const Json& view, const std::string& viewPath, const Json& ext,
+                         const std::string& path, std::vector<uint8_t>& into) {
     const size_t source = member(ext, "buffer", path);
     const size_t offset = member(ext, "byteOffset", path, 0);
     const size_t length = member(ext, "byteLength", path);
@@ -215,7 +218,6 @@ class Decompressor {
     const std::string filter = ext.value("filter", "NONE");
     const uint8_t* compressed = bufferRange(source, offset, length, path);
 
-    const std::string viewPath = path.substr(0, path.find(".extensions"));
     const size_t viewOffset = member(view, "byteOffset", viewPath, 0);
     const size_t viewLength = member(view, "byteLength", viewPath);
     if (stride == 0 || count > viewLength / stride)
