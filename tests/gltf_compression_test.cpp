@@ -165,6 +165,21 @@ TEST(GltfCompression, AMeshoptViewLargerThanItsBufferViewIsAnErrorNamingIt) {
       << allDiagnostics(d.parsed.diagnostics);
 }
 
+TEST(GltfCompression, AMeshoptViewPastItsFallbackBufferIsAnErrorNamingTheView) {
+  // The fallback buffer holds 48 bytes of positions and 12 of indices: cut to 50, the index
+  // view (bytes 48 to 60) no longer fits.
+  std::string model = meshoptTriangles();
+  const std::string fallback = R"({"byteLength": 60, "extensions")";
+  const size_t at = model.find(fallback);
+  ASSERT_NE(at, std::string::npos) << model;
+  model.replace(at, fallback.size(), R"({"byteLength": 50, "extensions")");
+  Drawn d = drawn(model);
+  EXPECT_FALSE(d.parsed.ok());
+  EXPECT_NE(allDiagnostics(d.parsed.diagnostics).find("bufferViews[1]: does not fit in its fallback buffer (50 bytes)"),
+            std::string::npos)
+      << allDiagnostics(d.parsed.diagnostics);
+}
+
 // Positions through the EXPONENTIAL filter and normals through OCTAHEDRAL (8-bit, in 4-byte
 // elements as KHR_mesh_quantization's normalized bytes), as gltfpack writes them.
 TEST(GltfCompression, MeshoptFiltersAreUndone) {
