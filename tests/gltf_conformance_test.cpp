@@ -11,11 +11,15 @@
 //                 material, and glTF's default material is metallic 1 (glTF 3.9.6), where
 //                 X_ITE's is metallic 0. Held to the same silhouette as X_ITE's and to being
 //                 darker, as metal without an environment is;
+//   kPartDiffers  kSpecDiffers' reason in one part of the picture only: that part (the labels
+//                 of a model whose spheres have materials) is darker than X_ITE's, the rest
+//                 is held like kGltf;
 //   kNotYet       a glTF feature vkx3d does not read yet: the scene must say so (its warning),
 //                 and the picture must still be over the global limits, so that the case moves
 //                 to kGltf when the feature lands.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -73,7 +77,6 @@ const Measured kGltf[] = {
 const Measured kOpen[] = {
     {"refs/AlphaBlendModeTest.png", 2.524, 5.675, 0.167},
     {"refs/InterpolationTest-play-t0.5.png", 0.203, 0.430, 0.507},
-    {"refs/MetalRoughSpheresNoTextures.png", 0.514, 1.188, 0.076},
     {"refs/TextureCoordinateTest.png", 0.407, 2.108, 0.215},
     {"refs/TextureSettingsTest.png", 1.193, 3.207, 0.423},
     {"refs/TextureTransformTest.png", 0.534, 1.667, 0.140},
@@ -93,6 +96,20 @@ const Differs kSpecDiffers[] = {
     {"refs/Cameras.png", "no material"},
     {"refs/MeshPrimitiveModes.png", "no material"},
     {"refs/SimpleMeshes.png", "no material"},
+};
+
+// The rectangle [x0, x1) x [y0, y1) holds every part with a material and is held like kGltf
+// (to what it measures there); outside it, the parts with none must be darker than X_ITE's.
+struct PartDiffers {
+  const char* image;
+  uint32_t x0, y0, x1, y1;
+  Measured inside;  // what the rectangle measures (its image: the rectangle's)
+  const char* why;
+};
+const PartDiffers kPartDiffers[] = {
+    // The spheres have materials and end at row 264; the labels "Metal", "Non-metal" (x < 80)
+    // and "Smooth", "Rough" (from row 273) have none.
+    {"refs/MetalRoughSpheresNoTextures.png", 80, 0, 400, 268, {"the spheres", 0.309, 0.517, 0.076}, "the labels have no material"},
 };
 
 struct NotYet {
@@ -173,6 +190,32 @@ const T* find(const T (&table)[N], const std::string& image) {
   return nullptr;
 }
 
+// The rectangle [x0, x1) x [y0, y1) of `image`, as a picture of its own.
+image::Image cropped(const image::Image& image, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) {
+  image::Image out{x1 - x0, y1 - y0, {}, {}};
+  for (uint32_t y = y0; y < y1; ++y)
+    out.rgb.insert(out.rgb.end(), image.pixel(x0, y), image.pixel(x1, y));
+  return out;
+}
+
+// The mean signed difference a - b per channel over the pixels outside the rectangle that
+// either picture covers.
+std::array<double, 3> biasOutside(const image::Image& a, const image::Image& b, const PartDiffers& part) {
+  std::array<double, 3> sum{0, 0, 0};
+  size_t count = 0;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x) {
+      if (x >= part.x0 && x < part.x1 && y >= part.y0 && y < part.y1) continue;
+      const uint8_t* pa = a.pixel(x, y);
+      const uint8_t* pb = b.pixel(x, y);
+      if (!(pa[0] | pa[1] | pa[2] | pb[0] | pb[1] | pb[2])) continue;
+      for (int c = 0; c < 3; ++c) sum[c] += double(pa[c]) - double(pb[c]);
+      ++count;
+    }
+  for (double& v : sum) v = count ? v / double(count) : 0.0;
+  return sum;
+}
+
 class GltfConformance : public ::testing::TestWithParam<Case> {};
 
 TEST_P(GltfConformance, MatchesXiteOrSaysWhyNot) {
@@ -206,7 +249,8 @@ TEST_P(GltfConformance, MatchesXiteOrSaysWhyNot) {
   const Differs* differs = find(kSpecDiffers, c.image);
   const NotYet* notYet = find(kNotYet, c.image);
   const Measured* open = find(kOpen, c.image);
-  ASSERT_EQ(int(bool(measured)) + int(bool(differs)) + int(bool(notYet)) + int(bool(open)), 1)
+  const PartDiffers* part = find(kPartDiffers, c.image);
+  ASSERT_EQ(int(bool(measured)) + int(bool(differs)) + int(bool(notYet)) + int(bool(open)) + int(bool(part)), 1)
       << c.image << " must be in exactly one table; measured now:\n    " << line;
   if (measured) {
     std::string over = overLimits(d, caseLimits(global, measured->mae, measured->sharePercent, measured->bias));
@@ -221,6 +265,20 @@ TEST_P(GltfConformance, MatchesXiteOrSaysWhyNot) {
                               << writeFailureImages("gltf-" + nameOf(c), actual, *expected);
     EXPECT_FALSE(overLimits(d, global).empty())
         << c.image << " meets the global limits now: move it to kGltf as " << line;
+  } else if (part) {
+    ASSERT_TRUE(part->x1 <= actual.width && part->y1 <= actual.height && part->x0 < part->x1 && part->y0 < part->y1);
+    const image::Difference inside = image::compare(cropped(actual, part->x0, part->y0, part->x1, part->y1),
+                                                    cropped(*expected, part->x0, part->y0, part->x1, part->y1));
+    std::snprintf(line, sizeof line, "{\"%s\", %.3f, %.3f, %.3f}", part->inside.image, inside.meanAbsoluteError,
+                  inside.shareOver * 100, inside.maxAbsBias());
+    std::cout << "gltf conformance " << c.image << " inside its rectangle " << line << "\n";
+    std::string over = overLimits(inside, caseLimits(global, part->inside.mae, part->inside.sharePercent, part->inside.bias));
+    EXPECT_TRUE(over.empty()) << c.image << " inside its rectangle:" << over << " (now " << line << ")\nimages in "
+                              << writeFailureImages("gltf-" + nameOf(c), actual, *expected);
+    // Darker outside: metallic 1 against X_ITE's 0, lit by the headlight only.
+    const std::array<double, 3> outside = biasOutside(actual, *expected, *part);
+    for (int channel = 0; channel < 3; ++channel)
+      EXPECT_LT(outside[channel], -10.0) << c.image << " (" << part->why << "): not darker than X_ITE's metallic 0";
   } else if (differs) {
     // The same silhouette: where one picture has the model, so does the other.
     size_t mismatched = 0, covered = 0;
