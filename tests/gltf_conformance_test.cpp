@@ -63,6 +63,7 @@ const Measured kGltf[] = {
     {"refs/OrientationTest.png", 0.042, 0.057, 0.030},
     {"refs/RiggedSimple.png", 0.013, 0.005, 0.035},
     {"refs/RiggedSimple-play-t0.png", 0.013, 0.005, 0.035},
+    {"refs/TextureTransformTest.png", 0.108, 0.230, 0.022},
     {"refs/VertexColorTest.png", 0.339, 0.843, 0.069},
     {"own/hierarchy.png", 0.009, 0.039, 0.006},
     {"own/materials.png", 0.051, 0.148, 0.003},
@@ -79,7 +80,6 @@ const Measured kOpen[] = {
     {"refs/InterpolationTest-play-t0.5.png", 0.203, 0.430, 0.507},
     {"refs/TextureCoordinateTest.png", 0.407, 2.108, 0.215},
     {"refs/TextureSettingsTest.png", 1.193, 3.207, 0.423},
-    {"refs/TextureTransformTest.png", 0.534, 1.667, 0.140},
     // The spot light's cone: X_ITE's light spreads wider on the floor.
     {"own/lights.png", 2.099, 0.388, 3.672},
 };

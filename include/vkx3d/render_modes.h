@@ -17,8 +17,10 @@ enum class TextureFilter {
   Trilinear,  // box-filtered mipmaps, bilinear within a level, linear between levels
   // What the reference images' WebGL (ANGLE on SwiftShader) does with X_ITE's default
   // LINEAR_MIPMAP_LINEAR: mipmaps that copy one texel of each 2x2 block, and the nearest
-  // texel within a level when minifying. It aliases; it exists so that conformance tests
-  // and users comparing with X_ITE images can compare everything else (--texture-filter).
+  // texel within a level when minifying. A texture without mipmaps (a LINEAR glTF sampler,
+  // TextureProperties generateMipMaps FALSE) keeps its own filter, as that WebGL does. It
+  // aliases; it exists so that conformance tests and users comparing with X_ITE images can
+  // compare everything else (--texture-filter).
   Reference,
 };
 

@@ -33,8 +33,10 @@ VkSampler createSampler(const Device& device, const scene::TextureSampling& samp
   VkSamplerCreateInfo info{
       .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
       .magFilter = sampling.nearestMagnification ? VK_FILTER_NEAREST : VK_FILTER_LINEAR,
-      .minFilter = sampling.nearestMinification || filter == TextureFilter::Reference ? VK_FILTER_NEAREST
-                                                                                     : VK_FILTER_LINEAR,
+      .minFilter = sampling.nearestMinification ||
+                           (filter == TextureFilter::Reference && sampling.mipmaps != scene::MipmapMode::None)
+                       ? VK_FILTER_NEAREST
+                       : VK_FILTER_LINEAR,
       .mipmapMode = sampling.mipmaps == scene::MipmapMode::Linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR
                                                                   : VK_SAMPLER_MIPMAP_MODE_NEAREST,
       .addressModeU = mode(sampling.wrapS),
