@@ -109,7 +109,8 @@ struct PartDiffers {
 const PartDiffers kPartDiffers[] = {
     // The spheres have materials and end at row 264; the labels "Metal", "Non-metal" (x < 80)
     // and "Smooth", "Rough" (from row 273) have none.
-    {"refs/MetalRoughSpheresNoTextures.png", 80, 0, 400, 268, {"the spheres", 0.309, 0.517, 0.076}, "the labels have no material"},
+    {"refs/MetalRoughSpheresNoTextures.png", 80, 0, 400, 268, {"the spheres", 0.309, 0.517, 0.076},
+     "the labels have no material"},
 };
 
 struct NotYet {

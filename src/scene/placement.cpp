@@ -1,5 +1,6 @@
 // Where nodes place things in the world: Transform matrices, Viewpoint cameras, lights, fog
-// and the headlight (declared in flatten.h); whether a shape's box stays finite there (placement.h).
+// and the headlight (declared in flatten.h); whether a shape's box stays finite there
+// (placement.h).
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -1,6 +1,6 @@
 // Small geometry shared by flatten and the functions that place nodes in the world
-// (placement.cpp): whether a matrix or a box in the world is finite, a direction moved into the world, and the scale
-// from world distances to a light's own.
+// (placement.cpp): whether a matrix or a box in the world is finite, a direction moved into
+// the world, and the scale from world distances to a light's own.
 #pragma once
 #include <cmath>
 #include <glm/glm.hpp>
