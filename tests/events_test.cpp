@@ -163,6 +163,28 @@ TEST(EventUtilities, ATimeTriggerStartsAClockWhenAnotherStops) {
   EXPECT_FLOAT_EQ(moved.translation.x, 2.0f);
 }
 
+// A clock started by an event of a timestamp's cascade starts at that timestamp, wherever it
+// stands in the file: here the started clock comes first, as an Inline's glTF timers come
+// before the wrapper's clock that sets their loop TRUE at time 0.
+TEST(EventUtilities, AClockStartedInACascadeStartsAtThatTimestampWhereverItStands) {
+  auto l = load("<TimeSensor DEF='timer' cycleInterval='2' startTime='-2' stopTime='-2'/>"
+                "<Transform DEF='moved'/><PositionInterpolator DEF='p' key='0 1' keyValue='5 0 0  7 0 0'/>"
+                "<TimeSensor DEF='driver' loop='true'/><BooleanTrigger DEF='start'/>"
+                "<ROUTE fromNode='driver' fromField='time' toNode='start' toField='set_triggerTime'/>"
+                "<ROUTE fromNode='start' fromField='triggerTrue' toNode='timer' toField='set_loop'/>"
+                "<ROUTE fromNode='timer' fromField='fraction_changed' toNode='p' toField='set_fraction'/>"
+                "<ROUTE fromNode='p' fromField='value_changed' toNode='moved' toField='translation'/>");
+  ASSERT_TRUE(l->animation.stepped);
+  auto& timer = def<x3d::TimeSensor>(l->parsed.scene, "timer");
+  auto& moved = def<x3d::Transform>(l->parsed.scene, "moved");
+  animate(l->animation, 0.0);
+  EXPECT_TRUE(timer.loop);
+  EXPECT_TRUE(timer.isActive);
+  EXPECT_FLOAT_EQ(moved.translation.x, 5.0f);  // the first key, not the Transform's own 0
+  animate(l->animation, 1.0);
+  EXPECT_NEAR(moved.translation.x, 6.0f, 1e-4f);
+}
+
 // 8.4.1 while active: a new startTime waits, enabled FALSE stops the run where it is.
 TEST(EventUtilities, AnActiveClockIgnoresANewStartTimeAndStopsWhenDisabled) {
   auto l = load("<TimeSensor DEF='driver' cycleInterval='1' loop='true'/><TimeTrigger DEF='stamp'/>"

@@ -59,6 +59,7 @@ const Measured kGltf[] = {
     {"refs/Duck.png", 0.026, 0.048, 0.019},
     {"refs/EmissiveStrengthTest.png", 0.395, 0.380, 0.157},
     {"refs/InterpolationTest.png", 0.170, 0.332, 0.395},
+    {"refs/InterpolationTest-play-t0.png", 0.254, 0.428, 0.395},
     {"refs/NormalTangentTest.png", 0.547, 0.744, 0.220},
     {"refs/OrientationTest.png", 0.042, 0.057, 0.030},
     {"refs/RiggedSimple.png", 0.013, 0.005, 0.035},
@@ -124,9 +125,6 @@ const NotYet kNotYet[] = {
     {"refs/SimpleSkin.png", "skinned", "skins (and no material)"},
     {"refs/SimpleSkin-play-t0.png", "skinned", "skins (and no material)"},
     {"refs/SimpleSkin-play-t0.5.png", "skinned", "skins (and no material)"},
-    // X_ITE's first frame already shows the timer that the wrapper's ROUTE starts at time 0;
-    // vkx3d's event runtime starts it at its next step (the picture at 0 is the rest pose).
-    {"refs/InterpolationTest-play-t0.png", "", "a timer started at time 0 shows at the next step"},
 };
 // clang-format on
 

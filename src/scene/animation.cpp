@@ -77,11 +77,11 @@ std::vector<x3d::Node*> allNodes(const x3d::Scene& scene) {
 }
 
 std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& s, double t) {
-  return timeSensorAt(s, t, s.startTime, s.cycleInterval);
+  return timeSensorAt(s, t, s.startTime, s.cycleInterval, 0.0);
 }
 
 std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& s, double t, double startTime,
-                                            double cycleInterval) {
+                                            double cycleInterval, double begun) {
   if (!s.enabled || !(cycleInterval > 0.0) || t < startTime) return std::nullopt;
   // 8.4.1: a stopTime at or before startTime is ignored.
   const double inf = std::numeric_limits<double>::infinity();
@@ -96,7 +96,7 @@ std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& s, double t, 
   // by itself ended at the end of its one cycle, whatever (now - startTime) / cycleInterval
   // rounds to (a startTime of 0.7333 and an interval of 0.2 give 1 + 2e-16).
   if (!state.isActive && !s.loop && end == startTime + cycleInterval) fraction = 1.0, whole = 0.0;
-  else if (fraction == 0.0 && now > startTime) fraction = 1.0, whole -= 1.0;
+  else if (fraction == 0.0 && now > std::max(startTime, begun)) fraction = 1.0, whole -= 1.0;
   state.fraction = static_cast<float>(fraction);
   state.time = now;
   state.elapsedTime = now - startTime;

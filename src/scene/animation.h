@@ -59,15 +59,17 @@ struct TimeSensorState {
   double time = 0.0, cycleTime = 0.0, elapsedTime = 0.0;
 };
 std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& sensor, double t);
-// The same with the startTime and cycleInterval of a run that began earlier.
+// The same with the startTime and cycleInterval of a run that began at `begun` (0 is the
+// world's start). A run sends fraction 1 at the end of a cycle it ran in; one that begins on a
+// cycle's boundary begins with 0, the new cycle's start (as X_ITE's started timers do).
 std::optional<TimeSensorState> timeSensorAt(const x3d::TimeSensor& sensor, double t, double startTime,
-                                            double cycleInterval);
+                                            double cycleInterval, double begun);
 
 // A TimeSensor's run in the stepped runtime: active since `start`, with the startTime and
 // cycleInterval it had then (8.4.1: set_startTime and set_cycleInterval wait while active).
 struct SensorRun {
   bool active = false;
-  double start = 0.0, interval = 1.0, cycleTime = 0.0;
+  double start = 0.0, interval = 1.0, cycleTime = 0.0, begun = 0.0;
 };
 
 struct Route {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "scene/event_cascade.h"
 
@@ -24,16 +25,21 @@ void stepSensor(x3d::TimeSensor& sensor, SensorRun& run, double now, double befo
     for (std::string_view name : names) cascade.sendField(&sensor, name);
   };
   if (!run.active) {
-    std::optional<TimeSensorState> state = timeSensorAt(sensor, now);
+    // A run active now began now (the world's start at the first timestamp).
+    std::optional<TimeSensorState> state = timeSensorAt(sensor, now, sensor.startTime, sensor.cycleInterval, now);
     if (!state) return;
     if (state->isActive) {  // started since the last step
-      run = {.active = true, .start = sensor.startTime, .interval = sensor.cycleInterval, .cycleTime = state->cycleTime};
+      run = {.active = true, .start = sensor.startTime, .interval = sensor.cycleInterval, .cycleTime = state->cycleTime,
+             .begun = now};
       setOutputs(sensor, *state);
       send({"isActive", "cycleTime", "fraction_changed", "time", "elapsedTime"});
     } else if (state->time > before && state->time > 0.0) {
       // Its whole run lay between the last step and this one: it starts now, with what it sent
-      // when it stopped, and stops at the next step (as a browser drawing frames sees it).
-      run = {.active = true, .start = sensor.startTime, .interval = sensor.cycleInterval, .cycleTime = state->cycleTime};
+      // when it stopped (a run that began at its startTime), and stops at the next step (as a
+      // browser drawing frames sees it).
+      state = timeSensorAt(sensor, now, sensor.startTime, sensor.cycleInterval, sensor.startTime);
+      run = {.active = true, .start = sensor.startTime, .interval = sensor.cycleInterval, .cycleTime = state->cycleTime,
+             .begun = sensor.startTime};
       setOutputs(sensor, *state);
       sensor.isActive = true;
       send({"isActive", "cycleTime", "fraction_changed", "time", "elapsedTime"});
@@ -48,7 +54,7 @@ void stepSensor(x3d::TimeSensor& sensor, SensorRun& run, double now, double befo
     return;
   }
   // While active, a new startTime or cycleInterval waits for the next run (8.4.1).
-  std::optional<TimeSensorState> state = timeSensorAt(sensor, now, run.start, run.interval);
+  std::optional<TimeSensorState> state = timeSensorAt(sensor, now, run.start, run.interval, run.begun);
   if (!state) return;
   bool newCycle = state->cycleTime != run.cycleTime;
   run.cycleTime = state->cycleTime;
@@ -102,9 +108,24 @@ void runTimestamp(Animation& a, double now, double before, AnimateResult& result
       cascade.run();
     }
   }
+  // The TimeSensors in the file's order. Then again each one that was idle and still is, until
+  // none starts: an event of this cascade (set_loop, startTime, enabled) may have started one
+  // stepped before the event came. It starts at this timestamp wherever it stands in the file,
+  // as X_ITE's does; each starts at most once, so this ends.
+  std::vector<bool> idle(a.sensors.size());
   for (size_t i = 0; i < a.sensors.size(); ++i) {
+    idle[i] = !a.runs[i].active;
     stepSensor(*a.sensors[i], a.runs[i], now, before, cascade);
     cascade.run();
+  }
+  for (bool started = true; started;) {
+    started = false;
+    for (size_t i = 0; i < a.sensors.size(); ++i) {
+      if (!idle[i] || a.runs[i].active) continue;
+      stepSensor(*a.sensors[i], a.runs[i], now, before, cascade);
+      cascade.run();
+      started = started || a.runs[i].active;
+    }
   }
   // eventsProcessed() of the Scripts that received events; what they send goes on in this
   // cascade (each field still sends once per timestamp, so this ends).
