@@ -14,6 +14,7 @@
 #include "scene/animation.h"
 #include "scene/flatten.h"
 #include "test_support.h"
+#include "x3d/nodes_grouping.h"
 #include "x3d/parser.h"
 
 using testing_support::allDiagnostics;
@@ -197,6 +198,61 @@ TEST(Gltf, NamedNodesAreExportedByTheirDefNames) {
   scene::DrawList list = scene::flatten(parsed.scene, {}, parsed.diagnostics);
   ASSERT_EQ(list.draws.size(), 1u);
   EXPECT_FLOAT_EQ(list.draws[0].worldFromLocal[3].x, 2.0f);  // half way at t = 1 of 2
+}
+
+// glTF 3.5: several scenes are the choices of a Switch EXPORTed as "Scenes", whichChoice the
+// file's `scene`; a node that two scenes hold is USEd by the later one.
+TEST(Gltf, SeveralScenesAreASwitchThatContentCanImport) {
+  std::string text = triangleGltf();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace(R"("scene": 0, "scenes": [{"nodes": [0]}])",
+          R"("scene": 1, "scenes": [{"name": "first", "nodes": [0, 2]}, {"nodes": [1, 2]}])");
+  replace(R"("nodes": [{"mesh": 0}])", R"("nodes": [{"mesh": 0, "name": "A", "translation": [1, 0, 0]},
+      {"mesh": 0, "translation": [0, 5, 0]}, {"mesh": 0, "translation": [0, 0, -3]}])");
+  Flat f = flattened(text);
+  ASSERT_TRUE(f.parsed.ok()) << allDiagnostics(f.parsed.diagnostics);
+  EXPECT_TRUE(f.parsed.diagnostics.items.empty()) << allDiagnostics(f.parsed.diagnostics);
+  auto translations = [](const scene::DrawList& list) {
+    std::vector<glm::vec3> out;
+    for (const scene::Draw& d : list.draws) out.push_back(glm::vec3(d.worldFromLocal[3]));
+    return out;
+  };
+  EXPECT_EQ(translations(f.list), (std::vector<glm::vec3>{{0, 5, 0}, {0, 0, -3}}));  // scene 1
+  auto it = f.parsed.scene.defs.find("Scenes");
+  ASSERT_NE(it, f.parsed.scene.defs.end());
+  auto& choices = dynamic_cast<x3d::Switch&>(*it->second);
+  EXPECT_EQ(choices.whichChoice, 1);
+  EXPECT_NE(f.parsed.scene.defs.find("first"), f.parsed.scene.defs.end());   // scene 0's Group
+  EXPECT_NE(f.parsed.scene.defs.find("Scene1"), f.parsed.scene.defs.end());  // unnamed scene 1's
+  choices.whichChoice = 0;
+  scene::DrawList first = scene::flatten(f.parsed.scene, {}, f.parsed.diagnostics);
+  EXPECT_EQ(translations(first), (std::vector<glm::vec3>{{1, 0, 0}, {0, 0, -3}}));
+
+  // Inlined: content IMPORTs the Switch and chooses a scene.
+  const fs::path dir = fs::temp_directory_path() / "vkx3d_gltf_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "scenes.gltf") << text;
+  std::ofstream(dir / "chooses.x3d") << R"(<X3D profile='Full' version='4.0'><Scene>
+    <Inline DEF='Model' url='"scenes.gltf"'/>
+    <IMPORT inlineDEF='Model' importedDEF='Scenes' AS='Scenes'/>
+    <TimeSensor DEF='Clock' loop='true'/>
+    <IntegerTrigger DEF='Choose' integerKey='0'/>
+    <ROUTE fromNode='Clock' fromField='isActive' toNode='Choose' toField='set_boolean'/>
+    <ROUTE fromNode='Choose' fromField='triggerValue' toNode='Scenes' toField='set_whichChoice'/>
+  </Scene></X3D>)";
+  x3d::ParseResult parsed = x3d::parseFile((dir / "chooses.x3d").string());
+  ASSERT_TRUE(parsed.ok()) << allDiagnostics(parsed.diagnostics);
+  EXPECT_TRUE(parsed.diagnostics.items.empty()) << allDiagnostics(parsed.diagnostics);
+  EXPECT_EQ(translations(scene::flatten(parsed.scene, {}, parsed.diagnostics)),
+            (std::vector<glm::vec3>{{0, 5, 0}, {0, 0, -3}}));
+  scene::Animation animation = scene::prepareAnimation(parsed.scene, parsed.diagnostics);
+  scene::animate(animation, 0.5);
+  EXPECT_EQ(translations(scene::flatten(parsed.scene, {}, parsed.diagnostics)),
+            (std::vector<glm::vec3>{{1, 0, 0}, {0, 0, -3}}));
 }
 
 // glTF 3.7.2.2: the mesh's weights times each target's displacements, added to the base.

@@ -101,9 +101,7 @@ class GltfMapper {
     Element scene = element("Scene");
     animated_ = gltf::animatedNodes(model_);
     weightsAnimated_ = gltf::meshesWithAnimatedWeights(model_);
-    for (int node : rootNodes()) {
-      if (std::optional<Element> t = transform(node, 0)) scene.children.push_back(std::move(*t));
-    }
+    addScenes(scene);
     gltf::addAnimations(model_, tree_, nodeDefs_, morphs_, scene);
     // Every named node is EXPORTed by its DEF name, so that a scene Inlining the model can
     // IMPORT it and route to it (as X_ITE lets content reach glTF nodes by name).
@@ -132,16 +130,65 @@ class GltfMapper {
     tree_.warnOnce(topic, path, message);
   }
 
-  // The chosen scene's nodes (glTF 3.5: `scene`, else scene 0); without scenes, every node
-  // that is no other node's child.
-  std::vector<int> rootNodes() {
-    if (!model_.scenes.empty()) {
-      int chosen = model_.defaultScene >= 0 && size_t(model_.defaultScene) < model_.scenes.size() ? model_.defaultScene : 0;
-      if (model_.scenes.size() > 1)
-        diag_.warning({file_, 1},
-                  "glTF: " + std::to_string(model_.scenes.size()) + " scenes; scene " + std::to_string(chosen) + " is drawn");
-      return model_.scenes[size_t(chosen)].nodes;
+  // glTF 3.5: the scene drawn is `scene`, else scene 0. One scene's nodes are the X3D scene's
+  // roots. Several scenes are the choices of a Switch, whichChoice the one drawn, DEF and
+  // EXPORTed as "Scenes" (as X_ITE maps them), so that content Inlining the model can IMPORT
+  // it and show another scene; each choice is a Group named by its scene (or Scene0, Scene1...).
+  // A node in more than one scene is USEd by the later ones. Without scenes: every node that is
+  // no other node's child.
+  void addScenes(Element& scene) {
+    if (model_.scenes.size() <= 1) {
+      for (int node : model_.scenes.empty() ? parentlessNodes() : model_.scenes[0].nodes)
+        if (std::optional<Element> t = transform(node, 0)) scene.children.push_back(std::move(*t));
+      return;
     }
+    const size_t chosen =
+        model_.defaultScene >= 0 && size_t(model_.defaultScene) < model_.scenes.size() ? size_t(model_.defaultScene) : 0;
+    inSeveralScenes_ = nodesInSeveralScenes();
+    Element choices = element("Switch");
+    const std::string switchDef = defName("Scenes");
+    set(choices, "DEF", switchDef);
+    set(choices, "whichChoice", std::to_string(chosen));
+    for (size_t i = 0; i < model_.scenes.size(); ++i) {
+      const tinygltf::Scene& s = model_.scenes[i];
+      Element group = element("Group");
+      set(group, "DEF", sharedDefName(s.name, "Scene" + std::to_string(i)));
+      for (int node : s.nodes)
+        if (std::optional<Element> t = transform(node, 0)) group.children.push_back(std::move(*t));
+      inEarlierScene_.insert(visited_.begin(), visited_.end());
+      choices.children.push_back(std::move(group));
+    }
+    scene.children.push_back(std::move(choices));
+    Element exported = element("EXPORT");
+    set(exported, "localDEF", switchDef);
+    set(exported, "AS", switchDef);
+    scene.children.push_back(std::move(exported));
+  }
+
+  // The nodes that more than one scene reaches (glTF lets scenes share nodes): they need a DEF
+  // name, for the USE of each later scene.
+  std::set<int> nodesInSeveralScenes() const {
+    std::map<int, int> scenesReaching;
+    for (const tinygltf::Scene& s : model_.scenes) {
+      std::set<int> reached;
+      std::vector<std::pair<int, int>> open;  // node, depth
+      for (int node : s.nodes) open.push_back({node, 0});
+      while (!open.empty()) {
+        auto [node, depth] = open.back();
+        open.pop_back();
+        if (node < 0 || size_t(node) >= model_.nodes.size() || depth >= kMaxNodeNesting) continue;
+        if (!reached.insert(node).second) continue;
+        for (int child : model_.nodes[size_t(node)].children) open.push_back({child, depth + 1});
+      }
+      for (int node : reached) ++scenesReaching[node];
+    }
+    std::set<int> several;
+    for (const auto& [node, count] : scenesReaching)
+      if (count > 1) several.insert(node);
+    return several;
+  }
+
+  std::vector<int> parentlessNodes() const {
     std::vector<bool> isChild(model_.nodes.size());
     for (const tinygltf::Node& n : model_.nodes)
       for (int c : n.children)
@@ -160,6 +207,11 @@ class GltfMapper {
     }
     // glTF 3.5.1: the nodes form disjoint trees; a node reached twice or a cycle is an error.
     if (!visited_.insert(index).second) {
+      if (inEarlierScene_.count(index) && nodeDefs_.count(index)) {  // shared with an earlier scene
+        Element use = element("Transform");
+        set(use, "USE", nodeDefs_.at(index));
+        return use;
+      }
       warn(path, "is a child of more than one node, or of itself (glTF nodes form trees); left out here");
       return std::nullopt;
     }
@@ -169,8 +221,9 @@ class GltfMapper {
     }
     const tinygltf::Node& node = model_.nodes[size_t(index)];
     Element t = element("Transform");
-    // An animated node is routed to, so it needs a name even when glTF gives it none.
-    std::string def = animated_.count(index) ? sharedDefName(node.name, "Node" + std::to_string(index + 1))
+    // An animated node is routed to and a node in several scenes is USEd, so they need a name
+    // even when glTF gives them none.
+    std::string def = animated_.count(index) || inSeveralScenes_.count(index) ? sharedDefName(node.name, "Node" + std::to_string(index + 1))
                                              : defName(node.name);
     if (!def.empty()) {
       set(t, "DEF", def);
@@ -493,6 +546,8 @@ class GltfMapper {
   Diagnostics& diag_;
   gltf::TreeWriter& tree_;
   std::set<int> visited_;
+  std::set<int> inEarlierScene_;   // nodes an earlier scene placed (a later one USEs them)
+  std::set<int> inSeveralScenes_;  // nodes more than one scene reaches
   bool wroteCamera_ = false;
   std::set<int> animated_;              // nodes an animation channel targets
   std::set<int> weightsAnimated_;       // meshes whose morph weights an animation changes
