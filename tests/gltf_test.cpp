@@ -255,6 +255,30 @@ TEST(Gltf, SeveralScenesAreASwitchThatContentCanImport) {
             (std::vector<glm::vec3>{{1, 0, 0}, {0, 0, -3}}));
 }
 
+// A camera of another scene than the one drawn is not bound: the model is framed by its bounds.
+TEST(Gltf, OnlyACameraOfTheSceneDrawnIsBound) {
+  auto model = [](int chosen) {
+    std::string text = triangleGltf(R"("attributes": {"POSITION": 0}, "indices": 1)", R"(
+      {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+      {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"})",
+                                    R"(, "cameras": [{"type": "perspective", "perspective": {"yfov": 0.5, "znear": 0.1}}])");
+    const std::string from = R"("scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}])";
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos);
+    if (at != std::string::npos)
+      text.replace(at, from.size(), R"("scene": )" + std::to_string(chosen) + R"(, "scenes": [{"nodes": [0, 1]}, {"nodes": [0]}],
+    "nodes": [{"mesh": 0}, {"camera": 0, "translation": [0.5, 0.5, 20]}])");
+    return text;
+  };
+  Flat withCamera = flattened(model(0));
+  EXPECT_EQ(withCamera.list.camera.position(), glm::vec3(0.5f, 0.5f, 20.0f));
+  EXPECT_FLOAT_EQ(withCamera.list.camera.fieldOfView, 0.5f);
+  Flat without = flattened(model(1));
+  const float radius = std::sqrt(2.0f) / 2.0f;
+  EXPECT_NEAR(without.list.camera.position().z, radius / std::sin(without.list.camera.fieldOfView / 2), 1e-5f);
+}
+
 // glTF 3.7.2.2: the mesh's weights times each target's displacements, added to the base.
 TEST(Gltf, MorphTargetsAreWeightedByTheMeshWeights) {
   std::string lift = bytesOf<float>({0, 0, 2, 0, 0, 2, 0, 0, 2});  // every vertex up by 2 in z

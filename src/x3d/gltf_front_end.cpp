@@ -159,31 +159,39 @@ class GltfMapper {
       choices.children.push_back(std::move(group));
     }
     scene.children.push_back(std::move(choices));
+    // Only a camera of the scene drawn is bound; without one, the model is framed by its bounds.
+    wroteCamera_ = false;
+    for (int node : nodesOf(model_.scenes[chosen]))
+      if (int c = model_.nodes[size_t(node)].camera; c >= 0 && size_t(c) < model_.cameras.size()) wroteCamera_ = true;
     Element exported = element("EXPORT");
     set(exported, "localDEF", switchDef);
     set(exported, "AS", switchDef);
     scene.children.push_back(std::move(exported));
   }
 
-  // The nodes that more than one scene reaches (glTF lets scenes share nodes): they need a DEF
+  // The nodes a scene holds, its roots' trees.
+  std::set<int> nodesOf(const tinygltf::Scene& scene) const {
+    std::set<int> reached;
+    std::vector<std::pair<int, int>> open;  // node, depth
+    for (int node : scene.nodes) open.push_back({node, 0});
+    while (!open.empty()) {
+      auto [node, depth] = open.back();
+      open.pop_back();
+      if (node < 0 || size_t(node) >= model_.nodes.size() || depth >= kMaxNodeNesting) continue;
+      if (!reached.insert(node).second) continue;
+      for (int child : model_.nodes[size_t(node)].children) open.push_back({child, depth + 1});
+    }
+    return reached;
+  }
+
+  // The nodes that more than one scene holds (glTF lets scenes share nodes): they need a DEF
   // name, for the USE of each later scene.
   std::set<int> nodesInSeveralScenes() const {
-    std::map<int, int> scenesReaching;
-    for (const tinygltf::Scene& s : model_.scenes) {
-      std::set<int> reached;
-      std::vector<std::pair<int, int>> open;  // node, depth
-      for (int node : s.nodes) open.push_back({node, 0});
-      while (!open.empty()) {
-        auto [node, depth] = open.back();
-        open.pop_back();
-        if (node < 0 || size_t(node) >= model_.nodes.size() || depth >= kMaxNodeNesting) continue;
-        if (!reached.insert(node).second) continue;
-        for (int child : model_.nodes[size_t(node)].children) open.push_back({child, depth + 1});
-      }
-      for (int node : reached) ++scenesReaching[node];
-    }
+    std::map<int, int> scenesHolding;
+    for (const tinygltf::Scene& s : model_.scenes)
+      for (int node : nodesOf(s)) ++scenesHolding[node];
     std::set<int> several;
-    for (const auto& [node, count] : scenesReaching)
+    for (const auto& [node, count] : scenesHolding)
       if (count > 1) several.insert(node);
     return several;
   }
