@@ -35,9 +35,10 @@ struct LimitExceeded {
 // Whether `node` or a node in its fields (recursively) is in `changed`.
 bool touches(const x3d::Node& node, const std::unordered_set<const x3d::Node*>& changed) {
   if (changed.count(&node)) return true;
-  const x3d::NodeType* type = x3d::findNodeType(node.typeName);
-  if (!type) return false;
-  for (const x3d::SlotBinding& slot : type->slots)
+  // The node's own table entry (none for a stand-in), not one looked up by its type name: a
+  // stand-in's slots are not the named type's.
+  if (!node.type) return false;
+  for (const x3d::SlotBinding& slot : node.type->slots)
     if (slot.nodes)
       for (const x3d::NodePtr& child : slot.nodes(node))
         if (child && touches(*child, changed)) return true;
