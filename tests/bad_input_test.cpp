@@ -188,6 +188,15 @@ void generate(const fs::path& dir, const std::string& wanted) {
     for (int i = 0; i < 100000; ++i) s += "]}}";
     write("json_nesting_100k.x3dj", s + "]}}}\n");
   }
+  if (want("gltf_scenes")) {  // 20,000 scenes that all hold one tree of 50,000 nodes
+    std::string s = R"({"asset": {"version": "2.0"}, "scenes": [)";
+    for (int i = 0; i < 20000; ++i) s += std::string(i ? "," : "") + R"({"nodes": [0]})";
+    s += R"(], "nodes": [{"children": [)";
+    for (int i = 1; i < 50000; ++i) s += std::string(i > 1 ? "," : "") + std::to_string(i);
+    s += "]}";
+    for (int i = 1; i < 50000; ++i) s += ",{}";
+    write("gltf_scenes_20k.gltf", s + "]}\n");
+  }
   if (want("concave") || want("self_intersecting")) {
     // One concave face of 50k points (a star) and a self-intersecting one of 5000: ear
     // clipping is quadratic, and worse without ears.

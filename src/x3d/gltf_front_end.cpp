@@ -14,6 +14,7 @@
 #include <glm/gtx/matrix_decompose.hpp>
 #include <map>
 #include <set>
+#include <vector>
 
 #include "x3d/front_end.h"
 #include "x3d/gltf_accessors.h"
@@ -145,17 +146,18 @@ class GltfMapper {
     const size_t chosen =
         model_.defaultScene >= 0 && size_t(model_.defaultScene) < model_.scenes.size() ? size_t(model_.defaultScene) : 0;
     inSeveralScenes_ = nodesInSeveralScenes();
+    placedIn_.assign(model_.nodes.size(), -1);
     Element choices = element("Switch");
     const std::string switchDef = defName("Scenes");
     set(choices, "DEF", switchDef);
     set(choices, "whichChoice", std::to_string(chosen));
     for (size_t i = 0; i < model_.scenes.size(); ++i) {
       const tinygltf::Scene& s = model_.scenes[i];
+      scene_ = int(i);
       Element group = element("Group");
       set(group, "DEF", sharedDefName(s.name, "Scene" + std::to_string(i)));
       for (int node : s.nodes)
         if (std::optional<Element> t = transform(node, 0)) group.children.push_back(std::move(*t));
-      inEarlierScene_.insert(visited_.begin(), visited_.end());
       choices.children.push_back(std::move(group));
     }
     scene.children.push_back(std::move(choices));
@@ -184,15 +186,30 @@ class GltfMapper {
     return reached;
   }
 
-  // The nodes that more than one scene holds (glTF lets scenes share nodes): they need a DEF
-  // name, for the USE of each later scene.
+  // The nodes where a scene reaches a tree an earlier scene holds (glTF lets scenes share
+  // nodes): they need a DEF name, for the USE of each later scene. Such a tree is not walked
+  // again, so each node is read once however many scenes share it (a file of many scenes that
+  // all hold one big tree costs no more than the tree).
   std::set<int> nodesInSeveralScenes() const {
-    std::map<int, int> scenesHolding;
-    for (const tinygltf::Scene& s : model_.scenes)
-      for (int node : nodesOf(s)) ++scenesHolding[node];
+    std::vector<int> firstScene(model_.nodes.size(), -1);
     std::set<int> several;
-    for (const auto& [node, count] : scenesHolding)
-      if (count > 1) several.insert(node);
+    for (size_t i = 0; i < model_.scenes.size(); ++i) {
+      std::vector<std::pair<int, int>> open;  // node, depth
+      for (int node : model_.scenes[i].nodes) open.push_back({node, 0});
+      while (!open.empty()) {
+        auto [node, depth] = open.back();
+        open.pop_back();
+        if (node < 0 || size_t(node) >= model_.nodes.size() || depth >= kMaxNodeNesting) continue;
+        int& first = firstScene[size_t(node)];
+        if (first == int(i)) continue;  // reached twice in this scene: transform() says so
+        if (first >= 0) {
+          several.insert(node);
+          continue;
+        }
+        first = int(i);
+        for (int child : model_.nodes[size_t(node)].children) open.push_back({child, depth + 1});
+      }
+    }
     return several;
   }
 
@@ -215,7 +232,8 @@ class GltfMapper {
     }
     // glTF 3.5.1: the nodes form disjoint trees; a node reached twice or a cycle is an error.
     if (!visited_.insert(index).second) {
-      if (inEarlierScene_.count(index) && nodeDefs_.count(index)) {  // shared with an earlier scene
+      const bool earlierScene = !placedIn_.empty() && placedIn_[size_t(index)] < scene_;
+      if (earlierScene && nodeDefs_.count(index)) {  // a node an earlier scene placed
         Element use = element("Transform");
         set(use, "USE", nodeDefs_.at(index));
         return use;
@@ -223,6 +241,7 @@ class GltfMapper {
       warn(path, "is a child of more than one node, or of itself (glTF nodes form trees); left out here");
       return std::nullopt;
     }
+    if (!placedIn_.empty()) placedIn_[size_t(index)] = scene_;
     if (depth >= kMaxNodeNesting) {
       warn(path, "is nested deeper than " + std::to_string(kMaxNodeNesting) + " levels; left out");
       return std::nullopt;
@@ -231,8 +250,8 @@ class GltfMapper {
     Element t = element("Transform");
     // An animated node is routed to and a node in several scenes is USEd, so they need a name
     // even when glTF gives them none.
-    std::string def = animated_.count(index) || inSeveralScenes_.count(index) ? sharedDefName(node.name, "Node" + std::to_string(index + 1))
-                                             : defName(node.name);
+    const bool needsName = animated_.count(index) || inSeveralScenes_.count(index);
+    std::string def = needsName ? sharedDefName(node.name, "Node" + std::to_string(index + 1)) : defName(node.name);
     if (!def.empty()) {
       set(t, "DEF", def);
       nodeDefs_[index] = def;
@@ -554,8 +573,9 @@ class GltfMapper {
   Diagnostics& diag_;
   gltf::TreeWriter& tree_;
   std::set<int> visited_;
-  std::set<int> inEarlierScene_;   // nodes an earlier scene placed (a later one USEs them)
-  std::set<int> inSeveralScenes_;  // nodes more than one scene reaches
+  int scene_ = 0;                  // the scene being written, where there are several
+  std::vector<int> placedIn_;      // per node: the scene that placed it (-1: none yet)
+  std::set<int> inSeveralScenes_;  // nodes where a scene reaches an earlier scene's tree
   bool wroteCamera_ = false;
   std::set<int> animated_;              // nodes an animation channel targets
   std::set<int> weightsAnimated_;       // meshes whose morph weights an animation changes
