@@ -42,7 +42,7 @@ set(VKX3D_IMAGE_SOURCES
   src/image/mipmaps.cpp src/image/compare.cpp src/image/font.cpp src/image/sheet.cpp)
 set(VKX3D_SCENE_SOURCES
   src/x3d/diagnostics.cpp src/x3d/fields.cpp src/x3d/long_attributes.cpp src/x3d/node_tables.cpp
-  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/gltf_front_end.cpp src/x3d/gltf_accessors.cpp src/x3d/gltf_animations.cpp src/x3d/gltf_decompress.cpp src/x3d/gltf_materials.cpp src/x3d/gltf_tree.cpp src/x3d/tiny_gltf.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
+  src/x3d/node_types.cpp src/x3d/parser.cpp src/x3d/front_end.cpp src/x3d/xml_front_end.cpp src/x3d/classic_front_end.cpp src/x3d/json_front_end.cpp src/x3d/gltf_front_end.cpp src/x3d/gltf_accessors.cpp src/x3d/gltf_animations.cpp src/x3d/gltf_decompress.cpp src/x3d/gltf_materials.cpp src/x3d/gltf_scenes.cpp src/x3d/gltf_tree.cpp src/x3d/tiny_gltf.cpp src/x3d/units.cpp src/x3d/scene_builder.cpp
   src/x3d/scene_builder_protos.cpp src/x3d/scene_builder_inline.cpp
   src/x3d/script_node.cpp src/x3d/scene_builder_script.cpp src/x3d/xml_writer.cpp
   src/scene/geometry.cpp src/scene/grouping.cpp src/scene/primitives.cpp src/scene/extrusion.cpp

@@ -21,6 +21,7 @@
 #include "x3d/gltf_animations.h"
 #include "x3d/gltf_decompress.h"
 #include "x3d/gltf_materials.h"
+#include "x3d/gltf_scenes.h"
 #include "x3d/gltf_tree.h"
 
 namespace x3d::detail {
@@ -139,13 +140,12 @@ class GltfMapper {
   // no other node's child.
   void addScenes(Element& scene) {
     if (model_.scenes.size() <= 1) {
-      for (int node : model_.scenes.empty() ? parentlessNodes() : model_.scenes[0].nodes)
+      for (int node : model_.scenes.empty() ? gltf::parentlessNodes(model_) : model_.scenes[0].nodes)
         if (std::optional<Element> t = transform(node, 0)) scene.children.push_back(std::move(*t));
       return;
     }
-    const size_t chosen =
-        model_.defaultScene >= 0 && size_t(model_.defaultScene) < model_.scenes.size() ? size_t(model_.defaultScene) : 0;
-    inSeveralScenes_ = nodesInSeveralScenes();
+    const size_t chosen = gltf::drawnScene(model_);
+    inSeveralScenes_ = gltf::nodesInSeveralScenes(model_);
     placedIn_.assign(model_.nodes.size(), -1);
     Element choices = element("Switch");
     const std::string switchDef = defName("Scenes");
@@ -162,66 +162,11 @@ class GltfMapper {
     }
     scene.children.push_back(std::move(choices));
     // Only a camera of the scene drawn is bound; without one, the model is framed by its bounds.
-    wroteCamera_ = false;
-    for (int node : nodesOf(model_.scenes[chosen]))
-      if (int c = model_.nodes[size_t(node)].camera; c >= 0 && size_t(c) < model_.cameras.size()) wroteCamera_ = true;
+    wroteCamera_ = gltf::holdsACamera(model_, model_.scenes[chosen]);
     Element exported = element("EXPORT");
     set(exported, "localDEF", switchDef);
     set(exported, "AS", switchDef);
     scene.children.push_back(std::move(exported));
-  }
-
-  // The nodes a scene holds, its roots' trees.
-  std::set<int> nodesOf(const tinygltf::Scene& scene) const {
-    std::set<int> reached;
-    std::vector<std::pair<int, int>> open;  // node, depth
-    for (int node : scene.nodes) open.push_back({node, 0});
-    while (!open.empty()) {
-      auto [node, depth] = open.back();
-      open.pop_back();
-      if (node < 0 || size_t(node) >= model_.nodes.size() || depth >= kMaxNodeNesting) continue;
-      if (!reached.insert(node).second) continue;
-      for (int child : model_.nodes[size_t(node)].children) open.push_back({child, depth + 1});
-    }
-    return reached;
-  }
-
-  // The nodes where a scene reaches a tree an earlier scene holds (glTF lets scenes share
-  // nodes): they need a DEF name, for the USE of each later scene. Such a tree is not walked
-  // again, so each node is read once however many scenes share it (a file of many scenes that
-  // all hold one big tree costs no more than the tree).
-  std::set<int> nodesInSeveralScenes() const {
-    std::vector<int> firstScene(model_.nodes.size(), -1);
-    std::set<int> several;
-    for (size_t i = 0; i < model_.scenes.size(); ++i) {
-      std::vector<std::pair<int, int>> open;  // node, depth
-      for (int node : model_.scenes[i].nodes) open.push_back({node, 0});
-      while (!open.empty()) {
-        auto [node, depth] = open.back();
-        open.pop_back();
-        if (node < 0 || size_t(node) >= model_.nodes.size() || depth >= kMaxNodeNesting) continue;
-        int& first = firstScene[size_t(node)];
-        if (first == int(i)) continue;  // reached twice in this scene: transform() says so
-        if (first >= 0) {
-          several.insert(node);
-          continue;
-        }
-        first = int(i);
-        for (int child : model_.nodes[size_t(node)].children) open.push_back({child, depth + 1});
-      }
-    }
-    return several;
-  }
-
-  std::vector<int> parentlessNodes() const {
-    std::vector<bool> isChild(model_.nodes.size());
-    for (const tinygltf::Node& n : model_.nodes)
-      for (int c : n.children)
-        if (c >= 0 && size_t(c) < isChild.size()) isChild[size_t(c)] = true;
-    std::vector<int> roots;
-    for (size_t i = 0; i < isChild.size(); ++i)
-      if (!isChild[i]) roots.push_back(int(i));
-    return roots;
   }
 
   std::optional<Element> transform(int index, int depth) {
